@@ -1,0 +1,121 @@
+cmake_minimum_required(VERSION 3.20)
+
+project(fr9dof
+    VERSION 0.1.0
+    DESCRIPTION "Linear lateral forced response of a rail freight car (successor of FRA FR9DOF)"
+    LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(CTest) # defines BUILD_TESTING (default ON)
+
+# -march=native changes Eigen's vectorisation and alignment (EIGEN_MAX_ALIGN_BYTES), so it
+# must reach every translation unit that shares Eigen objects: the option is global, not
+# per benchmark. A package built with it runs only on CPUs like the build machine.
+option(FR9DOF_NATIVE "Compile everything with -march=native (benchmarking only)" OFF)
+if(FR9DOF_NATIVE)
+    add_compile_options(-march=native)
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# Dependencies (Debian packages only; see scripts/install-deps.sh)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.2 REQUIRED)
+if(BUILD_TESTING)
+    find_package(Catch2 2 REQUIRED)
+endif()
+find_package(benchmark QUIET)
+option(FR9DOF_BUILD_BENCH "Build the benchmarks in bench/" ${benchmark_FOUND})
+
+# Warnings for the project's own targets only (never exported to users).
+function(fr9dof_set_warnings target)
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+endfunction()
+
+# ---------------------------------------------------------------------------------------------
+# Library
+file(GLOB FR9DOF_LIB_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/lib/*.cpp")
+if(NOT FR9DOF_LIB_SOURCES)
+    message(FATAL_ERROR "fr9dof: no library sources in ${PROJECT_SOURCE_DIR}/lib/*.cpp")
+endif()
+
+add_library(fr9dof ${FR9DOF_LIB_SOURCES})
+add_library(fr9dof::fr9dof ALIAS fr9dof)
+target_include_directories(fr9dof PUBLIC
+    "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
+    "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+target_compile_features(fr9dof PUBLIC cxx_std_17)
+target_link_libraries(fr9dof
+    PUBLIC Eigen3::Eigen
+    PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_definitions(fr9dof PRIVATE "FR9DOF_VERSION_STRING=\"${PROJECT_VERSION}\"")
+set_target_properties(fr9dof PROPERTIES
+    VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR})
+fr9dof_set_warnings(fr9dof)
+
+# ---------------------------------------------------------------------------------------------
+# CLI (target fr9dof_cli, program "fr9dof"); the subdirectory skips itself without sources.
+if(EXISTS "${PROJECT_SOURCE_DIR}/apps/fr9dof/CMakeLists.txt")
+    find_package(CLI11 CONFIG QUIET)
+    if(NOT TARGET CLI11::CLI11)
+        # Header-only fallback when no CLI11Config.cmake is installed.
+        find_path(CLI11_INCLUDE_DIR NAMES CLI/CLI.hpp REQUIRED)
+        add_library(CLI11::CLI11 INTERFACE IMPORTED)
+        target_include_directories(CLI11::CLI11 INTERFACE "${CLI11_INCLUDE_DIR}")
+    endif()
+    add_subdirectory(apps/fr9dof)
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# Examples: every examples/*.cpp is a program that embeds the library.
+file(GLOB FR9DOF_EXAMPLE_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/examples/*.cpp")
+foreach(example_source IN LISTS FR9DOF_EXAMPLE_SOURCES)
+    get_filename_component(example_name "${example_source}" NAME_WE)
+    add_executable(example_${example_name} "${example_source}")
+    target_link_libraries(example_${example_name} PRIVATE fr9dof::fr9dof)
+    fr9dof_set_warnings(example_${example_name})
+endforeach()
+
+# ---------------------------------------------------------------------------------------------
+# Tests
+if(BUILD_TESTING)
+    add_subdirectory(tests)
+
+    # Install into a prefix under the build tree, then configure, build and run
+    # examples/consumer against it with find_package(fr9dof).
+    add_test(NAME consumer_find_package
+        COMMAND "${CMAKE_COMMAND}"
+            "-DFR9DOF_BUILD_DIR=${PROJECT_BINARY_DIR}"
+            "-DFR9DOF_CONSUMER_SOURCE_DIR=${PROJECT_SOURCE_DIR}/examples/consumer"
+            "-DFR9DOF_WORK_DIR=${PROJECT_BINARY_DIR}/consumer-test"
+            "-DFR9DOF_CONFIG=$<CONFIG>"
+            "-DFR9DOF_VERSION=${PROJECT_VERSION}"
+            "-DFR9DOF_GENERATOR=${CMAKE_GENERATOR}"
+            "-DFR9DOF_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
+            "-DFR9DOF_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+            -P "${PROJECT_SOURCE_DIR}/cmake/fr9dofConsumerTest.cmake")
+    set_tests_properties(consumer_find_package PROPERTIES
+        LABELS "consumer"
+        TIMEOUT 300)
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# Benchmarks
+if(FR9DOF_BUILD_BENCH)
+    if(NOT benchmark_FOUND)
+        message(FATAL_ERROR "FR9DOF_BUILD_BENCH is ON but google benchmark was not found")
+    endif()
+    add_subdirectory(bench)
+endif()
+
+# ---------------------------------------------------------------------------------------------
+include(cmake/fr9dofInstall.cmake)

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Install the Debian packages fr9dof needs to build and test.
+# Idempotent: does nothing (and needs no network) when everything is installed.
+set -euo pipefail
+
+packages=(
+    build-essential
+    cmake
+    libeigen3-dev
+    nlohmann-json3-dev
+    libfmt-dev
+    catch2
+    libcli11-dev
+    libbenchmark-dev
+    python3-numpy
+)
+
+missing=()
+for pkg in "${packages[@]}"; do
+    status=$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)
+    [[ "$status" == "install ok installed" ]] || missing+=("$pkg")
+done
+
+if [[ ${#missing[@]} -eq 0 ]]; then
+    exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+
+sudo=()
+if [[ $(id -u) -ne 0 ]]; then
+    command -v sudo >/dev/null 2>&1 || {
+        echo "install-deps: not root and no sudo; install: ${missing[*]}" >&2
+        exit 1
+    }
+    sudo=(sudo)
+fi
+
+# -qq keeps apt quiet on success; errors still go to stderr.
+"${sudo[@]}" apt-get update -qq
+"${sudo[@]}" env DEBIAN_FRONTEND=noninteractive \
+    apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
