@@ -1,0 +1,89 @@
+/// @file analysis.hpp
+/// @brief The forced response of the car at one or many speeds: what the CLI runs.
+///
+/// For each speed: build the model, solve the transfer functions on the grid for both
+/// inputs, derive the response quantities, form their PSDs with the temporal track
+/// spectra and integrate RMS values. Conditions that are not errors (a singular
+/// frequency, a band that cuts off variance, an unstable speed) become warnings.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <complex>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "fr9dof/response.hpp"
+#include "fr9dof/track_psd.hpp"
+#include "fr9dof/transfer.hpp"
+#include "fr9dof/vehicle.hpp"
+
+namespace fr9dof {
+
+/// Number of PSD/RMS columns: the 15 quantities and the track input itself (FR9DOF's RMS(10)).
+inline constexpr int kSpectra = kQuantities + 1;
+inline constexpr int kTrackInputColumn = kQuantities;
+
+/// @brief A condition of a result that the user must see (not an error).
+struct Warning {
+    std::string code;     ///< "singular_frequency", "ill_conditioned", "band_cutoff", "unstable_speed"
+    std::string message;  ///< one line, lower case, no final period
+    double frequency_hz = std::numeric_limits<double>::quiet_NaN();  ///< where it applies, or NaN
+};
+
+/// @brief Response to one input at one speed.
+struct InputResponse {
+    TrackInput input = TrackInput::alignment;
+    /// Transfer functions per unit input: rows = frequencies, cols = the 15 quantities.
+    Eigen::Matrix<std::complex<double>, Eigen::Dynamic, kQuantities> transfer;
+    /// PSDs [SI unit^2/Hz]: rows = frequencies, cols = 15 quantities + track input.
+    Eigen::Matrix<double, Eigen::Dynamic, kSpectra> psd;
+    /// RMS over the band [SI unit], same columns as psd.
+    std::array<double, kSpectra> rms{};
+    /// Estimated share of each column's variance outside the band (integrator.hpp).
+    std::array<double, kSpectra> cutoff_share{};
+};
+
+/// @brief Stability at the speed (filled by the stability module's guard).
+struct StabilityFlag {
+    bool checked = false;  ///< false when the guard was not run
+    bool stable = true;    ///< all eigenvalues have negative real parts
+    double max_real_part = std::numeric_limits<double>::quiet_NaN();  ///< [1/s]
+    std::vector<std::string> unstable_modes;  ///< descriptions of modes with Re(s) >= 0
+};
+
+/// @brief Everything computed at one speed.
+struct SpeedResult {
+    double speed = 0;               ///< [m/s]
+    VehicleModel model;             ///< matrices at this speed
+    std::vector<double> f_hz;       ///< grid [Hz]
+    InputResponse alignment;        ///< response to alignment
+    InputResponse crosslevel;       ///< response to crosslevel
+    std::vector<double> rcond;      ///< reciprocal condition of Z per frequency
+    StabilityFlag stability;        ///< eigenvalue check at this speed
+    std::vector<Warning> warnings;  ///< all conditions found
+};
+
+/// @brief Options of an analysis.
+struct AnalysisOptions {
+    ModelOptions model;                 ///< formulation, corrections, gravity
+    bool check_stability = true;        ///< run the eigenvalue guard at each speed
+    double band_cutoff_warning = 0.05;  ///< warn when a column's cutoff_share exceeds this
+    double ill_conditioned_rcond = 1e-10;  ///< warn when rcond falls below this (not singular)
+};
+
+/// @brief The forced response at one speed.
+/// @param[in] car vehicle [SI] @param[in] track spectra [SI] @param[in] speed [m/s] > 0
+/// @param[in] f_hz grid [Hz] (validate_grid) @param[in] options see AnalysisOptions
+/// @throws InvalidParameter on bad inputs
+SpeedResult analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double speed,
+                          const std::vector<double>& f_hz, const AnalysisOptions& options);
+
+/// @brief The forced response at each speed of a list (sequential; see sweep.hpp for parallel).
+std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackPsdParams& track,
+                                        const std::vector<double>& speeds,
+                                        const std::vector<double>& f_hz,
+                                        const AnalysisOptions& options);
+
+}  // namespace fr9dof

@@ -1,0 +1,22 @@
+/// @file fr9dof.hpp
+/// @brief Umbrella header of the fr9dof library: include this to embed the solver.
+#pragma once
+
+#include <string>
+
+#include "fr9dof/analysis.hpp"
+#include "fr9dof/error.hpp"
+#include "fr9dof/frequency_grid.hpp"
+#include "fr9dof/integrator.hpp"
+#include "fr9dof/response.hpp"
+#include "fr9dof/track_psd.hpp"
+#include "fr9dof/transfer.hpp"
+#include "fr9dof/units.hpp"
+#include "fr9dof/vehicle.hpp"
+
+namespace fr9dof {
+/// @brief The library version, e.g. "0.1.0".
+std::string version_string();
+/// @brief Versions of the libraries it was built with, e.g. "Eigen 3.4.0, fmt 9.1.0, nlohmann_json 3.11.2".
+std::string dependency_versions();
+}  // namespace fr9dof

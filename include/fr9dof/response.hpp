@@ -1,0 +1,49 @@
+/// @file response.hpp
+/// @brief Response quantities derived from the DOF transfer functions (docs/model.md sec. 6).
+///
+/// Per unit track input, at circular frequency w, from X = the 9 DOF transfer functions:
+///  - the 9 DOFs themselves and their accelerations -w^2 X;
+///  - the lateral wheel/rail contact force of axle i (FR9DOF's per-wheel expression)
+///      F_i = sum_k (a_ik + j w b_ik) X_k          (complex product; corrected)
+///    or FR9DOF's literal real/imaginary combination plus the static wheel force;
+///  - the lateral position of the resultant centerplate force
+///      e = (I_roll/W_c)(-w^2 phi_C) - h (phi_C - w^2 x_C / g)      [m]
+///  - the lateral centerplate force  F_cp = W_c (phi_C - w^2 x_C / g)   [N].
+#pragma once
+
+#include <array>
+#include <complex>
+#include <string_view>
+
+#include "fr9dof/transfer.hpp"
+#include "fr9dof/vehicle.hpp"
+
+namespace fr9dof {
+
+/// Number of response quantities: 9 DOFs, 4 axle forces, 2 centerplate quantities.
+inline constexpr int kQuantities = 15;
+/// Index of the first axle force and of the two centerplate quantities.
+inline constexpr int kAxleForce0 = 9;
+inline constexpr int kCenterplatePosition = 13;
+inline constexpr int kCenterplateForce = 14;
+
+using QuantityVector = Eigen::Matrix<std::complex<double>, kQuantities, 1>;
+
+/// @brief Names used in files: the 9 dof_names(), "axle_1_lateral_force" .. "axle_4_lateral_force",
+/// "centerplate_force_lateral_position", "centerplate_lateral_force".
+const std::array<std::string_view, kQuantities>& quantity_names() noexcept;
+
+/// @brief Dimension of quantity q per unit input (its PSD is in (dimension)^2/Hz).
+Dimension quantity_dimension(int q) noexcept;
+
+/// @brief All 15 response quantities per unit input at w [rad/s] from the DOF transfer x.
+/// @param[in] input which input x responds to: only FR9DOF's static force term (D5) depends
+///   on it, because FR9DOF adds a force [lb] to a force per unit input [lb/ft] or [lb/rad];
+///   the fr9dof formulation keeps that per foot of alignment in every unit system.
+QuantityVector response_quantities(const VehicleModel& model, double omega, const Vector9c& x,
+                                   TrackInput input = TrackInput::alignment);
+
+/// @brief Accelerations -w^2 X of the 9 DOFs [m/s^2 or rad/s^2 per unit input].
+Vector9c accelerations(double omega, const Vector9c& x);
+
+}  // namespace fr9dof

@@ -1,0 +1,159 @@
+// The forced response at one speed: grid loop, PSDs, RMS, warnings.
+#include "fr9dof/analysis.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "fr9dof/frequency_grid.hpp"
+#include "fr9dof/integrator.hpp"
+#include "fr9dof/stability.hpp"
+
+namespace fr9dof {
+
+namespace {
+
+std::string fmt_g(double v) {
+    char b[48];
+    std::snprintf(b, sizeof b, "%.4g", v);
+    return b;
+}
+
+void integrate(InputResponse& r, const std::vector<double>& f, const std::vector<char>& valid,
+               const std::string& input_name, const AnalysisOptions& opt,
+               std::vector<Warning>& warnings) {
+    std::vector<double> fk, sk;
+    fk.reserve(f.size());
+    sk.reserve(f.size());
+    for (int q = 0; q < kSpectra; ++q) {
+        fk.clear();
+        sk.clear();
+        for (std::size_t k = 0; k < f.size(); ++k)
+            if (valid[k]) {
+                fk.push_back(f[k]);
+                sk.push_back(r.psd(Eigen::Index(k), q));
+            }
+        if (fk.size() < 2) {
+            r.rms[q] = std::numeric_limits<double>::quiet_NaN();
+            r.cutoff_share[q] = std::numeric_limits<double>::quiet_NaN();
+            continue;
+        }
+        r.rms[q] = trapezoid_rms(fk, sk);
+        r.cutoff_share[q] = band_cutoff_share(fk, sk);
+    }
+    // One warning per input naming the worst column, when a column's band misses variance.
+    int worst = -1;
+    for (int q = 0; q < kSpectra; ++q)
+        if (r.cutoff_share[q] > opt.band_cutoff_warning &&
+            (worst < 0 || r.cutoff_share[q] > r.cutoff_share[worst]))
+            worst = q;
+    if (worst >= 0) {
+        const std::string name =
+            worst == kTrackInputColumn ? std::string("track_input") : std::string(quantity_names()[worst]);
+        warnings.push_back({"band_cutoff",
+                            input_name + ": the band " + fmt_g(f.front()) + "-" + fmt_g(f.back()) +
+                                " Hz may leave out about " + fmt_g(100 * r.cutoff_share[worst]) +
+                                " % of the variance of " + name + " (extrapolated tails)",
+                            std::numeric_limits<double>::quiet_NaN()});
+    }
+}
+
+}  // namespace
+
+SpeedResult analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double speed,
+                          const std::vector<double>& f, const AnalysisOptions& opt) {
+    {
+        auto problems = track.problems();
+        if (!problems.empty()) throw InvalidParameter(std::move(problems));
+    }
+    validate_grid(f);
+    SpeedResult r;
+    r.speed = speed;
+    r.model = build_model(car, speed, opt.model);  // validates car and speed
+    r.f_hz = f;
+    const Eigen::Index n = Eigen::Index(f.size());
+    const Corrections& cor = opt.model.corrections;
+    const double cross_factor = cor.crosslevel_psd_two_pi ? 2.0 : 1.28;
+
+    r.alignment.input = TrackInput::alignment;
+    r.crosslevel.input = TrackInput::crosslevel;
+    for (InputResponse* ir : {&r.alignment, &r.crosslevel}) {
+        ir->transfer.resize(n, kQuantities);
+        ir->psd.resize(n, kSpectra);
+    }
+    r.rcond.resize(f.size());
+    std::vector<char> valid(f.size(), 1);
+
+    const TransferSolver solver(r.model);
+    std::size_t singular_count = 0;
+    double worst_rcond = 1.0, worst_f = 0.0;
+    for (Eigen::Index k = 0; k < n; ++k) {
+        const double fk = f[std::size_t(k)];
+        const TransferPoint tp = solver.solve(fk);
+        r.rcond[std::size_t(k)] = tp.rcond;
+        const double sa = alignment_temporal_psd(track, speed, fk);
+        const double sc = crosslevel_temporal_psd(track, speed, fk, cross_factor);
+        if (tp.singular) {
+            valid[std::size_t(k)] = 0;
+            ++singular_count;
+            r.warnings.push_back({"singular_frequency",
+                                  "system matrix singular at " + fmt_g(fk) +
+                                      " Hz (reciprocal condition " + fmt_g(tp.rcond) +
+                                      "): point left out of the psd tables and rms",
+                                  fk});
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            for (InputResponse* ir : {&r.alignment, &r.crosslevel}) {
+                ir->transfer.row(k).setConstant({nan, nan});
+                ir->psd.row(k).setConstant(nan);
+            }
+            continue;
+        }
+        if (tp.rcond < worst_rcond) {
+            worst_rcond = tp.rcond;
+            worst_f = fk;
+        }
+        const QuantityVector qa = response_quantities(r.model, tp.omega, tp.alignment, TrackInput::alignment);
+        const QuantityVector qc = response_quantities(r.model, tp.omega, tp.crosslevel, TrackInput::crosslevel);
+        r.alignment.transfer.row(k) = qa.transpose();
+        r.crosslevel.transfer.row(k) = qc.transpose();
+        for (int q = 0; q < kQuantities; ++q) {
+            r.alignment.psd(k, q) = std::norm(qa(q)) * sa;   // eq. (28)
+            r.crosslevel.psd(k, q) = std::norm(qc(q)) * sc;
+        }
+        r.alignment.psd(k, kTrackInputColumn) = sa;
+        r.crosslevel.psd(k, kTrackInputColumn) = sc;
+    }
+    if (singular_count == 0 && worst_rcond < opt.ill_conditioned_rcond)
+        r.warnings.push_back({"ill_conditioned",
+                              "system matrix badly conditioned at " + fmt_g(worst_f) +
+                                  " Hz (reciprocal condition " + fmt_g(worst_rcond) + ")",
+                              worst_f});
+    integrate(r.alignment, f, valid, "alignment", opt, r.warnings);
+    integrate(r.crosslevel, f, valid, "crosslevel", opt, r.warnings);
+
+    if (opt.check_stability) {
+        r.stability = stability_flag(r.model);
+        if (!r.stability.stable) {
+            std::string modes;
+            for (const auto& d : r.stability.unstable_modes) modes += (modes.empty() ? "" : "; ") + d;
+            r.warnings.push_back({"unstable_speed",
+                                  "the linear model is unstable at this speed (max Re(s) = " +
+                                      fmt_g(r.stability.max_real_part) +
+                                      " 1/s): the forced response is not valid" +
+                                      (modes.empty() ? "" : ": " + modes),
+                                  std::numeric_limits<double>::quiet_NaN()});
+        }
+    }
+    return r;
+}
+
+std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackPsdParams& track,
+                                        const std::vector<double>& speeds,
+                                        const std::vector<double>& f, const AnalysisOptions& opt) {
+    std::vector<SpeedResult> out;
+    out.reserve(speeds.size());
+    for (double v : speeds) out.push_back(analyse_speed(car, track, v, f, opt));
+    return out;
+}
+
+}  // namespace fr9dof
