@@ -1,6 +1,7 @@
 // The forced response at one speed: grid loop, PSDs, RMS, warnings.
 #include "fr9dof/analysis.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -41,21 +42,25 @@ void integrate(InputResponse& r, const std::vector<double>& f, const std::vector
         r.rms[q] = trapezoid_rms(fk, sk);
         r.cutoff_share[q] = band_cutoff_share(fk, sk);
     }
-    // One warning per input naming the worst column, when a column's band misses variance.
-    int worst = -1;
+    // One warning per input naming every column whose band misses most of the variance.
+    std::string names;
+    double worst = 0;
     for (int q = 0; q < kSpectra; ++q)
-        if (r.cutoff_share[q] > opt.band_cutoff_warning &&
-            (worst < 0 || r.cutoff_share[q] > r.cutoff_share[worst]))
-            worst = q;
-    if (worst >= 0) {
-        const std::string name =
-            worst == kTrackInputColumn ? std::string("track_input") : std::string(quantity_names()[worst]);
+        if (r.cutoff_share[q] > opt.band_cutoff_warning) {
+            names += (names.empty() ? "" : ", ") +
+                     (q == kTrackInputColumn ? std::string("track_input")
+                                             : std::string(quantity_names()[q]));
+            worst = std::max(worst, r.cutoff_share[q]);
+        }
+    if (!names.empty())
         warnings.push_back({"band_cutoff",
                             input_name + ": the band " + fmt_g(f.front()) + "-" + fmt_g(f.back()) +
-                                " Hz may leave out about " + fmt_g(100 * r.cutoff_share[worst]) +
-                                " % of the variance of " + name + " (extrapolated tails)",
+                                " Hz leaves out " +
+                                (worst >= 1.0 ? std::string("an unbounded part")
+                                              : "about " + fmt_g(100 * worst) + " %") +
+                                " of the variance of " + names +
+                                " (power-law tails): their rms values are band values",
                             std::numeric_limits<double>::quiet_NaN()});
-    }
 }
 
 }  // namespace

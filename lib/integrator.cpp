@@ -20,8 +20,32 @@ double trapezoid_rms(const std::vector<double>& f, const std::vector<double>& s)
 }
 
 double band_cutoff_share(const std::vector<double>& f, const std::vector<double>& s) {
+    const std::size_t n = f.size();
     const double band = trapezoid_integral(f, s);
-    const double tails = s.front() * f.front() + s.back() * f.back();
+    // Log-log slope between the end point and the first point at least 1.5x away.
+    auto slope = [&](std::size_t a, bool low) -> double {
+        std::size_t b = a;
+        if (low) {
+            while (b + 1 < n && f[b] < 1.5 * f[a]) ++b;
+        } else {
+            while (b > 0 && f[b] > f[a] / 1.5) --b;
+        }
+        if (b == a || !(s[a] > 0) || !(s[b] > 0)) return std::nan("");
+        return std::log(s[b] / s[a]) / std::log(f[b] / f[a]);
+    };
+    double tails = 0;
+    if (s.front() > 0) {
+        const double p = slope(0, true);
+        if (std::isnan(p)) tails += s.front() * f.front();            // flat, 2 points only
+        else if (p > -1) tails += s.front() * f.front() / (p + 1);
+        else return 1.0;                                               // unbounded below f_1
+    }
+    if (s.back() > 0) {
+        const double p = slope(n - 1, false);
+        if (std::isnan(p)) tails += s.back() * f.back();               // as f^-2
+        else if (p < -1) tails += s.back() * f.back() / (-p - 1);
+        else return 1.0;                                               // unbounded above f_n
+    }
     const double total = band + tails;
     if (!(total > 0)) return 0.0;
     return tails / total;

@@ -52,10 +52,17 @@ TEST_CASE("alignment track rms over a band against its closed form", "[integrato
     CHECK(within_rel(trapezoid_rms(g, sg) / us::foot_m, 2.53e-3, 2.0e-3, 0.0));
 }
 
-TEST_CASE("band cut-off share flags a band that misses the variance", "[integrator]") {
-    // A psd that is flat: the band 1..2 Hz of a flat psd extrapolated flat below 1 Hz and as
-    // f^-2 above 2 Hz: tails = S (1 + 2) against band S (1): share = 3/4.
-    const std::vector<double> f = {1.0, 1.5, 2.0};
-    const std::vector<double> s = {1.0, 1.0, 1.0};
-    CHECK(within_rel(band_cutoff_share(f, s), 0.75, 1e-14, 0.0));
+TEST_CASE("band cut-off share: power-law tails, unbounded ones flagged", "[integrator]") {
+    // Flat at the bottom (tail S1 f1 / (0 + 1) = 1), f^-3 at the top (tail Sn fn / 2 = 1/64).
+    const std::vector<double> f = {1, 1.5, 2, 4, 8, 16};
+    const std::vector<double> s = {1, 1, 1, 0.125, 0.015625, 0.001953125};
+    const double band = 0.5 + 0.5 + 1.125 + 0.28125 + 0.0703125;
+    CHECK(within_rel(trapezoid_integral(f, s), band, 1e-15, 0.0));
+    CHECK(within_rel(band_cutoff_share(f, s), (1 + 1.0 / 64) / (band + 1 + 1.0 / 64), 1e-12, 0.0));
+    // A psd rising toward 0 Hz as f^-2 (the alignment track itself): unbounded below.
+    std::vector<double> s2;
+    for (double x : f) s2.push_back(1.0 / (x * x));
+    CHECK(band_cutoff_share(f, s2) == 1.0);
+    // Flat at the top: unbounded above.
+    CHECK(band_cutoff_share({1.0, 1.5, 2.0}, {1.0, 1.0, 1.0}) == 1.0);
 }

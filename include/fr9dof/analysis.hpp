@@ -69,7 +69,7 @@ struct SpeedResult {
 struct AnalysisOptions {
     ModelOptions model;                 ///< formulation, corrections, gravity
     bool check_stability = true;        ///< run the eigenvalue guard at each speed
-    double band_cutoff_warning = 0.05;  ///< warn when a column's cutoff_share exceeds this
+    double band_cutoff_warning = 0.5;   ///< warn when a column's cutoff_share exceeds this ("most")
     double ill_conditioned_rcond = 1e-10;  ///< warn when rcond falls below this (not singular)
 };
 

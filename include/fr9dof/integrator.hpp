@@ -18,9 +18,12 @@ double trapezoid_rms(const std::vector<double>& f_hz, const std::vector<double>&
 /// @brief Trapezoid integral of psd over f [unit^2].
 double trapezoid_integral(const std::vector<double>& f_hz, const std::vector<double>& psd);
 
-/// @brief Estimate of the share of a response's variance outside [f_1, f_n]:
-/// tails extrapolated as flat below f_1 (S(f_1) f_1) and as f^-2 above f_n (S(f_n) f_n),
-/// divided by (band integral + tails). 0 = nothing cut off; near 1 = band misses most.
+/// @brief Estimate of the share of a response's variance outside [f_1, f_n].
+/// Each tail is extrapolated as the power law S ~ f^p fitted (log-log) through the end
+/// points (f_1 and the first point at or beyond 1.5 f_1; likewise at the top):
+/// below f_1 it holds S_1 f_1 / (p + 1) when p > -1, above f_n S_n f_n / (-p - 1) when
+/// p < -1; otherwise the variance outside the band is unbounded and the share is 1.
+/// @return tails / (band + tails): 0 = nothing cut off, 1 = the band misses most of it
 double band_cutoff_share(const std::vector<double>& f_hz, const std::vector<double>& psd);
 
 }  // namespace fr9dof

@@ -1,0 +1,44 @@
+// Floating-point check: the analysis of the sample car, in both formulations, at a stable
+// and an unstable speed, raises no invalid operation and no division by zero. Traps are
+// enabled (glibc feenableexcept), so a NaN produced anywhere stops the test with SIGFPE,
+// which Catch2 reports as a failure of this test case.
+#include <catch2/catch.hpp>
+#include <cfenv>
+
+#include "fr9dof/fr9dof.hpp"
+#include "fr9dof/stability.hpp"
+
+using namespace fr9dof;
+
+namespace {
+struct TrapGuard {
+    TrapGuard() {
+        std::feclearexcept(FE_ALL_EXCEPT);
+        feenableexcept(FE_INVALID | FE_DIVBYZERO);
+    }
+    ~TrapGuard() {
+        fedisableexcept(FE_INVALID | FE_DIVBYZERO);
+        std::feclearexcept(FE_ALL_EXCEPT);
+    }
+};
+}  // namespace
+
+TEST_CASE("no invalid operation or division by zero in an analysis", "[fpe]") {
+    const auto grid = fr9dof_grid(0.1, 40, 20.0);
+    for (Formulation form : {Formulation::fr9dof, Formulation::corrected}) {
+        for (double v_ft_s : {40.0, 150.0, 400.0}) {
+            AnalysisOptions opt;
+            opt.model = ModelOptions::for_formulation(form);
+            SpeedResult r;
+            {
+                TrapGuard guard;
+                r = analyse_speed(sample_hopper_car(), sample_track(), v_ft_s * us::foot_m, grid, opt);
+            }
+            CHECK(std::fetestexcept(FE_INVALID | FE_DIVBYZERO) == 0);
+            for (int q = 0; q < kSpectra; ++q) {
+                CHECK(std::isfinite(r.alignment.rms[q]));
+                CHECK(std::isfinite(r.crosslevel.rms[q]));
+            }
+        }
+    }
+}
