@@ -20,9 +20,56 @@ std::string fmt_g(double v) {
     return b;
 }
 
+// PSDs of every column at frequency f from one solve; false when Z(f) is singular.
+bool spectra_at(const TransferSolver& solver, const TrackPsdParams& track, double speed,
+                double cross_factor, double f, QuantityVector& qa, QuantityVector& qc,
+                double& sa, double& sc, TransferPoint& tp) {
+    tp = solver.solve(f);
+    sa = alignment_temporal_psd(track, speed, f);
+    sc = crosslevel_temporal_psd(track, speed, f, cross_factor);
+    if (tp.singular) return false;
+    qa = response_quantities(solver.model(), tp.omega, tp.alignment, TrackInput::alignment);
+    qc = response_quantities(solver.model(), tp.omega, tp.crosslevel, TrackInput::crosslevel);
+    return true;
+}
+
+// Variance of every column outside the band [f_1, f_n], evaluated with the model itself on
+// two decades below and one decade above the band (not an extrapolation).
+void outside_variance(const TransferSolver& solver, const TrackPsdParams& track, double speed,
+                      double cross_factor, double f1, double fn,
+                      std::array<double, kSpectra>& out_a, std::array<double, kSpectra>& out_c) {
+    out_a.fill(0.0);
+    out_c.fill(0.0);
+    for (const auto& g : {log_grid(f1 / 100, f1, 41), log_grid(fn, 10 * fn, 21)}) {
+        std::vector<double> fk;
+        std::vector<std::array<double, kSpectra>> pa, pc;
+        for (double x : g) {
+            QuantityVector qa, qc;
+            double sa, sc;
+            TransferPoint tp;
+            if (!spectra_at(solver, track, speed, cross_factor, x, qa, qc, sa, sc, tp)) continue;
+            std::array<double, kSpectra> a{}, c{};
+            for (int q = 0; q < kQuantities; ++q) {
+                a[q] = std::norm(qa(q)) * sa;
+                c[q] = std::norm(qc(q)) * sc;
+            }
+            a[kTrackInputColumn] = sa;
+            c[kTrackInputColumn] = sc;
+            fk.push_back(x);
+            pa.push_back(a);
+            pc.push_back(c);
+        }
+        for (std::size_t k = 1; k < fk.size(); ++k)
+            for (int q = 0; q < kSpectra; ++q) {
+                out_a[q] += 0.5 * (fk[k] - fk[k - 1]) * (pa[k - 1][q] + pa[k][q]);
+                out_c[q] += 0.5 * (fk[k] - fk[k - 1]) * (pc[k - 1][q] + pc[k][q]);
+            }
+    }
+}
+
 void integrate(InputResponse& r, const std::vector<double>& f, const std::vector<char>& valid,
-               const std::string& input_name, const AnalysisOptions& opt,
-               std::vector<Warning>& warnings) {
+               const std::array<double, kSpectra>& outside, const std::string& input_name,
+               const AnalysisOptions& opt, std::vector<Warning>& warnings) {
     std::vector<double> fk, sk;
     fk.reserve(f.size());
     sk.reserve(f.size());
@@ -39,8 +86,9 @@ void integrate(InputResponse& r, const std::vector<double>& f, const std::vector
             r.cutoff_share[q] = std::numeric_limits<double>::quiet_NaN();
             continue;
         }
-        r.rms[q] = trapezoid_rms(fk, sk);
-        r.cutoff_share[q] = band_cutoff_share(fk, sk);
+        const double band = trapezoid_integral(fk, sk);
+        r.rms[q] = std::sqrt(band);
+        r.cutoff_share[q] = band + outside[q] > 0 ? outside[q] / (band + outside[q]) : 0.0;
     }
     // One warning per input naming every column whose band misses most of the variance.
     std::string names;
@@ -54,12 +102,11 @@ void integrate(InputResponse& r, const std::vector<double>& f, const std::vector
         }
     if (!names.empty())
         warnings.push_back({"band_cutoff",
-                            input_name + ": the band " + fmt_g(f.front()) + "-" + fmt_g(f.back()) +
-                                " Hz leaves out " +
-                                (worst >= 1.0 ? std::string("an unbounded part")
-                                              : "about " + fmt_g(100 * worst) + " %") +
-                                " of the variance of " + names +
-                                " (power-law tails): their rms values are band values",
+                            input_name + ": up to " + fmt_g(100 * worst) + " % of the variance of " +
+                                names + " between " + fmt_g(f.front() / 100) + " and " +
+                                fmt_g(10 * f.back()) + " Hz lies outside the band " +
+                                fmt_g(f.front()) + "-" + fmt_g(f.back()) +
+                                " Hz: their rms values are band values",
                             std::numeric_limits<double>::quiet_NaN()});
 }
 
@@ -94,11 +141,12 @@ SpeedResult analyse_speed(const VehicleParams& car, const TrackPsdParams& track,
     double worst_rcond = 1.0, worst_f = 0.0;
     for (Eigen::Index k = 0; k < n; ++k) {
         const double fk = f[std::size_t(k)];
-        const TransferPoint tp = solver.solve(fk);
+        QuantityVector qa, qc;
+        double sa, sc;
+        TransferPoint tp;
+        const bool ok = spectra_at(solver, track, speed, cross_factor, fk, qa, qc, sa, sc, tp);
         r.rcond[std::size_t(k)] = tp.rcond;
-        const double sa = alignment_temporal_psd(track, speed, fk);
-        const double sc = crosslevel_temporal_psd(track, speed, fk, cross_factor);
-        if (tp.singular) {
+        if (!ok) {
             valid[std::size_t(k)] = 0;
             ++singular_count;
             r.warnings.push_back({"singular_frequency",
@@ -117,8 +165,6 @@ SpeedResult analyse_speed(const VehicleParams& car, const TrackPsdParams& track,
             worst_rcond = tp.rcond;
             worst_f = fk;
         }
-        const QuantityVector qa = response_quantities(r.model, tp.omega, tp.alignment, TrackInput::alignment);
-        const QuantityVector qc = response_quantities(r.model, tp.omega, tp.crosslevel, TrackInput::crosslevel);
         r.alignment.transfer.row(k) = qa.transpose();
         r.crosslevel.transfer.row(k) = qc.transpose();
         for (int q = 0; q < kQuantities; ++q) {
@@ -133,8 +179,10 @@ SpeedResult analyse_speed(const VehicleParams& car, const TrackPsdParams& track,
                               "system matrix badly conditioned at " + fmt_g(worst_f) +
                                   " Hz (reciprocal condition " + fmt_g(worst_rcond) + ")",
                               worst_f});
-    integrate(r.alignment, f, valid, "alignment", opt, r.warnings);
-    integrate(r.crosslevel, f, valid, "crosslevel", opt, r.warnings);
+    std::array<double, kSpectra> out_a{}, out_c{};
+    outside_variance(solver, track, speed, cross_factor, f.front(), f.back(), out_a, out_c);
+    integrate(r.alignment, f, valid, out_a, "alignment", opt, r.warnings);
+    integrate(r.crosslevel, f, valid, out_c, "crosslevel", opt, r.warnings);
 
     if (opt.check_stability) {
         r.stability = stability_flag(r.model);

@@ -41,7 +41,8 @@ struct InputResponse {
     Eigen::Matrix<double, Eigen::Dynamic, kSpectra> psd;
     /// RMS over the band [SI unit], same columns as psd.
     std::array<double, kSpectra> rms{};
-    /// Estimated share of each column's variance outside the band (integrator.hpp).
+    /// Share of each column's variance between f_1/100 and 10 f_n that lies outside the
+    /// band [f_1, f_n], evaluated with the model on those two extra decades.
     std::array<double, kSpectra> cutoff_share{};
 };
 

@@ -56,7 +56,8 @@ Vector18c eigenvalues(const VehicleModel& model);
 ///
 /// Fills checked = true, max_real_part = max Re(s) [1/s], stable, and for each mode with
 /// Re(s) >= -tolerance * |s| (i.e. damping ratio <= tolerance) a line
-/// "<description>: <f> Hz, damping ratio <zeta>" in unstable_modes.
+/// "<description>: <f> Hz, damping ratio <zeta>" in unstable_modes (f the damped frequency
+/// of an oscillatory mode, the natural frequency |s|/(2 pi) of a real one).
 /// @param[in] model     the model at one speed
 /// @param[in] tolerance damping-ratio margin [-], >= 0; 0 flags Re(s) >= 0
 /// @throws SingularSystem as state_matrix
@@ -67,13 +68,13 @@ StabilityFlag stability_flag(const VehicleModel& model, double tolerance = 0.0);
 
 /// Scaled components of a mode shape at or above this fraction of the largest are listed
 /// in Mode::dominant [-].
-inline constexpr double kDominantComponent = 0.2;
+inline constexpr double kDominantComponent = 0.15;
 
 /// @brief One component of a mode shape, relative to the largest scaled component.
 struct ModeComponent {
-    int dof = 0;             ///< DOF index, 0-based (dof_names()[dof])
-    double amplitude = 0;    ///< |v_dof| (scaled) / max |v| (scaled), in (0, 1] [-]
-    double phase_deg = 0;    ///< phase relative to the largest component, (-180, 180] [deg]
+    int dof = 0;           ///< DOF index, 0-based (dof_names()[dof])
+    double amplitude = 0;  ///< |v_dof| (scaled) / max |v| (scaled), in (0, 1] [-]
+    double phase_deg = 0;  ///< phase relative to the largest component, (-180, 180] [deg]
 };
 
 /// @brief Modal kinetic energy shares of the three bodies (sum 1) [-].
@@ -85,21 +86,21 @@ struct BodyShares {
 
 /// @brief One mode at one speed.
 struct Mode {
-    std::complex<double> eigenvalue;   ///< s [1/s]; Im s >= 0
-    double natural_frequency_hz = 0;   ///< |s| / (2 pi) [Hz]
-    double damped_frequency_hz = 0;    ///< |Im s| / (2 pi) [Hz]; 0 for a real mode
-    double damping_ratio = 0;          ///< -Re(s) / |s| [-]; 1 for a decaying real mode
-    bool oscillatory = false;          ///< Im s > 0 (one of a conjugate pair)
-    bool stable = true;                ///< Re(s) < 0
-    bool kinematic = false;            ///< a truck lateral/yaw mode near the kinematic frequency
+    std::complex<double> eigenvalue;  ///< s [1/s]; Im s >= 0
+    double natural_frequency_hz = 0;  ///< |s| / (2 pi) [Hz]
+    double damped_frequency_hz = 0;   ///< |Im s| / (2 pi) [Hz]; 0 for a real mode
+    double damping_ratio = 0;         ///< -Re(s) / |s| [-]; 1 for a decaying real mode
+    bool oscillatory = false;         ///< Im s > 0 (one of a conjugate pair)
+    bool stable = true;               ///< Re(s) < 0
+    bool kinematic = false;           ///< a truck lateral/yaw mode near the kinematic frequency
     /// DOF part of the eigenvector, lateral DOFs divided by length_scale, scaled so that
     /// the largest component is 1 with phase 0 [-]. Physical shape: multiply the lateral
     /// entries (DOFs 1, 4, 7) by length_scale [m per unit].
     Vector9c shape = Vector9c::Zero();
-    double length_scale = 0;           ///< L used for the lateral DOFs [m]
+    double length_scale = 0;              ///< L used for the lateral DOFs [m]
     std::vector<ModeComponent> dominant;  ///< components >= kDominantComponent, largest first
-    BodyShares energy;                 ///< modal kinetic energy per body [-]
-    std::string description;           ///< in words, e.g. "front truck lateral/yaw, kinematic"
+    BodyShares energy;                    ///< modal kinetic energy per body [-]
+    std::string description;              ///< in words, e.g. "front truck lateral/yaw, kinematic"
 };
 
 /// @brief The characteristic length that makes lateral DOFs comparable with angles: the
@@ -129,18 +130,21 @@ std::vector<Mode> modes(const VehicleModel& model);
 /// @brief One tracked mode across speed. Entries are NaN where the mode does not exist
 /// (e.g. before a real pair merges into an oscillatory mode).
 struct ModeLocus {
-    std::string description;             ///< description where the locus is first oscillatory, else at its start
-    std::vector<double> natural_frequency_hz;  ///< per CriticalSpeedResult::speeds [Hz]
-    std::vector<double> damped_frequency_hz;   ///< per speed [Hz]
-    std::vector<double> damping_ratio;         ///< per speed [-]
+    /// The mode's description where it is closest to instability: at its oscillatory speed
+    /// with the smallest |damping ratio| (the crossing mode's description for the locus
+    /// that goes unstable), or at its first speed if it is never oscillatory.
+    std::string description;
+    std::vector<double> natural_frequency_hz;      ///< per CriticalSpeedResult::speeds [Hz]
+    std::vector<double> damped_frequency_hz;       ///< per speed [Hz]
+    std::vector<double> damping_ratio;             ///< per speed [-]
     std::vector<std::complex<double>> eigenvalue;  ///< per speed [1/s]
 };
 
 /// @brief Outcome of a critical speed search.
 enum class CriticalSpeedStatus {
-    found,              ///< a mode goes unstable in (v_from, v_to]
-    none_in_range,      ///< stable over the whole range
-    unstable_at_start   ///< already unstable at v_from: the critical speed is below the range
+    found,             ///< a mode goes unstable in (v_from, v_to]
+    none_in_range,     ///< stable over the whole range
+    unstable_at_start  ///< already unstable at v_from: the critical speed is below the range
 };
 
 /// @brief Result of critical_speed().
@@ -149,17 +153,17 @@ struct CriticalSpeedResult {
     /// The lowest speed where a mode's damping ratio crosses zero, the midpoint of the
     /// final bracket [m/s]; empty unless status == found.
     std::optional<double> critical_speed;
-    double bracket_low = 0;    ///< highest speed found stable [m/s] (status found)
-    double bracket_high = 0;   ///< lowest speed found unstable [m/s] (status found)
-    double tolerance = 0;      ///< requested bracket width [m/s]
+    double bracket_low = 0;   ///< highest speed found stable [m/s] (status found)
+    double bracket_high = 0;  ///< lowest speed found unstable [m/s] (status found)
+    double tolerance = 0;     ///< requested bracket width [m/s]
     /// The mode that goes unstable, evaluated at bracket_high (damping ratio <= 0, close
     /// to 0); for unstable_at_start the least damped mode at v_from.
     std::optional<Mode> mode;
-    int locus = -1;            ///< index into loci of that mode, or -1
-    std::vector<double> speeds;     ///< speeds of the loci, increasing [m/s]
-    std::vector<ModeLocus> loci;    ///< the tracked modes
-    int evaluations = 0;            ///< number of eigenvalue problems solved
-    double min_tracking_mac = 1;    ///< worst MAC of a step accepted by the tracker [-]
+    int locus = -1;               ///< index into loci of that mode, or -1
+    std::vector<double> speeds;   ///< speeds of the loci, increasing [m/s]
+    std::vector<ModeLocus> loci;  ///< the tracked modes
+    int evaluations = 0;          ///< number of eigenvalue problems solved
+    double min_tracking_mac = 1;  ///< worst MAC of a step accepted by the tracker [-]
 };
 
 /// @brief Critical speed of a car in [v_from, v_to].
