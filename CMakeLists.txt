@@ -29,6 +29,7 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
+find_package(Threads REQUIRED)  # parallel sweeps (lib/sweep.cpp)
 if(BUILD_TESTING)
     find_package(Catch2 2 REQUIRED)
 endif()
@@ -55,7 +56,7 @@ target_include_directories(fr9dof PUBLIC
 target_compile_features(fr9dof PUBLIC cxx_std_17)
 target_link_libraries(fr9dof
     PUBLIC Eigen3::Eigen
-    PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+    PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(fr9dof PRIVATE "FR9DOF_VERSION_STRING=\"${PROJECT_VERSION}\"")
 set_target_properties(fr9dof PROPERTIES
     VERSION ${PROJECT_VERSION}
@@ -106,6 +107,12 @@ if(BUILD_TESTING)
     set_tests_properties(consumer_find_package PROPERTIES
         LABELS "consumer"
         TIMEOUT 300)
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# Fuzz targets of the CLI's input parsers and the replay of their corpus (fuzz/CMakeLists.txt)
+if(EXISTS "${PROJECT_SOURCE_DIR}/fuzz/CMakeLists.txt")
+    add_subdirectory(fuzz)
 endif()
 
 # ---------------------------------------------------------------------------------------------

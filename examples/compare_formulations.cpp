@@ -1,6 +1,6 @@
 // Embedding example: the sample hopper car at 40 ft/s in FR9DOF's formulation, with each
 // of FR9DOF's defects corrected alone, and fully corrected. Prints the RMS values
-// (US units) so that the effect of each correction can be read off (docs/model.md sec. 5).
+// (US units) so that the effect of each correction can be read off (docs/model.md sec. 8).
 //
 //   example_compare_formulations            # table on stdout
 #include <cmath>
@@ -33,20 +33,11 @@ int main() {
     std::vector<Variant> variants;
     const Corrections none = Corrections::for_formulation(Formulation::fr9dof);
     variants.push_back({"fr9dof", none});
-    auto one = [&](const char* n, bool Corrections::*flag) {
+    for (const auto& cf : correction_fields()) {  // each correction alone
         Corrections c = none;
-        c.*flag = true;
-        variants.push_back({n, c});
-    };
-    one("D1 symmetric_mass", &Corrections::symmetric_mass);
-    one("D2 trailing_lever", &Corrections::trailing_alignment_lever);
-    one("D3 axle_columns", &Corrections::per_axle_alignment_columns);
-    one("D4 complex_force", &Corrections::complex_force_product);
-    one("D5 no_static_force", &Corrections::no_static_force_in_transfer);
-    one("D6 warp_spin_force", &Corrections::warp_rate_spin_force);
-    one("D7 exact_two_pi", &Corrections::exact_two_pi);
-    one("D8 crosslevel_2pi", &Corrections::crosslevel_psd_two_pi);
-    one("D9 delay_lags", &Corrections::delay_lags);
+        c.*cf.member = true;
+        variants.push_back({std::string(cf.tag) + " " + std::string(cf.name).substr(0, 14), c});
+    }
     variants.push_back({"corrected", Corrections::for_formulation(Formulation::corrected)});
 
     const int cols[] = {0, 2, 3, 6, 8, 9, 10, 11, 12, 13, 14};

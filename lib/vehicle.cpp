@@ -153,6 +153,21 @@ Corrections Corrections::for_formulation(Formulation f) noexcept {
     return c;
 }
 
+const std::vector<CorrectionField>& correction_fields() {
+    static const std::vector<CorrectionField> f = {
+        {"D1", "symmetric_mass", "M(9,7) = M(7,9); FR9DOF sets it from M(7,8)", &Corrections::symmetric_mass},
+        {"D2", "trailing_alignment_lever", "trailing wheelsets' yaw alignment input with lever -TL; FR9DOF uses +TL", &Corrections::trailing_alignment_lever},
+        {"D3", "per_axle_alignment_columns", "alignment columns 2i-1, 2i with axle i's coefficients; FR9DOF fills axles 1,2,3,4,1,2,3,4", &Corrections::per_axle_alignment_columns},
+        {"D4", "complex_force_product", "contact forces as the complex product (a + j b) X; FR9DOF mixes real and imaginary parts", &Corrections::complex_force_product},
+        {"D5", "no_static_force_in_transfer", "no static wheel force in the force transfer functions; FR9DOF adds it", &Corrections::no_static_force_in_transfer},
+        {"D6", "warp_rate_spin_force", "warp rate enters the contact force (TERM38); FR9DOF never sets TERM38", &Corrections::warp_rate_spin_force},
+        {"D7", "exact_two_pi", "w = 2 pi f in the transfer functions; FR9DOF uses 6.2832 f", &Corrections::exact_two_pi},
+        {"D8", "crosslevel_psd_two_pi", "crosslevel temporal psd with 2 pi (eq. 16); FR9DOF uses 1.28 pi", &Corrections::crosslevel_psd_two_pi},
+        {"D9", "delay_lags", "wheelset delay exp(-j w l/V); FR9DOF's exp(+j w l/V) advances the rear axles", &Corrections::delay_lags},
+    };
+    return f;
+}
+
 ModelOptions ModelOptions::for_formulation(Formulation f) noexcept {
     ModelOptions o;
     o.formulation = f;

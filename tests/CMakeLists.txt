@@ -15,6 +15,10 @@ if(TARGET fr9dof_cli)
         "FR9DOF_CLI_PATH=\"$<TARGET_FILE:fr9dof_cli>\"")
     add_dependencies(fr9dof_tests fr9dof_cli) # tests that run the CLI need it built
 endif()
+if(TARGET fr9dof_cli_input)
+    target_link_libraries(fr9dof_tests PRIVATE fr9dof_cli_input)
+    target_compile_definitions(fr9dof_tests PRIVATE FR9DOF_CLI_INPUT_LINKED)
+endif()
 fr9dof_set_warnings(fr9dof_tests)
 
 catch_discover_tests(fr9dof_tests)

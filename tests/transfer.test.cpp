@@ -8,7 +8,13 @@
 #include "fr9dof/fr9dof.hpp"
 #include "support/approx.hpp"
 
-// Count heap allocations made by this test binary (global replacement).
+// Count heap allocations made by this test binary (global replacement). Sanitizer builds
+// keep their own operator new (ASan reports a mismatch otherwise): the count test is
+// compiled only without them.
+#if defined(__SANITIZE_ADDRESS__)
+#define FR9DOF_COUNT_ALLOCATIONS 0
+#else
+#define FR9DOF_COUNT_ALLOCATIONS 1
 static std::atomic<long> g_allocations{0};
 void* operator new(std::size_t n) {
     ++g_allocations;
@@ -17,6 +23,7 @@ void* operator new(std::size_t n) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 using namespace fr9dof;
 using fr9dof::test::within_rel;
@@ -73,6 +80,7 @@ TEST_CASE("transfer of uncoupled oscillators with delays: closed form", "[transf
     CHECK(within_rel(q.alignment(0), h0 * 2.0 * std::exp(std::complex<double>(0, w * m.axle_delay_distance[3] / m.speed)), 1e-13, 0.0));
 }
 
+#if FR9DOF_COUNT_ALLOCATIONS
 TEST_CASE("the frequency loop allocates nothing on the heap", "[transfer][memory]") {
     const VehicleModel m = build_model(sample_hopper_car(), 12.192, ModelOptions{});
     const TransferSolver s(m);
@@ -89,3 +97,4 @@ TEST_CASE("the frequency loop allocates nothing on the heap", "[transfer][memory
     CHECK(after - before == 0);
     CHECK(std::isfinite(sink.real()));
 }
+#endif

@@ -10,6 +10,7 @@
 #include "fr9dof/integrator.hpp"
 #include "fr9dof/response.hpp"
 #include "fr9dof/stability.hpp"
+#include "fr9dof/sweep.hpp"
 #include "fr9dof/track_psd.hpp"
 #include "fr9dof/transfer.hpp"
 #include "fr9dof/units.hpp"

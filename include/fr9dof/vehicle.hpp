@@ -104,10 +104,10 @@ struct VehicleParams {
 /// @brief Which equations to build: FR9DOF's as printed, or with its defects removed.
 enum class Formulation {
     fr9dof,     ///< reproduces the published sample run, defects included
-    corrected   ///< the same model with the defects of docs/model.md section 5 removed
+    corrected   ///< the same model with the defects of docs/model.md section 8 removed
 };
 
-/// @brief The individual defects of FR9DOF (docs/model.md section 5); true = remove it.
+/// @brief The individual defects of FR9DOF (docs/model.md section 8); true = remove it.
 struct Corrections {
     bool symmetric_mass = true;             ///< D1: M(9,7) = M(7,9), not M(7,8)
     bool trailing_alignment_lever = true;   ///< D2: trailing wheelsets' yaw alignment input uses -TL
@@ -122,6 +122,17 @@ struct Corrections {
     /// @brief All corrections for Formulation::corrected, none for Formulation::fr9dof.
     static Corrections for_formulation(Formulation f) noexcept;
 };
+
+/// @brief One switch of Corrections: its tag in docs/model.md, config name and meaning.
+struct CorrectionField {
+    std::string_view tag;          ///< "D1" .. "D9"
+    std::string_view name;         ///< config key, e.g. "symmetric_mass"
+    std::string_view description;  ///< one line: what FR9DOF does and what the correction does
+    bool Corrections::*member;     ///< the switch
+};
+
+/// @brief Every switch of Corrections in tag order (the single list for configs and reports).
+const std::vector<CorrectionField>& correction_fields();
 
 /// @brief Model options that are not car parameters.
 struct ModelOptions {

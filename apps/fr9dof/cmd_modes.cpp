@@ -1,0 +1,206 @@
+// `fr9dof modes CONFIG [--speed V ...] [--formulation fr9dof|corrected] [--json] [--shapes]`
+//
+// The modes of the car at each speed of the config (or of --speed, in the config's unit
+// system): natural and damped frequency [Hz], damping ratio, stability and a description
+// in words (fr9dof/stability.hpp, docs/stability.md). A table on stdout, or with --json
+// one JSON object. No physics here: the library computes, this file prints.
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli.hpp"
+#include "fr9dof/stability.hpp"
+
+namespace fr9dof::cli {
+namespace {
+
+using nlohmann::json;
+
+struct ModesOptions {
+    std::string config;
+    std::vector<double> speeds;  // [config units]
+    std::string formulation;
+    bool json = false;
+    bool shapes = false;
+};
+
+/// The config's model options, or a formulation's defaults with the config's gravity.
+ModelOptions model_options(const RunConfig& config, const std::string& formulation) {
+    if (formulation.empty()) return config.analysis.model;
+    ModelOptions o = ModelOptions::for_formulation(
+        formulation == "fr9dof" ? Formulation::fr9dof : Formulation::corrected);
+    o.gravity = config.analysis.model.gravity;  // a property of the study, not the formulation
+    return o;
+}
+
+/// A speed [m/s] in the config's units, without conversion noise (12 significant digits).
+double speed_in_units(double v_si, UnitSystem s) {
+    const double v = from_si(v_si, Dimension::speed, s);
+    return std::stod(fmt::format("{:.12g}", v));
+}
+
+json complex_json(std::complex<double> z) { return json{{"re", z.real()}, {"im", z.imag()}}; }
+
+json mode_json(const Mode& m) {
+    json dominant = json::array();
+    for (const ModeComponent& c : m.dominant) {
+        dominant.push_back({{"dof", std::string(dof_names()[static_cast<std::size_t>(c.dof)])},
+                            {"amplitude", c.amplitude},
+                            {"phase_deg", c.phase_deg}});
+    }
+    json shape = json::array();
+    for (int i = 0; i < kDofs; ++i) {
+        shape.push_back({{"dof", std::string(dof_names()[static_cast<std::size_t>(i)])},
+                         {"re", m.shape(i).real()},
+                         {"im", m.shape(i).imag()}});
+    }
+    return json{{"eigenvalue", complex_json(m.eigenvalue)},
+                {"natural_frequency_hz", m.natural_frequency_hz},
+                {"damped_frequency_hz", m.damped_frequency_hz},
+                {"damping_ratio", m.damping_ratio},
+                {"oscillatory", m.oscillatory},
+                {"stable", m.stable},
+                {"kinematic", m.kinematic},
+                {"description", m.description},
+                {"energy_share",
+                 {{"front_truck", m.energy.front_truck},
+                  {"rear_truck", m.energy.rear_truck},
+                  {"car_body", m.energy.car_body}}},
+                {"dominant", dominant},
+                {"shape", shape}};
+}
+
+std::string dominant_text(const Mode& m) {
+    std::string text;
+    for (const ModeComponent& c : m.dominant) {
+        if (!text.empty()) text += ", ";
+        text += fmt::format("{} {:.2f} at {:.0f} deg", dof_names()[static_cast<std::size_t>(c.dof)],
+                            c.amplitude, c.phase_deg);
+    }
+    return text;
+}
+
+void run_modes(const ModesOptions& o) {
+    const RunConfig config = load_run_config(o.config);
+    const UnitSystem units = config.unit_system;
+    const std::string speed_unit(unit_label(Dimension::speed, units));
+    const std::string length_unit(unit_label(Dimension::length, units));
+    const ModelOptions options = model_options(config, o.formulation);
+
+    std::vector<double> speeds;  // [m/s]
+    if (!o.speeds.empty()) {
+        for (double v : o.speeds) {
+            if (!std::isfinite(v) || v <= 0) {
+                throw CliError(usage, "--speed",
+                               fmt::format("speed {:g} {} must be > 0", v, speed_unit));
+            }
+            speeds.push_back(to_si(v, Dimension::speed, units));
+        }
+    } else {
+        speeds = config.speeds;
+    }
+    if (speeds.empty()) {
+        throw CliError(data_error, o.config, "no speed to compute: give --speed");
+    }
+    for (const auto& w : config.warnings) fmt::print(stderr, "fr9dof: warning: {}\n", w);
+
+    const double length_scale = mode_length_scale(config.vehicle);
+    json out{{"command", "modes"},
+             {"source", config.source.string()},
+             {"formulation", std::string(to_string(options.formulation))},
+             {"unit", speed_unit},
+             {"length_scale",
+              {{"value", from_si(length_scale, Dimension::length, units)},
+               {"unit", length_unit},
+               {"meaning", "semi gauge a: lateral DOFs are divided by it in mode shapes"}}},
+             {"speeds", json::array()}};
+    std::string text = fmt::format(
+        "fr9dof modes: {}{}formulation {}\n"
+        "shapes: lateral DOFs divided by the semi gauge a = {:.4g} {}; amplitude relative to "
+        "the largest component, phase in deg\n",
+        config.label, config.label.empty() ? "" : ", ", to_string(options.formulation),
+        from_si(length_scale, Dimension::length, units), length_unit);
+
+    for (double v : speeds) {
+        const VehicleModel model = build_model(config.vehicle, v, options);
+        const std::vector<Mode> ms = modes(model);
+        double max_re = -std::numeric_limits<double>::infinity();
+        bool stable = true;
+        for (const Mode& m : ms) {
+            max_re = std::max(max_re, m.eigenvalue.real());
+            stable = stable && m.stable;
+        }
+        const double f_truck = truck_kinematic_frequency_hz(config.vehicle, v);
+        const double f_wheelset = wheelset_kinematic_frequency_hz(config.vehicle, v);
+        json js{{"speed", speed_in_units(v, units)},
+                {"speed_m_per_s", v},
+                {"stable", stable},
+                {"max_real_part", max_re},
+                {"kinematic_frequency_hz", {{"truck", f_truck}, {"wheelset", f_wheelset}}},
+                {"modes", json::array()}};
+        text += fmt::format(
+            "\nspeed {:g} {}{}: {}, max Re(s) = {:.4g} 1/s; kinematic frequency "
+            "{:.4g} Hz (rigid truck), {:.4g} Hz (wheelset)\n",
+            speed_in_units(v, units), speed_unit,
+            units == UnitSystem::SI ? std::string() : fmt::format(" ({:.6g} m/s)", v),
+            stable ? "stable" : "UNSTABLE", max_re, f_truck, f_wheelset);
+        text += fmt::format("  {:>2}  {:>9}  {:>9}  {:>8}  {:>10}  {:>10}  {:<6}  {}\n", "#",
+                            "f_n [Hz]", "f_d [Hz]", "damping", "Re(s) 1/s", "Im(s) 1/s", "stable",
+                            "description");
+        int index = 0;
+        for (const Mode& m : ms) {
+            js["modes"].push_back(mode_json(m));
+            text += fmt::format(
+                "  {:>2}  {:>9.4f}  {:>9.4f}  {:>8.4f}  {:>10.4g}  {:>10.4g}  {:<6}  {}\n", ++index,
+                m.natural_frequency_hz, m.damped_frequency_hz, m.damping_ratio, m.eigenvalue.real(),
+                m.eigenvalue.imag(), m.stable ? "yes" : "NO", m.description);
+            if (o.shapes) text += fmt::format("  {:>2}  {}\n", "", dominant_text(m));
+        }
+        out["speeds"].push_back(std::move(js));
+        if (!stable) {
+            fmt::print(stderr,
+                       "fr9dof: note: speed {:g} {}: the car is unstable (a mode has a damping "
+                       "ratio <= 0); a forced response at this speed is not a stationary "
+                       "response\n",
+                       speed_in_units(v, units), speed_unit);
+        }
+    }
+    if (o.json) {
+        fmt::print("{}\n", out.dump(2));
+    } else {
+        fmt::print("{}", text);
+    }
+}
+
+}  // namespace
+
+void register_modes_command(CLI::App& app) {
+    auto o = std::make_shared<ModesOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "modes",
+        "Eigenvalues and modes of the car at each speed: natural and damped frequency, damping\n"
+        "ratio, stability and a description of each mode (docs/stability.md)");
+    cmd->add_option("CONFIG", o->config, "JSON config (.json) or FR9DOF card deck")->required();
+    cmd->add_option("--speed", o->speeds,
+                    "speed in the config's unit system (ft/s for US, m/s for SI); repeat it or "
+                    "give a comma-separated list; replaces the config's speeds")
+        ->allow_extra_args(false)
+        ->delimiter(',');
+    cmd->add_option("--formulation", o->formulation,
+                    "override the config's formulation (resets the corrections to its defaults)")
+        ->check(CLI::IsMember({"fr9dof", "corrected"}));
+    cmd->add_flag("--json", o->json, "print one JSON object instead of the table");
+    cmd->add_flag("--shapes", o->shapes,
+                  "print the dominant components of each mode shape under its row");
+    cmd->callback([o] { run_modes(*o); });
+}
+
+}  // namespace fr9dof::cli

@@ -1,0 +1,190 @@
+// `fr9dof run CONFIG [-o OUTDIR] [--formulation fr9dof|corrected] [--speed V ...]
+//                    [--no-stability-check] [--force]`
+// and write_run_outputs(): report.txt, CSV tables, results.json and SVG plots.
+//
+// Order of work, so that a failure leaves nothing behind: read and check the config,
+// apply the overrides, check OUTDIR (not a file, not the input, no foreign files unless
+// --force), compute every speed, render every file in memory, and only then create
+// OUTDIR and write the files as one atomic set (atomic_file.cpp).
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "cli.hpp"
+#include "output_detail.hpp"
+
+namespace fr9dof::cli {
+namespace fs = std::filesystem;
+
+void write_run_outputs(const RunConfig& config, const std::vector<SpeedResult>& results,
+                       const fs::path& outdir) {
+    using namespace detail;
+    std::vector<OutputFile> files;
+    const auto tags = speed_tags(config, results);
+    if (config.outputs.report) files.push_back({"report.txt", render_report(config, results)});
+    if (config.outputs.csv) {
+        for (std::size_t k = 0; k < results.size(); ++k) {
+            for (TrackInput input : {TrackInput::alignment, TrackInput::crosslevel}) {
+                files.push_back({fmt::format("{}_v{}.csv", input_name(input), tags[k]),
+                                 render_input_csv(config, results[k], input)});
+            }
+        }
+        files.push_back({"rms.csv", render_rms_csv(config, results)});
+    }
+    if (config.outputs.results_json || config.outputs.plots) {
+        const nlohmann::json j = results_to_json(config, results);
+        // Non-finite numbers became null in results.json: say so, never silently.
+        for (const auto& run : j["runs"]) {
+            for (const auto& w : run["warnings"]) {
+                if (w.value("code", "") != "non_finite_output") continue;
+                fmt::print(stderr, "fr9dof: warning: speed {:g} {}: {}\n",
+                           run["speed"].is_number() ? run["speed"].get<double>() : 0.0,
+                           unit_label(Dimension::speed, config.unit_system),
+                           w.value("message", ""));
+            }
+        }
+        if (config.outputs.plots) {
+            for (auto& f : render_plots(j, "results")) files.push_back(std::move(f));
+        }
+        if (config.outputs.results_json) files.push_back({"results.json", j.dump(2) + "\n"});
+    }
+
+    std::vector<std::string> names;
+    for (const auto& f : files) names.push_back(f.name);
+    refuse_overwriting_input(outdir, names, config.source);
+
+    const bool created = ensure_output_dir(outdir);
+    try {
+        write_files_atomically(outdir, files);
+    } catch (...) {
+        if (created) {
+            std::error_code ec;
+            fs::remove(outdir, ec);  // only removes it when empty
+        }
+        throw;
+    }
+}
+
+namespace {
+
+struct RunOptions {
+    std::string config;
+    std::string outdir;
+    std::string formulation;
+    std::vector<double> speeds;  // [config units]
+    bool no_stability_check = false;
+    bool force = false;
+};
+
+std::string speed_text(double v_si, UnitSystem s) {
+    return fmt::format("{:g} {}", detail::speed_in_units(v_si, s), unit_label(Dimension::speed, s));
+}
+
+void run(const RunOptions& o) {
+    // 1. The config, before anything else (its errors leave nothing behind).
+    RunConfig config = load_run_config(o.config);
+    const UnitSystem s = config.unit_system;
+
+    // 2. Overrides of the command line.
+    if (!o.formulation.empty()) {
+        const Formulation f =
+            o.formulation == "fr9dof" ? Formulation::fr9dof : Formulation::corrected;
+        const double gravity = config.analysis.model.gravity;
+        config.analysis.model = ModelOptions::for_formulation(f);
+        config.analysis.model.gravity = gravity;  // a property of the study, not the formulation
+    }
+    if (!o.speeds.empty()) {
+        config.speeds.clear();
+        for (double v : o.speeds) {
+            if (!std::isfinite(v) || v <= 0) {
+                throw CliError(
+                    usage, "--speed",
+                    fmt::format("speed {:g} {} must be > 0", v, unit_label(Dimension::speed, s)));
+            }
+            config.speeds.push_back(to_si(v, Dimension::speed, s));
+        }
+    }
+    if (o.no_stability_check) config.analysis.check_stability = false;
+    if (config.speeds.empty()) throw CliError(data_error, o.config, "no speed to compute");
+
+    // 3. The output folder, checked before the (possibly long) computation.
+    const fs::path outdir =
+        o.outdir.empty() ? fs::path("out") / fs::path(o.config).stem() : fs::path(o.outdir);
+    detail::precheck_output_dir(outdir, config.source.empty() ? fs::path(o.config) : config.source,
+                                o.force);
+    if (config.source.empty()) config.source = o.config;
+
+    // The input side's warnings carry their location already ("FILE: /pointer: ...").
+    for (const auto& w : config.warnings) fmt::print(stderr, "fr9dof: warning: {}\n", w);
+
+    // 4. The computation, with a progress line on a terminal when the run is long.
+    std::vector<SpeedResult> results;
+    const std::size_t n = config.speeds.size();
+    const bool progress = n > 3 && ::isatty(STDERR_FILENO) == 1;
+    if (progress) {
+        results.reserve(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            fmt::print(stderr, "\rspeed {}/{}: {}\x1b[K", i + 1, n,
+                       speed_text(config.speeds[i], s));
+            std::fflush(stderr);
+            results.push_back(analyse_speed(config.vehicle, config.track, config.speeds[i],
+                                            config.f_hz, config.analysis));
+        }
+        fmt::print(stderr, "\r\x1b[K");
+    } else {
+        results = analyse_speeds(config.vehicle, config.track, config.speeds, config.f_hz,
+                                 config.analysis);
+    }
+
+    // 5. What the user must see, then the files.
+    for (const auto& r : results) {
+        for (const auto& w : detail::effective_warnings(r)) {
+            fmt::print(stderr, "fr9dof: warning: speed {}: {}\n", speed_text(r.speed, s),
+                       w.message);
+        }
+        if (r.stability.checked && !r.stability.stable) {
+            fmt::print(stderr,
+                       "fr9dof: note: speed {}: the car is unstable at this speed; its forced "
+                       "response is written anyway, flagged \"stable\": false in results.json "
+                       "and marked in report.txt, rms.csv and the plots (it is not a stationary "
+                       "response); --no-stability-check skips the check\n",
+                       speed_text(r.speed, s));
+        }
+    }
+    write_run_outputs(config, results, outdir);
+    fmt::print(stderr, "fr9dof: results of {} speed{} in {}\n", results.size(),
+               results.size() == 1 ? "" : "s", outdir.string());
+}
+
+}  // namespace
+
+void register_run_command(CLI::App& app) {
+    auto o = std::make_shared<RunOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "run",
+        "Compute the forced response at every speed of a config or deck and write report.txt,\n"
+        "CSV tables, results.json and SVG plots into OUTDIR");
+    cmd->add_option("CONFIG", o->config, "JSON config (.json) or FR9DOF card deck")->required();
+    cmd->add_option("-o,--output", o->outdir,
+                    "output folder (created if needed; default out/<config stem>)");
+    cmd->add_option("--formulation", o->formulation,
+                    "override the config's formulation (resets the corrections to its defaults)")
+        ->check(CLI::IsMember({"fr9dof", "corrected"}));
+    cmd->add_option("--speed", o->speeds,
+                    "speed in the config's unit system (ft/s for US, m/s for SI); repeat it or "
+                    "give a comma-separated list for several; replaces the config's speeds")
+        ->allow_extra_args(false)
+        ->delimiter(',');
+    cmd->add_flag("--no-stability-check", o->no_stability_check,
+                  "do not compute the eigenvalues at each speed (no unstable-speed flag)");
+    cmd->add_flag("--force", o->force,
+                  "write into an existing OUTDIR even when it holds files fr9dof did not write "
+                  "(the input is never overwritten)");
+    cmd->callback([o] { run(*o); });
+}
+
+}  // namespace fr9dof::cli

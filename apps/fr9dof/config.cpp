@@ -1,0 +1,1621 @@
+// JSON configs (load_run_config for .json files, to_json_config) and the helpers that configs
+// and decks share (files, text positions, parameter leaves, speed ranges, grids, warnings).
+//
+// The parameter keys of a config are not listed here: they are the `path`s of the library's
+// parameter_fields() and track_fields(), read at run time (docs/config.md).
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "cli.hpp"
+#include "input_detail.hpp"
+
+namespace fr9dof::cli {
+namespace detail {
+
+namespace fs = std::filesystem;
+using ojson = nlohmann::ordered_json;
+
+// ==========================================================================================
+// Files and text
+
+InputKind input_kind_for(const fs::path& file) {
+    std::string ext = file.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext == ".json" ? InputKind::json : InputKind::deck;
+}
+
+namespace {
+
+std::string lower_first(std::string s) {
+    if (!s.empty()) s[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(s[0])));
+    return s;
+}
+
+bool is_continuation_byte(unsigned char c) { return (c & 0xC0) == 0x80; }
+
+}  // namespace
+
+std::string read_input_file(const fs::path& file) {
+    const std::string name = file.string();
+    std::error_code ec;
+    if (fs::is_directory(file, ec)) throw CliError(no_input, name, "is a folder, not a file");
+    errno = 0;
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+        const int e = errno != 0 ? errno : ENOENT;
+        throw CliError(no_input, name, "cannot open: " + lower_first(std::strerror(e)));
+    }
+    std::string text;
+    char buffer[65536];
+    while (in) {
+        in.read(buffer, sizeof buffer);
+        const auto got = static_cast<std::size_t>(in.gcount());
+        if (text.size() + got > kMaxInputBytes)
+            throw CliError(
+                data_error, name,
+                fmt::format("file is larger than the limit of {} MiB", kMaxInputBytes >> 20));
+        text.append(buffer, got);
+    }
+    if (in.bad())
+        throw CliError(no_input, name, "cannot read: " + lower_first(std::strerror(errno)));
+    return text;
+}
+
+TextPosition position_of(std::string_view text, std::size_t byte_offset) {
+    byte_offset = std::min(byte_offset, text.size());
+    TextPosition p;
+    std::size_t i = 0;
+    if (text.substr(0, 3) == "\xEF\xBB\xBF" && byte_offset >= 3) i = 3;  // BOM: no column
+    for (; i < byte_offset; ++i) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c == '\n') {
+            ++p.line;
+            p.column = 1;
+        } else if (!is_continuation_byte(c)) {
+            ++p.column;
+        }
+    }
+    return p;
+}
+
+std::size_t find_invalid_utf8(std::string_view s) {
+    std::size_t i = 0;
+    const std::size_t n = s.size();
+    while (i < n) {
+        const auto c = static_cast<unsigned char>(s[i]);
+        if (c < 0x80) {
+            ++i;
+            continue;
+        }
+        std::size_t len = 0;
+        std::uint32_t cp = 0;
+        if (c >= 0xC2 && c <= 0xDF) {
+            len = 2;
+            cp = c & 0x1F;
+        } else if (c >= 0xE0 && c <= 0xEF) {
+            len = 3;
+            cp = c & 0x0F;
+        } else if (c >= 0xF0 && c <= 0xF4) {
+            len = 4;
+            cp = c & 0x07;
+        } else {
+            return i;
+        }
+        if (i + len > n) return i;
+        for (std::size_t k = 1; k < len; ++k) {
+            const auto d = static_cast<unsigned char>(s[i + k]);
+            if (!is_continuation_byte(d)) return i;
+            cp = (cp << 6) | (d & 0x3F);
+        }
+        if ((len == 3 && cp < 0x800) || (len == 4 && (cp < 0x10000 || cp > 0x10FFFF)) ||
+            (cp >= 0xD800 && cp <= 0xDFFF))
+            return i;
+        i += len;
+    }
+    return std::string_view::npos;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+    const std::size_t n = a.size(), m = b.size();
+    if (n > 200 || m > 200) return std::max(n, m);  // keys are short; bound the work
+    std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
+    for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
+    for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+    for (std::size_t i = 1; i <= n; ++i) {
+        for (std::size_t j = 1; j <= m; ++j) {
+            const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+        }
+    }
+    return d[n][m];
+}
+
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates) {
+    std::string lowered(word);
+    std::transform(lowered.begin(), lowered.end(), lowered.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const std::string* best = nullptr;
+    std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+    for (const auto& c : candidates) {
+        std::string lc = c;
+        std::transform(lc.begin(), lc.end(), lc.begin(),
+                       [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+        const std::size_t d = lc == lowered ? 0 : edit_distance(lowered, lc) + 1;
+        if (d < best_distance) {
+            best_distance = d;
+            best = &c;
+        }
+    }
+    if (best == nullptr) return "";
+    const std::size_t limit = std::max<std::size_t>(2, word.size() / 3) + 1;
+    // A word that is a prefix or an extension of a candidate ("mass" / "car_body_mass") helps too.
+    const bool related =
+        best_distance > limit && lowered.size() >= 3 && (best->find(lowered) != std::string::npos);
+    if (best_distance > limit && !related) return "";
+    return fmt::format(" (did you mean '{}'?)", *best);
+}
+
+std::string printable(std::string_view token) {
+    std::string out;
+    std::size_t shown = 0;
+    for (std::size_t i = 0; i < token.size(); ++i) {
+        if (++shown > 40) {
+            out += "...";
+            break;
+        }
+        const auto c = static_cast<unsigned char>(token[i]);
+        if (c >= 0x20 && c < 0x7F) {
+            out += static_cast<char>(c);
+        } else {
+            out += fmt::format("\\x{:02x}", c);
+        }
+    }
+    return out;
+}
+
+std::string format_number(double v) {
+    if (v == 0) return "0";  // no "-0"
+    return fmt::format("{}", v);
+}
+
+double clean_from_si(double si, Dimension dim, UnitSystem system) {
+    const double raw = from_si(si, dim, system);
+    if (!std::isfinite(raw) || !std::isfinite(si)) return raw;
+    if (raw == 0) return 0.0;
+    for (int digits = 1; digits <= 17; ++digits) {
+        const std::string text = fmt::format("{:.{}g}", raw, digits);
+        double candidate = 0;
+        const auto r = std::from_chars(text.data(), text.data() + text.size(), candidate);
+        if (r.ec != std::errc()) continue;
+        if (to_si(candidate, dim, system) == si) return candidate;
+    }
+    return raw;
+}
+
+std::string describe_unit_system(UnitSystem s) {
+    return s == UnitSystem::US ? "US (slug, ft, lb, s, rad)" : "SI (kg, m, N, s, rad)";
+}
+
+// ==========================================================================================
+// Parameter leaves
+
+namespace {
+
+bool all_digits(std::string_view s) {
+    return !s.empty() &&
+           std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+}
+
+std::vector<std::string> split_path(std::string_view path) {
+    std::vector<std::string> out;
+    std::string current;
+    for (const char c : path) {
+        if (c == '/' || c == '.' || c == '[' || c == ']') {
+            if (!current.empty()) out.push_back(std::move(current));
+            current.clear();
+        } else {
+            current += c;
+        }
+    }
+    if (!current.empty()) out.push_back(std::move(current));
+    return out;
+}
+
+std::string join(const std::vector<std::string>& parts, std::size_t count, char sep = '/') {
+    std::string out;
+    for (std::size_t i = 0; i < count && i < parts.size(); ++i) {
+        if (i) out += sep;
+        out += parts[i];
+    }
+    return out;
+}
+
+std::string escape_pointer_token(std::string_view token) {
+    std::string out;
+    for (const char c : token) {
+        if (c == '~') {
+            out += "~0";
+        } else if (c == '/') {
+            out += "~1";
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
+std::string upper(std::string_view s) {
+    std::string out(s);
+    std::transform(out.begin(), out.end(), out.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+    return out;
+}
+
+struct LeafIndex {
+    std::unordered_map<std::string, std::size_t> by_key;  // normalized paths and symbols
+};
+
+const LeafIndex& leaf_index();
+
+}  // namespace
+
+double ParameterLeaf::get(const RunConfig& c) const {
+    return vehicle != nullptr ? vehicle->get(c.vehicle) : track->get(c.track);
+}
+
+void ParameterLeaf::set(RunConfig& c, double value_si) const {
+    if (vehicle != nullptr) {
+        vehicle->ref(c.vehicle) = value_si;
+    } else {
+        track->ref(c.track) = value_si;
+    }
+}
+
+const double* ParameterLeaf::address(const RunConfig& c) const {
+    auto& m = const_cast<RunConfig&>(c);
+    return vehicle != nullptr ? &vehicle->ref(m.vehicle) : &track->ref(m.track);
+}
+
+const std::vector<ParameterLeaf>& parameter_leaves() {
+    static const std::vector<ParameterLeaf> leaves = [] {
+        std::vector<ParameterLeaf> out;
+        std::vector<std::vector<std::string>> original;
+        for (const auto& f : parameter_fields()) {
+            ParameterLeaf leaf;
+            leaf.symbol = f.symbol;
+            leaf.description = f.description;
+            leaf.dimension = f.dimension;
+            leaf.vehicle = &f;
+            out.push_back(leaf);
+            original.push_back(split_path(f.path));
+        }
+        for (const auto& f : track_fields()) {
+            ParameterLeaf leaf;
+            leaf.symbol = f.symbol;
+            leaf.description = f.description;
+            leaf.dimension = f.dimension;
+            leaf.track = &f;
+            out.push_back(leaf);
+            original.push_back(split_path(f.path));
+        }
+        // Numeric segments index arrays: renumber them 0.. in order, whatever base the
+        // library uses ("axles/1" or "axles/0").
+        std::map<std::string, std::set<long long>> indices;
+        for (const auto& segs : original)
+            for (std::size_t k = 0; k < segs.size(); ++k)
+                if (all_digits(segs[k]) && segs[k].size() < 12)
+                    indices[join(segs, k)].insert(std::stoll(segs[k]));
+        for (std::size_t i = 0; i < out.size(); ++i) {
+            const auto& segs = original[i];
+            for (std::size_t k = 0; k < segs.size(); ++k) {
+                std::string seg = segs[k];
+                if (all_digits(seg) && seg.size() < 12) {
+                    const auto& set = indices[join(segs, k)];
+                    const auto pos = std::distance(set.begin(), set.find(std::stoll(seg)));
+                    seg = std::to_string(pos);
+                }
+                out[i].segments.push_back(seg);
+                out[i].pointer += "/" + escape_pointer_token(seg);
+            }
+        }
+        return out;
+    }();
+    return leaves;
+}
+
+namespace {
+
+const LeafIndex& leaf_index() {
+    static const LeafIndex index = [] {
+        LeafIndex ix;
+        const auto& leaves = parameter_leaves();
+        // Exact names first (the library's path, the pointer, the symbol), then 1-based
+        // array indices, which must not shadow an exact name.
+        for (std::size_t i = 0; i < leaves.size(); ++i) {
+            const auto& l = leaves[i];
+            const std::string_view lib_path =
+                l.vehicle != nullptr ? l.vehicle->path : l.track->path;
+            const auto orig = split_path(lib_path);
+            ix.by_key.emplace(join(orig, orig.size()), i);
+            ix.by_key.emplace(join(l.segments, l.segments.size()), i);
+            ix.by_key.emplace("#" + upper(l.symbol), i);
+        }
+        for (std::size_t i = 0; i < leaves.size(); ++i) {
+            auto one_based = leaves[i].segments;
+            for (auto& s : one_based)
+                if (all_digits(s)) s = std::to_string(std::stoll(s) + 1);
+            ix.by_key.emplace(join(one_based, one_based.size()), i);
+        }
+        return ix;
+    }();
+    return index;
+}
+
+}  // namespace
+
+const ParameterLeaf* find_leaf_for_problem(std::string_view field) {
+    const auto& leaves = parameter_leaves();
+    const auto& ix = leaf_index();
+    const auto segs = split_path(field);
+    if (auto it = ix.by_key.find(join(segs, segs.size())); it != ix.by_key.end())
+        return &leaves[it->second];
+    if (auto it = ix.by_key.find("#" + upper(field)); it != ix.by_key.end())
+        return &leaves[it->second];
+    // Struct member names ("front.lateral_stiffness", "axles[0].conicity"): match the tail,
+    // each given segment a prefix of the leaf's one; accept a unique match only.
+    const ParameterLeaf* found = nullptr;
+    int matches = 0;
+    for (const auto& l : leaves) {
+        if (segs.empty() || segs.size() > l.segments.size()) continue;
+        const std::size_t offset = l.segments.size() - segs.size();
+        bool ok = true;
+        for (std::size_t k = 0; k < segs.size() && ok; ++k)
+            ok = l.segments[offset + k].rfind(segs[k], 0) == 0;
+        if (ok) {
+            found = &l;
+            ++matches;
+        }
+    }
+    return matches == 1 ? found : nullptr;
+}
+
+void set_all_parameters_nan(RunConfig& c) {
+    for (const auto& l : parameter_leaves()) l.set(c, std::numeric_limits<double>::quiet_NaN());
+}
+
+// ==========================================================================================
+// Shared rules
+
+std::vector<ItemIssue> expand_speed_range(double from, double to, double step,
+                                          std::vector<double>& speeds) {
+    std::vector<ItemIssue> issues;
+    speeds.clear();
+    if (!(from > 0))
+        issues.push_back({"from", fmt::format("value {} must be > 0", format_number(from))});
+    if (!(to > 0)) issues.push_back({"to", fmt::format("value {} must be > 0", format_number(to))});
+    if (step == 0) {
+        issues.push_back({"step", "value 0 must not be 0: the speed range would never end"});
+    } else if (to > from && step < 0) {
+        issues.push_back(
+            {"step", fmt::format("value {} must be > 0 for a range from {} up to {}: "
+                                 "the speed range would never end",
+                                 format_number(step), format_number(from), format_number(to))});
+    } else if (to < from && step > 0) {
+        issues.push_back(
+            {"step", fmt::format("value {} gives no speeds from {} down to {}: a "
+                                 "decreasing range needs a negative step",
+                                 format_number(step), format_number(from), format_number(to))});
+    }
+    if (!issues.empty()) return issues;
+    const double n = std::floor((to - from) / step + 1e-9) + 1;
+    if (!std::isfinite(n) || n > static_cast<double>(kMaxSpeeds)) {
+        issues.push_back(
+            {"step",
+             fmt::format("value {} gives {} speeds from {} to {}, more than the limit of {}",
+                         format_number(step),
+                         std::isfinite(n) ? format_number(n) : std::string("countless"),
+                         format_number(from), format_number(to), kMaxSpeeds)});
+        return issues;
+    }
+    const auto count = static_cast<std::size_t>(n);
+    speeds.reserve(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        double v = from + static_cast<double>(i) * step;
+        if (i + 1 == count && std::abs(v - to) <= 1e-9 * std::abs(to)) v = to;
+        speeds.push_back(v);
+    }
+    return issues;
+}
+
+std::vector<ItemIssue> build_fr9dof_grid(double fstart, double ppd, double fstop,
+                                         std::vector<double>& f_hz) {
+    std::vector<ItemIssue> issues;
+    f_hz.clear();
+    if (!(fstart > 0))
+        issues.push_back({"fstart_hz", fmt::format("value {} must be > 0", format_number(fstart))});
+    if (!(ppd >= 1) || ppd != std::floor(ppd))
+        issues.push_back({"points_per_decade",
+                          fmt::format("value {} must be a whole number >= 1", format_number(ppd))});
+    if (fstart > 0 && !(fstop > fstart))
+        issues.push_back({"fstop_hz", fmt::format("value {} must be > the start frequency {}",
+                                                  format_number(fstop), format_number(fstart))});
+    if (!issues.empty()) return issues;
+    // FR9DOF: ppd steps through the first decade, then steps of 10^(0.5/ppd) up to the first
+    // point above fstop.
+    double estimate = ppd + 1;
+    if (fstop > 10 * fstart) estimate += std::ceil(2 * ppd * std::log10(fstop / (10 * fstart))) + 1;
+    if (!std::isfinite(estimate) || estimate > static_cast<double>(kMaxGridPoints)) {
+        issues.push_back(
+            {"points_per_decade",
+             fmt::format("value {} gives about {} frequencies from {} to {} Hz, more "
+                         "than the limit of {}",
+                         format_number(ppd), format_number(std::round(estimate)),
+                         format_number(fstart), format_number(fstop), kMaxGridPoints)});
+        return issues;
+    }
+    try {
+        f_hz = fr9dof_grid(fstart, static_cast<int>(ppd), fstop, kMaxGridPoints);
+    } catch (const InvalidParameter& e) {
+        for (const auto& p : e.problems())
+            issues.push_back(
+                {"", fmt::format("{}: value {} {}", p.field, format_number(p.value), p.rule)});
+    } catch (const Error& e) {
+        issues.push_back({"", lower_first(e.what())});
+    }
+    return issues;
+}
+
+std::string check_evaluation_count(std::size_t speeds, std::size_t frequencies) {
+    const double total = static_cast<double>(speeds) * static_cast<double>(frequencies);
+    if (total <= static_cast<double>(kMaxEvaluations)) return "";
+    return fmt::format("{} speeds x {} frequencies = {} evaluations, more than the limit of {}",
+                       speeds, frequencies, format_number(total), kMaxEvaluations);
+}
+
+namespace {
+
+struct PlausibleRange {
+    double& (*ref)(VehicleParams&);
+    double lo_si, hi_si;  // a range that covers real freight cars with a margin [SI]
+};
+
+const PlausibleRange kPlausibleRanges[] = {
+    {[](VehicleParams& p) -> double& { return p.car_body_mass; }, 2.0e3, 1.46e5},
+    {[](VehicleParams& p) -> double& { return p.wheelset_mass; }, 400, 3000},
+    {[](VehicleParams& p) -> double& { return p.bolster_mass; }, 100, 2500},
+    {[](VehicleParams& p) -> double& { return p.sideframe_mass; }, 80, 1500},
+    {[](VehicleParams& p) -> double& { return p.semi_gauge; }, 0.4, 1.0},
+    {[](VehicleParams& p) -> double& { return p.wheel_radius; }, 0.2, 0.7},
+    {[](VehicleParams& p) -> double& { return p.semi_wheelbase; }, 0.5, 1.6},
+    {[](VehicleParams& p) -> double& { return p.semi_sideframe_spacing; }, 0.6, 1.4},
+    {[](VehicleParams& p) -> double& { return p.front_truck_distance; }, 2.0, 15.0},
+    {[](VehicleParams& p) -> double& { return p.rear_truck_distance; }, 2.0, 15.0},
+};
+
+}  // namespace
+
+void add_unit_plausibility_warnings(RunConfig& c,
+                                    const std::function<std::string(const ParameterLeaf&)>& where,
+                                    const std::string& hint) {
+    const UnitSystem given = c.unit_system;
+    const UnitSystem other = given == UnitSystem::US ? UnitSystem::SI : UnitSystem::US;
+    for (const auto& range : kPlausibleRanges) {
+        const double* address = &range.ref(c.vehicle);
+        const ParameterLeaf* leaf = nullptr;
+        for (const auto& l : parameter_leaves())
+            if (l.address(c) == address) leaf = &l;
+        if (leaf == nullptr) continue;
+        const double si = *address;
+        if (!std::isfinite(si)) continue;
+        const double value = clean_from_si(si, leaf->dimension, given);
+        const double as_other_si = to_si(value, leaf->dimension, other);
+        const bool plausible = si >= range.lo_si && si <= range.hi_si;
+        const bool plausible_other = as_other_si >= range.lo_si && as_other_si <= range.hi_si;
+        if (plausible || !plausible_other) continue;
+        c.warnings.push_back(fmt::format(
+            "{}: {} = {} {} looks like a value in {} units ({} {} would be {} {}): {}",
+            where(*leaf), leaf->symbol, format_number(value), unit_label(leaf->dimension, given),
+            to_string(other), format_number(value), unit_label(leaf->dimension, other),
+            fmt::format("{:.4g}", clean_from_si(as_other_si, leaf->dimension, given)),
+            unit_label(leaf->dimension, given), hint));
+    }
+}
+
+// ==========================================================================================
+// JSON text
+
+namespace {
+
+// The corrections' config keys come from the library's single table (D1..D9).
+const std::vector<fr9dof::CorrectionField>& correction_table() { return fr9dof::correction_fields(); }
+
+const char* const kOutputKeys[] = {"report", "csv", "plots", "results_json"};
+bool OutputSelection::*const kOutputMembers[] = {&OutputSelection::report, &OutputSelection::csv,
+                                                 &OutputSelection::plots,
+                                                 &OutputSelection::results_json};
+
+const char* formulation_name(Formulation f) {
+    return f == Formulation::fr9dof ? "fr9dof" : "corrected";
+}
+
+/// The tree of parameter groups built from the leaves' pointers.
+struct ParamNode {
+    std::vector<std::pair<std::string, ParamNode>> members;
+    bool is_array = false;
+    const ParameterLeaf* leaf = nullptr;
+
+    ParamNode* child(const std::string& name) {
+        for (auto& m : members)
+            if (m.first == name) return &m.second;
+        return nullptr;
+    }
+    const ParamNode* child(const std::string& name) const {
+        return const_cast<ParamNode*>(this)->child(name);
+    }
+    std::vector<std::string> names() const {
+        std::vector<std::string> out;
+        for (const auto& m : members) out.push_back(m.first);
+        return out;
+    }
+    void collect_leaves(std::vector<const ParameterLeaf*>& out) const {
+        if (leaf != nullptr) out.push_back(leaf);
+        for (const auto& m : members) m.second.collect_leaves(out);
+    }
+};
+
+const ParamNode& parameter_tree() {
+    static const ParamNode root = [] {
+        ParamNode r;
+        for (const auto& leaf : parameter_leaves()) {
+            ParamNode* node = &r;
+            for (const auto& seg : leaf.segments) {
+                ParamNode* next = node->child(seg);
+                if (next == nullptr) {
+                    node->members.emplace_back(seg, ParamNode{});
+                    next = &node->members.back().second;
+                }
+                node = next;
+            }
+            node->leaf = &leaf;
+        }
+        // Mark arrays (all members numeric) recursively.
+        std::function<void(ParamNode&)> mark = [&](ParamNode& n) {
+            n.is_array = !n.members.empty() &&
+                         std::all_of(n.members.begin(), n.members.end(),
+                                     [](const auto& m) { return all_digits(m.first); });
+            for (auto& m : n.members) mark(m.second);
+        };
+        mark(r);
+        return r;
+    }();
+    return root;
+}
+
+/// A DOM builder for nlohmann's SAX parser that keeps key order, finds duplicate keys (all of
+/// them, the first value is kept) and bounds nesting and sizes.
+class DomBuilder {
+public:
+    struct Failure {
+        bool syntax = false;       // a parse error from nlohmann
+        std::size_t position = 0;  // byte after the failing character
+        int id = 0;                // nlohmann exception id
+        std::string message;       // nlohmann's message (or ours for limits)
+        std::string pointer;       // where, for limits
+    };
+
+    explicit DomBuilder(ojson& root) : root_(root) {}
+
+    bool null() { return put(ojson(nullptr)); }
+    bool boolean(bool v) { return put(ojson(v)); }
+    bool number_integer(ojson::number_integer_t v) { return put(ojson(v)); }
+    bool number_unsigned(ojson::number_unsigned_t v) { return put(ojson(v)); }
+    bool number_float(ojson::number_float_t v, const ojson::string_t&) { return put(ojson(v)); }
+    bool string(ojson::string_t& v) { return put(ojson(std::move(v))); }
+    bool binary(ojson::binary_t& v) { return put(ojson(std::move(v))); }
+    bool start_object(std::size_t) { return open(true); }
+    bool start_array(std::size_t) { return open(false); }
+    bool end_object() { return close(); }
+    bool end_array() { return close(); }
+
+    bool key(ojson::string_t& k) {
+        if (discard_depth_ > 0) return true;
+        Frame& f = frames_.back();
+        f.key = k;
+        if (!f.keys.insert(k).second) {
+            duplicates_.push_back(f.pointer + "/" + escape_pointer_token(k));
+            discard_next_ = true;
+        } else if (f.keys.size() > kMaxJsonObjectMembers) {
+            return limit(f.pointer,
+                         fmt::format("object has more than {} members", kMaxJsonObjectMembers));
+        }
+        return true;
+    }
+
+    bool parse_error(std::size_t position, const std::string&, const ojson::exception& ex) {
+        failure_.syntax = true;
+        failure_.position = position;
+        failure_.id = ex.id;
+        failure_.message = ex.what();
+        failed_ = true;
+        return false;
+    }
+
+    bool failed() const { return failed_; }
+    const Failure& failure() const { return failure_; }
+    const std::vector<std::string>& duplicates() const { return duplicates_; }
+
+private:
+    struct Frame {
+        ojson* value;
+        std::string pointer;
+        bool is_object;
+        std::string key;
+        std::set<std::string> keys;
+    };
+
+    bool limit(const std::string& pointer, std::string message) {
+        failure_.syntax = false;
+        failure_.pointer = pointer;
+        failure_.message = std::move(message);
+        failed_ = true;
+        return false;
+    }
+
+    // Where the next value goes: nullptr when it is discarded.
+    ojson* slot(std::string& pointer) {
+        if (frames_.empty()) {
+            pointer.clear();
+            return &root_;
+        }
+        Frame& f = frames_.back();
+        if (f.is_object) {
+            pointer = f.pointer + "/" + escape_pointer_token(f.key);
+            if (discard_next_) {
+                discard_next_ = false;
+                return nullptr;
+            }
+            auto& members = static_cast<std::vector<std::pair<const std::string, ojson>>&>(
+                f.value->get_ref<ojson::object_t&>());
+            members.emplace_back(f.key, ojson());
+            return &members.back().second;
+        }
+        auto& elements = f.value->get_ref<ojson::array_t&>();
+        if (elements.size() >= kMaxJsonArrayElements) return nullptr;
+        pointer = f.pointer + "/" + std::to_string(elements.size());
+        elements.emplace_back();
+        return &elements.back();
+    }
+
+    bool put(ojson v) {
+        if (discard_depth_ > 0) return true;
+        if (!frames_.empty() && !frames_.back().is_object &&
+            frames_.back().value->size() >= kMaxJsonArrayElements)
+            return limit(frames_.back().pointer,
+                         fmt::format("array has more than {} elements", kMaxJsonArrayElements));
+        std::string pointer;
+        ojson* s = slot(pointer);
+        if (s != nullptr) *s = std::move(v);
+        return true;
+    }
+
+    bool open(bool object) {
+        if (++depth_ > kMaxJsonDepth)
+            return limit(frames_.empty() ? "" : frames_.back().pointer,
+                         fmt::format("values are nested deeper than {} levels", kMaxJsonDepth));
+        if (discard_depth_ > 0) {
+            ++discard_depth_;
+            return true;
+        }
+        if (!frames_.empty() && !frames_.back().is_object &&
+            frames_.back().value->size() >= kMaxJsonArrayElements)
+            return limit(frames_.back().pointer,
+                         fmt::format("array has more than {} elements", kMaxJsonArrayElements));
+        std::string pointer;
+        ojson* s = slot(pointer);
+        if (s == nullptr) {
+            discard_depth_ = 1;
+            return true;
+        }
+        *s = object ? ojson::object() : ojson::array();
+        frames_.push_back(Frame{s, pointer, object, {}, {}});
+        return true;
+    }
+
+    bool close() {
+        --depth_;
+        if (discard_depth_ > 0) {
+            --discard_depth_;
+            return true;
+        }
+        if (!frames_.empty()) frames_.pop_back();
+        return true;
+    }
+
+    ojson& root_;
+    std::vector<Frame> frames_;
+    std::vector<std::string> duplicates_;
+    bool discard_next_ = false;
+    int discard_depth_ = 0;
+    int depth_ = 0;
+    bool failed_ = false;
+    Failure failure_;
+};
+
+std::string describe_json(const ojson& v) {
+    switch (v.type()) {
+        case ojson::value_t::null:
+            return "null";
+        case ojson::value_t::boolean:
+            return v.get<bool>() ? "true" : "false";
+        case ojson::value_t::string:
+            return "the string \"" + printable(v.get<std::string>()) + "\"";
+        case ojson::value_t::array:
+            return "an array";
+        case ojson::value_t::object:
+            return "an object";
+        case ojson::value_t::binary:
+            return "binary data";
+        default:
+            return "the number " + v.dump();
+    }
+}
+
+bool is_word_char(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '+' || c == '-' || c == '.' ||
+           c == '_';
+}
+
+/// The reader of one JSON config. Every problem goes to errors_; read() throws them together.
+class JsonConfigReader {
+public:
+    JsonConfigReader(std::string_view text, std::string name)
+        : text_(text), name_(std::move(name)) {}
+
+    RunConfig read() {
+        RunConfig cfg;
+        cfg.source = name_;
+        cfg.source_kind = "json";
+        set_all_parameters_nan(cfg);
+
+        if (const auto bad = find_invalid_utf8(text_); bad != std::string_view::npos) {
+            located_error(bad,
+                          fmt::format("invalid UTF-8 byte 0x{:02x}: a config must be UTF-8 text",
+                                      static_cast<unsigned char>(text_[bad])));
+            throw CliErrors(std::move(errors_));
+        }
+        if (text_.find_first_not_of(" \t\r\n") == std::string_view::npos ||
+            text_ == "\xEF\xBB\xBF") {
+            errors_.emplace_back(data_error, name_, "the file is empty: expected a JSON object");
+            throw CliErrors(std::move(errors_));
+        }
+
+        ojson root;
+        DomBuilder builder(root);
+        ojson::sax_parse(text_.begin(), text_.end(), &builder);
+        for (const auto& d : builder.duplicates())
+            error(d, "duplicate key: the key appears more than once in its object");
+        if (builder.failed()) {
+            report_parse_failure(builder.failure());
+            throw CliErrors(std::move(errors_));
+        }
+        read_root(root, cfg);
+        if (!errors_.empty()) throw CliErrors(std::move(errors_));
+        cfg.raw = nlohmann::json::parse(root.dump());
+        return cfg;
+    }
+
+private:
+    // --- messages
+    std::string where(const std::string& pointer) const {
+        return pointer.empty() ? name_ : name_ + ": " + pointer;
+    }
+    void error(const std::string& pointer, const std::string& message) {
+        errors_.emplace_back(data_error, where(pointer), message);
+    }
+    void located_error(std::size_t offset, const std::string& message) {
+        const auto p = position_of(text_, offset);
+        errors_.emplace_back(data_error, fmt::format("{}:{}:{}", name_, p.line, p.column), message);
+    }
+
+    void report_parse_failure(const DomBuilder::Failure& f) {
+        if (!f.syntax) {
+            error(f.pointer, f.message);
+            return;
+        }
+        // nlohmann: "[json.exception.parse_error.101] parse error at line 3, column 5: detail".
+        std::string detail = f.message;
+        if (const auto colon = detail.find(": ", detail.find("column")); colon != std::string::npos)
+            detail = detail.substr(colon + 2);
+        else if (const auto bracket = detail.find("] "); bracket != std::string::npos)
+            detail = detail.substr(bracket + 2);
+        std::size_t offset = f.position > 0 ? f.position - 1 : 0;
+        offset = std::min(offset, text_.size());
+        // The word around the failure (NaN, Infinity, an unquoted name, a number).
+        std::size_t start = std::min(offset, text_.size());
+        while (start > 0 && is_word_char(text_[start - 1])) --start;
+        std::size_t end = start;
+        while (end < text_.size() && is_word_char(text_[end])) ++end;
+        std::string word(text_.substr(start, end - start));
+        std::string bare = word;
+        if (!bare.empty() && (bare[0] == '+' || bare[0] == '-')) bare = bare.substr(1);
+        std::transform(bare.begin(), bare.end(), bare.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+
+        if (offset < text_.size() && text_[offset] == '/' && offset + 1 < text_.size() &&
+            (text_[offset + 1] == '/' || text_[offset + 1] == '*')) {
+            located_error(offset,
+                          "comments are not allowed in a JSON config (use \"label\" to "
+                          "describe the study)");
+        } else if (bare == "nan" || bare == "inf" || bare == "infinity") {
+            located_error(start, fmt::format("'{}' is not a number: non-finite values are not "
+                                             "allowed (JSON has no NaN or Infinity)",
+                                             printable(word)));
+        } else if (f.id == 406) {  // number overflow
+            located_error(start, fmt::format("number {} is out of range: values must be finite",
+                                             printable(word)));
+        } else if (f.position > text_.size() ||
+                   detail.find("unexpected end of input") != std::string::npos) {
+            located_error(text_.size(),
+                          "unexpected end of file (is the file truncated?): " + detail);
+        } else if (!bare.empty() && std::isalpha(static_cast<unsigned char>(bare[0])) != 0 &&
+                   bare != "true" && bare != "false" && bare != "null") {
+            located_error(start, fmt::format("'{}' is not a JSON value (strings need double "
+                                             "quotes): {}",
+                                             printable(word), detail));
+        } else {
+            located_error(offset, detail);
+        }
+    }
+
+    // --- typed accessors
+    bool expect_object(const ojson& v, const std::string& ptr, const std::string& what) {
+        if (v.is_object()) return true;
+        error(ptr, fmt::format("expected {}, got {}", what, describe_json(v)));
+        return false;
+    }
+
+    void unknown_keys(const ojson& obj, const std::string& ptr,
+                      const std::vector<std::string>& known) {
+        for (const auto& item : obj.items()) {
+            if (std::find(known.begin(), known.end(), item.key()) != known.end()) continue;
+            error(ptr + "/" + escape_pointer_token(item.key()),
+                  fmt::format("unknown key '{}'{}", printable(item.key()),
+                              did_you_mean(item.key(), known)));
+        }
+    }
+
+    std::optional<double> number(const ojson& v, const std::string& ptr, const std::string& unit) {
+        if (!v.is_number()) {
+            error(ptr, fmt::format("expected a number{}, got {}",
+                                   unit.empty() ? "" : " [" + unit + "]", describe_json(v)));
+            return std::nullopt;
+        }
+        const double x = v.get<double>();
+        if (!std::isfinite(x)) {
+            error(ptr, "value is not finite");
+            return std::nullopt;
+        }
+        return x;
+    }
+
+    std::optional<bool> boolean(const ojson& v, const std::string& ptr) {
+        if (!v.is_boolean()) {
+            error(ptr, fmt::format("expected true or false, got {}", describe_json(v)));
+            return std::nullopt;
+        }
+        return v.get<bool>();
+    }
+
+    std::optional<std::string> string(const ojson& v, const std::string& ptr) {
+        if (!v.is_string()) {
+            error(ptr, fmt::format("expected a string, got {}", describe_json(v)));
+            return std::nullopt;
+        }
+        return v.get<std::string>();
+    }
+
+    // --- the document
+    void read_root(const ojson& root, RunConfig& cfg) {
+        if (!root.is_object()) {
+            error("", fmt::format("a config must be a JSON object, got {}", describe_json(root)));
+            return;
+        }
+        const ParamNode& tree = parameter_tree();
+        std::vector<std::string> known = {
+            "$schema",         "unit_system", "label",          "formulation", "corrections",
+            "stability_check", "speeds",      "frequency_grid", "outputs",     "sweep"};
+        for (const auto& name : tree.names()) known.push_back(name);
+        unknown_keys(root, "", known);
+
+        if (root.contains("$schema")) string(root["$schema"], "/$schema");
+
+        // unit_system first: every value depends on it.
+        bool units_known = false;
+        if (!root.contains("unit_system")) {
+            error("/unit_system",
+                  "missing: every config states its units, \"US\" (slug, ft, lb, "
+                  "s, rad) or \"SI\" (kg, m, N, s, rad)");
+        } else if (auto s = string(root["unit_system"], "/unit_system")) {
+            if (*s == "US") {
+                cfg.unit_system = UnitSystem::US;
+                units_known = true;
+            } else if (*s == "SI") {
+                cfg.unit_system = UnitSystem::SI;
+                units_known = true;
+            } else {
+                error("/unit_system", fmt::format("'{}' is not a unit system: use \"US\" (slug, "
+                                                  "ft, lb, s, rad) or \"SI\" (kg, m, N, s, rad)",
+                                                  printable(*s)));
+            }
+        }
+        const UnitSystem us = cfg.unit_system;
+
+        if (root.contains("label")) {
+            if (auto s = string(root["label"], "/label")) {
+                if (std::any_of(s->begin(), s->end(),
+                                [](unsigned char c) { return c < 0x20 || c == 0x7F; }))
+                    error("/label",
+                          "the label must be one line of text without control characters");
+                else {
+                    // Blanks at both ends are not part of a label (as on FR9DOF's card 4).
+                    const auto first = s->find_first_not_of(' ');
+                    cfg.label = first == std::string::npos
+                                    ? std::string()
+                                    : s->substr(first, s->find_last_not_of(' ') - first + 1);
+                }
+            }
+        }
+
+        Formulation formulation = Formulation::corrected;
+        if (root.contains("formulation")) {
+            if (auto s = string(root["formulation"], "/formulation")) {
+                if (*s == "fr9dof") {
+                    formulation = Formulation::fr9dof;
+                } else if (*s != "corrected") {
+                    error(
+                        "/formulation",
+                        fmt::format("'{}' is not a formulation: use \"fr9dof\" or \"corrected\"{}",
+                                    printable(*s), did_you_mean(*s, {"fr9dof", "corrected"})));
+                }
+            }
+        }
+        cfg.analysis.model = ModelOptions::for_formulation(formulation);
+        if (root.contains("corrections")) read_corrections(root["corrections"], cfg);
+
+        if (root.contains("stability_check"))
+            if (auto b = boolean(root["stability_check"], "/stability_check"))
+                cfg.analysis.check_stability = *b;
+
+        if (root.contains("outputs")) read_outputs(root["outputs"], cfg);
+
+        if (root.contains("sweep") && !root["sweep"].is_object())
+            error("/sweep",
+                  fmt::format("expected an object, got {}", describe_json(root["sweep"])));
+
+        // Parameters.
+        read_params(root, tree, "", cfg, us, true);
+        check_problems(cfg, us);
+
+        // Speeds and grid.
+        if (!root.contains("speeds"))
+            error("/speeds", fmt::format("missing: a list of speeds [{}] or {{\"from\", \"to\", "
+                                         "\"step\"}}",
+                                         unit_label(Dimension::speed, us)));
+        else
+            read_speeds(root["speeds"], cfg, us);
+        if (!root.contains("frequency_grid"))
+            error("/frequency_grid",
+                  "missing: {\"kind\": \"fr9dof\", \"fstart_hz\", "
+                  "\"points_per_decade\", \"fstop_hz\"} or a log, linear or "
+                  "list grid");
+        else
+            read_grid(root["frequency_grid"], cfg);
+
+        if (!cfg.speeds.empty() && !cfg.f_hz.empty())
+            if (auto m = check_evaluation_count(cfg.speeds.size(), cfg.f_hz.size()); !m.empty())
+                error("", m);
+
+        if (units_known && errors_.empty()) {
+            const std::string hint = us == UnitSystem::US ? "is \"unit_system\": \"US\" right?"
+                                                          : "is \"unit_system\": \"SI\" right?";
+            add_unit_plausibility_warnings(
+                cfg, [this](const ParameterLeaf& l) { return where(l.pointer); }, hint);
+        }
+    }
+
+    void read_corrections(const ojson& v, RunConfig& cfg) {
+        if (!expect_object(v, "/corrections", "an object of true/false per correction")) return;
+        std::vector<std::string> known;
+        for (const auto& c : correction_table()) known.emplace_back(c.name);
+        unknown_keys(v, "/corrections", known);
+        for (const auto& c : correction_table()) {
+            const std::string name(c.name);
+            if (!v.contains(name)) continue;
+            if (auto b = boolean(v[name], "/corrections/" + name))
+                cfg.analysis.model.corrections.*c.member = *b;
+        }
+    }
+
+    void read_outputs(const ojson& v, RunConfig& cfg) {
+        if (!expect_object(v, "/outputs", "an object of true/false per output")) return;
+        std::vector<std::string> known(std::begin(kOutputKeys), std::end(kOutputKeys));
+        unknown_keys(v, "/outputs", known);
+        for (std::size_t i = 0; i < known.size(); ++i) {
+            if (!v.contains(known[i])) continue;
+            if (auto b = boolean(v[known[i]], "/outputs/" + known[i]))
+                cfg.outputs.*kOutputMembers[i] = *b;
+        }
+    }
+
+    void mark_bad(const ParamNode& node) {
+        std::vector<const ParameterLeaf*> leaves;
+        node.collect_leaves(leaves);
+        for (const auto* l : leaves) bad_.insert(l->pointer);
+    }
+
+    void missing(const ParamNode& node, const std::string& ptr, UnitSystem us) {
+        mark_bad(node);
+        if (node.leaf != nullptr) {
+            const auto& l = *node.leaf;
+            error(ptr, fmt::format("missing parameter ({}: {} [{}]): physical parameters have no "
+                                   "defaults",
+                                   l.symbol, l.description, unit_label(l.dimension, us)));
+            return;
+        }
+        std::vector<const ParameterLeaf*> leaves;
+        node.collect_leaves(leaves);
+        std::string symbols;
+        for (std::size_t i = 0; i < leaves.size(); ++i) {
+            if (i == 6) {
+                symbols += ", ...";
+                break;
+            }
+            symbols += (i ? ", " : "") + std::string(leaves[i]->symbol);
+        }
+        error(ptr, fmt::format("missing: {} parameter{} ({}): physical parameters have no defaults",
+                               leaves.size(), leaves.size() == 1 ? "" : "s", symbols));
+    }
+
+    void read_params(const ojson& v, const ParamNode& node, const std::string& ptr, RunConfig& cfg,
+                     UnitSystem us, bool is_root) {
+        if (node.leaf != nullptr) {
+            const auto& l = *node.leaf;
+            const auto x = number(v, ptr, std::string(unit_label(l.dimension, us)));
+            if (!x) {
+                bad_.insert(l.pointer);
+                return;
+            }
+            l.set(cfg, to_si(*x, l.dimension, us));
+            written_[l.pointer] = v.dump();
+            return;
+        }
+        if (node.is_array) {
+            if (!v.is_array()) {
+                error(ptr, fmt::format("expected an array of {} objects, got {}",
+                                       node.members.size(), describe_json(v)));
+                mark_bad(node);
+                return;
+            }
+            if (v.size() != node.members.size())
+                error(ptr, fmt::format("expected {} elements (one per axle, front to rear), got {}",
+                                       node.members.size(), v.size()));
+            for (std::size_t i = 0; i < node.members.size(); ++i) {
+                const std::string p = ptr + "/" + std::to_string(i);
+                if (i < v.size())
+                    read_params(v[i], node.members[i].second, p, cfg, us, false);
+                else
+                    mark_bad(node.members[i].second);
+            }
+            return;
+        }
+        if (!is_root) {
+            if (!expect_object(v, ptr, "an object")) {
+                mark_bad(node);
+                return;
+            }
+            unknown_keys(v, ptr, node.names());
+        }
+        for (const auto& [name, child] : node.members) {
+            const std::string p = ptr + "/" + escape_pointer_token(name);
+            if (!v.contains(name))
+                missing(child, p, us);
+            else
+                read_params(v[name], child, p, cfg, us, false);
+        }
+    }
+
+    void check_problems(RunConfig& cfg, UnitSystem us) {
+        std::vector<ParameterProblem> problems = cfg.vehicle.problems();
+        for (auto& p : cfg.track.problems()) problems.push_back(std::move(p));
+        for (const auto& p : problems) {
+            const ParameterLeaf* l = find_leaf_for_problem(p.field);
+            if (l != nullptr) {
+                if (bad_.count(l->pointer) != 0) continue;
+                std::string value = format_number(clean_from_si(p.value, l->dimension, us));
+                if (auto it = written_.find(l->pointer);
+                    it != written_.end() &&
+                    (p.value == l->get(cfg) || (std::isnan(p.value) && std::isnan(l->get(cfg)))))
+                    value = it->second;
+                error(l->pointer, fmt::format("value {} {}", value, p.rule));
+            } else if (bad_.empty()) {
+                error("",
+                      fmt::format("{}: value {} [SI] {}", p.field, format_number(p.value), p.rule));
+            }
+        }
+    }
+
+    void read_speeds(const ojson& v, RunConfig& cfg, UnitSystem us) {
+        const std::string unit(unit_label(Dimension::speed, us));
+        std::vector<double> speeds;
+        if (v.is_array()) {
+            if (v.empty()) {
+                error("/speeds", "the list of speeds is empty");
+                return;
+            }
+            if (v.size() > kMaxSpeeds) {
+                error("/speeds",
+                      fmt::format("{} speeds, more than the limit of {}", v.size(), kMaxSpeeds));
+                return;
+            }
+            bool ok = true;
+            for (std::size_t i = 0; i < v.size(); ++i) {
+                const std::string p = "/speeds/" + std::to_string(i);
+                auto x = number(v[i], p, unit);
+                if (!x) {
+                    ok = false;
+                    continue;
+                }
+                if (!(*x > 0)) {
+                    error(p, fmt::format("value {} must be > 0", v[i].dump()));
+                    ok = false;
+                    continue;
+                }
+                speeds.push_back(*x);
+            }
+            if (!ok) return;
+        } else if (v.is_object()) {
+            unknown_keys(v, "/speeds", {"from", "to", "step"});
+            double values[3] = {0, 0, 0};
+            const char* keys[3] = {"from", "to", "step"};
+            bool ok = true;
+            for (int i = 0; i < 3; ++i) {
+                const std::string p = std::string("/speeds/") + keys[i];
+                if (!v.contains(keys[i])) {
+                    error(p, fmt::format("missing: a speed range needs \"from\", \"to\" and "
+                                         "\"step\" [{}] (the end is included)",
+                                         unit));
+                    ok = false;
+                } else if (auto x = number(v[keys[i]], p, unit)) {
+                    values[i] = *x;
+                } else {
+                    ok = false;
+                }
+            }
+            if (!ok) return;
+            for (const auto& issue : expand_speed_range(values[0], values[1], values[2], speeds))
+                error("/speeds/" + issue.item, issue.message);
+            if (speeds.empty()) return;
+        } else {
+            error("/speeds", fmt::format("expected a list of speeds [{}] or {{\"from\", \"to\", "
+                                         "\"step\"}}, got {}",
+                                         unit, describe_json(v)));
+            return;
+        }
+        for (const double s : speeds) cfg.speeds.push_back(to_si(s, Dimension::speed, us));
+    }
+
+    void read_grid(const ojson& v, RunConfig& cfg) {
+        static const std::vector<std::string> kinds = {"fr9dof", "log", "linear", "list"};
+        if (!expect_object(v, "/frequency_grid", "an object with a \"kind\"")) return;
+        if (!v.contains("kind")) {
+            error("/frequency_grid/kind",
+                  "missing: one of \"fr9dof\", \"log\", \"linear\", \"list\"");
+            return;
+        }
+        auto kind = string(v["kind"], "/frequency_grid/kind");
+        if (!kind) return;
+        if (std::find(kinds.begin(), kinds.end(), *kind) == kinds.end()) {
+            error("/frequency_grid/kind",
+                  fmt::format("'{}' is not a grid kind: use \"fr9dof\", \"log\", \"linear\" or "
+                              "\"list\"{}",
+                              printable(*kind), did_you_mean(*kind, kinds)));
+            return;
+        }
+        std::vector<std::string> keys;
+        if (*kind == "fr9dof") {
+            keys = {"fstart_hz", "points_per_decade", "fstop_hz"};
+        } else if (*kind == "list") {
+            keys = {"f_hz"};
+        } else {
+            keys = {"from_hz", "to_hz", "points"};
+        }
+        std::vector<std::string> known = keys;
+        known.insert(known.begin(), "kind");
+        for (const auto& item : v.items()) {
+            if (std::find(known.begin(), known.end(), item.key()) != known.end()) continue;
+            static const std::vector<std::string> all = {
+                "fstart_hz", "points_per_decade", "fstop_hz", "from_hz", "to_hz", "points", "f_hz"};
+            std::string note = did_you_mean(item.key(), known);
+            if (std::find(all.begin(), all.end(), item.key()) != all.end())
+                note = fmt::format(" (it belongs to another kind of grid, not \"{}\")", *kind);
+            error("/frequency_grid/" + escape_pointer_token(item.key()),
+                  fmt::format("unknown key '{}'{}", printable(item.key()), note));
+        }
+        GridSpec spec;
+        spec.kind = *kind;
+        if (*kind == "list") {
+            read_grid_list(v, cfg, spec);
+            return;
+        }
+        double values[3] = {0, 0, 0};
+        bool ok = true;
+        for (int i = 0; i < 3; ++i) {
+            const std::string p = "/frequency_grid/" + keys[i];
+            if (!v.contains(keys[i])) {
+                error(p, fmt::format("missing: a \"{}\" grid needs {}, {} and {}", *kind, keys[0],
+                                     keys[1], keys[2]));
+                ok = false;
+            } else if (auto x = number(v[keys[i]], p, i == 1 ? "" : "Hz")) {
+                values[i] = *x;
+            } else {
+                ok = false;
+            }
+        }
+        if (!ok) return;
+        std::vector<double> f;
+        if (*kind == "fr9dof") {
+            for (const auto& issue : build_fr9dof_grid(values[0], values[1], values[2], f))
+                error("/frequency_grid" + (issue.item.empty() ? "" : "/" + issue.item),
+                      issue.message);
+            if (f.empty()) return;
+            spec.fstart_hz = values[0];
+            spec.points_per_decade = static_cast<int>(values[1]);
+            spec.fstop_hz = values[2];
+        } else {
+            const double f0 = values[0], f1 = values[1], n = values[2];
+            bool good = true;
+            if (!(f0 > 0)) {
+                error("/frequency_grid/from_hz",
+                      fmt::format("value {} must be > 0", v["from_hz"].dump()));
+                good = false;
+            }
+            if (f0 > 0 && !(f1 > f0)) {
+                error("/frequency_grid/to_hz", fmt::format("value {} must be > from_hz ({})",
+                                                           v["to_hz"].dump(), v["from_hz"].dump()));
+                good = false;
+            }
+            if (!(n >= 2) || n != std::floor(n)) {
+                error("/frequency_grid/points",
+                      fmt::format("value {} must be a whole number >= 2", v["points"].dump()));
+                good = false;
+            } else if (n > static_cast<double>(kMaxGridPoints)) {
+                error("/frequency_grid/points",
+                      fmt::format("value {} is more than the limit of {} frequencies",
+                                  v["points"].dump(), kMaxGridPoints));
+                good = false;
+            }
+            if (!good) return;
+            try {
+                f = *kind == "log" ? log_grid(f0, f1, static_cast<std::size_t>(n))
+                                   : linear_grid(f0, f1, static_cast<std::size_t>(n));
+            } catch (const Error& e) {
+                error("/frequency_grid", lower_first(e.what()));
+                return;
+            }
+            spec.fstart_hz = f0;
+            spec.fstop_hz = f1;
+            spec.points = static_cast<std::size_t>(n);
+        }
+        cfg.grid = spec;
+        cfg.f_hz = std::move(f);
+    }
+
+    void read_grid_list(const ojson& v, RunConfig& cfg, GridSpec& spec) {
+        const std::string ptr = "/frequency_grid/f_hz";
+        if (!v.contains("f_hz")) {
+            error(ptr, "missing: a \"list\" grid needs f_hz, a list of frequencies [Hz]");
+            return;
+        }
+        const ojson& list = v["f_hz"];
+        if (!list.is_array()) {
+            error(ptr,
+                  fmt::format("expected a list of frequencies [Hz], got {}", describe_json(list)));
+            return;
+        }
+        if (list.empty()) {
+            error(ptr, "the frequency grid is empty");
+            return;
+        }
+        if (list.size() > kMaxGridPoints) {
+            error(ptr, fmt::format("{} frequencies, more than the limit of {}", list.size(),
+                                   kMaxGridPoints));
+            return;
+        }
+        std::vector<double> f;
+        bool ok = true;
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            const std::string p = ptr + "/" + std::to_string(i);
+            auto x = number(list[i], p, "Hz");
+            if (!x) {
+                ok = false;
+                continue;
+            }
+            if (!(*x > 0)) {
+                error(p, fmt::format("value {} must be > 0", list[i].dump()));
+                ok = false;
+            } else if (!f.empty() && !(*x > f.back())) {
+                error(p, fmt::format("value {} must be > the previous frequency {}: the list must "
+                                     "increase",
+                                     list[i].dump(), format_number(f.back())));
+                ok = false;
+            }
+            f.push_back(*x);
+        }
+        if (!ok) return;
+        try {
+            validate_grid(f);
+        } catch (const Error& e) {
+            error(ptr, lower_first(e.what()));
+            return;
+        }
+        spec.fstart_hz = f.front();
+        spec.fstop_hz = f.back();
+        spec.points = f.size();
+        cfg.grid = spec;
+        cfg.f_hz = std::move(f);
+    }
+
+    std::string_view text_;
+    std::string name_;
+    std::vector<CliError> errors_;
+    std::set<std::string> bad_;                   // leaves already reported
+    std::map<std::string, std::string> written_;  // leaf pointer -> value as written
+};
+
+// ---------------------------------------------------------------------------- JSON writing
+
+nlohmann::json json_number(double v) {
+    if (v == std::floor(v) && std::abs(v) < 1e15) return static_cast<std::int64_t>(v);
+    return v;
+}
+
+void put_at(nlohmann::json& root, const std::vector<std::string>& segments, nlohmann::json value) {
+    nlohmann::json* node = &root;
+    for (const auto& seg : segments) {
+        if (all_digits(seg)) {
+            if (!node->is_array()) *node = nlohmann::json::array();
+            const auto i = static_cast<std::size_t>(std::stoull(seg));
+            while (node->size() <= i) node->push_back(nlohmann::json::object());
+            node = &(*node)[i];
+        } else {
+            if (!node->is_object()) *node = nlohmann::json::object();
+            node = &(*node)[seg];
+        }
+    }
+    *node = std::move(value);
+}
+
+// Key orders for dump_config_json.
+std::vector<std::string> preferred_order(const std::vector<std::string>& path) {
+    if (path.empty()) {
+        std::vector<std::string> order = {"$schema",     "unit_system", "label",
+                                          "formulation", "corrections", "stability_check",
+                                          "outputs",     "speeds",      "frequency_grid"};
+        for (const auto& n : parameter_tree().names()) order.push_back(n);
+        order.push_back("sweep");
+        return order;
+    }
+    if (path.size() == 1 && path[0] == "frequency_grid")
+        return {"kind",   "fstart_hz", "points_per_decade", "fstop_hz", "from_hz", "to_hz",
+                "points", "f_hz"};
+    if (path.size() == 1 && path[0] == "speeds") return {"from", "to", "step"};
+    if (path.size() == 1 && path[0] == "outputs")
+        return std::vector<std::string>(std::begin(kOutputKeys), std::end(kOutputKeys));
+    if (path.size() == 1 && path[0] == "corrections") {
+        std::vector<std::string> order;
+        for (const auto& c : correction_table()) order.emplace_back(c.name);
+        return order;
+    }
+    if (path[0] == "sweep") return {};
+    const ParamNode* node = &parameter_tree();
+    for (const auto& seg : path) {
+        node = node->child(seg);
+        if (node == nullptr) return {};
+    }
+    return node->names();
+}
+
+void dump_value(std::string& out, const nlohmann::json& v, int indent,
+                std::vector<std::string>& path) {
+    const std::string pad(static_cast<std::size_t>(indent) + 2, ' ');
+    const std::string closing(static_cast<std::size_t>(indent), ' ');
+    if (v.is_object()) {
+        if (v.empty()) {
+            out += "{}";
+            return;
+        }
+        std::vector<std::string> keys;
+        for (const auto& k : preferred_order(path))
+            if (v.contains(k)) keys.push_back(k);
+        for (const auto& item : v.items())
+            if (std::find(keys.begin(), keys.end(), item.key()) == keys.end())
+                keys.push_back(item.key());
+        out += "{\n";
+        for (std::size_t i = 0; i < keys.size(); ++i) {
+            out += pad + nlohmann::json(keys[i]).dump() + ": ";
+            path.push_back(keys[i]);
+            dump_value(out, v[keys[i]], indent + 2, path);
+            path.pop_back();
+            out += i + 1 < keys.size() ? ",\n" : "\n";
+        }
+        out += closing + "}";
+        return;
+    }
+    if (v.is_array()) {
+        if (v.empty()) {
+            out += "[]";
+            return;
+        }
+        const bool scalars = std::all_of(
+            v.begin(), v.end(), [](const nlohmann::json& e) { return !e.is_structured(); });
+        if (scalars) {
+            std::vector<std::string> items;
+            std::size_t total = 0;
+            for (const auto& e : v) {
+                items.push_back(e.dump());
+                total += items.back().size() + 2;
+            }
+            if (total + static_cast<std::size_t>(indent) < 90) {
+                out += "[";
+                for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
+                out += "]";
+                return;
+            }
+            out += "[\n" + pad;
+            std::size_t column = pad.size();
+            for (std::size_t i = 0; i < items.size(); ++i) {
+                const std::string piece = items[i] + (i + 1 < items.size() ? "," : "");
+                if (column > pad.size() && column + 1 + piece.size() > 96) {
+                    out += "\n" + pad;
+                    column = pad.size();
+                } else if (column > pad.size()) {
+                    out += " ";
+                    ++column;
+                }
+                out += piece;
+                column += piece.size();
+            }
+            out += "\n" + closing + "]";
+            return;
+        }
+        out += "[\n";
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            out += pad;
+            path.push_back(std::to_string(i));
+            dump_value(out, v[i], indent + 2, path);
+            path.pop_back();
+            out += i + 1 < v.size() ? ",\n" : "\n";
+        }
+        out += closing + "]";
+        return;
+    }
+    out += v.dump();
+}
+
+}  // namespace
+
+std::string dump_config_json(const nlohmann::json& config) {
+    std::string out;
+    std::vector<std::string> path;
+    dump_value(out, config, 0, path);
+    out += "\n";
+    return out;
+}
+
+RunConfig load_json_config(std::string_view text, const std::string& name) {
+    return JsonConfigReader(text, name).read();
+}
+
+RunConfig load_run_config_from_string(std::string_view text, const std::string& name,
+                                      InputKind kind) {
+    return kind == InputKind::json ? load_json_config(text, name) : load_deck(text, name);
+}
+
+}  // namespace detail
+
+// ==========================================================================================
+// Public interface (cli.hpp)
+
+RunConfig load_run_config(const std::filesystem::path& file) {
+    const std::string text = detail::read_input_file(file);
+    RunConfig cfg =
+        detail::load_run_config_from_string(text, file.string(), detail::input_kind_for(file));
+    cfg.source = file;
+    return cfg;
+}
+
+nlohmann::json to_json_config(const RunConfig& config) {
+    using detail::clean_from_si;
+    using detail::json_number;
+    const UnitSystem us = config.unit_system;
+    nlohmann::json j = nlohmann::json::object();
+    j["unit_system"] = std::string(to_string(us));
+    j["label"] = config.label;
+    const Formulation f = config.analysis.model.formulation;
+    j["formulation"] = detail::formulation_name(f);
+    const Corrections defaults = Corrections::for_formulation(f);
+    for (const auto& c : detail::correction_table())
+        if (config.analysis.model.corrections.*c.member != defaults.*c.member)
+            j["corrections"][std::string(c.name)] = config.analysis.model.corrections.*c.member;
+    j["stability_check"] = config.analysis.check_stability;
+    for (std::size_t i = 0; i < std::size(detail::kOutputKeys); ++i)
+        j["outputs"][detail::kOutputKeys[i]] = config.outputs.*detail::kOutputMembers[i];
+
+    // Speeds: a range when they are evenly spaced (3 or more), else a list.
+    std::vector<double> speeds;
+    for (const double s : config.speeds) speeds.push_back(clean_from_si(s, Dimension::speed, us));
+    bool range = speeds.size() >= 3;
+    const double step =
+        range ? clean_from_si(config.speeds[1] - config.speeds[0], Dimension::speed, us) : 0.0;
+    if (range) {
+        std::vector<double> expanded;
+        const auto issues =
+            detail::expand_speed_range(speeds.front(), speeds.back(), step, expanded);
+        range = issues.empty() && expanded.size() == speeds.size();
+        for (std::size_t i = 0; range && i < speeds.size(); ++i)
+            range = std::abs(expanded[i] - speeds[i]) <= 1e-12 * std::abs(speeds[i]);
+    }
+    if (range) {
+        j["speeds"] = {{"from", json_number(speeds.front())},
+                       {"to", json_number(speeds.back())},
+                       {"step", json_number(step)}};
+    } else {
+        j["speeds"] = nlohmann::json::array();
+        for (const double s : speeds) j["speeds"].push_back(json_number(s));
+    }
+
+    const GridSpec& g = config.grid;
+    nlohmann::json grid = {{"kind", g.kind}};
+    if (g.kind == "fr9dof") {
+        grid["fstart_hz"] = json_number(g.fstart_hz);
+        grid["points_per_decade"] = g.points_per_decade;
+        grid["fstop_hz"] = json_number(g.fstop_hz);
+    } else if (g.kind == "list") {
+        grid["f_hz"] = nlohmann::json::array();
+        for (const double x : config.f_hz) grid["f_hz"].push_back(json_number(x));
+    } else {
+        grid["from_hz"] = json_number(g.fstart_hz);
+        grid["to_hz"] = json_number(g.fstop_hz);
+        grid["points"] = g.points;
+    }
+    j["frequency_grid"] = grid;
+
+    for (const auto& leaf : detail::parameter_leaves())
+        detail::put_at(j, leaf.segments,
+                       json_number(clean_from_si(leaf.get(config), leaf.dimension, us)));
+
+    if (config.raw.is_object() && config.raw.contains("sweep")) j["sweep"] = config.raw["sweep"];
+    return j;
+}
+
+}  // namespace fr9dof::cli

@@ -1,0 +1,509 @@
+// SVG plots, hand-written (no plotting library): log-log line plots with decade ticks and
+// labels, minor grid lines, a title, labelled axes with units, and every speed of a run
+// overlaid with one colour per speed and a legend. They are rendered from a results.json
+// (results_to_json), so `run` and `plot` share this code and give the same files:
+//   psd_<input>_<quantity>.svg  the manual's 12 PSD plots (front truck lateral and warp,
+//                               car body lateral and roll, contact force axles 1 and 3)
+//   transfer_<input>.svg        transfer magnitude of the 9 DOFs (3 x 3 panels)
+//   transfer_<input>_forces.svg transfer magnitude of the 4 axle forces and 2 centerplate
+//                               quantities (2 x 3 panels)
+// On a log axis a value <= 0 (or below the lowest decade shown) is drawn on the bottom
+// edge (clipped); a non-finite value (null in JSON) breaks the line.
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <string>
+
+#include "cli.hpp"
+#include "output_detail.hpp"
+
+namespace fr9dof::cli {
+namespace detail {
+namespace {
+
+using nlohmann::json;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+/// Most decades shown on a y axis: PSDs have notches many decades deep that would
+/// squeeze the interesting range into a strip.
+constexpr int kMaxYDecades = 8;
+
+const char* const kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
+                                "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
+const char* const kDashes[] = {"", "8,4", "2,3", "10,3,2,3"};
+
+struct Series {
+    std::string label;
+    std::vector<double> x, y;
+    std::string color;
+    std::string dash;  // stroke-dasharray, "" = solid
+};
+
+struct Panel {
+    std::string title;
+    std::string x_label;
+    std::string y_label;
+    std::vector<Series> series;
+};
+
+std::string xml_escape(std::string_view s) {
+    std::string out;
+    for (char c : s) {
+        switch (c) {
+            case '&':
+                out += "&amp;";
+                break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            default:
+                out += c;
+        }
+    }
+    return out;
+}
+
+/// "ft^2/Hz" -> "ft²/Hz" for display.
+std::string pretty_unit(std::string u) {
+    for (std::size_t p; (p = u.find("^2")) != std::string::npos;) u.replace(p, 2, "\u00b2");
+    return u;
+}
+
+std::string humanise(std::string_view name) {
+    std::string s(name);
+    std::replace(s.begin(), s.end(), '_', ' ');
+    if (!s.empty()) s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
+    return s;
+}
+
+std::string quantity_title(const std::string& name) {
+    if (name == "front_truck_lateral") return "Front truck lateral displacement";
+    if (name == "rear_truck_lateral") return "Rear truck lateral displacement";
+    if (name == "car_body_lateral") return "Car body lateral displacement";
+    if (name == "front_truck_warp") return "Front truck warp";
+    if (name == "rear_truck_warp") return "Rear truck warp";
+    if (name.rfind("axle_", 0) == 0 && name.size() > 6)
+        return fmt::format("Lateral contact force, axle {}", name[5]);
+    if (name == "centerplate_force_lateral_position")
+        return "Lateral position of the resultant centerplate force";
+    if (name == "centerplate_lateral_force") return "Lateral centerplate force";
+    return humanise(name);
+}
+
+/// Plain tick text for a decade of x (frequencies): 0.01, 0.1, 1, 10, 100; else 10^n.
+std::string decade_text(int e) {
+    if (e >= -3 && e <= 4) {
+        if (e >= 0)
+            return fmt::format("{}", static_cast<long long>(std::llround(std::pow(10.0, e))));
+        return fmt::format("{:.{}f}", std::pow(10.0, e), -e);
+    }
+    return "";
+}
+
+/// 10 with a superscript exponent, as SVG text content.
+std::string power_of_ten(int e) {
+    return fmt::format("10<tspan dy=\"-0.45em\" font-size=\"75%\">{}</tspan>",
+                       e < 0 ? "\u2212" + std::to_string(-e) : std::to_string(e));
+}
+
+struct Range {
+    double lo = 0, hi = 1;  // log10
+};
+
+Range x_range(const Panel& p) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& s : p.series)
+        for (double x : s.x)
+            if (std::isfinite(x) && x > 0) {
+                lo = std::min(lo, std::log10(x));
+                hi = std::max(hi, std::log10(x));
+            }
+    if (!std::isfinite(lo)) return {-1, 1};
+    if (hi - lo < 1e-9) return {lo - 0.5, hi + 0.5};
+    return {lo, hi};
+}
+
+Range y_range(const Panel& p, bool* any) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& s : p.series)
+        for (std::size_t i = 0; i < s.y.size() && i < s.x.size(); ++i) {
+            const double y = s.y[i];
+            if (std::isfinite(y) && y > 0 && std::isfinite(s.x[i]) && s.x[i] > 0) {
+                lo = std::min(lo, std::log10(y));
+                hi = std::max(hi, std::log10(y));
+            }
+        }
+    *any = std::isfinite(lo);
+    if (!*any) return {-1, 0};
+    Range r{std::floor(lo), std::ceil(hi)};
+    if (r.hi - r.lo < 1) r.hi = r.lo + 1;
+    r.lo = std::max(r.lo, r.hi - kMaxYDecades);
+    return r;
+}
+
+/// One panel (axes, grid, ticks, labels, lines) inside the box (x0, y0, w, h), which holds
+/// the whole panel including its title and tick labels.
+std::string render_panel(const Panel& p, double x0, double y0, double w, double h, double font) {
+    const double left = x0 + 5.2 * font, right = x0 + w - 1.2 * font;
+    const double top = y0 + 2.2 * font, bottom = y0 + h - 3.6 * font;
+    const double pw = right - left, ph = bottom - top;
+    bool any = false;
+    const Range xr = x_range(p), yr = y_range(p, &any);
+    auto px = [&](double lx) { return left + (lx - xr.lo) / (xr.hi - xr.lo) * pw; };
+    auto py = [&](double ly) { return bottom - (ly - yr.lo) / (yr.hi - yr.lo) * ph; };
+
+    std::string o;
+    o += fmt::format("<g font-size=\"{:.1f}\">\n", font);
+    o += fmt::format(
+        "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\" font-weight=\"bold\">{}</text>\n",
+        (left + right) / 2, y0 + 1.3 * font, xml_escape(p.title));
+    o += fmt::format(
+        "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"white\" "
+        "stroke=\"none\"/>\n",
+        left, top, pw, ph);
+    o += fmt::format(
+        "<clipPath id=\"clip{:.0f}_{:.0f}\"><rect x=\"{:.1f}\" y=\"{:.1f}\" "
+        "width=\"{:.1f}\" height=\"{:.1f}\"/></clipPath>\n",
+        x0, y0, left - 1, top - 1, pw + 2, ph + 2);
+
+    // Grid and ticks. Minor lines at 2..9 x 10^n where a decade is wide enough.
+    const double x_decade_px = pw / (xr.hi - xr.lo), y_decade_px = ph / (yr.hi - yr.lo);
+    std::string grid_minor, grid_major, ticks, labels;
+    for (int e = static_cast<int>(std::floor(xr.lo)); e <= static_cast<int>(std::ceil(xr.hi));
+         ++e) {
+        for (int m = 1; m <= 9; ++m) {
+            const double lx = e + std::log10(static_cast<double>(m));
+            if (lx < xr.lo - 1e-9 || lx > xr.hi + 1e-9) continue;
+            const double X = px(lx);
+            if (m == 1) {
+                grid_major += fmt::format("M{:.1f} {:.1f}V{:.1f}", X, top, bottom);
+                ticks += fmt::format("M{:.1f} {:.1f}v{:.1f}", X, bottom, 0.5 * font);
+                std::string t = decade_text(e);
+                labels += fmt::format(
+                    "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{}</text>\n", X,
+                    bottom + 1.6 * font, t.empty() ? power_of_ten(e) : t);
+            } else if (x_decade_px > 60) {
+                grid_minor += fmt::format("M{:.1f} {:.1f}V{:.1f}", X, top, bottom);
+                ticks += fmt::format("M{:.1f} {:.1f}v{:.1f}", X, bottom, 0.3 * font);
+                const std::string value = decade_text(e).empty()
+                                              ? std::string()
+                                              : fmt::format("{:g}", m * std::pow(10.0, e));
+                if ((m == 2 || m == 5) && x_decade_px > 160 && !value.empty()) {
+                    labels += fmt::format(
+                        "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\" fill=\"#555\" "
+                        "font-size=\"85%\">{}</text>\n",
+                        X, bottom + 1.5 * font, value);
+                }
+            }
+        }
+    }
+    const int y_step = y_decade_px < 1.6 * font ? 2 : 1;  // label every other decade if tight
+    for (int e = static_cast<int>(yr.lo); e <= static_cast<int>(yr.hi); ++e) {
+        for (int m = 1; m <= 9; ++m) {
+            const double ly = e + std::log10(static_cast<double>(m));
+            if (ly < yr.lo - 1e-9 || ly > yr.hi + 1e-9) continue;
+            const double Y = py(ly);
+            if (m == 1) {
+                grid_major += fmt::format("M{:.1f} {:.1f}H{:.1f}", left, Y, right);
+                ticks += fmt::format("M{:.1f} {:.1f}h{:.1f}", left, Y, -0.5 * font);
+                if ((e - static_cast<int>(yr.lo)) % y_step == 0)
+                    labels += fmt::format(
+                        "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{}</text>\n",
+                        left - 0.7 * font, Y + 0.35 * font, power_of_ten(e));
+            } else if (y_decade_px > 80) {
+                grid_minor += fmt::format("M{:.1f} {:.1f}H{:.1f}", left, Y, right);
+            }
+        }
+    }
+    if (!grid_minor.empty())
+        o += fmt::format("<path d=\"{}\" stroke=\"#ececec\" stroke-width=\"0.8\" fill=\"none\"/>\n",
+                         grid_minor);
+    o += fmt::format("<path d=\"{}\" stroke=\"#c8c8c8\" stroke-width=\"1\" fill=\"none\"/>\n",
+                     grid_major);
+
+    // The lines, clipped to the plot area.
+    o += fmt::format(
+        "<g clip-path=\"url(#clip{:.0f}_{:.0f})\" fill=\"none\" "
+        "stroke-width=\"{:.2f}\" stroke-linejoin=\"round\">\n",
+        x0, y0, std::max(1.2, font / 8));
+    for (const auto& s : p.series) {
+        std::string d;
+        bool pen_down = false;
+        for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+            const double x = s.x[i], y = s.y[i];
+            if (!std::isfinite(x) || x <= 0 || std::isnan(y)) {
+                pen_down = false;  // break the line at a missing value
+                continue;
+            }
+            double ly = (y > 0 && std::isfinite(y)) ? std::log10(y) : (y > 0 ? yr.hi : yr.lo);
+            ly = std::clamp(ly, yr.lo, yr.hi + 0.02);  // clipped to the bottom edge
+            d += fmt::format("{}{:.2f} {:.2f}", pen_down ? "L" : "M", px(std::log10(x)), py(ly));
+            pen_down = true;
+        }
+        if (d.empty()) continue;
+        o += fmt::format(
+            "<path d=\"{}\" stroke=\"{}\"{}/>\n", d, s.color,
+            s.dash.empty() ? std::string() : fmt::format(" stroke-dasharray=\"{}\"", s.dash));
+    }
+    o += "</g>\n";
+    if (!any) {
+        o += fmt::format(
+            "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\" fill=\"#888\">"
+            "no positive values to plot</text>\n",
+            (left + right) / 2, (top + bottom) / 2);
+    }
+
+    // Frame, ticks, tick labels, axis labels.
+    o += fmt::format(
+        "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"none\" "
+        "stroke=\"#333\" stroke-width=\"1\"/>\n",
+        left, top, pw, ph);
+    o += fmt::format("<path d=\"{}\" stroke=\"#333\" stroke-width=\"1\" fill=\"none\"/>\n", ticks);
+    o += labels;
+    o += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{}</text>\n",
+                     (left + right) / 2, bottom + 3.0 * font, xml_escape(p.x_label));
+    const double ylx = x0 + 1.1 * font, yly = (top + bottom) / 2;
+    o += fmt::format(
+        "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\" "
+        "transform=\"rotate(-90 {:.1f} {:.1f})\">{}</text>\n",
+        ylx, yly, ylx, yly, xml_escape(p.y_label));
+    o += "</g>\n";
+    return o;
+}
+
+std::string legend(const std::vector<Series>& series, double x, double y, double font,
+                   double row_height) {
+    std::string o = fmt::format("<g font-size=\"{:.1f}\">\n", font);
+    for (std::size_t i = 0; i < series.size(); ++i) {
+        const double yy = y + static_cast<double>(i) * row_height;
+        o += fmt::format(
+            "<path d=\"M{:.1f} {:.1f}h{:.1f}\" stroke=\"{}\" stroke-width=\"2.5\"{}/>\n", x,
+            yy - 0.35 * font, 2.2 * font, series[i].color,
+            series[i].dash.empty() ? std::string()
+                                   : fmt::format(" stroke-dasharray=\"{}\"", series[i].dash));
+        o += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", x + 2.8 * font, yy,
+                         xml_escape(series[i].label));
+    }
+    o += "</g>\n";
+    return o;
+}
+
+std::string svg_open(double w, double h) {
+    return fmt::format(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0:.0f}\" height=\"{1:.0f}\" "
+        "viewBox=\"0 0 {0:.0f} {1:.0f}\" font-family=\"DejaVu Sans, Arial, Helvetica, "
+        "sans-serif\">\n"
+        "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
+        w, h);
+}
+
+/// One plot with the legend on its right.
+std::string render_single(const Panel& p, const std::string& subtitle) {
+    const double font = 15, w = 1040, legend_w = 230;
+    // Tall enough for the legend of a run with many speeds.
+    const double h = std::max(640.0, 34 + 3.4 * font + 22.0 * static_cast<double>(p.series.size()));
+    std::string o = svg_open(w, h);
+    o += fmt::format(
+        "<text x=\"{:.1f}\" y=\"24\" text-anchor=\"middle\" font-size=\"13\" "
+        "fill=\"#444\">{}</text>\n",
+        (w - legend_w) / 2, xml_escape(subtitle));
+    o += render_panel(p, 0, 34, w - legend_w, h - 34, font);
+    o += legend(p.series, w - legend_w + 10, 34 + 3.4 * font, 13, 22);
+    o += "</svg>\n";
+    return o;
+}
+
+/// Panels in a grid, sharing one legend below the title.
+std::string render_grid(const std::string& title, const std::string& subtitle,
+                        const std::vector<Panel>& panels, int cols) {
+    const int rows = (static_cast<int>(panels.size()) + cols - 1) / cols;
+    const double font = 12.5, pw = 420, ph = 320;
+    const std::vector<Series>& series = panels.empty() ? std::vector<Series>{} : panels[0].series;
+    const double w = pw * cols;
+    const double entry_w = 235;  // wide enough for "V = 100.5 ft/s (unstable)"
+    const int legend_cols = std::max(
+        1, std::min(static_cast<int>(series.size()), static_cast<int>((w - 20) / entry_w)));
+    const int legend_rows = (static_cast<int>(series.size()) + legend_cols - 1) / legend_cols;
+    const double head = 58 + 22.0 * legend_rows;
+    const double h = head + ph * rows;
+    std::string o = svg_open(w, h);
+    o += fmt::format(
+        "<text x=\"{:.1f}\" y=\"24\" text-anchor=\"middle\" font-size=\"18\" "
+        "font-weight=\"bold\">{}</text>\n",
+        w / 2, xml_escape(title));
+    o += fmt::format(
+        "<text x=\"{:.1f}\" y=\"44\" text-anchor=\"middle\" font-size=\"13\" "
+        "fill=\"#444\">{}</text>\n",
+        w / 2, xml_escape(subtitle));
+    // Legend in rows of legend_cols entries, centred.
+    const double lx0 = (w - entry_w * legend_cols) / 2 + 10;
+    for (int i = 0; i < static_cast<int>(series.size()); ++i) {
+        std::vector<Series> one{series[static_cast<std::size_t>(i)]};
+        o += legend(one, lx0 + entry_w * (i % legend_cols), 68 + 22.0 * (i / legend_cols), 13, 22);
+    }
+    for (int k = 0; k < static_cast<int>(panels.size()); ++k) {
+        o += render_panel(panels[static_cast<std::size_t>(k)], pw * (k % cols),
+                          head + ph * (k / cols), pw, ph, font);
+    }
+    o += "</svg>\n";
+    return o;
+}
+
+// ---------------------------------------------------------------------------------------
+// Reading what the plots need from results.json
+
+class Reader {
+public:
+    Reader(const json& j, std::string source) : j_(j), source_(std::move(source)) {}
+
+    const json& at(const std::string& pointer) const {
+        const json::json_pointer ptr(pointer);
+        if (!j_.contains(ptr))
+            throw CliError(data_error, source_ + ": " + pointer, "missing in results file");
+        return j_.at(ptr);
+    }
+    std::string text(const std::string& pointer, const std::string& fallback) const {
+        const json::json_pointer ptr(pointer);
+        if (!j_.contains(ptr) || !j_.at(ptr).is_string()) return fallback;
+        return j_.at(ptr).get<std::string>();
+    }
+    double number(const std::string& pointer) const {
+        const json& v = at(pointer);
+        if (!v.is_number())
+            throw CliError(data_error, source_ + ": " + pointer, "expected a number");
+        return v.get<double>();
+    }
+    /// An array of numbers; null entries become NaN.
+    std::vector<double> numbers(const std::string& pointer) const {
+        const json& v = at(pointer);
+        if (!v.is_array())
+            throw CliError(data_error, source_ + ": " + pointer, "expected an array of numbers");
+        std::vector<double> out;
+        out.reserve(v.size());
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            if (v[i].is_null()) {
+                out.push_back(kNaN);
+            } else if (v[i].is_number()) {
+                out.push_back(v[i].get<double>());
+            } else {
+                throw CliError(data_error, fmt::format("{}: {}/{}", source_, pointer, i),
+                               "expected a number or null");
+            }
+        }
+        return out;
+    }
+
+private:
+    const json& j_;
+    std::string source_;
+};
+
+struct RunView {
+    std::string legend;
+    std::string color, dash;
+    std::string prefix;  // "/runs/k"
+    std::vector<double> f_hz;
+};
+
+std::vector<RunView> run_views(const Reader& rd, const json& results) {
+    const json& runs = rd.at("/runs");
+    if (!runs.is_array()) throw CliError(data_error, "/runs", "expected an array");
+    const std::string speed_unit = rd.text("/units/speed", "");
+    std::vector<RunView> views;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        RunView v;
+        v.prefix = fmt::format("/runs/{}", k);
+        const double speed = rd.number(v.prefix + "/speed");
+        const json& run = runs[k];
+        const bool unstable =
+            run.contains("stable") && run["stable"].is_boolean() && !run["stable"].get<bool>();
+        v.legend = fmt::format("V = {:g} {}{}", speed, speed_unit, unstable ? " (unstable)" : "");
+        v.color = kPalette[k % std::size(kPalette)];
+        v.dash = unstable ? std::string("6,3")
+                          : std::string(kDashes[(k / std::size(kPalette)) % std::size(kDashes)]);
+        v.f_hz = rd.numbers(v.prefix + "/frequencies_hz");
+        views.push_back(std::move(v));
+    }
+    (void)results;
+    return views;
+}
+
+}  // namespace
+
+std::vector<OutputFile> render_plots(const json& results, const std::string& source) {
+    const Reader rd(results, source);
+    const auto views = run_views(rd, results);
+    const std::string label = rd.text("/label", "");
+    const std::string subtitle =
+        fmt::format("{}{}formulation {}, {} units", label, label.empty() ? "" : "  |  ",
+                    rd.text("/formulation", "?"), rd.text("/unit_system", "?"));
+    std::vector<OutputFile> files;
+
+    const char* const psd_quantities[] = {"front_truck_lateral",  "front_truck_warp",
+                                          "car_body_lateral",     "car_body_roll",
+                                          "axle_1_lateral_force", "axle_3_lateral_force"};
+    for (const char* input : {"alignment", "crosslevel"}) {
+        const std::string input_text =
+            std::string(input) == "alignment" ? "alignment input" : "crosslevel input";
+        for (const char* q : psd_quantities) {
+            Panel p;
+            p.title = fmt::format("{} PSD, {}", quantity_title(q), input_text);
+            p.x_label = "Frequency [Hz]";
+            p.y_label = fmt::format(
+                "PSD [{}]", pretty_unit(rd.text(fmt::format("/units/{}/psd/{}", input, q), "?")));
+            for (const auto& v : views) {
+                p.series.push_back({v.legend, v.f_hz,
+                                    rd.numbers(fmt::format("{}/{}/psd/{}", v.prefix, input, q)),
+                                    v.color, v.dash});
+            }
+            files.push_back({fmt::format("psd_{}_{}.svg", input, q), render_single(p, subtitle)});
+        }
+
+        // Transfer magnitudes: the 9 DOFs, then the forces and centerplate quantities.
+        auto transfer_panels = [&](int first, int last) {
+            std::vector<Panel> panels;
+            const auto& names = quantity_names();
+            for (int qi = first; qi < last; ++qi) {
+                const std::string q(names[qi]);
+                Panel p;
+                p.title = quantity_title(q);
+                p.x_label = "Frequency [Hz]";
+                p.y_label = fmt::format(
+                    "|H| [{}]",
+                    pretty_unit(
+                        rd.text(fmt::format("/units/{}/transfer/{}/magnitude", input, q), "?")));
+                for (const auto& v : views) {
+                    p.series.push_back(
+                        {v.legend, v.f_hz,
+                         rd.numbers(fmt::format("{}/{}/transfer/{}/magnitude", v.prefix, input, q)),
+                         v.color, v.dash});
+                }
+                panels.push_back(std::move(p));
+            }
+            return panels;
+        };
+        files.push_back(
+            {fmt::format("transfer_{}.svg", input),
+             render_grid(fmt::format("Transfer function magnitudes of the 9 DOFs, {}", input_text),
+                         subtitle, transfer_panels(0, kDofs), 3)});
+        files.push_back(
+            {fmt::format("transfer_{}_forces.svg", input),
+             render_grid(fmt::format("Transfer function magnitudes of the forces, {}", input_text),
+                         subtitle, transfer_panels(kDofs, kQuantities), 3)});
+    }
+    return files;
+}
+
+}  // namespace detail
+}  // namespace fr9dof::cli

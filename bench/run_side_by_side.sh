@@ -1,0 +1,122 @@
+#!/usr/bin/env bash
+# Runs the C++ benchmarks and the NumPy reference (bench/numpy_reference.py) on the same
+# computation, one after the other on this machine, and prints points/s per core, the
+# C++/NumPy ratio and the 2-thread speedup of the 1,000 x 1,000 sweep.
+#
+#   bench/run_side_by_side.sh [BUILD_DIR] [--quick]
+#
+# BUILD_DIR (default build-perf) is configured as a Release build if it does not exist.
+# --quick skips the 1,000 speeds x 1,000 frequencies sweep (about a minute on 2 cores).
+# Needs Debian's python3-numpy, run with /usr/bin/python3. Run on an idle machine: the
+# script prints the load average before and after, so that a loaded run can be spotted.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+build=build-perf
+quick=0
+for arg in "$@"; do
+    case "$arg" in
+        --quick) quick=1 ;;
+        -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+        *) build="$arg" ;;
+    esac
+done
+python=/usr/bin/python3
+"$python" -c 'import numpy' 2>/dev/null || { echo "run_side_by_side: $python has no numpy (apt-get install python3-numpy)" >&2; exit 69; }
+
+if [ ! -f "$build/CMakeCache.txt" ]; then
+    cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release
+fi
+cmake --build "$build" -j 2 --target bench_frequency_point bench_sample_run bench_sweep bench_kernel \
+    example_dump_model >/dev/null
+
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores, $(grep -m1 'cpu MHz' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //') MHz"
+echo "build:   $build ($(grep -m1 CMAKE_BUILD_TYPE: "$build/CMakeCache.txt" | cut -d= -f2), FR9DOF_NATIVE=$(grep -m1 FR9DOF_NATIVE: "$build/CMakeCache.txt" | cut -d= -f2))"
+echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
+
+# The same model on both sides: the sample car at 12.192 m/s on 1,000 frequencies.
+"$build/example_dump_model" --speeds 12.192 --grid log:1000 >"$tmp/model.json"
+# NumPy twice: as installed, and with glibc malloc told to keep freed memory (its temporary
+# arrays of ~1 MB are otherwise mmap'ed and page-faulted anew on every call, which costs a
+# lot in this VM). The faster of the two is the reference, so the ratio is conservative.
+"$python" bench/numpy_reference.py "$tmp/model.json" --json --repeat 5 --min-time 1 >"$tmp/numpy_default.json"
+MALLOC_MMAP_THRESHOLD_=268435456 MALLOC_TRIM_THRESHOLD_=1073741824 \
+    "$python" bench/numpy_reference.py "$tmp/model.json" --json --repeat 5 --min-time 1 >"$tmp/numpy_tuned.json"
+
+"$build/bench/bench_sample_run" --benchmark_filter='BM_sample_run|BM_analyse_speed_no_stability' \
+    --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+    --benchmark_format=json >"$tmp/run.json" 2>/dev/null
+"$build/bench/bench_frequency_point" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+    --benchmark_format=json >"$tmp/point.json" 2>/dev/null
+"$build/bench/bench_kernel" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+    --benchmark_format=json >"$tmp/kernel.json" 2>/dev/null
+if [ "$quick" = 0 ]; then
+    "$build/bench/bench_sweep" --benchmark_format=json >"$tmp/sweep.json" 2>/dev/null
+fi
+echo "load after:  $(cut -d' ' -f1-3 /proc/loadavg)"
+
+"$python" - "$tmp" "$quick" <<'EOF'
+import json, os, statistics, sys
+tmp, quick = sys.argv[1], sys.argv[2] == "1"
+
+def medians(path):
+    out = {}
+    for b in json.load(open(path))["benchmarks"]:
+        if b.get("run_type") == "aggregate" and b.get("aggregate_name") == "median":
+            out[b["run_name"]] = b
+    return out
+
+numpy_default = json.load(open(os.path.join(tmp, "numpy_default.json")))
+numpy_tuned = json.load(open(os.path.join(tmp, "numpy_tuned.json")))
+numpy = max(numpy_default, numpy_tuned, key=lambda r: r["points_per_s"])
+run = medians(os.path.join(tmp, "run.json"))
+point = medians(os.path.join(tmp, "point.json"))
+kernel = medians(os.path.join(tmp, "kernel.json"))
+np_rate = numpy["points_per_s"]
+
+def row(name, rate, extra=""):
+    print(f"  {name:<44} {rate:>12,.0f} points/s/core  {1e6 / rate:7.2f} us/point  "
+          f"{rate / np_rate:6.1f}x numpy{extra}")
+
+print()
+print(f"NumPy {numpy['numpy_version']} reference (CPU time, 1 thread): "
+      f"{numpy_default['points_per_s']:,.0f} points/s as installed, "
+      f"{numpy_tuned['points_per_s']:,.0f} with malloc tuned; reference {np_rate:,.0f} "
+      f"({numpy['us_per_point']:.2f} us/point; its RMS agree with fr9dof to "
+      f"{numpy['max_rel_rms_error_vs_fr9dof']:.1e})")
+print("C++ (median of 5 repetitions, CPU time):")
+a = run["BM_analyse_speed_no_stability/1000"]
+row("analyse_speed, 1000 freqs (= NumPy's work)", a["points_per_s"])
+s = run["BM_sample_run"]
+row(f"sample run, {int(s['points'])} freqs, stability on", s["points_per_s"],
+    f"  ({s['real_time']:.0f} {s['time_unit']} per run)")
+for name in ("BM_frequency_point", "BM_transfer_solve", "BM_solve_kernel", "BM_lu_only"):
+    b = point[name]
+    row(name, b["points_per_s"], f"  {b['flop_per_s'] / 1e9:5.2f} GFLOP/s = "
+        f"{100 * b['frac_peak_avx512']:.1f} % AVX-512 peak, {100 * b['frac_peak_sse2']:.1f} % SSE2 peak")
+for name in ("BM_kernel_eigen_rcond", "BM_kernel_split", "BM_kernel_split_rcond",
+             "BM_kernel_batched2_nopivot", "BM_kernel_batched8_nopivot"):
+    b = kernel[name]
+    row(name, b["points_per_s"], f"  {b['flop_per_s'] / 1e9:5.2f} GFLOP/s = "
+        f"{100 * b['frac_peak_avx512']:.1f} % AVX-512 peak, {100 * b['frac_peak_sse2']:.1f} % SSE2 peak")
+
+if not quick:
+    runs = {}
+    for b in json.load(open(os.path.join(tmp, "sweep.json")))["benchmarks"]:
+        if b.get("run_type") == "iteration":
+            runs.setdefault(int(b["threads"]), []).append(b)
+    print("Sweep 1000 speeds x 1000 frequencies (run_sweep, stability on; median of 3, wall time):")
+    med = {}
+    for t, bs in sorted(runs.items()):
+        secs = statistics.median(b["real_time"] for b in bs)
+        rate = statistics.median(b["points_per_s_per_core"] for b in bs)
+        cpu_rate = statistics.median(b["points_per_cpu_s"] for b in bs)
+        med[t] = secs
+        print(f"  {t} thread(s): {secs:6.2f} s wall, {rate:>10,.0f} points/s/core (wall), "
+              f"{cpu_rate:>10,.0f} points per CPU-second = {cpu_rate / np_rate:4.1f}x numpy")
+    if 1 in med and 2 in med:
+        print(f"  2-thread speedup: {med[1] / med[2]:.2f}x")
+EOF

@@ -1,0 +1,78 @@
+// The manual's sample run: the open hopper car at 40 ft/s (12.192 m/s) on FR9DOF's grid
+// fr9dof_grid(0.1, 40, 20), both inputs, all PSDs and RMS values, stability check on.
+// Also the same analysis on 1,000 frequencies without the stability check (the work the
+// NumPy reference does, bench/numpy_reference.py), and the pieces of a speed's fixed cost.
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "bench_common.hpp"
+#include "fr9dof/fr9dof.hpp"
+#include "fr9dof/stability.hpp"
+
+namespace {
+
+using namespace fr9dof;
+
+constexpr double kSampleSpeed = 12.192;  // [m/s]
+
+void points_counter(benchmark::State& state, std::size_t points_per_iteration) {
+    const double n = double(state.iterations()) * double(points_per_iteration);
+    state.counters["points_per_s"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
+    state.counters["points"] = double(points_per_iteration);
+    state.counters["frac_peak_avx512"] = benchmark::Counter(
+        n * bench::kFlopsPoint / bench::kPeakAvx512, benchmark::Counter::kIsRate);
+}
+
+/// analyse_speed at 12.192 m/s on FR9DOF's grid, stability on (the CLI's `run` of the sample).
+void BM_sample_run(benchmark::State& state) {
+    const VehicleParams car = sample_hopper_car();
+    const TrackPsdParams track = sample_track();
+    const std::vector<double> f = fr9dof_grid(0.1, 40, 20);
+    AnalysisOptions options;
+    options.check_stability = true;
+    for (auto _ : state) {
+        SpeedResult r = analyse_speed(car, track, kSampleSpeed, f, options);
+        benchmark::DoNotOptimize(r.alignment.rms);
+    }
+    points_counter(state, f.size());
+}
+BENCHMARK(BM_sample_run)->Unit(benchmark::kMicrosecond);
+
+/// analyse_speed on log_grid(0.1, 20, N), no stability check: the NumPy reference's work.
+void BM_analyse_speed_no_stability(benchmark::State& state) {
+    const VehicleParams car = sample_hopper_car();
+    const TrackPsdParams track = sample_track();
+    const std::vector<double> f = log_grid(0.1, 20, std::size_t(state.range(0)));
+    AnalysisOptions options;
+    options.check_stability = false;
+    for (auto _ : state) {
+        SpeedResult r = analyse_speed(car, track, kSampleSpeed, f, options);
+        benchmark::DoNotOptimize(r.alignment.rms);
+    }
+    points_counter(state, f.size());
+}
+BENCHMARK(BM_analyse_speed_no_stability)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+/// Fixed cost of a speed: building the model.
+void BM_build_model(benchmark::State& state) {
+    const VehicleParams car = sample_hopper_car();
+    const ModelOptions options;
+    for (auto _ : state) {
+        VehicleModel m = build_model(car, kSampleSpeed, options);
+        benchmark::DoNotOptimize(m.stiffness.data());
+    }
+}
+BENCHMARK(BM_build_model);
+
+/// Fixed cost of a speed: the stability guard (18x18 real eigenvalues).
+void BM_stability_flag(benchmark::State& state) {
+    const VehicleModel m = build_model(sample_hopper_car(), kSampleSpeed, ModelOptions{});
+    for (auto _ : state) {
+        StabilityFlag s = stability_flag(m);
+        benchmark::DoNotOptimize(s.max_real_part);
+    }
+}
+BENCHMARK(BM_stability_flag)->Unit(benchmark::kMicrosecond);
+
+}  // namespace

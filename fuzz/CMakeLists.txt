@@ -1,0 +1,44 @@
+# Fuzz targets of the CLI's input parsers (docs/reliability.md):
+#   fr9dof_fuzz_deck, fr9dof_fuzz_config  libFuzzer + ASan + UBSan, clang only (FR9DOF_FUZZ=ON)
+#   fr9dof_fuzz_{deck,config}_replay      the same targets replaying fuzz/corpus/* under any
+#                                         compiler, registered as ctests
+# The targets compile the CLI's config.cpp and deck.cpp themselves (they are not a library).
+option(FR9DOF_FUZZ "Build the libFuzzer targets of the deck and config parsers (clang only)" OFF)
+
+set(FR9DOF_INPUT_DIR "${PROJECT_SOURCE_DIR}/apps/fr9dof")
+set(FR9DOF_INPUT_SOURCES "${FR9DOF_INPUT_DIR}/config.cpp" "${FR9DOF_INPUT_DIR}/deck.cpp")
+foreach(source IN LISTS FR9DOF_INPUT_SOURCES)
+    if(NOT EXISTS "${source}")
+        message(STATUS "fr9dof: ${source} missing, fuzz targets not built")
+        return()
+    endif()
+endforeach()
+
+function(fr9dof_add_input_target name)
+    add_executable(${name} ${ARGN} ${FR9DOF_INPUT_SOURCES})
+    target_include_directories(${name} PRIVATE "${FR9DOF_INPUT_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}")
+    target_link_libraries(${name} PRIVATE fr9dof::fr9dof fmt::fmt nlohmann_json::nlohmann_json)
+    fr9dof_set_warnings(${name})
+endfunction()
+
+if(BUILD_TESTING)
+    foreach(kind deck config)
+        fr9dof_add_input_target(fr9dof_fuzz_${kind}_replay replay_main.cpp fuzz_${kind}.cpp)
+        add_test(NAME fuzz_${kind}_corpus_replay
+            COMMAND fr9dof_fuzz_${kind}_replay "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${kind}")
+        set_tests_properties(fuzz_${kind}_corpus_replay PROPERTIES LABELS "fuzz" TIMEOUT 300)
+    endforeach()
+endif()
+
+if(FR9DOF_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+        message(FATAL_ERROR "FR9DOF_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+    endif()
+    foreach(kind deck config)
+        fr9dof_add_input_target(fr9dof_fuzz_${kind} fuzz_${kind}.cpp)
+        target_compile_options(fr9dof_fuzz_${kind} PRIVATE
+            -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+            -fno-omit-frame-pointer -g)
+        target_link_options(fr9dof_fuzz_${kind} PRIVATE -fsanitize=fuzzer,address,undefined)
+    endforeach()
+endif()

@@ -1,0 +1,161 @@
+/// @file sweep.hpp
+/// @brief Parameter studies: speeds x parameter variants on all cores, streamed in case order.
+///
+/// A sweep is the Cartesian product of a list of speeds and of zero or more parameter
+/// axes. An axis changes one or several scalar fields of VehicleParams (any path of
+/// parameter_fields()) or TrackPsdParams (any path of track_fields()), either by scale
+/// factors or by a list of values. The axis creep_scale_axis() scales Kalker's four
+/// creep coefficients F11, F12, F22 and F33 together, the sensitivity check the manual
+/// recommends for every configuration (30 % to 100 % of Kalker's values).
+///
+/// Case numbering (row major, the first axis slowest, the speed fastest):
+///   index = ((i_0 n_1 + i_1) n_2 + ... + i_{m-1}) n_speeds + i_speed,
+/// i_k the value index on axis k (n_k values), i_speed the index in `speeds`.
+///
+/// Each case is computed independently by analyse_speed() (analysis.hpp) on the case's
+/// parameters, with the same code and the same operation order whatever the thread that
+/// runs it: results are bit-identical for any thread count and any sharding, and a case's
+/// RMS values, cutoff shares, stability flag and warnings are exactly analyse_speed()'s at
+/// that speed with those parameters (its per-frequency tables are not kept).
+///
+/// Memory: results are delivered one by one, in increasing case index, to a callback on
+/// the calling thread; at most SweepOptions::max_pending results wait for delivery, so a
+/// sweep's memory does not grow with its number of cases (only with the grid size and
+/// the thread count).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fr9dof/analysis.hpp"
+#include "fr9dof/track_psd.hpp"
+#include "fr9dof/vehicle.hpp"
+
+namespace fr9dof {
+
+/// @brief How an axis changes its fields.
+enum class AxisKind {
+    scale,  ///< field = base value * factor  (factors dimensionless)
+    value   ///< field = value                (values in SI, the field's unit)
+};
+
+/// @brief One parameter axis of a sweep.
+struct SweepAxis {
+    /// Name used in outputs, e.g. "creep_scale" or "front_suspension/lateral_stiffness".
+    std::string name;
+    /// The fields it changes, all by the same factor or set to the same value: paths of
+    /// parameter_fields() (vehicle) or track_fields() (e.g. "track/alignment_constant").
+    std::vector<std::string> paths;
+    AxisKind kind = AxisKind::scale;
+    /// Scale factors [-] or values [SI unit of the fields]; at least one.
+    std::vector<double> values;
+};
+
+/// @brief An axis that scales one field. @param[in] path a parameter_fields() or track_fields()
+/// path
+SweepAxis scale_axis(const std::string& path, std::vector<double> factors);
+/// @brief An axis that sets one field to each value [SI] in turn.
+SweepAxis value_axis(const std::string& path, std::vector<double> values_si);
+/// @brief The axis "creep_scale": F11, F12, F22 and F33 scaled together by each factor [-]
+/// (the manual recommends 0.3 to 1.0, i.e. 30 % to 100 % of Kalker's coefficients).
+SweepAxis creep_scale_axis(std::vector<double> factors);
+
+/// @brief What to sweep: speeds x the product of the axes.
+struct SweepDefinition {
+    std::vector<double> speeds;   ///< [m/s], each > 0; at least one
+    std::vector<SweepAxis> axes;  ///< may be empty (a plain speed sweep)
+};
+
+/// @brief Number of cases: speeds.size() times the product of the axes' sizes.
+/// @throws InvalidParameter when the product overflows std::size_t
+std::size_t case_count(const SweepDefinition& sweep);
+
+/// @brief The inputs of one case.
+struct SweepCase {
+    std::size_t index = 0;                 ///< case index (see the file comment)
+    double speed = 0;                      ///< [m/s]
+    std::vector<std::size_t> value_index;  ///< per axis: the index into axis.values
+    std::vector<double> axis_values;       ///< per axis: the factor [-] or value [SI] applied
+    VehicleParams vehicle{};               ///< base vehicle with the case's changes [SI]
+    TrackPsdParams track{};                ///< base track with the case's changes [SI]
+};
+
+/// @brief Builds case `index` from the base parameters. Does not validate the result.
+/// @throws InvalidParameter when index >= case_count(sweep) or an axis path is unknown
+SweepCase sweep_case(const VehicleParams& base_vehicle, const TrackPsdParams& base_track,
+                     const SweepDefinition& sweep, std::size_t index);
+
+/// @brief Every problem of a sweep: no speeds, a speed <= 0 or not finite, an empty axis,
+/// an unknown path, a non-finite factor or value, and every rule that a parameter variant
+/// breaks (VehicleParams::problems(), TrackPsdParams::problems()), the field named
+/// "<axis name>=<value>: <field>" so that the variant can be found. Each distinct variant
+/// is checked once (speeds do not change parameters).
+std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
+                                             const TrackPsdParams& base_track,
+                                             const SweepDefinition& sweep);
+
+/// @brief Which cases to run and how.
+struct SweepOptions {
+    /// Worker threads; 0 = std::thread::hardware_concurrency() (at least 1). With 1, the
+    /// cases run on the calling thread. The thread count never changes the results.
+    unsigned threads = 0;
+    /// Shard: run only the cases with index % shard_count == shard_index (0-based; the
+    /// CLI's --shard K/N is shard_index = K-1, shard_count = N). The union of the N
+    /// shards is the whole sweep, each case in exactly one shard.
+    std::size_t shard_index = 0;
+    std::size_t shard_count = 1;
+    /// Results held at most while waiting for their turn to be delivered (bounds memory);
+    /// 0 = 4 * threads.
+    std::size_t max_pending = 0;
+};
+
+/// @brief The result of one case: RMS values and the stability flag.
+struct SweepCaseResult {
+    std::size_t index = 0;                 ///< case index
+    double speed = 0;                      ///< [m/s]
+    std::vector<std::size_t> value_index;  ///< per axis, as SweepCase
+    std::vector<double> axis_values;       ///< per axis: factor [-] or value [SI]
+    /// RMS over the band [SI unit of each quantity], columns as InputResponse::rms:
+    /// the 15 quantities of response.hpp, then the track input (kTrackInputColumn).
+    std::array<double, kSpectra> alignment_rms{};
+    std::array<double, kSpectra> crosslevel_rms{};
+    /// Share of each column's variance outside the band (integrator.hpp).
+    std::array<double, kSpectra> alignment_cutoff_share{};
+    std::array<double, kSpectra> crosslevel_cutoff_share{};
+    StabilityFlag stability;        ///< eigenvalue check (checked = false if not run)
+    std::vector<Warning> warnings;  ///< as SpeedResult::warnings
+    /// Empty when computed; otherwise why the case failed (fr9dof::Error's message), and
+    /// the RMS values are NaN. A failed case does not stop the sweep.
+    std::string error;
+};
+
+/// @brief Called once per case of the shard, in increasing case index, on the calling thread.
+using SweepCallback = std::function<void(const SweepCaseResult&)>;
+
+/// @brief Counts of a finished sweep.
+struct SweepSummary {
+    std::size_t cases_total = 0;  ///< case_count() of the whole sweep
+    std::size_t cases_run = 0;    ///< cases of this shard (delivered to the callback)
+    std::size_t unstable = 0;     ///< cases whose stability check found Re(s) >= 0
+    std::size_t failed = 0;       ///< cases with a non-empty error
+    unsigned threads = 1;         ///< worker threads used
+};
+
+/// @brief Runs the cases of the shard on `options.threads` threads and hands each result
+/// to `on_result` in increasing case index.
+/// @param[in] base_vehicle vehicle [SI] the axes change @param[in] base_track track [SI]
+/// @param[in] f_hz grid [Hz] (validate_grid) @param[in] analysis as for analyse_speed
+/// @param[in] sweep speeds and axes @param[in] options threads, shard, memory bound
+/// @param[in] on_result receives every result; an exception it throws stops the sweep
+///            (the workers are joined) and is rethrown
+/// @throws InvalidParameter listing all of sweep_problems() before any case runs, or on a
+///         bad grid or shard; rethrows a worker's non-fr9dof exception (e.g. bad_alloc)
+SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackPsdParams& base_track,
+                       const std::vector<double>& f_hz, const AnalysisOptions& analysis,
+                       const SweepDefinition& sweep, const SweepOptions& options,
+                       const SweepCallback& on_result);
+
+}  // namespace fr9dof

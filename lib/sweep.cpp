@@ -1,0 +1,417 @@
+// Parameter sweeps (include/fr9dof/sweep.hpp): case enumeration, validation of every
+// variant, and the parallel runner that delivers results in case order.
+//
+// Determinism: a case is a pure function of (base parameters, sweep, index, grid,
+// options); it is computed by analyse_speed() alone, on whichever thread takes it, and
+// nothing is accumulated across cases. So the bits of a result do not depend on the
+// thread count, the scheduling or the shard, and they are analyse_speed()'s own.
+#include "fr9dof/sweep.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <utility>
+
+#include "fr9dof/error.hpp"
+#include "fr9dof/frequency_grid.hpp"
+
+namespace fr9dof {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+/// Cap on the problems sweep_problems() lists (a bad axis over a big sweep repeats itself).
+constexpr std::size_t kMaxProblems = 200;
+
+/// Where an axis path points: a vehicle field or a track field.
+struct FieldAccess {
+    double& (*vehicle)(VehicleParams&) = nullptr;
+    double& (*track)(TrackPsdParams&) = nullptr;
+};
+
+std::optional<FieldAccess> find_field(const std::string& path) {
+    for (const auto& f : parameter_fields())
+        if (f.path == path) return FieldAccess{f.ref, nullptr};
+    for (const auto& f : track_fields())
+        if (f.path == path) return FieldAccess{nullptr, f.ref};
+    return std::nullopt;
+}
+
+/// The axes with their paths resolved; unknown paths stay unresolved (nullopt).
+struct ResolvedAxis {
+    const SweepAxis* axis = nullptr;
+    std::vector<std::optional<FieldAccess>> fields;
+};
+
+std::vector<ResolvedAxis> resolve(const SweepDefinition& sweep) {
+    std::vector<ResolvedAxis> out;
+    out.reserve(sweep.axes.size());
+    for (const auto& axis : sweep.axes) {
+        ResolvedAxis r;
+        r.axis = &axis;
+        for (const auto& path : axis.paths) r.fields.push_back(find_field(path));
+        out.push_back(std::move(r));
+    }
+    return out;
+}
+
+void apply(const ResolvedAxis& r, double v, VehicleParams& car, TrackPsdParams& track) {
+    for (const auto& field : r.fields) {
+        FR9DOF_CHECK(field.has_value(), "sweep axis '" + r.axis->name + "': unknown path");
+        double& target = field->vehicle ? field->vehicle(car) : field->track(track);
+        if (r.axis->kind == AxisKind::scale)
+            target *= v;
+        else
+            target = v;
+    }
+}
+
+/// Number of variants (product of the axes' sizes), or nullopt on overflow.
+std::optional<std::size_t> variant_count(const SweepDefinition& sweep) {
+    std::size_t n = 1;
+    for (const auto& axis : sweep.axes) {
+        const std::size_t k = axis.values.size();
+        if (k != 0 && n > std::numeric_limits<std::size_t>::max() / k) return std::nullopt;
+        n *= k;
+    }
+    return n;
+}
+
+/// Value indices of variant v (row major, first axis slowest).
+std::vector<std::size_t> variant_indices(const SweepDefinition& sweep, std::size_t v) {
+    std::vector<std::size_t> idx(sweep.axes.size(), 0);
+    for (std::size_t k = sweep.axes.size(); k-- > 0;) {
+        const std::size_t n = sweep.axes[k].values.size();
+        idx[k] = v % n;
+        v /= n;
+    }
+    return idx;
+}
+
+std::string problems_text(const InvalidParameter& e) {
+    std::string text;
+    for (const auto& p : e.problems()) {
+        if (!text.empty()) text += "; ";
+        text += fmt::format("{}: value {} {}", p.field, p.value, p.rule);
+    }
+    return text.empty() ? std::string(e.what()) : text;
+}
+
+SweepCaseResult failed_result(SweepCaseResult r, std::string message) {
+    r.alignment_rms.fill(kNaN);
+    r.crosslevel_rms.fill(kNaN);
+    r.alignment_cutoff_share.fill(kNaN);
+    r.crosslevel_cutoff_share.fill(kNaN);
+    r.error = std::move(message);
+    return r;
+}
+
+/// One case, start to end: analyse_speed() on the case's parameters, of which the RMS
+/// values, cutoff shares, stability flag and warnings are kept (the per-frequency tables
+/// are dropped with the SpeedResult). fr9dof errors become the result's error; other
+/// exceptions propagate.
+SweepCaseResult compute_case(const VehicleParams& base_vehicle, const TrackPsdParams& base_track,
+                             const std::vector<ResolvedAxis>& axes, const SweepDefinition& sweep,
+                             const std::vector<double>& f_hz, const AnalysisOptions& analysis,
+                             std::size_t index) {
+    SweepCaseResult r;
+    r.index = index;
+    const std::size_t n_speeds = sweep.speeds.size();
+    r.speed = sweep.speeds[index % n_speeds];
+    r.value_index = variant_indices(sweep, index / n_speeds);
+    VehicleParams car = base_vehicle;
+    TrackPsdParams track = base_track;
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+        const double v = sweep.axes[k].values[r.value_index[k]];
+        r.axis_values.push_back(v);
+        apply(axes[k], v, car, track);
+    }
+    try {
+        SpeedResult s = analyse_speed(car, track, r.speed, f_hz, analysis);
+        r.alignment_rms = s.alignment.rms;
+        r.crosslevel_rms = s.crosslevel.rms;
+        r.alignment_cutoff_share = s.alignment.cutoff_share;
+        r.crosslevel_cutoff_share = s.crosslevel.cutoff_share;
+        r.stability = std::move(s.stability);
+        r.warnings = std::move(s.warnings);
+    } catch (const InvalidParameter& e) {
+        return failed_result(std::move(r), problems_text(e));
+    } catch (const Error& e) {
+        return failed_result(std::move(r), e.what());
+    }
+    return r;
+}
+
+void count(SweepSummary& summary, const SweepCaseResult& r) {
+    ++summary.cases_run;
+    if (!r.error.empty()) ++summary.failed;
+    if (r.stability.checked && !r.stability.stable) ++summary.unstable;
+}
+
+/// Joins every thread of the vector when it goes out of scope.
+struct JoinAll {
+    std::vector<std::thread>& threads;
+    ~JoinAll() {
+        for (auto& t : threads)
+            if (t.joinable()) t.join();
+    }
+};
+
+}  // namespace
+
+SweepAxis scale_axis(const std::string& path, std::vector<double> factors) {
+    return SweepAxis{path, {path}, AxisKind::scale, std::move(factors)};
+}
+
+SweepAxis value_axis(const std::string& path, std::vector<double> values_si) {
+    return SweepAxis{path, {path}, AxisKind::value, std::move(values_si)};
+}
+
+SweepAxis creep_scale_axis(std::vector<double> factors) {
+    // Find the four creep coefficients in parameter_fields() by the address they refer to,
+    // so that this does not depend on how their paths are spelled.
+    VehicleParams probe{};
+    const std::array<const double*, 4> creep = {&probe.creep.lateral, &probe.creep.lateral_spin,
+                                                &probe.creep.spin, &probe.creep.longitudinal};
+    std::vector<std::string> paths(creep.size());
+    for (const auto& f : parameter_fields()) {
+        const double* address = &f.ref(probe);
+        for (std::size_t i = 0; i < creep.size(); ++i)
+            if (address == creep[i]) paths[i] = std::string(f.path);
+    }
+    for (const auto& p : paths)
+        FR9DOF_CHECK(!p.empty(),
+                     "internal: a creep coefficient is missing from parameter_fields()");
+    return SweepAxis{"creep_scale", std::move(paths), AxisKind::scale, std::move(factors)};
+}
+
+std::size_t case_count(const SweepDefinition& sweep) {
+    const auto variants = variant_count(sweep);
+    const std::size_t n = sweep.speeds.size();
+    if (!variants || (n != 0 && *variants > std::numeric_limits<std::size_t>::max() / n))
+        throw InvalidParameter({{"sweep", kNaN, "has more cases than a size_t can count"}});
+    return *variants * n;
+}
+
+SweepCase sweep_case(const VehicleParams& base_vehicle, const TrackPsdParams& base_track,
+                     const SweepDefinition& sweep, std::size_t index) {
+    const std::size_t total = case_count(sweep);
+    if (index >= total)
+        throw InvalidParameter(
+            {{"case index", double(index), fmt::format("must be < the case count {}", total)}});
+    const auto axes = resolve(sweep);
+    for (const auto& r : axes)
+        for (std::size_t i = 0; i < r.fields.size(); ++i)
+            if (!r.fields[i])
+                throw InvalidParameter({{fmt::format("axis {}: {}", r.axis->name, r.axis->paths[i]),
+                                         kNaN, "is not a parameter path"}});
+    SweepCase c;
+    c.index = index;
+    c.speed = sweep.speeds[index % sweep.speeds.size()];
+    c.value_index = variant_indices(sweep, index / sweep.speeds.size());
+    c.vehicle = base_vehicle;
+    c.track = base_track;
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+        const double v = sweep.axes[k].values[c.value_index[k]];
+        c.axis_values.push_back(v);
+        apply(axes[k], v, c.vehicle, c.track);
+    }
+    return c;
+}
+
+std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
+                                             const TrackPsdParams& base_track,
+                                             const SweepDefinition& sweep) {
+    std::vector<ParameterProblem> problems;
+    if (sweep.speeds.empty()) problems.push_back({"speeds", kNaN, "must list at least one speed"});
+    for (std::size_t i = 0; i < sweep.speeds.size(); ++i) {
+        const double v = sweep.speeds[i];
+        if (!(std::isfinite(v) && v > 0))
+            problems.push_back({fmt::format("speeds[{}]", i), v, "must be finite and > 0 [m/s]"});
+    }
+    const auto axes = resolve(sweep);
+    bool axes_ok = true;
+    for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
+        const SweepAxis& axis = sweep.axes[k];
+        const std::string name = axis.name.empty() ? fmt::format("axes[{}]", k) : axis.name;
+        if (axis.paths.empty()) {
+            problems.push_back({name, kNaN, "must change at least one parameter"});
+            axes_ok = false;
+        }
+        for (std::size_t i = 0; i < axis.paths.size(); ++i) {
+            if (!axes[k].fields[i]) {
+                problems.push_back(
+                    {fmt::format("{}: {}", name, axis.paths[i]), kNaN,
+                     "is not a parameter path (parameter_fields(), track_fields())"});
+                axes_ok = false;
+            }
+        }
+        if (axis.values.empty()) {
+            problems.push_back({name, kNaN, "must list at least one value"});
+            axes_ok = false;
+        }
+        for (std::size_t i = 0; i < axis.values.size(); ++i) {
+            if (!std::isfinite(axis.values[i])) {
+                problems.push_back(
+                    {fmt::format("{}[{}]", name, i), axis.values[i], "must be finite"});
+                axes_ok = false;
+            }
+        }
+    }
+    const auto variants = variant_count(sweep);
+    if (!variants) {
+        problems.push_back({"sweep", kNaN, "has more cases than a size_t can count"});
+        return problems;
+    }
+    if (!axes_ok) return problems;  // variants cannot be built
+
+    for (std::size_t v = 0; v < *variants && problems.size() < kMaxProblems; ++v) {
+        const auto idx = variant_indices(sweep, v);
+        VehicleParams car = base_vehicle;
+        TrackPsdParams track = base_track;
+        std::string label;
+        for (std::size_t k = 0; k < axes.size(); ++k) {
+            const double value = sweep.axes[k].values[idx[k]];
+            apply(axes[k], value, car, track);
+            label += fmt::format("{}{}={}", label.empty() ? "" : ", ", sweep.axes[k].name, value);
+        }
+        auto found = car.problems();
+        const auto track_found = track.problems();
+        found.insert(found.end(), track_found.begin(), track_found.end());
+        for (auto& p : found) {
+            if (!label.empty()) p.field = label + ": " + p.field;
+            problems.push_back(std::move(p));
+            if (problems.size() >= kMaxProblems) break;
+        }
+    }
+    if (problems.size() >= kMaxProblems)
+        problems.push_back(
+            {"sweep", kNaN,
+             fmt::format("more problems not listed (first {} shown)", kMaxProblems)});
+    return problems;
+}
+
+SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackPsdParams& base_track,
+                       const std::vector<double>& f_hz, const AnalysisOptions& analysis,
+                       const SweepDefinition& sweep, const SweepOptions& options,
+                       const SweepCallback& on_result) {
+    {
+        auto problems = sweep_problems(base_vehicle, base_track, sweep);
+        if (options.shard_count == 0)
+            problems.push_back({"shard_count", 0.0, "must be >= 1"});
+        else if (options.shard_index >= options.shard_count)
+            problems.push_back({"shard_index", double(options.shard_index),
+                                fmt::format("must be < shard_count {}", options.shard_count)});
+        if (!problems.empty()) throw InvalidParameter(std::move(problems));
+    }
+    validate_grid(f_hz);
+
+    SweepSummary summary;
+    summary.cases_total = case_count(sweep);
+    const std::size_t stride = options.shard_count;
+    const std::size_t first = options.shard_index;
+    // Cases of the shard: first, first + stride, ... ; m of them.
+    const std::size_t m =
+        summary.cases_total > first ? (summary.cases_total - first - 1) / stride + 1 : 0;
+    const auto axes = resolve(sweep);
+    auto run_one = [&](std::size_t j) {
+        return compute_case(base_vehicle, base_track, axes, sweep, f_hz, analysis,
+                            first + j * stride);
+    };
+
+    unsigned threads = options.threads != 0 ? options.threads : std::thread::hardware_concurrency();
+    threads = std::max(1u, threads);
+    if (m < threads) threads = static_cast<unsigned>(std::max<std::size_t>(1, m));
+    summary.threads = threads;
+
+    if (threads == 1) {
+        for (std::size_t j = 0; j < m; ++j) {
+            const SweepCaseResult r = run_one(j);
+            count(summary, r);
+            if (on_result) on_result(r);
+        }
+        return summary;
+    }
+
+    // Workers take case numbers j in increasing order, but never more than `window` ahead
+    // of the next one to deliver; finished results wait in slot j % window. The calling
+    // thread delivers them in order.
+    const std::size_t window =
+        std::max<std::size_t>(options.max_pending != 0 ? options.max_pending : 4u * threads, 1);
+    std::vector<std::optional<SweepCaseResult>> slots(window);
+    std::mutex mutex;
+    std::condition_variable work_cv;     // a worker may take more work / must stop
+    std::condition_variable deliver_cv;  // a result is ready / a worker failed
+    std::size_t next_j = 0;              // next case number to take
+    std::size_t delivered = 0;           // cases delivered so far
+    bool stop = false;
+    std::exception_ptr failure;
+
+    auto worker = [&] {
+        for (;;) {
+            std::size_t j;
+            {
+                std::unique_lock<std::mutex> lock(mutex);
+                work_cv.wait(lock,
+                             [&] { return stop || next_j >= m || next_j < delivered + window; });
+                if (stop || next_j >= m) return;
+                j = next_j++;
+            }
+            try {
+                SweepCaseResult r = run_one(j);
+                std::lock_guard<std::mutex> lock(mutex);
+                slots[j % window] = std::move(r);
+                deliver_cv.notify_one();
+            } catch (...) {
+                std::lock_guard<std::mutex> lock(mutex);
+                if (!failure) failure = std::current_exception();
+                stop = true;
+                work_cv.notify_all();
+                deliver_cv.notify_one();
+                return;
+            }
+        }
+    };
+
+    std::vector<std::thread> pool;
+    {
+        JoinAll join{pool};
+        auto stop_all = [&] {
+            std::lock_guard<std::mutex> lock(mutex);
+            stop = true;
+            work_cv.notify_all();
+        };
+        try {
+            pool.reserve(threads);
+            for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
+            while (delivered < m) {
+                SweepCaseResult r;
+                {
+                    std::unique_lock<std::mutex> lock(mutex);
+                    deliver_cv.wait(lock, [&] { return failure || slots[delivered % window]; });
+                    if (failure) break;
+                    r = std::move(*slots[delivered % window]);
+                    slots[delivered % window].reset();
+                    ++delivered;
+                    work_cv.notify_all();
+                }
+                count(summary, r);
+                if (on_result) on_result(r);
+            }
+        } catch (...) {
+            stop_all();
+            throw;  // JoinAll joins the workers first
+        }
+        stop_all();
+    }
+    if (failure) std::rethrow_exception(failure);
+    return summary;
+}
+
+}  // namespace fr9dof

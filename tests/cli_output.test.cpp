@@ -1,0 +1,382 @@
+// The output side of the CLI, end to end: `fr9dof run` on the sample car
+// (examples/hopper.json) into a temporary folder, then results.json, report.txt, the
+// CSV tables and the SVG plots as a user finds them; atomic writing (a failed run leaves
+// nothing behind) and `fr9dof plot` re-rendering the plots from results.json.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/approx.hpp"
+#include "support/csv.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+#ifdef FR9DOF_CLI_PATH
+
+namespace {
+
+const fs::path kSampleConfig = fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.json";
+
+/// A fresh folder under the system's temporary folder, removed at scope exit.
+class TempDir {
+public:
+    TempDir() {
+        std::random_device rd;
+        const auto tag = std::to_string(::getpid()) + "-" + std::to_string(rd() % 1000000);
+        path_ = fs::temp_directory_path() / ("fr9dof_cli_output_" + tag);
+        fs::create_directories(path_);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        fs::remove_all(path_, ec);
+    }
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    const fs::path& path() const { return path_; }
+    fs::path operator/(const std::string& name) const { return path_ / name; }
+
+private:
+    fs::path path_;
+};
+
+std::string quote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+/// Runs the CLI with `args`; stdout and stderr go to `log`. @return its exit code
+int run_cli(const std::vector<std::string>& args, const fs::path& log) {
+    std::string cmd = quote(FR9DOF_CLI_PATH);
+    for (const auto& a : args) cmd += " " + quote(a);
+    cmd += " >" + quote(log.string()) + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    if (status == -1 || !WIFEXITED(status)) return -1;
+    return WEXITSTATUS(status);
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::set<std::string> entries(const fs::path& dir) {
+    std::set<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
+    return names;
+}
+
+const std::vector<std::string> kQuantityKeys = {"front_truck_lateral",
+                                                "front_truck_yaw",
+                                                "front_truck_warp",
+                                                "rear_truck_lateral",
+                                                "rear_truck_yaw",
+                                                "rear_truck_warp",
+                                                "car_body_lateral",
+                                                "car_body_yaw",
+                                                "car_body_roll",
+                                                "axle_1_lateral_force",
+                                                "axle_2_lateral_force",
+                                                "axle_3_lateral_force",
+                                                "axle_4_lateral_force",
+                                                "centerplate_force_lateral_position",
+                                                "centerplate_lateral_force"};
+
+const std::vector<std::string> kPlotFiles = {"psd_alignment_front_truck_lateral.svg",
+                                             "psd_alignment_front_truck_warp.svg",
+                                             "psd_alignment_car_body_lateral.svg",
+                                             "psd_alignment_car_body_roll.svg",
+                                             "psd_alignment_axle_1_lateral_force.svg",
+                                             "psd_alignment_axle_3_lateral_force.svg",
+                                             "psd_crosslevel_front_truck_lateral.svg",
+                                             "psd_crosslevel_front_truck_warp.svg",
+                                             "psd_crosslevel_car_body_lateral.svg",
+                                             "psd_crosslevel_car_body_roll.svg",
+                                             "psd_crosslevel_axle_1_lateral_force.svg",
+                                             "psd_crosslevel_axle_3_lateral_force.svg",
+                                             "transfer_alignment.svg",
+                                             "transfer_alignment_forces.svg",
+                                             "transfer_crosslevel.svg",
+                                             "transfer_crosslevel_forces.svg"};
+
+/// The sample run of the manual: FR9DOF's formulation at 40 ft/s.
+int run_sample(const TempDir& tmp, const fs::path& outdir) {
+    return run_cli({"run", kSampleConfig.string(), "-o", outdir.string(), "--formulation", "fr9dof",
+                    "--speed", "40"},
+                   tmp / "run.log");
+}
+
+}  // namespace
+
+TEST_CASE("run writes every output file of the sample car", "[cli][output]") {
+    TempDir tmp;
+    const fs::path out = tmp / "out";
+    REQUIRE(run_sample(tmp, out) == 0);
+    INFO(slurp(tmp / "run.log"));
+
+    std::vector<std::string> expected = {"report.txt", "results.json", "rms.csv",
+                                         "alignment_v40.csv", "crosslevel_v40.csv"};
+    expected.insert(expected.end(), kPlotFiles.begin(), kPlotFiles.end());
+    for (const auto& name : expected) {
+        INFO(name);
+        CHECK(fs::is_regular_file(out / name));
+        CHECK(fs::file_size(out / name) > 0);
+    }
+    // Nothing else: no temporary left behind.
+    CHECK(entries(out).size() == expected.size());
+    for (const auto& name : kPlotFiles) {
+        const std::string svg = slurp(out / name);
+        INFO(name);
+        CHECK(svg.rfind("<?xml", 0) == 0);
+        CHECK(svg.find("<svg xmlns=\"http://www.w3.org/2000/svg\"") != std::string::npos);
+        CHECK(svg.find("</svg>") != std::string::npos);
+        CHECK(svg.find("V = 40 ft/s") != std::string::npos);  // the legend
+        CHECK(svg.find("nan") == std::string::npos);
+    }
+}
+
+TEST_CASE("results.json of the sample car holds the documented keys and the printed numbers",
+          "[cli][output]") {
+    using fr9dof::test::within_rel;
+    TempDir tmp;
+    const fs::path out = tmp / "out";
+    REQUIRE(run_sample(tmp, out) == 0);
+    const json j = json::parse(slurp(out / "results.json"));
+
+    for (const char* key : {"fr9dof_version", "formulation", "corrections", "unit_system", "units",
+                            "label", "runs", "warnings"}) {
+        INFO(key);
+        CHECK(j.contains(key));
+    }
+    CHECK(j["formulation"] == "fr9dof");
+    CHECK(j["unit_system"] == "US");
+    CHECK(j["units"]["speed"] == "ft/s");
+    CHECK(j["units"]["alignment"]["psd"]["front_truck_lateral"] == "ft^2/Hz");
+    CHECK(j["units"]["alignment"]["rms"]["axle_1_lateral_force"] == "lb");
+    CHECK(j["units"]["crosslevel"]["rms"]["track_input"] == "rad");
+    CHECK(j["units"]["matrices"]["K"][0][0] == "lb/ft");
+    CHECK(j["units"]["matrices"]["M"][6][6] == "slug");
+
+    REQUIRE(j["runs"].size() == 1);
+    const json& run = j["runs"][0];
+    for (const char* key : {"speed", "stable", "stability", "warnings", "matrices",
+                            "frequencies_hz", "alignment", "crosslevel"}) {
+        INFO(key);
+        CHECK(run.contains(key));
+    }
+    CHECK(within_rel(run["speed"].get<double>(), 40.0, 1e-12, 0.0));
+    const std::size_t n = run["frequencies_hz"].size();
+    CHECK(n == 146);  // FR9DOF's grid 0.1 .. 20 Hz, 40 per decade (manual sample)
+
+    for (const char* m : {"M", "C", "K"}) {
+        INFO(m);
+        REQUIRE(run["matrices"][m].size() == 9);
+        for (const auto& row : run["matrices"][m]) CHECK(row.size() == 9);
+    }
+    // Printed to 3 digits in the listing: within half a unit of the third digit.
+    CHECK(within_rel(run["matrices"]["K"][0][0].get<double>(), 0.485e5, 0.0, 0.0005e5));  // lb/ft
+    CHECK(within_rel(run["matrices"]["M"][6][6].get<double>(), 0.117e4, 0.0, 0.0005e4));  // slug
+    CHECK(within_rel(run["matrices"]["M"][0][0].get<double>(), 0.201e3, 0.0, 0.0005e3));  // slug
+    CHECK(
+        within_rel(run["matrices"]["K"][7][7].get<double>(), 0.273e8, 0.0, 0.0005e8));  // lb ft/rad
+
+    for (const char* input : {"alignment", "crosslevel"}) {
+        INFO(input);
+        const json& r = run[input];
+        for (const char* key : {"psd", "rms", "transfer", "cutoff_share"}) CHECK(r.contains(key));
+        std::vector<std::string> keys = kQuantityKeys;
+        keys.push_back("track_input");
+        for (const auto& q : keys) {
+            INFO(q);
+            REQUIRE(r["psd"].contains(q));
+            CHECK(r["psd"][q].size() == n);
+            REQUIRE(r["rms"].contains(q));
+            CHECK(r["rms"][q].is_number());
+        }
+        for (const auto& q : kQuantityKeys) {
+            INFO(q);
+            REQUIRE(r["transfer"].contains(q));
+            CHECK(r["transfer"][q]["magnitude"].size() == n);
+            CHECK(r["transfer"][q]["phase_deg"].size() == n);
+        }
+    }
+    // RMS(1), alignment: 0.406E-02 ft in the listing.
+    CHECK(within_rel(run["alignment"]["rms"]["front_truck_lateral"].get<double>(), 4.06e-3, 5e-3,
+                     0.0));
+}
+
+TEST_CASE("report.txt and the CSV tables of the sample car", "[cli][output]") {
+    TempDir tmp;
+    const fs::path out = tmp / "out";
+    REQUIRE(run_sample(tmp, out) == 0);
+    const std::string report = slurp(out / "report.txt");
+    for (const char* text : {"MASS PROPERTIES",
+                             "STIFFNESS PROPERTIES",
+                             "DAMPING PROPERTIES",
+                             "DIMENSIONS",
+                             "WHEEL CHARACTERISTICS",
+                             "CREEP COEFFICIENTS",
+                             "TRACK PROPERTIES",
+                             "VELOCITY=",
+                             "K-MATRIX",
+                             "C-MATRIX",
+                             "M-MATRIX",
+                             "PSD VALUES FOR ALIGNMENT INPUTS",
+                             "PSD VALUES FOR CROSS LEVEL INPUT",
+                             "RMS (1)",
+                             "RMS (10)",
+                             "AXLE 1",
+                             "LATERAL FORCE AT THE CENTERPLATE",
+                             "0.1102E+04",
+                             "0.485E+05",
+                             "0.406E-02",
+                             "UNITS:"}) {
+        INFO(text);
+        CHECK(report.find(text) != std::string::npos);
+    }
+    // The listing's order: alignment DOF PSDs, crosslevel DOF PSDs, then the force tables.
+    const auto a = report.find("PSD VALUES FOR ALIGNMENT INPUTS");
+    const auto c = report.find("PSD VALUES FOR CROSS LEVEL INPUT");
+    const auto f = report.find("LATERAL CONTACT FORCES");
+    CHECK(a < c);
+    CHECK(c < f);
+
+    const auto table = fr9dof::test::read_csv((out / "alignment_v40.csv").string());
+    CHECK(table.header.front() == "frequency_hz");
+    CHECK_NOTHROW(table.column("front_truck_lateral_psd [ft^2/Hz]"));
+    CHECK_NOTHROW(table.column("axle_1_lateral_force_psd [lb^2/Hz]"));
+    CHECK_NOTHROW(table.column("track_input_psd [ft^2/Hz]"));
+    CHECK_NOTHROW(table.column("car_body_roll_transfer_magnitude [rad/ft]"));
+    CHECK_NOTHROW(table.column("car_body_roll_transfer_phase [deg]"));
+    CHECK(table.rows.size() == 146);
+    for (const auto& row : table.rows) CHECK(row.size() == table.header.size());
+
+    const auto rms = fr9dof::test::read_csv((out / "rms.csv").string());
+    CHECK(rms.rows.size() == 2);  // one speed x two inputs
+    const auto col = rms.column("front_truck_lateral_rms [ft]");
+    CHECK(fr9dof::test::within_rel(std::stod(rms.rows[0][col]), 4.06e-3, 5e-3, 0.0));
+}
+
+TEST_CASE("a failing run leaves nothing behind", "[cli][output]") {
+    TempDir tmp;
+
+    SECTION("OUTDIR is a file: exit 73, the file untouched, no temporary") {
+        const fs::path file = tmp / "a_file";
+        std::ofstream(file) << "keep me\n";
+        CHECK(run_sample(tmp, file) == 73);
+        CHECK(slurp(file) == "keep me\n");
+        CHECK(entries(tmp.path()) == std::set<std::string>{"a_file", "run.log"});
+    }
+    SECTION("OUTDIR below a file: exit 73") {
+        const fs::path file = tmp / "a_file";
+        std::ofstream(file) << "keep me\n";
+        CHECK(run_sample(tmp, file / "sub") == 73);
+        CHECK(slurp(file) == "keep me\n");
+    }
+    SECTION("a missing config: exit 66, no output folder") {
+        CHECK(run_cli({"run", (tmp / "missing.json").string(), "-o", (tmp / "out").string()},
+                      tmp / "run.log") == 66);
+        CHECK_FALSE(fs::exists(tmp / "out"));
+    }
+    SECTION("a broken config: exit 65, no output folder") {
+        std::ofstream(tmp / "broken.json") << "{ \"unit_system\": \"US\", ";
+        CHECK(run_cli({"run", (tmp / "broken.json").string(), "-o", (tmp / "out").string()},
+                      tmp / "run.log") == 65);
+        CHECK_FALSE(fs::exists(tmp / "out"));
+    }
+    SECTION("a bad --speed: exit 64, no output folder") {
+        CHECK(
+            run_cli({"run", kSampleConfig.string(), "-o", (tmp / "out").string(), "--speed", "-5"},
+                    tmp / "run.log") == 64);
+        CHECK_FALSE(fs::exists(tmp / "out"));
+    }
+}
+
+TEST_CASE("run never overwrites its input and asks before writing into a foreign folder",
+          "[cli][output]") {
+    TempDir tmp;
+    SECTION("the input named like an output, inside OUTDIR") {
+        const fs::path dir = tmp / "study";
+        fs::create_directories(dir);
+        fs::copy_file(kSampleConfig, dir / "results.json");
+        const std::string before = slurp(dir / "results.json");
+        CHECK(run_cli({"run", (dir / "results.json").string(), "-o", dir.string(), "--force"},
+                      tmp / "run.log") == 73);
+        CHECK(slurp(dir / "results.json") == before);
+        CHECK(entries(dir) == std::set<std::string>{"results.json"});
+    }
+    SECTION("OUTDIR is the input file") {
+        const std::string before = slurp(kSampleConfig);
+        CHECK(run_cli({"run", kSampleConfig.string(), "-o", kSampleConfig.string()},
+                      tmp / "run.log") == 73);
+        CHECK(slurp(kSampleConfig) == before);
+    }
+    SECTION("a folder holding other files needs --force") {
+        const fs::path dir = tmp / "notes";
+        fs::create_directories(dir);
+        std::ofstream(dir / "notes.txt") << "mine\n";
+        CHECK(run_sample(tmp, dir) == 73);
+        CHECK(entries(dir) == std::set<std::string>{"notes.txt"});
+        CHECK(
+            run_cli({"run", kSampleConfig.string(), "-o", dir.string(), "--speed", "40", "--force"},
+                    tmp / "run.log") == 0);
+        CHECK(fs::exists(dir / "results.json"));
+        CHECK(slurp(dir / "notes.txt") == "mine\n");
+    }
+    SECTION("a second run into its own output folder needs no --force") {
+        const fs::path out = tmp / "out";
+        CHECK(run_sample(tmp, out) == 0);
+        CHECK(run_sample(tmp, out) == 0);
+    }
+}
+
+TEST_CASE("plot re-renders the SVG plots from results.json", "[cli][output]") {
+    TempDir tmp;
+    const fs::path out = tmp / "out";
+    REQUIRE(run_sample(tmp, out) == 0);
+    std::vector<std::string> originals;
+    for (const auto& name : kPlotFiles) {
+        originals.push_back(slurp(out / name));
+        fs::remove(out / name);
+    }
+    REQUIRE(run_cli({"plot", (out / "results.json").string()}, tmp / "plot.log") == 0);
+    for (std::size_t i = 0; i < kPlotFiles.size(); ++i) {
+        INFO(kPlotFiles[i]);
+        REQUIRE(fs::exists(out / kPlotFiles[i]));
+        CHECK(slurp(out / kPlotFiles[i]) == originals[i]);  // the same code, the same files
+    }
+    const fs::path other = tmp / "plots";
+    REQUIRE(run_cli({"plot", (out / "results.json").string(), "-o", other.string()},
+                    tmp / "plot.log") == 0);
+    CHECK(entries(other).size() == kPlotFiles.size());
+
+    SECTION("a results file that is not JSON: exit 65") {
+        CHECK(run_cli({"plot", (out / "report.txt").string(), "-o", (tmp / "x").string()},
+                      tmp / "plot.log") == 65);
+        CHECK_FALSE(fs::exists(tmp / "x"));
+    }
+    SECTION("a missing results file: exit 66") {
+        CHECK(run_cli({"plot", (tmp / "none.json").string()}, tmp / "plot.log") == 66);
+    }
+}
+
+#else
+
+TEST_CASE("cli output tests need the CLI", "[cli][output]") {
+    WARN("fr9dof_cli was not built: the CLI output tests are skipped");
+}
+
+#endif

@@ -1,0 +1,379 @@
+// Tests of include/fr9dof/sweep.hpp: case numbering, validation, determinism whatever the
+// thread count and the sharding, agreement with analyse_speed, linearity in the input PSD,
+// ordered streaming; and the `fr9dof sweep` command's files with 1, 2 and 4 threads.
+#include "fr9dof/sweep.hpp"
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "fr9dof/fr9dof.hpp"
+#include "support/approx.hpp"
+
+namespace {
+
+using namespace fr9dof;
+using fr9dof::test::within_rel;
+
+/// A small sweep: 3 speeds x front lateral stiffness {0.5, 2} x creep {0.5, 1} = 12 cases,
+/// on a coarse FR9DOF grid (10 points per decade, 0.1-20 Hz).
+struct Fixture {
+    VehicleParams car = sample_hopper_car();
+    TrackPsdParams track = sample_track();
+    std::vector<double> f = fr9dof_grid(0.1, 10, 20);
+    AnalysisOptions analysis;
+    SweepDefinition sweep;
+
+    Fixture() {
+        analysis.check_stability = true;
+        sweep.speeds = {12.192, 20.0, 30.0};
+        sweep.axes.push_back(scale_axis(front_lateral_stiffness_path(), {0.5, 2.0}));
+        sweep.axes.push_back(creep_scale_axis({0.5, 1.0}));
+    }
+
+    static std::string front_lateral_stiffness_path() {
+        VehicleParams probe{};
+        for (const auto& field : parameter_fields())
+            if (&field.ref(probe) == &probe.front.lateral_stiffness) return std::string(field.path);
+        throw std::logic_error("front lateral stiffness not in parameter_fields()");
+    }
+
+    std::vector<SweepCaseResult> run(unsigned threads, std::size_t shard_index = 0,
+                                     std::size_t shard_count = 1,
+                                     std::size_t max_pending = 0) const {
+        SweepOptions options;
+        options.threads = threads;
+        options.shard_index = shard_index;
+        options.shard_count = shard_count;
+        options.max_pending = max_pending;
+        std::vector<SweepCaseResult> out;
+        run_sweep(car, track, f, analysis, sweep, options,
+                  [&](const SweepCaseResult& r) { out.push_back(r); });
+        return out;
+    }
+};
+
+std::string track_path(double TrackPsdParams::*member) {
+    TrackPsdParams probe{};
+    for (const auto& field : track_fields())
+        if (&field.ref(probe) == &(probe.*member)) return std::string(field.path);
+    throw std::logic_error("track field not in track_fields()");
+}
+
+/// Bitwise equality of two doubles (NaN equal to the same NaN).
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+template <std::size_t N>
+bool same_bits(const std::array<double, N>& a, const std::array<double, N>& b) {
+    return std::memcmp(a.data(), b.data(), sizeof(double) * N) == 0;
+}
+
+/// Everything a sweep writes about a case, compared bit for bit.
+bool identical(const SweepCaseResult& a, const SweepCaseResult& b) {
+    if (a.index != b.index || !same_bits(a.speed, b.speed) || a.value_index != b.value_index ||
+        a.axis_values.size() != b.axis_values.size() || a.error != b.error ||
+        a.warnings.size() != b.warnings.size())
+        return false;
+    for (std::size_t k = 0; k < a.axis_values.size(); ++k)
+        if (!same_bits(a.axis_values[k], b.axis_values[k])) return false;
+    for (std::size_t k = 0; k < a.warnings.size(); ++k)
+        if (a.warnings[k].code != b.warnings[k].code ||
+            a.warnings[k].message != b.warnings[k].message)
+            return false;
+    return same_bits(a.alignment_rms, b.alignment_rms) &&
+           same_bits(a.crosslevel_rms, b.crosslevel_rms) &&
+           same_bits(a.alignment_cutoff_share, b.alignment_cutoff_share) &&
+           same_bits(a.crosslevel_cutoff_share, b.crosslevel_cutoff_share) &&
+           a.stability.checked == b.stability.checked && a.stability.stable == b.stability.stable &&
+           same_bits(a.stability.max_real_part, b.stability.max_real_part);
+}
+
+}  // namespace
+
+TEST_CASE("sweep cases are numbered with the speed fastest and the first axis slowest", "[sweep]") {
+    const Fixture fx;
+    REQUIRE(case_count(fx.sweep) == 12);
+    // index = (i_stiffness * 2 + i_creep) * 3 + i_speed
+    const SweepCase c = sweep_case(fx.car, fx.track, fx.sweep, 7);  // (1*2 + 0)*3 + 1
+    CHECK(c.speed == 20.0);
+    CHECK(c.value_index == std::vector<std::size_t>{1, 0});
+    CHECK(c.axis_values == std::vector<double>{2.0, 0.5});
+    CHECK(c.vehicle.front.lateral_stiffness == 2.0 * fx.car.front.lateral_stiffness);
+    CHECK(c.vehicle.rear.lateral_stiffness == fx.car.rear.lateral_stiffness);
+    CHECK(c.vehicle.creep.lateral == 0.5 * fx.car.creep.lateral);
+    CHECK(c.vehicle.creep.lateral_spin == 0.5 * fx.car.creep.lateral_spin);
+    CHECK(c.vehicle.creep.spin == 0.5 * fx.car.creep.spin);
+    CHECK(c.vehicle.creep.longitudinal == 0.5 * fx.car.creep.longitudinal);
+    CHECK_THROWS_AS(sweep_case(fx.car, fx.track, fx.sweep, 12), InvalidParameter);
+
+    SweepDefinition plain;
+    plain.speeds = {10, 20};
+    CHECK(case_count(plain) == 2);
+}
+
+TEST_CASE("a value axis sets the field; the creep axis changes the four coefficients only",
+          "[sweep]") {
+    Fixture fx;
+    fx.sweep.axes = {value_axis(Fixture::front_lateral_stiffness_path(), {1.0e6, 3.0e6})};
+    const SweepCase c = sweep_case(fx.car, fx.track, fx.sweep, 3);  // value 1, speed 0
+    CHECK(c.vehicle.front.lateral_stiffness == 3.0e6);
+    const SweepAxis creep = creep_scale_axis({0.3});
+    CHECK(creep.name == "creep_scale");
+    CHECK(creep.paths.size() == 4);
+    CHECK(creep.kind == AxisKind::scale);
+}
+
+TEST_CASE("sweep_problems reports every broken rule before a case runs", "[sweep]") {
+    Fixture fx;
+    fx.sweep.speeds = {12.192, -1.0};
+    fx.sweep.axes.push_back(scale_axis("no/such/parameter", {1.0}));
+    fx.sweep.axes.push_back(creep_scale_axis({}));
+    const auto problems = sweep_problems(fx.car, fx.track, fx.sweep);
+    const auto has = [&](const std::string& text) {
+        return std::any_of(problems.begin(), problems.end(), [&](const ParameterProblem& p) {
+            return p.field.find(text) != std::string::npos;
+        });
+    };
+    CHECK(has("speeds[1]"));
+    CHECK(has("no/such/parameter"));
+    CHECK(has("creep_scale"));
+    bool ran = false;
+    CHECK_THROWS_AS(run_sweep(fx.car, fx.track, fx.f, fx.analysis, fx.sweep, SweepOptions{},
+                              [&](const SweepCaseResult&) { ran = true; }),
+                    InvalidParameter);
+    CHECK_FALSE(ran);
+
+    // A variant that breaks a parameter rule is named with its axis value.
+    Fixture neg;
+    neg.sweep.axes = {scale_axis(Fixture::front_lateral_stiffness_path(), {1.0, -1.0})};
+    const auto variant_problems = sweep_problems(neg.car, neg.track, neg.sweep);
+    REQUIRE_FALSE(variant_problems.empty());
+    CHECK(variant_problems.front().field.find("=-1") != std::string::npos);
+
+    SweepOptions bad_shard;
+    bad_shard.shard_index = 2;
+    bad_shard.shard_count = 2;
+    CHECK_THROWS_AS(
+        run_sweep(fx.car, fx.track, fx.f, fx.analysis, Fixture{}.sweep, bad_shard, nullptr),
+        InvalidParameter);
+}
+
+TEST_CASE("a sweep gives the same bits with 1, 2 and 4 threads, in case order", "[sweep]") {
+    const Fixture fx;
+    const auto one = fx.run(1);
+    REQUIRE(one.size() == 12);
+    for (std::size_t i = 0; i < one.size(); ++i) {
+        CHECK(one[i].index == i);
+        CHECK(one[i].error.empty());
+        CHECK(one[i].stability.checked);
+    }
+    for (unsigned threads : {2u, 4u}) {
+        for (std::size_t pending : {std::size_t(0), std::size_t(1)}) {  // default window, and 1
+            INFO("threads " << threads << ", max_pending " << pending);
+            const auto many = fx.run(threads, 0, 1, pending);
+            REQUIRE(many.size() == one.size());
+            for (std::size_t i = 0; i < one.size(); ++i) {
+                INFO("case " << i);
+                CHECK(identical(one[i], many[i]));
+            }
+        }
+    }
+}
+
+TEST_CASE("the shards of a sweep partition it, with the whole sweep's results", "[sweep]") {
+    const Fixture fx;
+    const auto whole = fx.run(2);
+    std::set<std::size_t> seen;
+    for (std::size_t shard = 0; shard < 5; ++shard) {  // 5 does not divide 12: uneven shards
+        const auto part = fx.run(2, shard, 5);
+        for (const auto& r : part) {
+            CHECK(r.index % 5 == shard);
+            CHECK(seen.insert(r.index).second);  // in no other shard
+            REQUIRE(r.index < whole.size());
+            CHECK(identical(r, whole[r.index]));
+        }
+    }
+    CHECK(seen.size() == whole.size());
+    // More shards than cases: the empty shards run nothing.
+    CHECK(fx.run(2, 20, 30).empty());
+}
+
+TEST_CASE("a case at creep_scale 1 equals analyse_speed exactly", "[sweep]") {
+    Fixture fx;
+    fx.sweep.axes = {creep_scale_axis({0.3, 1.0})};
+    const auto results = fx.run(2);
+    REQUIRE(results.size() == 6);
+    for (const auto& r : results) {
+        if (r.axis_values[0] != 1.0) continue;
+        const SpeedResult direct = analyse_speed(fx.car, fx.track, r.speed, fx.f, fx.analysis);
+        INFO("speed " << r.speed);
+        CHECK(same_bits(r.alignment_rms, direct.alignment.rms));
+        CHECK(same_bits(r.crosslevel_rms, direct.crosslevel.rms));
+        CHECK(same_bits(r.alignment_cutoff_share, direct.alignment.cutoff_share));
+        CHECK(same_bits(r.crosslevel_cutoff_share, direct.crosslevel.cutoff_share));
+        REQUIRE(r.warnings.size() == direct.warnings.size());
+        for (std::size_t k = 0; k < r.warnings.size(); ++k) {
+            CHECK(r.warnings[k].code == direct.warnings[k].code);
+            CHECK(r.warnings[k].message == direct.warnings[k].message);
+        }
+        CHECK(r.stability.stable == direct.stability.stable);
+        CHECK(same_bits(r.stability.max_real_part, direct.stability.max_real_part));
+    }
+    // And creep_scale 0.3 really changes the response.
+    CHECK_FALSE(same_bits(results[0].alignment_rms, results[3].alignment_rms));
+
+    // FR9DOF's formulation too (its crosslevel PSD factor, 6.2832, delay sign, ...).
+    Fixture lit;
+    lit.analysis.model = ModelOptions::for_formulation(Formulation::fr9dof);
+    lit.sweep.axes.clear();
+    for (const auto& r : lit.run(2)) {
+        const SpeedResult direct = analyse_speed(lit.car, lit.track, r.speed, lit.f, lit.analysis);
+        INFO("fr9dof formulation, speed " << r.speed);
+        CHECK(same_bits(r.alignment_rms, direct.alignment.rms));
+        CHECK(same_bits(r.crosslevel_rms, direct.crosslevel.rms));
+    }
+}
+
+TEST_CASE("sweep RMS values scale as the square root of the track constants", "[sweep][property]") {
+    Fixture fx;
+    fx.analysis.check_stability = false;
+    fx.sweep.axes = {scale_axis(track_path(&TrackPsdParams::alignment_constant), {1.0, 4.0, 2.5})};
+    const auto r = fx.run(2);
+    REQUIRE(r.size() == 9);
+    for (std::size_t s = 0; s < 3; ++s) {
+        const auto& base = r[s];
+        for (std::size_t v = 1; v < 3; ++v) {
+            const auto& scaled = r[v * 3 + s];
+            const double factor = std::sqrt(fx.sweep.axes[0].values[v]);
+            for (int q = 0; q < kSpectra; ++q) {
+                INFO("speed " << base.speed << ", scale " << fx.sweep.axes[0].values[v]
+                              << ", column " << q);
+                CHECK(within_rel(scaled.alignment_rms[q], factor * base.alignment_rms[q], 1e-13,
+                                 0.0));
+                CHECK(same_bits(scaled.crosslevel_rms[q], base.crosslevel_rms[q]));  // untouched
+            }
+        }
+    }
+    // The crosslevel constant likewise, on the crosslevel response only.
+    fx.sweep.axes = {scale_axis(track_path(&TrackPsdParams::crosslevel_constant), {1.0, 9.0})};
+    const auto c = fx.run(1);
+    for (std::size_t s = 0; s < 3; ++s)
+        for (int q = 0; q < kSpectra; ++q) {
+            CHECK(within_rel(c[3 + s].crosslevel_rms[q], 3.0 * c[s].crosslevel_rms[q], 1e-13, 0.0));
+            CHECK(same_bits(c[3 + s].alignment_rms[q], c[s].alignment_rms[q]));
+        }
+}
+
+TEST_CASE("a callback exception stops the sweep and reaches the caller", "[sweep]") {
+    const Fixture fx;
+    for (unsigned threads : {1u, 2u}) {
+        SweepOptions options;
+        options.threads = threads;
+        std::size_t delivered = 0;
+        CHECK_THROWS_WITH(run_sweep(fx.car, fx.track, fx.f, fx.analysis, fx.sweep, options,
+                                    [&](const SweepCaseResult&) {
+                                        if (++delivered == 3) throw std::runtime_error("stop here");
+                                    }),
+                          "stop here");
+        CHECK(delivered == 3);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The CLI: `fr9dof sweep` writes the same files whatever --threads (needs the built CLI and
+// the sample config examples/hopper.json).
+#ifdef FR9DOF_CLI_PATH
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("fr9dof sweep writes identical files with 1, 2 and 4 threads", "[sweep][cli]") {
+    namespace fs = std::filesystem;
+    const fs::path sample = fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.json";
+    if (!fs::exists(sample)) {
+        WARN("examples/hopper.json missing: CLI sweep test skipped");
+        return;
+    }
+    const fs::path dir = fs::temp_directory_path() / "fr9dof-sweep-test";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    nlohmann::json config;
+    {
+        std::ifstream in(sample);
+        in >> config;
+    }
+    // Speeds in the config's units: scale factors keep this test unit-agnostic.
+    config["sweep"] = {
+        {"parameters", {{Fixture::front_lateral_stiffness_path(), {{"scale", {0.5, 1.0}}}}}},
+        {"creep_scale", {0.5, 1.0}}};
+    const fs::path cfg = dir / "sweep.json";
+    std::ofstream(cfg) << config.dump(2);
+
+    auto run = [&](const std::string& args, const fs::path& out) {
+        const std::string cmd = std::string("\"") + FR9DOF_CLI_PATH + "\" sweep \"" + cfg.string() +
+                                "\" " + args + " -o \"" + out.string() + "\" > \"" +
+                                (dir / "stdout.txt").string() + "\" 2>&1";
+        const int status = std::system(cmd.c_str());
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    };
+    REQUIRE(run("--threads 1", dir / "t1") == 0);
+    REQUIRE(run("--threads 2", dir / "t2") == 0);
+    REQUIRE(run("--threads 4", dir / "t4") == 0);
+    const std::string cases = slurp(dir / "t1" / "cases.jsonl");
+    const std::string summary = slurp(dir / "t1" / "summary.csv");
+    REQUIRE_FALSE(cases.empty());
+    CHECK(cases == slurp(dir / "t2" / "cases.jsonl"));
+    CHECK(cases == slurp(dir / "t4" / "cases.jsonl"));
+    CHECK(summary == slurp(dir / "t2" / "summary.csv"));
+    CHECK(summary == slurp(dir / "t4" / "summary.csv"));
+    CHECK(slurp(dir / "t1" / "sweep.json") == slurp(dir / "t4" / "sweep.json"));
+    CHECK_FALSE(fs::exists(dir / "t1" / "cases.jsonl.tmp"));
+
+    // One JSON line per case, in case order, with the declared fields.
+    std::istringstream lines(cases);
+    std::string line;
+    std::size_t n = 0;
+    while (std::getline(lines, line)) {
+        const auto j = nlohmann::json::parse(line);
+        CHECK(j.at("case").get<std::size_t>() == n);
+        CHECK(j.at("parameters").contains("creep_scale"));
+        CHECK(j.at("rms").at("alignment").contains("car_body_lateral"));
+        CHECK(j.contains("stable"));
+        ++n;
+    }
+    const auto meta = nlohmann::json::parse(slurp(dir / "t1" / "sweep.json"));
+    CHECK(meta.at("cases_total").get<std::size_t>() == n);
+
+    // Shards 1/2 and 2/2 together hold every line of the whole.
+    REQUIRE(run("--shard 1/2", dir / "s1") == 0);
+    REQUIRE(run("--shard 2/2", dir / "s2") == 0);
+    std::multiset<std::string> whole, parts;
+    for (std::istringstream in(cases); std::getline(in, line);) whole.insert(line);
+    for (const char* s : {"s1", "s2"})
+        for (std::istringstream in(slurp(dir / s / "cases.jsonl")); std::getline(in, line);)
+            parts.insert(line);
+    CHECK(whole == parts);
+
+    CHECK(run("--shard 3/2", dir / "bad") == 64);  // EX_USAGE
+    fs::remove_all(dir);
+}
+#endif
