@@ -11,6 +11,14 @@ namespace {
 void fail(const char* field, double v, const std::string& rule) {
     throw InvalidParameter({{field, v, rule}});
 }
+// Arguments of log_grid and linear_grid: 0 < f0 < f1, 2 <= n <= the point limit.
+void check_range(double f0, double f1, std::size_t n) {
+    if (!std::isfinite(f0) || !(f0 > 0)) fail("frequency_grid/from_hz", f0, "must be > 0");
+    if (!std::isfinite(f1) || !(f1 > f0)) fail("frequency_grid/to_hz", f1, "must be finite and > from_hz");
+    if (n < 2 || n > kMaxFrequencyPoints)
+        fail("frequency_grid/points", double(n),
+             "must be between 2 and " + std::to_string(kMaxFrequencyPoints));
+}
 }  // namespace
 
 std::vector<double> fr9dof_grid(double fstart, int ppd, double fstop, std::size_t max_points) {
@@ -48,11 +56,7 @@ std::vector<double> fr9dof_grid(double fstart, int ppd, double fstop, std::size_
 }
 
 std::vector<double> log_grid(double f0, double f1, std::size_t n) {
-    if (!std::isfinite(f0) || !(f0 > 0)) fail("frequency_grid/from_hz", f0, "must be > 0");
-    if (!std::isfinite(f1) || !(f1 > f0)) fail("frequency_grid/to_hz", f1, "must be finite and > from_hz");
-    if (n < 2 || n > kMaxFrequencyPoints)
-        fail("frequency_grid/points", double(n),
-             "must be between 2 and " + std::to_string(kMaxFrequencyPoints));
+    check_range(f0, f1, n);
     std::vector<double> f(n);
     const double r = std::log(f1 / f0);
     for (std::size_t k = 0; k < n; ++k) f[k] = f0 * std::exp(r * double(k) / double(n - 1));
@@ -61,11 +65,7 @@ std::vector<double> log_grid(double f0, double f1, std::size_t n) {
 }
 
 std::vector<double> linear_grid(double f0, double f1, std::size_t n) {
-    if (!std::isfinite(f0) || !(f0 > 0)) fail("frequency_grid/from_hz", f0, "must be > 0");
-    if (!std::isfinite(f1) || !(f1 > f0)) fail("frequency_grid/to_hz", f1, "must be finite and > from_hz");
-    if (n < 2 || n > kMaxFrequencyPoints)
-        fail("frequency_grid/points", double(n),
-             "must be between 2 and " + std::to_string(kMaxFrequencyPoints));
+    check_range(f0, f1, n);
     std::vector<double> f(n);
     for (std::size_t k = 0; k < n; ++k) f[k] = f0 + (f1 - f0) * double(k) / double(n - 1);
     f.back() = f1;

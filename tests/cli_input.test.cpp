@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+
+#include "support/approx.hpp"
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -227,16 +229,16 @@ TEST_CASE("decks: cards 11-14 per axle (default) and per coefficient", "[cli_inp
         INFO("axle " << i + 1);
         const double row = 0.01 * (i + 1);
         // Per axle: card 11+i holds GAMi BDELi DELOi ALAM1i.
-        CHECK(a.vehicle.axles[i].roll_coefficient == Approx(row + 0.001));
-        CHECK(a.vehicle.axles[i].contact_angle_coefficient == Approx(row + 0.002));
-        CHECK(a.vehicle.axles[i].initial_contact_angle == Approx(row + 0.003));
-        CHECK(a.vehicle.axles[i].conicity == Approx(row + 0.004));
+        CHECK(fr9dof::test::within_rel(a.vehicle.axles[i].roll_coefficient, row + 0.001, 1e-12, 0.0));
+        CHECK(fr9dof::test::within_rel(a.vehicle.axles[i].contact_angle_coefficient, row + 0.002, 1e-12, 0.0));
+        CHECK(fr9dof::test::within_rel(a.vehicle.axles[i].initial_contact_angle, row + 0.003, 1e-12, 0.0));
+        CHECK(fr9dof::test::within_rel(a.vehicle.axles[i].conicity, row + 0.004, 1e-12, 0.0));
         // Per coefficient: card 11 holds GAM1..GAM4, card 12 BDEL1..4, ...
         const double column = 0.001 * (i + 1);
-        CHECK(c.vehicle.axles[i].roll_coefficient == Approx(0.01 + column));
-        CHECK(c.vehicle.axles[i].contact_angle_coefficient == Approx(0.02 + column));
-        CHECK(c.vehicle.axles[i].initial_contact_angle == Approx(0.03 + column));
-        CHECK(c.vehicle.axles[i].conicity == Approx(0.04 + column));
+        CHECK(fr9dof::test::within_rel(c.vehicle.axles[i].roll_coefficient, 0.01 + column, 1e-12, 0.0));
+        CHECK(fr9dof::test::within_rel(c.vehicle.axles[i].contact_angle_coefficient, 0.02 + column, 1e-12, 0.0));
+        CHECK(fr9dof::test::within_rel(c.vehicle.axles[i].initial_contact_angle, 0.03 + column, 1e-12, 0.0));
+        CHECK(fr9dof::test::within_rel(c.vehicle.axles[i].conicity, 0.04 + column, 1e-12, 0.0));
     }
     // Written back, each deck keeps its layout and values.
     const RunConfig back = load_text(cli::to_deck(c), "back.deck");
@@ -311,8 +313,8 @@ TEST_CASE("configs: speeds, grids, corrections and outputs", "[cli_input][json]"
     REQUIRE(c.speeds.size() == 4);
     CHECK(c.speeds.back() == to_si(100.0, Dimension::speed, UnitSystem::US));
     CHECK(c.f_hz.size() == 50);
-    CHECK(c.f_hz.front() == Approx(0.1));
-    CHECK(c.f_hz.back() == Approx(30));
+    CHECK(fr9dof::test::within_rel(c.f_hz.front(), 0.1, 1e-12, 0.0));
+    CHECK(fr9dof::test::within_rel(c.f_hz.back(), 30, 1e-12, 0.0));
     CHECK(c.analysis.model.formulation == Formulation::corrected);
     CHECK_FALSE(c.analysis.model.corrections.exact_two_pi);
     CHECK(c.analysis.model.corrections.symmetric_mass);

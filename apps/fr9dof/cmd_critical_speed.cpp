@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "output_detail.hpp"
 #include "fr9dof/stability.hpp"
 
 namespace fr9dof::cli {
@@ -65,28 +66,7 @@ json series_json(const std::vector<double>& v) {
 // ---------------------------------------------------------------------------------------
 // The SVG plot (hand-written): two panels sharing the speed axis, a legend below.
 
-std::string xml_escape(std::string_view s) {
-    std::string out;
-    for (char c : s) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
-}
+using detail::xml_escape;  // svg_plot.cpp
 
 /// "Nice" tick positions covering [lo, hi] (steps of 1, 2 or 5 times a power of ten).
 std::vector<double> nice_ticks(double lo, double hi, int target = 6) {

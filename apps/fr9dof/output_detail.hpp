@@ -88,6 +88,9 @@ std::string render_rms_csv(const RunConfig& config, const std::vector<SpeedResul
 /// One RFC 4180 field: quoted when it holds a comma, a quote, CR or LF.
 std::string csv_field(std::string_view text);
 
+/// Escapes & < > " for SVG text and attributes (svg_plot.cpp).
+std::string xml_escape(std::string_view text);
+
 /// One output file: name inside the output folder and content.
 struct OutputFile {
     std::string name;

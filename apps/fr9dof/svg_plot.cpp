@@ -23,6 +23,31 @@
 
 namespace fr9dof::cli {
 namespace detail {
+
+/// Escapes & < > " for SVG text and attributes.
+std::string xml_escape(std::string_view s) {
+    std::string out;
+    for (char c : s) {
+        switch (c) {
+            case '&':
+                out += "&amp;";
+                break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            default:
+                out += c;
+        }
+    }
+    return out;
+}
+
 namespace {
 
 using nlohmann::json;
@@ -50,28 +75,6 @@ struct Panel {
     std::vector<Series> series;
 };
 
-std::string xml_escape(std::string_view s) {
-    std::string out;
-    for (char c : s) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
-}
 
 /// "ft^2/Hz" -> "ft²/Hz" for display.
 std::string pretty_unit(std::string u) {
