@@ -118,6 +118,13 @@ nlohmann::json results_to_json(const RunConfig& config, const std::vector<SpeedR
 /// @throws CliError 73 when the file cannot be created, 74 on a write error
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
+/// The config's model options, or with --formulation NAME ("fr9dof" | "corrected") that
+/// formulation's defaults keeping the config's gravity (a property of the study).
+ModelOptions model_options_with_override(const RunConfig& config, const std::string& formulation);
+
+/// --speed values in the config's unit system -> [m/s]. @throws CliError 64 for a value <= 0
+std::vector<double> command_line_speeds(const std::vector<double>& speeds, UnitSystem system);
+
 // Subcommand registration (each in its own cmd_*.cpp). Each adds a subcommand to app
 // whose callback throws CliError/CliErrors on failure; main.cpp maps them to exit codes.
 void register_run_command(CLI::App& app);

@@ -42,18 +42,8 @@ struct CriticalOptions {
     std::string plot;
 };
 
-ModelOptions model_options(const RunConfig& config, const std::string& formulation) {
-    if (formulation.empty()) return config.analysis.model;
-    ModelOptions o = ModelOptions::for_formulation(
-        formulation == "fr9dof" ? Formulation::fr9dof : Formulation::corrected);
-    o.gravity = config.analysis.model.gravity;  // a property of the study, not the formulation
-    return o;
-}
-
-/// Speed [m/s] -> config units, 12 significant digits (no conversion noise).
-double in_units(double v_si, UnitSystem s) {
-    return std::stod(fmt::format("{:.12g}", from_si(v_si, Dimension::speed, s)));
-}
+/// Speed [m/s] -> config units, 12 significant digits (results_json.cpp).
+constexpr auto in_units = detail::speed_in_units;
 
 json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
@@ -268,7 +258,7 @@ void run_critical_speed(const CriticalOptions& o) {
     const RunConfig config = load_run_config(o.config);
     const UnitSystem units = config.unit_system;
     const std::string unit(unit_label(Dimension::speed, units));
-    const ModelOptions options = model_options(config, o.formulation);
+    const ModelOptions options = model_options_with_override(config, o.formulation);
 
     if (!std::isfinite(o.from) || o.from <= 0)
         throw CliError(usage, "--from", fmt::format("speed {:g} {} must be > 0", o.from, unit));

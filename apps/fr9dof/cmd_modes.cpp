@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "output_detail.hpp"
 #include "fr9dof/stability.hpp"
 
 namespace fr9dof::cli {
@@ -32,20 +33,7 @@ struct ModesOptions {
     bool shapes = false;
 };
 
-/// The config's model options, or a formulation's defaults with the config's gravity.
-ModelOptions model_options(const RunConfig& config, const std::string& formulation) {
-    if (formulation.empty()) return config.analysis.model;
-    ModelOptions o = ModelOptions::for_formulation(
-        formulation == "fr9dof" ? Formulation::fr9dof : Formulation::corrected);
-    o.gravity = config.analysis.model.gravity;  // a property of the study, not the formulation
-    return o;
-}
-
-/// A speed [m/s] in the config's units, without conversion noise (12 significant digits).
-double speed_in_units(double v_si, UnitSystem s) {
-    const double v = from_si(v_si, Dimension::speed, s);
-    return std::stod(fmt::format("{:.12g}", v));
-}
+using detail::speed_in_units;  // results_json.cpp
 
 json complex_json(std::complex<double> z) { return json{{"re", z.real()}, {"im", z.imag()}}; }
 
@@ -93,20 +81,10 @@ void run_modes(const ModesOptions& o) {
     const UnitSystem units = config.unit_system;
     const std::string speed_unit(unit_label(Dimension::speed, units));
     const std::string length_unit(unit_label(Dimension::length, units));
-    const ModelOptions options = model_options(config, o.formulation);
+    const ModelOptions options = model_options_with_override(config, o.formulation);
 
-    std::vector<double> speeds;  // [m/s]
-    if (!o.speeds.empty()) {
-        for (double v : o.speeds) {
-            if (!std::isfinite(v) || v <= 0) {
-                throw CliError(usage, "--speed",
-                               fmt::format("speed {:g} {} must be > 0", v, speed_unit));
-            }
-            speeds.push_back(to_si(v, Dimension::speed, units));
-        }
-    } else {
-        speeds = config.speeds;
-    }
+    const std::vector<double> speeds =  // [m/s]
+        o.speeds.empty() ? config.speeds : command_line_speeds(o.speeds, units);
     if (speeds.empty()) {
         throw CliError(data_error, o.config, "no speed to compute: give --speed");
     }

@@ -90,24 +90,8 @@ void run(const RunOptions& o) {
     const UnitSystem s = config.unit_system;
 
     // 2. Overrides of the command line.
-    if (!o.formulation.empty()) {
-        const Formulation f =
-            o.formulation == "fr9dof" ? Formulation::fr9dof : Formulation::corrected;
-        const double gravity = config.analysis.model.gravity;
-        config.analysis.model = ModelOptions::for_formulation(f);
-        config.analysis.model.gravity = gravity;  // a property of the study, not the formulation
-    }
-    if (!o.speeds.empty()) {
-        config.speeds.clear();
-        for (double v : o.speeds) {
-            if (!std::isfinite(v) || v <= 0) {
-                throw CliError(
-                    usage, "--speed",
-                    fmt::format("speed {:g} {} must be > 0", v, unit_label(Dimension::speed, s)));
-            }
-            config.speeds.push_back(to_si(v, Dimension::speed, s));
-        }
-    }
+    config.analysis.model = model_options_with_override(config, o.formulation);
+    if (!o.speeds.empty()) config.speeds = command_line_speeds(o.speeds, s);
     if (o.no_stability_check) config.analysis.check_stability = false;
     if (config.speeds.empty()) throw CliError(data_error, o.config, "no speed to compute");
 
