@@ -62,6 +62,17 @@ set_target_properties(fr9dof PROPERTIES
     VERSION ${PROJECT_VERSION}
     SOVERSION ${PROJECT_VERSION_MAJOR})
 fr9dof_set_warnings(fr9dof)
+# The transfer kernel (lib/transfer.cpp) is compiled for AVX-512, AVX2+FMA and baseline
+# x86-64, and the first solve picks the best the CPU has (GCC/Clang on x86-64; other
+# targets build the single version of their flags).
+option(FR9DOF_MULTIVERSION "Multi-versioned transfer kernel (GCC/Clang, x86-64)" ON)
+if(FR9DOF_MULTIVERSION)
+    target_compile_definitions(fr9dof PRIVATE FR9DOF_MULTIVERSION)
+endif()
+# The lane kernel's element-wise square roots vectorise only without errno (lib/lane_lu.hpp);
+# -Wno-psabi: its 64-byte vector types never cross a function boundary (all inlined).
+set_source_files_properties(lib/transfer.cpp PROPERTIES
+    COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno;-Wno-psabi>")
 
 # ---------------------------------------------------------------------------------------------
 # CLI (target fr9dof_cli, program "fr9dof"); the subdirectory skips itself without sources.

@@ -8,6 +8,7 @@
 
 #include <Eigen/LU>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "bench_common.hpp"
@@ -43,27 +44,87 @@ void set_counters(benchmark::State& state, double flops_per_point) {
         benchmark::Counter(n * flops_per_point / bench::kPeakSse2, benchmark::Counter::kIsRate);
 }
 
-/// The full point: TransferSolver::solve (Z, LU, rcond, both RHS, both solves) and
-/// response_quantities for both inputs. FLOPs counted: kernel + response (rcond not counted).
+/// Counters per point for a benchmark that handles `per_iteration` points per iteration.
+void set_block_counters(benchmark::State& state, double flops_per_point, int per_iteration) {
+    const auto n = double(state.iterations()) * per_iteration;
+    state.counters["points_per_s"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
+    state.counters["flop_per_s"] =
+        benchmark::Counter(n * flops_per_point, benchmark::Counter::kIsRate);
+    state.counters["frac_peak_avx512"] =
+        benchmark::Counter(n * flops_per_point / bench::kPeakAvx512, benchmark::Counter::kIsRate);
+    state.counters["frac_peak_sse2"] =
+        benchmark::Counter(n * flops_per_point / bench::kPeakSse2, benchmark::Counter::kIsRate);
+}
+
+/// The full point: TransferSolver::solve on a block of kTransferBlock frequencies (Z, LU,
+/// both RHS, both solves, the condition estimate) and response_quantities for both inputs,
+/// as analyse_speed does it. FLOPs counted: kernel + response (rcond not counted).
 void BM_frequency_point(benchmark::State& state) {
     const TransferSolver solver(sample_model());
-    const auto& f = grid();
+    const ResponseEvaluator response(sample_model());
+    const auto& f = grid();  // 1,000 = 125 blocks
     std::size_t k = 0;
+    TransferPoint p[kTransferBlock];
     for (auto _ : state) {
-        const TransferPoint p = solver.solve(f[k]);
-        QuantityVector qa = response_quantities(solver.model(), p.omega, p.alignment);
-        QuantityVector qc =
-            response_quantities(solver.model(), p.omega, p.crosslevel, TrackInput::crosslevel);
-        benchmark::DoNotOptimize(qa);
-        benchmark::DoNotOptimize(qc);
-        if (++k == f.size()) k = 0;
+        solver.solve(f.data() + k, kTransferBlock, p);
+        for (const TransferPoint& t : p) {
+            QuantityVector qa = response(t.omega, t.alignment, TrackInput::alignment);
+            QuantityVector qc = response(t.omega, t.crosslevel, TrackInput::crosslevel);
+            benchmark::DoNotOptimize(qa);
+            benchmark::DoNotOptimize(qc);
+        }
+        k += kTransferBlock;
+        if (k + kTransferBlock > f.size()) k = 0;
     }
-    set_counters(state, bench::kFlopsKernel + bench::kFlopsResponse);
+    set_block_counters(state, bench::kFlopsKernel + bench::kFlopsResponse, kTransferBlock);
 }
 BENCHMARK(BM_frequency_point);
 
-/// TransferSolver::solve alone (includes Eigen's rcond estimate, which is not counted).
+/// TransferSolver::solve alone on blocks of kTransferBlock frequencies (the condition
+/// estimate included, not counted as FLOPs).
 void BM_transfer_solve(benchmark::State& state) {
+    const TransferSolver solver(sample_model());
+    const auto& f = grid();
+    std::size_t k = 0;
+    TransferPoint p[kTransferBlock];
+    for (auto _ : state) {
+        solver.solve(f.data() + k, kTransferBlock, p);
+        benchmark::DoNotOptimize(p);
+        k += kTransferBlock;
+        if (k + kTransferBlock > f.size()) k = 0;
+    }
+    set_block_counters(state, bench::kFlopsKernel, kTransferBlock);
+}
+BENCHMARK(BM_transfer_solve);
+
+/// BM_transfer_solve on each instruction-set version of the kernel this CPU runs.
+void BM_transfer_solve_version(benchmark::State& state, const std::string& version) {
+    if (!select_transfer_kernel(version)) {
+        state.SkipWithError("kernel version not available");
+        return;
+    }
+    const TransferSolver solver(sample_model());
+    const auto& f = grid();
+    std::size_t k = 0;
+    TransferPoint p[kTransferBlock];
+    for (auto _ : state) {
+        solver.solve(f.data() + k, kTransferBlock, p);
+        benchmark::DoNotOptimize(p);
+        k += kTransferBlock;
+        if (k + kTransferBlock > f.size()) k = 0;
+    }
+    select_transfer_kernel("auto");
+    set_block_counters(state, bench::kFlopsKernel, kTransferBlock);
+}
+const int kRegisterVersions = [] {
+    for (const std::string& v : transfer_kernel_versions())
+        benchmark::RegisterBenchmark(("BM_transfer_solve_version/" + v).c_str(),
+                                     BM_transfer_solve_version, v);
+    return 0;
+}();
+
+/// TransferSolver::solve(f) of one frequency at a time: a whole block's work for one point.
+void BM_transfer_solve_single(benchmark::State& state) {
     const TransferSolver solver(sample_model());
     const auto& f = grid();
     std::size_t k = 0;
@@ -74,9 +135,10 @@ void BM_transfer_solve(benchmark::State& state) {
     }
     set_counters(state, bench::kFlopsKernel);
 }
-BENCHMARK(BM_transfer_solve);
+BENCHMARK(BM_transfer_solve_single);
 
-/// The solve kernel without the condition estimate: Z, Eigen's fixed-size PartialPivLU,
+/// Before the lane kernel (for comparison): the solve without the condition estimate with
+/// Eigen's fixed-size complex PartialPivLU,
 /// both right-hand sides (input_vector) and both solves. This is the FLOP-counted work.
 void BM_solve_kernel(benchmark::State& state) {
     const VehicleModel& m = sample_model();
@@ -115,14 +177,16 @@ void BM_lu_only(benchmark::State& state) {
 }
 BENCHMARK(BM_lu_only);
 
-/// response_quantities for both inputs on a fixed transfer.
+/// ResponseEvaluator (response_quantities with its coefficients set up once) for both
+/// inputs on a fixed transfer.
 void BM_response_quantities(benchmark::State& state) {
     const TransferSolver solver(sample_model());
+    const ResponseEvaluator response(sample_model());
     const TransferPoint p = solver.solve(1.3);
     for (auto _ : state) {
-        QuantityVector qa = response_quantities(solver.model(), p.omega, p.alignment);
-        QuantityVector qc =
-            response_quantities(solver.model(), p.omega, p.crosslevel, TrackInput::crosslevel);
+        benchmark::DoNotOptimize(p);
+        QuantityVector qa = response(p.omega, p.alignment, TrackInput::alignment);
+        QuantityVector qc = response(p.omega, p.crosslevel, TrackInput::crosslevel);
         benchmark::DoNotOptimize(qa);
         benchmark::DoNotOptimize(qc);
     }

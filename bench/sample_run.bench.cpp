@@ -54,6 +54,23 @@ void BM_analyse_speed_no_stability(benchmark::State& state) {
 }
 BENCHMARK(BM_analyse_speed_no_stability)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
+/// The same into one SpeedResult reused from call to call (analyse_speed(..., out)), as
+/// run_sweep's workers do: no large allocation, so no fresh pages to fault in per call.
+void BM_analyse_speed_reused(benchmark::State& state) {
+    const VehicleParams car = sample_hopper_car();
+    const TrackPsdParams track = sample_track();
+    const std::vector<double> f = log_grid(0.1, 20, std::size_t(state.range(0)));
+    AnalysisOptions options;
+    options.check_stability = false;
+    SpeedResult r;
+    for (auto _ : state) {
+        analyse_speed(car, track, kSampleSpeed, f, options, r);
+        benchmark::DoNotOptimize(r.alignment.rms);
+    }
+    points_counter(state, f.size());
+}
+BENCHMARK(BM_analyse_speed_reused)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
 /// Fixed cost of a speed: building the model.
 void BM_build_model(benchmark::State& state) {
     const VehicleParams car = sample_hopper_car();

@@ -20,22 +20,22 @@ std::string fmt_g(double v) {
     return b;
 }
 
-// PSDs of every column at frequency f from one solve; false when Z(f) is singular.
-bool spectra_at(const TransferSolver& solver, const TrackPsdParams& track, double speed,
-                double cross_factor, double f, QuantityVector& qa, QuantityVector& qc,
-                double& sa, double& sc, TransferPoint& tp) {
-    tp = solver.solve(f);
-    sa = alignment_temporal_psd(track, speed, f);
-    sc = crosslevel_temporal_psd(track, speed, f, cross_factor);
+// PSDs of every column at a frequency from its solve; false when Z(f) is singular.
+bool spectra_at(const ResponseEvaluator& response, const TrackPsdParams& track, double speed,
+                double cross_factor, const TransferPoint& tp, QuantityVector& qa,
+                QuantityVector& qc, double& sa, double& sc) {
+    sa = alignment_temporal_psd(track, speed, tp.f_hz);
+    sc = crosslevel_temporal_psd(track, speed, tp.f_hz, cross_factor);
     if (tp.singular) return false;
-    qa = response_quantities(solver.model(), tp.omega, tp.alignment, TrackInput::alignment);
-    qc = response_quantities(solver.model(), tp.omega, tp.crosslevel, TrackInput::crosslevel);
+    qa = response(tp.omega, tp.alignment, TrackInput::alignment);
+    qc = response(tp.omega, tp.crosslevel, TrackInput::crosslevel);
     return true;
 }
 
 // Variance of every column outside the band [f_1, f_n], evaluated with the model itself on
 // two decades below and one decade above the band (not an extrapolation).
-void outside_variance(const TransferSolver& solver, const TrackPsdParams& track, double speed,
+void outside_variance(const TransferSolver& solver, const ResponseEvaluator& response,
+                      const TrackPsdParams& track, double speed,
                       double cross_factor, double f1, double fn,
                       std::array<double, kSpectra>& out_a, std::array<double, kSpectra>& out_c) {
     out_a.fill(0.0);
@@ -43,11 +43,10 @@ void outside_variance(const TransferSolver& solver, const TrackPsdParams& track,
     for (const auto& g : {log_grid(f1 / 100, f1, 41), log_grid(fn, 10 * fn, 21)}) {
         std::vector<double> fk;
         std::vector<std::array<double, kSpectra>> pa, pc;
-        for (double x : g) {
+        for (const TransferPoint& tp : solver.solve(g)) {
             QuantityVector qa, qc;
             double sa, sc;
-            TransferPoint tp;
-            if (!spectra_at(solver, track, speed, cross_factor, x, qa, qc, sa, sc, tp)) continue;
+            if (!spectra_at(response, track, speed, cross_factor, tp, qa, qc, sa, sc)) continue;
             std::array<double, kSpectra> a{}, c{};
             for (int q = 0; q < kQuantities; ++q) {
                 a[q] = std::norm(qa(q)) * sa;
@@ -55,7 +54,7 @@ void outside_variance(const TransferSolver& solver, const TrackPsdParams& track,
             }
             a[kTrackInputColumn] = sa;
             c[kTrackInputColumn] = sc;
-            fk.push_back(x);
+            fk.push_back(tp.f_hz);
             pa.push_back(a);
             pc.push_back(c);
         }
@@ -114,15 +113,23 @@ void integrate(InputResponse& r, const std::vector<double>& f, const std::vector
 
 SpeedResult analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double speed,
                           const std::vector<double>& f, const AnalysisOptions& opt) {
+    SpeedResult r;
+    analyse_speed(car, track, speed, f, opt, r);
+    return r;
+}
+
+void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double speed,
+                   const std::vector<double>& f, const AnalysisOptions& opt, SpeedResult& r) {
     {
         auto problems = track.problems();
         if (!problems.empty()) throw InvalidParameter(std::move(problems));
     }
     validate_grid(f);
-    SpeedResult r;
     r.speed = speed;
     r.model = build_model(car, speed, opt.model);  // validates car and speed
-    r.f_hz = f;
+    r.f_hz = f;  // storage of an earlier result is reused from here on
+    r.warnings.clear();
+    r.stability = StabilityFlag{};
     const Eigen::Index n = Eigen::Index(f.size());
     const Corrections& cor = opt.model.corrections;
     const double cross_factor = cor.crosslevel_psd_two_pi ? 2.0 : 1.28;
@@ -137,14 +144,20 @@ SpeedResult analyse_speed(const VehicleParams& car, const TrackPsdParams& track,
     std::vector<char> valid(f.size(), 1);
 
     const TransferSolver solver(r.model);
+    const ResponseEvaluator response(r.model);
     std::size_t singular_count = 0;
     double worst_rcond = 1.0, worst_f = 0.0;
+    TransferPoint block[kTransferBlock];
     for (Eigen::Index k = 0; k < n; ++k) {
         const double fk = f[std::size_t(k)];
+        const auto lane = std::size_t(k) % kTransferBlock;
+        if (lane == 0)
+            solver.solve(f.data() + k, std::min<std::size_t>(kTransferBlock, f.size() - std::size_t(k)),
+                         block);
+        const TransferPoint& tp = block[lane];
         QuantityVector qa, qc;
         double sa, sc;
-        TransferPoint tp;
-        const bool ok = spectra_at(solver, track, speed, cross_factor, fk, qa, qc, sa, sc, tp);
+        const bool ok = spectra_at(response, track, speed, cross_factor, tp, qa, qc, sa, sc);
         r.rcond[std::size_t(k)] = tp.rcond;
         if (!ok) {
             valid[std::size_t(k)] = 0;
@@ -180,7 +193,7 @@ SpeedResult analyse_speed(const VehicleParams& car, const TrackPsdParams& track,
                                   " Hz (reciprocal condition " + fmt_g(worst_rcond) + ")",
                               worst_f});
     std::array<double, kSpectra> out_a{}, out_c{};
-    outside_variance(solver, track, speed, cross_factor, f.front(), f.back(), out_a, out_c);
+    outside_variance(solver, response, track, speed, cross_factor, f.front(), f.back(), out_a, out_c);
     integrate(r.alignment, f, valid, out_a, "alignment", opt, r.warnings);
     integrate(r.crosslevel, f, valid, out_c, "crosslevel", opt, r.warnings);
 
@@ -197,7 +210,6 @@ SpeedResult analyse_speed(const VehicleParams& car, const TrackPsdParams& track,
                                   std::numeric_limits<double>::quiet_NaN()});
         }
     }
-    return r;
 }
 
 std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackPsdParams& track,

@@ -22,59 +22,79 @@ Dimension quantity_dimension(int q) noexcept {
 
 Vector9c accelerations(double omega, const Vector9c& x) { return -omega * omega * x; }
 
-QuantityVector response_quantities(const VehicleModel& m, double w, const Vector9c& x,
-                                   TrackInput input) {
-    using cd = std::complex<double>;
+ResponseEvaluator::ResponseEvaluator(const VehicleModel& m) {
     const VehicleParams& p = m.params;
     const Corrections& cor = m.options.corrections;
-    const double g = m.options.gravity, V = m.speed;
-    QuantityVector out;
-    for (int i = 0; i < kDofs; ++i) out(i) = x(i);
+    const double V = m.speed;
+    g_ = m.options.gravity;
+    complex_product_ = cor.complex_force_product;
 
     // Centerplate (listing 00440000-00459000): TERM64 = -W^2, TERM65 = ICZ/WC.
-    const double WC = p.car_body_mass * g;
-    const double T64 = -w * w, T65 = p.car_body_roll_inertia / WC, H2 = p.cg_height;
-    const cd body = x(8) + T64 * x(6) / g;                      // phi_C - w^2 x_C / g
-    out(kCenterplatePosition) = T65 * T64 * x(8) - H2 * body;   // FR(1)
-    out(kCenterplateForce) = WC * body;                         // FR(2)
+    wc_ = p.car_body_mass * g_;
+    t65_ = p.car_body_roll_inertia / wc_;
+    h2_ = p.cg_height;
 
     // Lateral contact force, per wheel, axle i (FR(3)..FR(6)), docs/model.md sec. 6.
     const double F11 = p.creep.lateral, F12 = p.creep.lateral_spin, R0 = p.wheel_radius,
                  X = p.semi_gauge, L1 = p.semi_wheelbase;
     const double WF = (4 * p.wheelset_mass + 4 * p.sideframe_mass + p.car_body_mass +
-                       2 * p.bolster_mass) / 4 * g;
+                       2 * p.bolster_mass) / 4 * g_;
     const double WN = WF / 2;                 // wheel load
     const double T61 = F12 / R0;
     const double T60 = F12 / V;               // [R13] spin creep from wheelset yaw rate
     for (int ax = 0; ax < kAxles; ++ax) {
-        const int b = ax < 2 ? 0 : 3;
         const double lev = (ax % 2 == 0) ? L1 : -L1;
         const AxleContact& c = p.axles[ax];
         const double G = c.roll_coefficient, Dl = c.contact_angle_coefficient;
-        // a: in phase with displacement, bw: with velocity (already times w).
-        const double a_x = -((G + Dl) * WN - T61 * Dl) / X;            // TERM41
-        const double b_x = -F11 / V * (1 + R0 * G / X) * w;            // TERM40 [R13]
-        const double a_t = F11 + lev / X * (T61 * Dl - (G + Dl) * WN); // TERM43
-        const double b_t = b_x * lev - T60 * w;                        // TERM42
-        const double a_w = F11;                                        // F11 * X(3)
-        const double b_w = cor.warp_rate_spin_force ? -T60 * w : 0.0;  // TERM38 [D6]
+        Axle& a = axle_[std::size_t(ax)];
+        // a: in phase with displacement, b: with velocity (per unit w).
+        a.a_x = -((G + Dl) * WN - T61 * Dl) / X;              // TERM41
+        a.bx_per_w = -F11 / V * (1 + R0 * G / X);             // TERM40 [R13]
+        a.a_t = F11 + lev / X * (T61 * Dl - (G + Dl) * WN);   // TERM43
+        a.bt_per_w = a.bx_per_w * lev - T60;                  // TERM42
+        a.a_w = F11;                                          // F11 * X(3)
+        a.bw_per_w = cor.warp_rate_spin_force ? -T60 : 0.0;   // TERM38 [D6]
         const double stat = cor.no_static_force_in_transfer
                                 ? 0.0
-                                : c.initial_contact_angle * (WN - T61) *  // TERM44 [D5]
-                                      (input == TrackInput::alignment ? 1.0 / us::foot_m : 1.0);
+                                : c.initial_contact_angle * (WN - T61);  // TERM44 [D5]
+        a.static_alignment = stat / us::foot_m;
+        a.static_crosslevel = stat;
+    }
+}
+
+QuantityVector ResponseEvaluator::operator()(double w, const Vector9c& x, TrackInput input) const {
+    using cd = std::complex<double>;
+    QuantityVector out;
+    for (int i = 0; i < kDofs; ++i) out(i) = x(i);
+    const double T64 = -w * w;
+    const cd body = x(8) + T64 * x(6) / g_;                      // phi_C - w^2 x_C / g
+    out(kCenterplatePosition) = t65_ * T64 * x(8) - h2_ * body;  // FR(1)
+    out(kCenterplateForce) = wc_ * body;                         // FR(2)
+    for (int ax = 0; ax < kAxles; ++ax) {
+        const int b = ax < 2 ? 0 : 3;
+        const Axle& a = axle_[std::size_t(ax)];
+        const double b_x = a.bx_per_w * w, b_t = a.bt_per_w * w, b_w = a.bw_per_w * w;
+        const double stat =
+            input == TrackInput::alignment ? a.static_alignment : a.static_crosslevel;
         const cd X1 = x(b), X2 = x(b + 1), X3 = x(b + 2);
-        if (cor.complex_force_product) {
-            out(kAxleForce0 + ax) = cd(a_x, b_x) * X1 + cd(a_t, b_t) * X2 + cd(a_w, b_w) * X3 + stat;
+        if (complex_product_) {
+            out(kAxleForce0 + ax) =
+                cd(a.a_x, b_x) * X1 + cd(a.a_t, b_t) * X2 + cd(a.a_w, b_w) * X3 + stat;
         } else {
             // FR9DOF [D4]: FR = b.XI + a.XR + TERM44, FI = b.XR + a.XI + TERM44.
-            const double fr = b_x * X1.imag() + a_x * X1.real() + b_t * X2.imag() +
-                              a_t * X2.real() + b_w * X3.imag() + a_w * X3.real() + stat;
-            const double fi = b_x * X1.real() + a_x * X1.imag() + b_t * X2.real() +
-                              a_t * X2.imag() + b_w * X3.real() + a_w * X3.imag() + stat;
+            const double fr = b_x * X1.imag() + a.a_x * X1.real() + b_t * X2.imag() +
+                              a.a_t * X2.real() + b_w * X3.imag() + a.a_w * X3.real() + stat;
+            const double fi = b_x * X1.real() + a.a_x * X1.imag() + b_t * X2.real() +
+                              a.a_t * X2.imag() + b_w * X3.real() + a.a_w * X3.imag() + stat;
             out(kAxleForce0 + ax) = cd(fr, fi);
         }
     }
     return out;
+}
+
+QuantityVector response_quantities(const VehicleModel& m, double w, const Vector9c& x,
+                                   TrackInput input) {
+    return ResponseEvaluator(m)(w, x, input);
 }
 
 }  // namespace fr9dof

@@ -114,12 +114,12 @@ SweepCaseResult failed_result(SweepCaseResult r, std::string message) {
 
 /// One case, start to end: analyse_speed() on the case's parameters, of which the RMS
 /// values, cutoff shares, stability flag and warnings are kept (the per-frequency tables
-/// are dropped with the SpeedResult). fr9dof errors become the result's error; other
-/// exceptions propagate.
+/// are dropped). fr9dof errors become the result's error; other exceptions propagate.
+/// `s` is the calling thread's scratch result, whose tables are reused from case to case.
 SweepCaseResult compute_case(const VehicleParams& base_vehicle, const TrackPsdParams& base_track,
                              const std::vector<ResolvedAxis>& axes, const SweepDefinition& sweep,
                              const std::vector<double>& f_hz, const AnalysisOptions& analysis,
-                             std::size_t index) {
+                             std::size_t index, SpeedResult& s) {
     SweepCaseResult r;
     r.index = index;
     const std::size_t n_speeds = sweep.speeds.size();
@@ -133,7 +133,7 @@ SweepCaseResult compute_case(const VehicleParams& base_vehicle, const TrackPsdPa
         apply(axes[k], v, car, track);
     }
     try {
-        SpeedResult s = analyse_speed(car, track, r.speed, f_hz, analysis);
+        analyse_speed(car, track, r.speed, f_hz, analysis, s);
         r.alignment_rms = s.alignment.rms;
         r.crosslevel_rms = s.crosslevel.rms;
         r.alignment_cutoff_share = s.alignment.cutoff_share;
@@ -320,9 +320,9 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackPsdParams& 
     const std::size_t m =
         summary.cases_total > first ? (summary.cases_total - first - 1) / stride + 1 : 0;
     const auto axes = resolve(sweep);
-    auto run_one = [&](std::size_t j) {
+    auto run_one = [&](std::size_t j, SpeedResult& scratch) {
         return compute_case(base_vehicle, base_track, axes, sweep, f_hz, analysis,
-                            first + j * stride);
+                            first + j * stride, scratch);
     };
 
     unsigned threads = options.threads != 0 ? options.threads : std::thread::hardware_concurrency();
@@ -331,8 +331,9 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackPsdParams& 
     summary.threads = threads;
 
     if (threads == 1) {
+        SpeedResult scratch;
         for (std::size_t j = 0; j < m; ++j) {
-            const SweepCaseResult r = run_one(j);
+            const SweepCaseResult r = run_one(j, scratch);
             count(summary, r);
             if (on_result) on_result(r);
         }
@@ -354,6 +355,7 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackPsdParams& 
     std::exception_ptr failure;
 
     auto worker = [&] {
+        SpeedResult scratch;
         for (;;) {
             std::size_t j;
             {
@@ -364,7 +366,7 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackPsdParams& 
                 j = next_j++;
             }
             try {
-                SweepCaseResult r = run_one(j);
+                SweepCaseResult r = run_one(j, scratch);
                 std::lock_guard<std::mutex> lock(mutex);
                 slots[j % window] = std::move(r);
                 deliver_cv.notify_one();

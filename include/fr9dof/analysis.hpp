@@ -81,6 +81,14 @@ struct AnalysisOptions {
 SpeedResult analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double speed,
                           const std::vector<double>& f_hz, const AnalysisOptions& options);
 
+/// @brief analyse_speed into `out`, reusing the storage of an earlier result (its tables,
+/// grid and vectors): the form for loops over many cases, which then allocate nothing
+/// large. Every field of `out` is overwritten. On an exception `out` is valid but its
+/// contents are unspecified.
+void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double speed,
+                   const std::vector<double>& f_hz, const AnalysisOptions& options,
+                   SpeedResult& out);
+
 /// @brief The forced response at each speed of a list (sequential; see sweep.hpp for parallel).
 std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackPsdParams& track,
                                         const std::vector<double>& speeds,

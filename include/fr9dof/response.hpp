@@ -43,6 +43,25 @@ Dimension quantity_dimension(int q) noexcept;
 QuantityVector response_quantities(const VehicleModel& model, double omega, const Vector9c& x,
                                    TrackInput input = TrackInput::alignment);
 
+/// @brief response_quantities with the frequency-independent coefficients worked out once
+/// per model: what analyse_speed uses on a grid. Same results as response_quantities to
+/// rounding; keeps a copy of what it needs, so the model may go away.
+class ResponseEvaluator {
+public:
+    explicit ResponseEvaluator(const VehicleModel& model);
+    /// @brief All 15 response quantities per unit input at w [rad/s] (see response_quantities).
+    QuantityVector operator()(double omega, const Vector9c& x, TrackInput input) const;
+
+private:
+    struct Axle {
+        double a_x, bx_per_w, a_t, bt_per_w, a_w, bw_per_w;  ///< force coefficients
+        double static_alignment, static_crosslevel;           ///< FR9DOF's TERM44 [D5]
+    };
+    std::array<Axle, 4> axle_{};
+    double wc_ = 0, t65_ = 0, h2_ = 0, g_ = 0;  ///< W_c [N], I_roll/W_c [m s^2], h [m], g [m/s^2]
+    bool complex_product_ = true;
+};
+
 /// @brief Accelerations -w^2 X of the 9 DOFs [m/s^2 or rad/s^2 per unit input].
 Vector9c accelerations(double omega, const Vector9c& x);
 

@@ -1,0 +1,281 @@
+// Internal to lib/transfer.cpp: LU with partial pivoting of L independent 9x9 complex
+// matrices at once, one matrix per SIMD lane (the lane index is the innermost array index),
+// and the solves and 1-norm condition estimate that go with it (docs/performance.md,
+// "The solve kernel").
+//
+// The arithmetic is written on GCC/Clang vector types of W doubles (V): every
+// operation acts on all lanes with the same instruction, which the compiler maps onto one
+// register of the instruction set the kernel is built for (W = 8 with AVX-512, 4 with AVX2,
+// 2 with SSE2: wider generic vectors are lowered badly, lane by lane). Data-dependent choices (the pivot
+// row, the estimator's stopping test) are per-lane selects, never branches on one lane's
+// value: the lanes stay in lock step, and a lane's result does not depend on which other
+// frequencies share its block (no lane reads another lane's data). Compile with
+// -fno-math-errno so that the element-wise square roots vectorise.
+//
+// Conventions follow LAPACK's zgetrf/zgetrs/zgecon with two deliberate choices of its own:
+//   - the pivot is the largest |re| + |im| of the column (izamax / dcabs1), not the modulus;
+//   - each pivot's reciprocal is formed once, scaled so that it neither overflows nor
+//     underflows for |u_kk| in [1e-300, 1e300], and the column is multiplied by it.
+// Pivot rows and flags are stored as doubles so that every select compares doubles.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+namespace fr9dof::detail {
+
+inline constexpr int kN = 9;
+
+#if defined(__GNUC__)
+#define FR9DOF_INLINE inline __attribute__((always_inline))
+#else
+#define FR9DOF_INLINE inline
+#endif
+
+/// GCC/Clang vector types of W doubles and their masks (-1 true, 0 false). Specialised per
+/// width: GCC ignores a vector_size that depends on a template parameter.
+template <int W>
+struct VectorTypes;
+template <>
+struct VectorTypes<2> {
+    typedef double V __attribute__((vector_size(16)));
+    typedef std::int64_t Mask __attribute__((vector_size(16)));
+};
+template <>
+struct VectorTypes<4> {
+    typedef double V __attribute__((vector_size(32)));
+    typedef std::int64_t Mask __attribute__((vector_size(32)));
+};
+template <>
+struct VectorTypes<8> {
+    typedef double V __attribute__((vector_size(64)));
+    typedef std::int64_t Mask __attribute__((vector_size(64)));
+};
+
+/// The kernel on W lanes (W = 8: one AVX-512 register; 4: AVX2; 2: SSE2): every type and
+/// function below is per lane, nothing crosses lanes except the any() tests that skip work
+/// no lane needs.
+template <int W>
+struct Lanes {
+    using V = typename VectorTypes<W>::V;        ///< one double per lane (frequency)
+    using Mask = typename VectorTypes<W>::Mask;  ///< what comparisons of V give
+
+    static FR9DOF_INLINE V splat(double x) { return V{} + x; }
+    static FR9DOF_INLINE V vabs(V x) {
+        return (V)((Mask)x & (Mask{} + std::int64_t(0x7fffffffffffffff)));
+    }
+    static FR9DOF_INLINE V vsqrt(V x) {
+        V r;
+        for (int l = 0; l < W; ++l) r[l] = __builtin_sqrt(x[l]);
+        return r;
+    }
+    static FR9DOF_INLINE V vmax(V a, V b) { return a > b ? a : b; }
+    /// True when any lane of m is set: a reduction tree over register halves (GCC lowers the
+    /// memcpys to extracts), not a lane-by-lane scan.
+    static FR9DOF_INLINE bool any(Mask m) {
+        if constexpr (W == 8) {
+            typename VectorTypes<4>::Mask a, b;
+            std::memcpy(&a, &m, sizeof a);
+            std::memcpy(&b, reinterpret_cast<const char*>(&m) + sizeof a, sizeof b);
+            return Lanes<4>::any(a | b);
+        } else if constexpr (W == 4) {
+            typename VectorTypes<2>::Mask a, b;
+            std::memcpy(&a, &m, sizeof a);
+            std::memcpy(&b, reinterpret_cast<const char*>(&m) + sizeof a, sizeof b);
+            return Lanes<2>::any(a | b);
+        } else {
+            std::int64_t r = 0;
+            for (int l = 0; l < W; ++l) r |= m[l];
+            return r != 0;
+        }
+    }
+
+    struct LaneLu {
+        V re[kN][kN];  ///< in: Z; out: L (unit, below) and U (on and above)
+        V im[kN][kN];
+        V inv_re[kN];  ///< 1 / u_kk
+        V inv_im[kN];
+        V piv[kN];     ///< row exchanged with row k at step k
+        bool swaps[kN][kN];  ///< swaps[k][i]: some lane exchanged rows k and i at step k
+        V norm1;       ///< ||Z||_1 (moduli), before factorising
+        V ok;          ///< 1: every pivot nonzero and finite; 0: singular
+    };
+
+    /// A right-hand side (or solution) per lane.
+    struct LaneVec {
+        V re[kN];
+        V im[kN];
+    };
+
+    static FR9DOF_INLINE void lane_factor(LaneLu& a) {
+        a.norm1 = splat(0.0);
+        a.ok = splat(1.0);
+        for (int j = 0; j < kN; ++j) {
+            V s = splat(0.0);
+            for (int i = 0; i < kN; ++i) s += vsqrt(a.re[i][j] * a.re[i][j] + a.im[i][j] * a.im[i][j]);
+            a.norm1 = vmax(s, a.norm1);
+        }
+        for (int k = 0; k < kN; ++k) {
+            // Pivot search: largest |re| + |im| in column k at or below the diagonal.
+            V best = vabs(a.re[k][k]) + vabs(a.im[k][k]);
+            V p = splat(k);
+            for (int i = k + 1; i < kN; ++i) {
+                const V s = vabs(a.re[i][k]) + vabs(a.im[i][k]);
+                const Mask gt = s > best;
+                best = gt ? s : best;
+                p = gt ? splat(i) : p;
+            }
+            a.piv[k] = p;
+            // Row exchange k <-> p (whole rows: the multipliers of L move with them).
+            for (int i = k + 1; i < kN; ++i) {
+                const Mask m = p == splat(i);
+                a.swaps[k][i] = any(m);
+                if (!a.swaps[k][i]) continue;
+                for (int j = 0; j < kN; ++j) {
+                    const V rk = a.re[k][j], ri = a.re[i][j], ik = a.im[k][j], ii = a.im[i][j];
+                    a.re[k][j] = m ? ri : rk;
+                    a.re[i][j] = m ? rk : ri;
+                    a.im[k][j] = m ? ii : ik;
+                    a.im[i][j] = m ? ik : ii;
+                }
+            }
+            // Reciprocal of the pivot, scaled; a zero, infinite or NaN pivot marks the lane.
+            const V x = a.re[k][k], y = a.im[k][k];
+            const Mask good = (best > 0) & (best <= std::numeric_limits<double>::max());
+            const V s = good ? vmax(vabs(x), vabs(y)) : splat(1.0);
+            const V xs = x / s, ys = y / s;
+            const V d = 1.0 / (xs * xs + ys * ys);
+            const V ir = good ? xs * d / s : splat(0.0);
+            const V ii = good ? -ys * d / s : splat(0.0);
+            a.inv_re[k] = ir;
+            a.inv_im[k] = ii;
+            a.ok = good ? a.ok : splat(0.0);
+            // Elimination below the pivot.
+            for (int i = k + 1; i < kN; ++i) {
+                const V lr = a.re[i][k] * ir - a.im[i][k] * ii;
+                const V li = a.re[i][k] * ii + a.im[i][k] * ir;
+                a.re[i][k] = lr;
+                a.im[i][k] = li;
+                for (int j = k + 1; j < kN; ++j) {
+                    a.re[i][j] -= lr * a.re[k][j] - li * a.im[k][j];
+                    a.im[i][j] -= lr * a.im[k][j] + li * a.re[k][j];
+                }
+            }
+        }
+    }
+
+    /// Swap entries k and i of x in the lanes where piv == i (the row exchanges of the LU).
+    static FR9DOF_INLINE void lane_swap(const LaneLu& a, int k, int i, LaneVec& x) {
+        if (!a.swaps[k][i]) return;
+        const Mask m = a.piv[k] == splat(i);
+        const V rk = x.re[k], ri = x.re[i], ik = x.im[k], ii = x.im[i];
+        x.re[k] = m ? ri : rk;
+        x.re[i] = m ? rk : ri;
+        x.im[k] = m ? ii : ik;
+        x.im[i] = m ? ik : ii;
+    }
+
+    /// x -= u * y (complex, per lane).
+    static FR9DOF_INLINE void sub_mul(V& xr, V& xi, V ur, V ui, V yr, V yi) {
+        xr -= ur * yr - ui * yi;
+        xi -= ur * yi + ui * yr;
+    }
+
+    /// Z x = b in place: P b, then L y = P b (unit diagonal), then U x = y.
+    static FR9DOF_INLINE void lane_solve(const LaneLu& a, LaneVec& x) {
+        for (int k = 0; k < kN; ++k)
+            for (int i = k + 1; i < kN; ++i) lane_swap(a, k, i, x);
+        for (int i = 1; i < kN; ++i)
+            for (int j = 0; j < i; ++j) sub_mul(x.re[i], x.im[i], a.re[i][j], a.im[i][j], x.re[j], x.im[j]);
+        for (int i = kN - 1; i >= 0; --i) {
+            for (int j = i + 1; j < kN; ++j)
+                sub_mul(x.re[i], x.im[i], a.re[i][j], a.im[i][j], x.re[j], x.im[j]);
+            const V xr = x.re[i], xi = x.im[i];
+            x.re[i] = xr * a.inv_re[i] - xi * a.inv_im[i];
+            x.im[i] = xr * a.inv_im[i] + xi * a.inv_re[i];
+        }
+    }
+
+    /// Z^H x = b in place: U^H y = b, L^H z = y, x = P^T z.
+    static FR9DOF_INLINE void lane_solve_adjoint(const LaneLu& a, LaneVec& x) {
+        for (int i = 0; i < kN; ++i) {
+            for (int j = 0; j < i; ++j)  // conj(u_ji) y_j
+                sub_mul(x.re[i], x.im[i], a.re[j][i], -a.im[j][i], x.re[j], x.im[j]);
+            const V vr = a.inv_re[i], vi = -a.inv_im[i];  // 1 / conj(u_ii) = conj(1 / u_ii)
+            const V xr = x.re[i], xi = x.im[i];
+            x.re[i] = xr * vr - xi * vi;
+            x.im[i] = xr * vi + xi * vr;
+        }
+        for (int i = kN - 1; i >= 0; --i)
+            for (int j = i + 1; j < kN; ++j)
+                sub_mul(x.re[i], x.im[i], a.re[j][i], -a.im[j][i], x.re[j], x.im[j]);
+        for (int k = kN - 1; k >= 0; --k)
+            for (int i = k + 1; i < kN; ++i) lane_swap(a, k, i, x);
+    }
+
+    static FR9DOF_INLINE V lane_norm1(const LaneVec& x) {
+        V s = splat(0.0);
+        for (int i = 0; i < kN; ++i) s += vsqrt(x.re[i] * x.re[i] + x.im[i] * x.im[i]);
+        return s;
+    }
+
+    /// The two fixed start vectors of the estimator (they ride along with the right-hand sides).
+    static FR9DOF_INLINE void lane_estimator_starts(LaneVec& ones, LaneVec& alternating) {
+        double sign = 1;
+        for (int i = 0; i < kN; ++i) {
+            ones.re[i] = splat(1.0 / kN);
+            ones.im[i] = splat(0.0);
+            alternating.re[i] = splat(sign * (1.0 + double(i) / (kN - 1)));
+            alternating.im[i] = splat(0.0);
+            sign = -sign;
+        }
+    }
+
+    /// Reciprocal 1-norm condition estimate per lane from the LU: Hager's ascent with
+    /// Higham's alternating vector, as LAPACK's zlacn2 and Eigen's
+    /// rcond_invmatrix_L1_norm_estimate (at most 4 ascent steps). v comes in as Z^-1 ones/n,
+    /// alt_norm as ||Z^-1 alternating||_1 (lane_estimator_starts). Lanes stop independently;
+    /// a stopped lane's state no longer changes while the others go on. 0 for singular lanes.
+    static FR9DOF_INLINE V lane_rcond(const LaneLu& a, LaneVec& v, V alt_norm) {
+        V old_lower = lane_norm1(v);
+        V old_index = splat(-1.0);
+        Mask active = a.ok != 0;
+        for (int it = 0; it < 4 && any(active); ++it) {
+            for (int i = 0; i < kN; ++i) {  // complex sign v / |v| (1 where v = 0)
+                const V m = vsqrt(v.re[i] * v.re[i] + v.im[i] * v.im[i]);
+                const Mask zero = !(m > 0);
+                const V d = zero ? splat(1.0) : m;
+                v.re[i] = zero ? splat(1.0) : v.re[i] / d;
+                v.im[i] = zero ? splat(0.0) : v.im[i] / d;
+            }
+            lane_solve_adjoint(a, v);
+            V index = splat(0.0), biggest = vabs(v.re[0]);
+            for (int i = 1; i < kN; ++i) {
+                const V s = vabs(v.re[i]);
+                const Mask gt = s > biggest;
+                biggest = gt ? s : biggest;
+                index = gt ? splat(i) : index;
+            }
+            active &= index != old_index;
+            if (!any(active)) break;  // the e_index solve would change no lane's state
+            for (int i = 0; i < kN; ++i) {
+                v.re[i] = index == splat(i) ? splat(1.0) : splat(0.0);
+                v.im[i] = splat(0.0);
+            }
+            lane_solve(a, v);
+            const V lower = lane_norm1(v);
+            active &= lower > old_lower;
+            old_index = active ? index : old_index;
+            old_lower = active ? lower : old_lower;
+        }
+        const V alternate = 2 * alt_norm / (3.0 * kN);
+        const V inv_norm = vmax(alternate, old_lower);
+        const Mask good = (a.ok != 0) & (inv_norm > 0) & (a.norm1 > 0);
+        return good ? (1.0 / (good ? inv_norm : splat(1.0))) / (good ? a.norm1 : splat(1.0))
+                    : splat(0.0);
+    }
+};
+
+}  // namespace fr9dof::detail
