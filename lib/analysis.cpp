@@ -27,8 +27,8 @@ bool spectra_at(const ResponseEvaluator& response, const TrackPsdParams& track, 
     sa = alignment_temporal_psd(track, speed, tp.f_hz);
     sc = crosslevel_temporal_psd(track, speed, tp.f_hz, cross_factor);
     if (tp.singular) return false;
-    qa = response(tp.omega, tp.alignment, TrackInput::alignment);
-    qc = response(tp.omega, tp.crosslevel, TrackInput::crosslevel);
+    response.evaluate(tp.omega, tp.alignment, TrackInput::alignment, qa);
+    response.evaluate(tp.omega, tp.crosslevel, TrackInput::crosslevel, qc);
     return true;
 }
 
@@ -43,8 +43,8 @@ void outside_variance(const TransferSolver& solver, const ResponseEvaluator& res
     for (const auto& g : {log_grid(f1 / 100, f1, 41), log_grid(fn, 10 * fn, 21)}) {
         std::vector<double> fk;
         std::vector<std::array<double, kSpectra>> pa, pc;
+        QuantityVector qa, qc;
         for (const TransferPoint& tp : solver.solve(g)) {
-            QuantityVector qa, qc;
             double sa, sc;
             if (!spectra_at(response, track, speed, cross_factor, tp, qa, qc, sa, sc)) continue;
             std::array<double, kSpectra> a{}, c{};
@@ -69,23 +69,21 @@ void outside_variance(const TransferSolver& solver, const ResponseEvaluator& res
 void integrate(InputResponse& r, const std::vector<double>& f, const std::vector<char>& valid,
                const std::array<double, kSpectra>& outside, const std::string& input_name,
                const AnalysisOptions& opt, std::vector<Warning>& warnings) {
-    std::vector<double> fk, sk;
-    fk.reserve(f.size());
-    sk.reserve(f.size());
+    // The trapezoid rule over the valid points, in place (the order of trapezoid_integral).
     for (int q = 0; q < kSpectra; ++q) {
-        fk.clear();
-        sk.clear();
-        for (std::size_t k = 0; k < f.size(); ++k)
-            if (valid[k]) {
-                fk.push_back(f[k]);
-                sk.push_back(r.psd(Eigen::Index(k), q));
-            }
-        if (fk.size() < 2) {
+        const double* s = r.psd.col(q).data();  // column-major: contiguous
+        double band = 0;
+        std::size_t points = 0, prev = 0;
+        for (std::size_t k = 0; k < f.size(); ++k) {
+            if (!valid[k]) continue;
+            if (points++ > 0) band += 0.5 * (f[k] - f[prev]) * (s[prev] + s[k]);
+            prev = k;
+        }
+        if (points < 2) {
             r.rms[q] = std::numeric_limits<double>::quiet_NaN();
             r.cutoff_share[q] = std::numeric_limits<double>::quiet_NaN();
             continue;
         }
-        const double band = trapezoid_integral(fk, sk);
         r.rms[q] = std::sqrt(band);
         r.cutoff_share[q] = band + outside[q] > 0 ? outside[q] / (band + outside[q]) : 0.0;
     }
@@ -148,6 +146,7 @@ void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double
     std::size_t singular_count = 0;
     double worst_rcond = 1.0, worst_f = 0.0;
     TransferPoint block[kTransferBlock];
+    QuantityVector qa, qc;  // out of the loop: std::complex zero-fills on construction
     for (Eigen::Index k = 0; k < n; ++k) {
         const double fk = f[std::size_t(k)];
         const auto lane = std::size_t(k) % kTransferBlock;
@@ -155,7 +154,6 @@ void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double
             solver.solve(f.data() + k, std::min<std::size_t>(kTransferBlock, f.size() - std::size_t(k)),
                          block);
         const TransferPoint& tp = block[lane];
-        QuantityVector qa, qc;
         double sa, sc;
         const bool ok = spectra_at(response, track, speed, cross_factor, tp, qa, qc, sa, sc);
         r.rcond[std::size_t(k)] = tp.rcond;

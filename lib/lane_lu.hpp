@@ -27,6 +27,8 @@
 namespace fr9dof::detail {
 
 inline constexpr int kN = 9;
+/// Largest |x| [rad] of the vectorised sine and cosine (beyond it: libm).
+inline constexpr double kSinCosFastLimit = 1e5;
 
 #if defined(__GNUC__)
 #define FR9DOF_INLINE inline __attribute__((always_inline))
@@ -90,6 +92,58 @@ struct Lanes {
             for (int l = 0; l < W; ++l) r |= m[l];
             return r != 0;
         }
+    }
+
+    /// sin x and cos x per lane, |x| <= kSinCosFastLimit: Cody-Waite reduction by pi/2 in
+    /// three parts (q pi/2 exact for |q| < 2^23), Taylor polynomials to x^17 and x^18 on
+    /// [-pi/4, pi/4] (truncation below 1e-19), the quadrant from q's low bits. Agrees with
+    /// libm to a few units in the last place (tests/lane_kernel.test.cpp). Lanes beyond the
+    /// limit, or not finite, go to std::sin / std::cos, for the whole vector.
+    static FR9DOF_INLINE void vsincos(V x, V& s, V& c) {
+        if (any(!(vabs(x) <= kSinCosFastLimit))) {
+            alignas(sizeof(V)) double sv[W], cv[W];
+            for (int l = 0; l < W; ++l) {
+                sv[l] = std::sin(x[l]);
+                cv[l] = std::cos(x[l]);
+            }
+            std::memcpy(&s, sv, sizeof(V));
+            std::memcpy(&c, cv, sizeof(V));
+            return;
+        }
+        constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+        constexpr double pio2_a = 0x1.921fb548p+0;      // pi/2 = a + b + c
+        constexpr double pio2_b = -0x1.de973ddp-31;
+        constexpr double pio2_c = 0x1.313198a2e037p-61;
+        constexpr double round_magic = 0x1.8p52;        // t + magic - magic = rint(t)
+        const V t = x * two_over_pi + round_magic;
+        const V q = t - round_magic;
+        const Mask qi = (Mask)t;                          // low bits: q mod 4
+        const V r = ((x - q * pio2_a) - q * pio2_b) - q * pio2_c;
+        const V r2 = r * r;
+        const V sp =
+            r + r * r2 *
+                    (-1.0 / 6 +
+                     r2 * (1.0 / 120 +
+                           r2 * (-1.0 / 5040 +
+                                 r2 * (1.0 / 362880 +
+                                       r2 * (-1.0 / 39916800 +
+                                             r2 * (1.0 / 6227020800 +
+                                                   r2 * (-1.0 / 1307674368000 +
+                                                         r2 * (1.0 / 355687428096000))))))));
+        const V cp =
+            1.0 + r2 * (-0.5 +
+                        r2 * (1.0 / 24 +
+                              r2 * (-1.0 / 720 +
+                                    r2 * (1.0 / 40320 +
+                                          r2 * (-1.0 / 3628800 +
+                                                r2 * (1.0 / 479001600 +
+                                                      r2 * (-1.0 / 87178291200 +
+                                                            r2 * (1.0 / 20922789888000 +
+                                                                  r2 * (-1.0 / 6402373705728000)))))))));
+        const Mask swap = (qi & 1) != 0;
+        const V s0 = swap ? cp : sp, c0 = swap ? sp : cp;
+        s = (qi & 2) != 0 ? -s0 : s0;
+        c = ((qi + 1) & 2) != 0 ? -c0 : c0;
     }
 
     struct LaneLu {

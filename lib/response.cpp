@@ -63,33 +63,44 @@ ResponseEvaluator::ResponseEvaluator(const VehicleModel& m) {
 }
 
 QuantityVector ResponseEvaluator::operator()(double w, const Vector9c& x, TrackInput input) const {
-    using cd = std::complex<double>;
     QuantityVector out;
+    evaluate(w, x, input, out);
+    return out;
+}
+
+void ResponseEvaluator::evaluate(double w, const Vector9c& x, TrackInput input,
+                                 QuantityVector& out) const {
+    // Written in real arithmetic: std::complex products carry C99 Annex G's NaN recovery
+    // (a test and a possible call per product), which costs more than the products here.
+    using cd = std::complex<double>;
     for (int i = 0; i < kDofs; ++i) out(i) = x(i);
     const double T64 = -w * w;
-    const cd body = x(8) + T64 * x(6) / g_;                      // phi_C - w^2 x_C / g
-    out(kCenterplatePosition) = t65_ * T64 * x(8) - h2_ * body;  // FR(1)
-    out(kCenterplateForce) = wc_ * body;                         // FR(2)
+    // phi_C - w^2 x_C / g
+    const double body_r = x(8).real() + T64 * x(6).real() / g_;
+    const double body_i = x(8).imag() + T64 * x(6).imag() / g_;
+    out(kCenterplatePosition) = cd(t65_ * T64 * x(8).real() - h2_ * body_r,   // FR(1)
+                                   t65_ * T64 * x(8).imag() - h2_ * body_i);
+    out(kCenterplateForce) = cd(wc_ * body_r, wc_ * body_i);                  // FR(2)
     for (int ax = 0; ax < kAxles; ++ax) {
         const int b = ax < 2 ? 0 : 3;
         const Axle& a = axle_[std::size_t(ax)];
         const double b_x = a.bx_per_w * w, b_t = a.bt_per_w * w, b_w = a.bw_per_w * w;
         const double stat =
             input == TrackInput::alignment ? a.static_alignment : a.static_crosslevel;
-        const cd X1 = x(b), X2 = x(b + 1), X3 = x(b + 2);
+        const double x1r = x(b).real(), x1i = x(b).imag(), x2r = x(b + 1).real(),
+                     x2i = x(b + 1).imag(), x3r = x(b + 2).real(), x3i = x(b + 2).imag();
+        double fr, fi;
         if (complex_product_) {
-            out(kAxleForce0 + ax) =
-                cd(a.a_x, b_x) * X1 + cd(a.a_t, b_t) * X2 + cd(a.a_w, b_w) * X3 + stat;
+            // (a_x + j b_x) X1 + (a_t + j b_t) X2 + (a_w + j b_w) X3 + stat
+            fr = a.a_x * x1r - b_x * x1i + a.a_t * x2r - b_t * x2i + a.a_w * x3r - b_w * x3i + stat;
+            fi = a.a_x * x1i + b_x * x1r + a.a_t * x2i + b_t * x2r + a.a_w * x3i + b_w * x3r;
         } else {
             // FR9DOF [D4]: FR = b.XI + a.XR + TERM44, FI = b.XR + a.XI + TERM44.
-            const double fr = b_x * X1.imag() + a.a_x * X1.real() + b_t * X2.imag() +
-                              a.a_t * X2.real() + b_w * X3.imag() + a.a_w * X3.real() + stat;
-            const double fi = b_x * X1.real() + a.a_x * X1.imag() + b_t * X2.real() +
-                              a.a_t * X2.imag() + b_w * X3.real() + a.a_w * X3.imag() + stat;
-            out(kAxleForce0 + ax) = cd(fr, fi);
+            fr = b_x * x1i + a.a_x * x1r + b_t * x2i + a.a_t * x2r + b_w * x3i + a.a_w * x3r + stat;
+            fi = b_x * x1r + a.a_x * x1i + b_t * x2r + a.a_t * x2i + b_w * x3r + a.a_w * x3i + stat;
         }
+        out(kAxleForce0 + ax) = cd(fr, fi);
     }
-    return out;
 }
 
 QuantityVector response_quantities(const VehicleModel& m, double w, const Vector9c& x,

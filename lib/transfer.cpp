@@ -77,16 +77,7 @@ FR9DOF_INLINE void transfer_lanes(const VehicleModel& m, const double* w, int co
     // Right-hand sides b = (B0 + j w B1) U: U8 repeats U4 for the two rails of an axle.
     const double sgn = delay_sign(m);
     V ur[4], ui[4];
-    for (int a = 0; a < 4; ++a) {
-        alignas(sizeof(V)) double c[W], s[W];
-        for (int l = 0; l < W; ++l) {
-            const double ph = sgn * wl[l] * m.axle_delay_distance[a] / m.speed;
-            c[l] = std::cos(ph);
-            s[l] = std::sin(ph);
-        }
-        std::memcpy(&ur[a], c, sizeof(V));
-        std::memcpy(&ui[a], s, sizeof(V));
-    }
+    for (int a = 0; a < 4; ++a) K::vsincos(sgn * wl * m.axle_delay_distance[a] / m.speed, ui[a], ur[a]);
     LaneVec xa, xc, v, alt;
     for (int i = 0; i < kN; ++i) {
         V a0r{}, a0i{}, a1r{}, a1i{}, k0r{}, k0i{}, k1r{}, k1i{};

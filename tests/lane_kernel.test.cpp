@@ -12,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "../lib/lane_lu.hpp"  // the kernel internals: vsincos
 #include "fr9dof/fr9dof.hpp"
 
 using namespace fr9dof;
@@ -237,4 +238,35 @@ TEST_CASE("lane kernel: every instruction-set version this CPU runs agrees", "[t
             CHECK(rel_err(results[v][k].crosslevel, results[0][k].crosslevel) < 1e-13);
             CHECK(std::abs(results[v][k].rcond / results[0][k].rcond - 1) < 1e-10);
         }
+}
+
+TEST_CASE("lane kernel: the vectorised sine and cosine agree with libm", "[transfer][kernel]") {
+    using K = detail::Lanes<2>;
+    std::mt19937_64 rng(42);
+    double worst = 0;
+    long fallback_checked = 0;
+    auto check = [&](double a, double b) {
+        K::V x = {a, b}, s, c;
+        K::vsincos(x, s, c);
+        for (int l = 0; l < 2; ++l) {
+            worst = std::max({worst, std::abs(s[l] - std::sin(x[l])), std::abs(c[l] - std::cos(x[l]))});
+            if (!(std::abs(x[l]) <= detail::kSinCosFastLimit)) ++fallback_checked;
+        }
+    };
+    std::uniform_real_distribution<double> small(-4.0, 4.0), big(-detail::kSinCosFastLimit,
+                                                                  detail::kSinCosFastLimit);
+    for (int i = 0; i < 200000; ++i) check(small(rng), big(rng));
+    // Quadrant edges, multiples of pi/4, zero, signed zero, tiny arguments, the limit.
+    for (int k = -4000; k <= 4000; ++k) check(k * 0.78539816339744830962, std::nextafter(k * 1.5707963267948966, 1e9));
+    check(0.0, -0.0);
+    check(1e-300, -1e-20);
+    check(detail::kSinCosFastLimit, -detail::kSinCosFastLimit);
+    check(3 * detail::kSinCosFastLimit, 1.0);  // one lane beyond the limit: both from libm
+    INFO("max |vsincos - libm| = " << worst);
+    CHECK(worst < 4 * std::numeric_limits<double>::epsilon());  // absolute, on values <= 1
+    CHECK(fallback_checked == 1);
+    K::V x = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}, s, c;
+    K::vsincos(x, s, c);
+    CHECK(std::isnan(s[0]));
+    CHECK(std::isnan(c[1]));
 }

@@ -51,6 +51,8 @@ public:
     explicit ResponseEvaluator(const VehicleModel& model);
     /// @brief All 15 response quantities per unit input at w [rad/s] (see response_quantities).
     QuantityVector operator()(double omega, const Vector9c& x, TrackInput input) const;
+    /// @brief The same into `out` (no temporary: for loops over a grid).
+    void evaluate(double omega, const Vector9c& x, TrackInput input, QuantityVector& out) const;
 
 private:
     struct Axle {
