@@ -138,7 +138,7 @@ void BM_transfer_solve_single(benchmark::State& state) {
 BENCHMARK(BM_transfer_solve_single);
 
 /// Before the lane kernel (for comparison): the solve without the condition estimate with
-/// Eigen's fixed-size complex PartialPivLU,
+/// Eigen's fixed-size complex PartialPivLU, one frequency per call,
 /// both right-hand sides (input_vector) and both solves. This is the FLOP-counted work.
 void BM_solve_kernel(benchmark::State& state) {
     const VehicleModel& m = sample_model();
@@ -161,7 +161,32 @@ void BM_solve_kernel(benchmark::State& state) {
 }
 BENCHMARK(BM_solve_kernel);
 
-/// The 9x9 complex LU alone on a prebuilt Z (the O(n^3) part).
+/// Before the lane kernel (for comparison): what TransferSolver::solve did until then,
+/// Eigen's PartialPivLU with its rcond() estimate, one frequency per call.
+void BM_eigen_solve_rcond(benchmark::State& state) {
+    const VehicleModel& m = sample_model();
+    const TransferSolver solver(m);
+    const auto& f = grid();
+    std::size_t k = 0;
+    for (auto _ : state) {
+        const double w = solver.omega_of(f[k]);
+        Matrix9c Z;
+        Z.real() = m.stiffness - w * w * m.mass;
+        Z.imag() = w * m.damping;
+        const Eigen::PartialPivLU<Matrix9c> lu(Z);
+        double rcond = lu.rcond();
+        Vector9c xa = lu.solve(input_vector(m, TrackInput::alignment, w));
+        Vector9c xc = lu.solve(input_vector(m, TrackInput::crosslevel, w));
+        benchmark::DoNotOptimize(rcond);
+        benchmark::DoNotOptimize(xa);
+        benchmark::DoNotOptimize(xc);
+        if (++k == f.size()) k = 0;
+    }
+    set_counters(state, bench::kFlopsKernel);
+}
+BENCHMARK(BM_eigen_solve_rcond);
+
+/// The 9x9 complex LU alone on a prebuilt Z (the O(n^3) part), Eigen's.
 void BM_lu_only(benchmark::State& state) {
     const VehicleModel& m = sample_model();
     const double w = 2 * 3.14159265358979 * 1.3;

@@ -27,7 +27,7 @@ python=/usr/bin/python3
 if [ ! -f "$build/CMakeCache.txt" ]; then
     cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release
 fi
-cmake --build "$build" -j 2 --target bench_frequency_point bench_sample_run bench_sweep bench_kernel \
+cmake --build "$build" -j 2 --target bench_frequency_point bench_sample_run bench_sweep \
     example_dump_model >/dev/null
 
 tmp=$(mktemp -d)
@@ -46,13 +46,16 @@ echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
 MALLOC_MMAP_THRESHOLD_=268435456 MALLOC_TRIM_THRESHOLD_=1073741824 \
     "$python" bench/numpy_reference.py "$tmp/model.json" --json --repeat 5 --min-time 1 >"$tmp/numpy_tuned.json"
 
-"$build/bench/bench_sample_run" --benchmark_filter='BM_sample_run|BM_analyse_speed_no_stability' \
+"$build/bench/bench_sample_run" --benchmark_filter='BM_sample_run|BM_analyse_speed' \
     --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
     --benchmark_format=json >"$tmp/run.json" 2>/dev/null
+# The same with glibc malloc tuned as for NumPy: like for like with the tuned NumPy.
+MALLOC_MMAP_THRESHOLD_=268435456 MALLOC_TRIM_THRESHOLD_=1073741824 \
+    "$build/bench/bench_sample_run" --benchmark_filter='BM_analyse_speed_no_stability' \
+    --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+    --benchmark_format=json >"$tmp/run_tuned.json" 2>/dev/null
 "$build/bench/bench_frequency_point" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
     --benchmark_format=json >"$tmp/point.json" 2>/dev/null
-"$build/bench/bench_kernel" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
-    --benchmark_format=json >"$tmp/kernel.json" 2>/dev/null
 if [ "$quick" = 0 ]; then
     "$build/bench/bench_sweep" --benchmark_format=json >"$tmp/sweep.json" 2>/dev/null
 fi
@@ -73,13 +76,17 @@ numpy_default = json.load(open(os.path.join(tmp, "numpy_default.json")))
 numpy_tuned = json.load(open(os.path.join(tmp, "numpy_tuned.json")))
 numpy = max(numpy_default, numpy_tuned, key=lambda r: r["points_per_s"])
 run = medians(os.path.join(tmp, "run.json"))
+run_tuned = medians(os.path.join(tmp, "run_tuned.json"))
 point = medians(os.path.join(tmp, "point.json"))
-kernel = medians(os.path.join(tmp, "kernel.json"))
 np_rate = numpy["points_per_s"]
 
 def row(name, rate, extra=""):
-    print(f"  {name:<44} {rate:>12,.0f} points/s/core  {1e6 / rate:7.2f} us/point  "
+    print(f"  {name:<46} {rate:>12,.0f} points/s/core  {1e6 / rate:7.3f} us/point  "
           f"{rate / np_rate:6.1f}x numpy{extra}")
+
+def flops(b):
+    return (f"  {b['flop_per_s'] / 1e9:5.2f} GFLOP/s = {100 * b['frac_peak_avx512']:.1f} % "
+            f"AVX-512 peak, {100 * b['frac_peak_sse2']:.1f} % SSE2 peak")
 
 print()
 print(f"NumPy {numpy['numpy_version']} reference (CPU time, 1 thread): "
@@ -87,21 +94,28 @@ print(f"NumPy {numpy['numpy_version']} reference (CPU time, 1 thread): "
       f"{numpy_tuned['points_per_s']:,.0f} with malloc tuned; reference {np_rate:,.0f} "
       f"({numpy['us_per_point']:.2f} us/point; its RMS agree with fr9dof to "
       f"{numpy['max_rel_rms_error_vs_fr9dof']:.1e})")
-print("C++ (median of 5 repetitions, CPU time):")
+print("C++ (median of 5 repetitions, CPU time); 'x numpy' against the faster NumPy:")
 a = run["BM_analyse_speed_no_stability/1000"]
-row("analyse_speed, 1000 freqs (= NumPy's work)", a["points_per_s"])
+at = run_tuned["BM_analyse_speed_no_stability/1000"]
+ar = run["BM_analyse_speed_reused/1000"]
+row("analyse_speed, 1000 freqs, as installed", a["points_per_s"],
+    f"  (like for like: {a['points_per_s'] / numpy_default['points_per_s']:.1f}x NumPy as installed)")
+row("analyse_speed, 1000 freqs, malloc tuned", at["points_per_s"],
+    f"  (like for like: {at['points_per_s'] / numpy_tuned['points_per_s']:.1f}x NumPy malloc tuned)")
+row("analyse_speed into a reused result", ar["points_per_s"])
+for name, b in sorted(run.items()):
+    if name.startswith("BM_analyse_speed_version/"):
+        row("  kernel " + name.split("/", 1)[1], b["points_per_s"])
 s = run["BM_sample_run"]
 row(f"sample run, {int(s['points'])} freqs, stability on", s["points_per_s"],
     f"  ({s['real_time']:.0f} {s['time_unit']} per run)")
-for name in ("BM_frequency_point", "BM_transfer_solve", "BM_solve_kernel", "BM_lu_only"):
-    b = point[name]
-    row(name, b["points_per_s"], f"  {b['flop_per_s'] / 1e9:5.2f} GFLOP/s = "
-        f"{100 * b['frac_peak_avx512']:.1f} % AVX-512 peak, {100 * b['frac_peak_sse2']:.1f} % SSE2 peak")
-for name in ("BM_kernel_eigen_rcond", "BM_kernel_split", "BM_kernel_split_rcond",
-             "BM_kernel_batched2_nopivot", "BM_kernel_batched8_nopivot"):
-    b = kernel[name]
-    row(name, b["points_per_s"], f"  {b['flop_per_s'] / 1e9:5.2f} GFLOP/s = "
-        f"{100 * b['frac_peak_avx512']:.1f} % AVX-512 peak, {100 * b['frac_peak_sse2']:.1f} % SSE2 peak")
+for name in ("BM_frequency_point", "BM_transfer_solve", "BM_transfer_solve_single"):
+    row(name, point[name]["points_per_s"], flops(point[name]))
+for name, b in sorted(point.items()):
+    if name.startswith("BM_transfer_solve_version/"):
+        row("  " + name.split("/", 1)[1], b["points_per_s"], flops(b))
+for name in ("BM_eigen_solve_rcond", "BM_solve_kernel", "BM_lu_only"):
+    row(name + " (Eigen, before)", point[name]["points_per_s"], flops(point[name]))
 
 if not quick:
     runs = {}

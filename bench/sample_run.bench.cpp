@@ -4,6 +4,7 @@
 // NumPy reference does, bench/numpy_reference.py), and the pieces of a speed's fixed cost.
 #include <benchmark/benchmark.h>
 
+#include <string>
 #include <vector>
 
 #include "bench_common.hpp"
@@ -70,6 +71,34 @@ void BM_analyse_speed_reused(benchmark::State& state) {
     points_counter(state, f.size());
 }
 BENCHMARK(BM_analyse_speed_reused)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+/// BM_analyse_speed_reused on each kernel version this CPU runs (what a machine without
+/// AVX-512, or without AVX2, would get).
+void BM_analyse_speed_version(benchmark::State& state, const std::string& version) {
+    if (!select_transfer_kernel(version)) {
+        state.SkipWithError("kernel version not available");
+        return;
+    }
+    const VehicleParams car = sample_hopper_car();
+    const TrackPsdParams track = sample_track();
+    const std::vector<double> f = log_grid(0.1, 20, 1000);
+    AnalysisOptions options;
+    options.check_stability = false;
+    SpeedResult r;
+    for (auto _ : state) {
+        analyse_speed(car, track, kSampleSpeed, f, options, r);
+        benchmark::DoNotOptimize(r.alignment.rms);
+    }
+    select_transfer_kernel("auto");
+    points_counter(state, f.size());
+}
+const int kRegisterVersions = [] {
+    for (const std::string& v : transfer_kernel_versions())
+        benchmark::RegisterBenchmark(("BM_analyse_speed_version/" + v).c_str(),
+                                     BM_analyse_speed_version, v)
+            ->Unit(benchmark::kMicrosecond);
+    return 0;
+}();
 
 /// Fixed cost of a speed: building the model.
 void BM_build_model(benchmark::State& state) {

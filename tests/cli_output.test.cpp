@@ -156,7 +156,7 @@ TEST_CASE("results.json of the sample car holds the documented keys and the prin
     REQUIRE(run_sample(tmp, out) == 0);
     const json j = json::parse(slurp(out / "results.json"));
 
-    for (const char* key : {"fr9dof_version", "formulation", "corrections", "unit_system", "units",
+    for (const char* key : {"fr9dof_version", "transfer_kernel", "formulation", "corrections", "unit_system", "units",
                             "label", "runs", "warnings"}) {
         INFO(key);
         CHECK(j.contains(key));

@@ -412,6 +412,7 @@ ojson describe(const RunConfig& config, const SweepDefinition& def, const SweepS
     const UnitSystem us = config.unit_system;
     ojson j;
     j["fr9dof_version"] = version_string();
+    j["transfer_kernel"] = transfer_kernel_version();
     j["config"] = config.source.string();
     j["label"] = config.label;
     j["unit_system"] = std::string(to_string(us));

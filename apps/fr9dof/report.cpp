@@ -48,7 +48,9 @@ std::string upper(std::string_view s) {
 /// "PSD(1), PSD(4), PSD(7): ft^2/Hz; PSD(2), ...: rad^2/Hz" (columns grouped by unit).
 std::string units_line(const std::vector<std::pair<std::string, std::string>>& columns) {
     std::vector<std::pair<std::string, std::vector<std::string>>> groups;  // unit, labels
-    for (const auto& [label, unit] : columns) {
+    for (const auto& column : columns) {
+        const std::string& label = column.first;
+        const std::string& unit = column.second;  // a structured binding: C++20 to capture
         auto it = std::find_if(groups.begin(), groups.end(),
                                [&](const auto& g) { return g.first == unit; });
         if (it == groups.end()) {

@@ -306,6 +306,7 @@ nlohmann::json results_to_json(const RunConfig& config, const std::vector<SpeedR
 
     json j;
     j["fr9dof_version"] = version_string();
+    j["transfer_kernel"] = transfer_kernel_version();
     j["formulation"] = std::string(to_string(config.analysis.model.formulation));
     j["corrections"] = corrections_json(config.analysis.model.corrections);
     j["unit_system"] = std::string(to_string(s));
