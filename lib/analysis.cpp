@@ -66,26 +66,20 @@ void outside_variance(const TransferSolver& solver, const ResponseEvaluator& res
     }
 }
 
-void integrate(InputResponse& r, const std::vector<double>& f, const std::vector<char>& valid,
+/// RMS and cutoff shares from the trapezoid sums `band` over `points` valid frequencies.
+void integrate(InputResponse& r, const std::vector<double>& f, std::size_t points,
+               const std::array<double, kSpectra>& band,
                const std::array<double, kSpectra>& outside, const std::string& input_name,
                const AnalysisOptions& opt, std::vector<Warning>& warnings) {
-    // The trapezoid rule over the valid points, in place (the order of trapezoid_integral).
     for (int q = 0; q < kSpectra; ++q) {
-        const double* s = r.psd.col(q).data();  // column-major: contiguous
-        double band = 0;
-        std::size_t points = 0, prev = 0;
-        for (std::size_t k = 0; k < f.size(); ++k) {
-            if (!valid[k]) continue;
-            if (points++ > 0) band += 0.5 * (f[k] - f[prev]) * (s[prev] + s[k]);
-            prev = k;
-        }
         if (points < 2) {
             r.rms[q] = std::numeric_limits<double>::quiet_NaN();
             r.cutoff_share[q] = std::numeric_limits<double>::quiet_NaN();
             continue;
         }
-        r.rms[q] = std::sqrt(band);
-        r.cutoff_share[q] = band + outside[q] > 0 ? outside[q] / (band + outside[q]) : 0.0;
+        r.rms[q] = std::sqrt(band[q]);
+        r.cutoff_share[q] =
+            band[q] + outside[q] > 0 ? outside[q] / (band[q] + outside[q]) : 0.0;
     }
     // One warning per input naming every column whose band misses most of the variance.
     std::string names;
@@ -139,7 +133,6 @@ void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double
         ir->psd.resize(n, kSpectra);
     }
     r.rcond.resize(f.size());
-    std::vector<char> valid(f.size(), 1);
 
     const TransferSolver solver(r.model);
     const ResponseEvaluator response(r.model);
@@ -147,6 +140,9 @@ void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double
     double worst_rcond = 1.0, worst_f = 0.0;
     TransferPoint block[kTransferBlock];
     QuantityVector qa, qc;  // out of the loop: std::complex zero-fills on construction
+    std::array<double, kSpectra> band_a{}, band_c{}, pa_prev{}, pc_prev{};
+    std::size_t valid_points = 0;
+    double f_prev = 0;
     for (Eigen::Index k = 0; k < n; ++k) {
         const double fk = f[std::size_t(k)];
         const auto lane = std::size_t(k) % kTransferBlock;
@@ -158,7 +154,6 @@ void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double
         const bool ok = spectra_at(response, track, speed, cross_factor, tp, qa, qc, sa, sc);
         r.rcond[std::size_t(k)] = tp.rcond;
         if (!ok) {
-            valid[std::size_t(k)] = 0;
             ++singular_count;
             r.warnings.push_back({"singular_frequency",
                                   "system matrix singular at " + fmt_g(fk) +
@@ -178,12 +173,28 @@ void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double
         }
         r.alignment.transfer.row(k) = qa.transpose();
         r.crosslevel.transfer.row(k) = qc.transpose();
+        std::array<double, kSpectra> pa, pc;
         for (int q = 0; q < kQuantities; ++q) {
-            r.alignment.psd(k, q) = std::norm(qa(q)) * sa;   // eq. (28)
-            r.crosslevel.psd(k, q) = std::norm(qc(q)) * sc;
+            pa[q] = std::norm(qa(q)) * sa;  // eq. (28)
+            pc[q] = std::norm(qc(q)) * sc;
         }
-        r.alignment.psd(k, kTrackInputColumn) = sa;
-        r.crosslevel.psd(k, kTrackInputColumn) = sc;
+        pa[kTrackInputColumn] = sa;
+        pc[kTrackInputColumn] = sc;
+        for (int q = 0; q < kSpectra; ++q) {
+            r.alignment.psd(k, q) = pa[q];
+            r.crosslevel.psd(k, q) = pc[q];
+        }
+        // Trapezoid sums over the valid points, in grid order (as trapezoid_integral).
+        if (valid_points++ > 0) {
+            const double half_df = 0.5 * (fk - f_prev);
+            for (int q = 0; q < kSpectra; ++q) {
+                band_a[q] += half_df * (pa_prev[q] + pa[q]);
+                band_c[q] += half_df * (pc_prev[q] + pc[q]);
+            }
+        }
+        f_prev = fk;
+        pa_prev = pa;
+        pc_prev = pc;
     }
     if (singular_count == 0 && worst_rcond < opt.ill_conditioned_rcond)
         r.warnings.push_back({"ill_conditioned",
@@ -192,8 +203,8 @@ void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double
                               worst_f});
     std::array<double, kSpectra> out_a{}, out_c{};
     outside_variance(solver, response, track, speed, cross_factor, f.front(), f.back(), out_a, out_c);
-    integrate(r.alignment, f, valid, out_a, "alignment", opt, r.warnings);
-    integrate(r.crosslevel, f, valid, out_c, "crosslevel", opt, r.warnings);
+    integrate(r.alignment, f, valid_points, band_a, out_a, "alignment", opt, r.warnings);
+    integrate(r.crosslevel, f, valid_points, band_c, out_c, "crosslevel", opt, r.warnings);
 
     if (opt.check_stability) {
         r.stability = stability_flag(r.model);

@@ -342,7 +342,7 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackPsdParams& 
 
     // Workers take case numbers j in increasing order, but never more than `window` ahead
     // of the next one to deliver; finished results wait in slot j % window. The calling
-    // thread delivers them in order.
+    // thread delivers them in order, and computes cases itself while it waits.
     const std::size_t window =
         std::max<std::size_t>(options.max_pending != 0 ? options.max_pending : 4u * threads, 1);
     std::vector<std::optional<SweepCaseResult>> slots(window);
@@ -369,7 +369,10 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackPsdParams& 
                 SweepCaseResult r = run_one(j, scratch);
                 std::lock_guard<std::mutex> lock(mutex);
                 slots[j % window] = std::move(r);
-                deliver_cv.notify_one();
+                // The deliverer waits for case `delivered` only: waking it for any other
+                // case would cost a context switch per case on a machine whose cores the
+                // workers fill.
+                if (j == delivered) deliver_cv.notify_one();
             } catch (...) {
                 std::lock_guard<std::mutex> lock(mutex);
                 if (!failure) failure = std::current_exception();
@@ -390,21 +393,41 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackPsdParams& 
             work_cv.notify_all();
         };
         try {
-            pool.reserve(threads);
-            for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
+            // threads - 1 workers; the calling thread is the last one: it computes cases
+            // too whenever the next result to deliver is not ready yet, so no thread sits
+            // idle waiting and none is woken per case (a context switch per case otherwise).
+            pool.reserve(threads - 1);
+            for (unsigned t = 0; t + 1 < threads; ++t) pool.emplace_back(worker);
+            SpeedResult scratch;
             while (delivered < m) {
-                SweepCaseResult r;
-                {
-                    std::unique_lock<std::mutex> lock(mutex);
-                    deliver_cv.wait(lock, [&] { return failure || slots[delivered % window]; });
-                    if (failure) break;
-                    r = std::move(*slots[delivered % window]);
+                std::unique_lock<std::mutex> lock(mutex);
+                if (failure) break;
+                if (slots[delivered % window]) {
+                    SweepCaseResult r = std::move(*slots[delivered % window]);
                     slots[delivered % window].reset();
                     ++delivered;
                     work_cv.notify_all();
+                    lock.unlock();
+                    count(summary, r);
+                    if (on_result) on_result(r);
+                    continue;
                 }
-                count(summary, r);
-                if (on_result) on_result(r);
+                if (next_j < m && next_j < delivered + window) {
+                    const std::size_t j = next_j++;
+                    lock.unlock();
+                    std::optional<SweepCaseResult> r;
+                    try {
+                        r = run_one(j, scratch);
+                    } catch (...) {
+                        lock.lock();
+                        if (!failure) failure = std::current_exception();
+                        break;
+                    }
+                    lock.lock();
+                    slots[j % window] = std::move(r);
+                    continue;
+                }
+                deliver_cv.wait(lock, [&] { return failure || slots[delivered % window]; });
             }
         } catch (...) {
             stop_all();
