@@ -56,6 +56,10 @@ MALLOC_MMAP_THRESHOLD_=268435456 MALLOC_TRIM_THRESHOLD_=1073741824 \
     --benchmark_format=json >"$tmp/run_tuned.json" 2>/dev/null
 "$build/bench/bench_frequency_point" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
     --benchmark_format=json >"$tmp/point.json" 2>/dev/null
+# NumPy once more after the C++ runs (this VM's clock drifts by 20-40 % over minutes): the
+# faster of the two tuned runs is the reference, so the ratio stays conservative.
+MALLOC_MMAP_THRESHOLD_=268435456 MALLOC_TRIM_THRESHOLD_=1073741824 \
+    "$python" bench/numpy_reference.py "$tmp/model.json" --json --repeat 5 --min-time 1 >"$tmp/numpy_tuned2.json"
 if [ "$quick" = 0 ]; then
     "$build/bench/bench_sweep" --benchmark_format=json >"$tmp/sweep.json" 2>/dev/null
 fi
@@ -73,7 +77,8 @@ def medians(path):
     return out
 
 numpy_default = json.load(open(os.path.join(tmp, "numpy_default.json")))
-numpy_tuned = json.load(open(os.path.join(tmp, "numpy_tuned.json")))
+numpy_tuned = max((json.load(open(os.path.join(tmp, n))) for n in ("numpy_tuned.json", "numpy_tuned2.json")),
+                  key=lambda r: r["points_per_s"])
 numpy = max(numpy_default, numpy_tuned, key=lambda r: r["points_per_s"])
 run = medians(os.path.join(tmp, "run.json"))
 run_tuned = medians(os.path.join(tmp, "run_tuned.json"))

@@ -14,6 +14,9 @@ namespace fr9dof {
 
 namespace {
 
+/// |z|^2 as re^2 + im^2: libstdc++'s std::norm squares std::abs (a square root per call).
+inline double abs2(std::complex<double> z) { return z.real() * z.real() + z.imag() * z.imag(); }
+
 std::string fmt_g(double v) {
     char b[48];
     std::snprintf(b, sizeof b, "%.4g", v);
@@ -49,8 +52,8 @@ void outside_variance(const TransferSolver& solver, const ResponseEvaluator& res
             if (!spectra_at(response, track, speed, cross_factor, tp, qa, qc, sa, sc)) continue;
             std::array<double, kSpectra> a{}, c{};
             for (int q = 0; q < kQuantities; ++q) {
-                a[q] = std::norm(qa(q)) * sa;
-                c[q] = std::norm(qc(q)) * sc;
+                a[q] = abs2(qa(q)) * sa;
+                c[q] = abs2(qc(q)) * sc;
             }
             a[kTrackInputColumn] = sa;
             c[kTrackInputColumn] = sc;
@@ -175,8 +178,8 @@ void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double
         r.crosslevel.transfer.row(k) = qc.transpose();
         std::array<double, kSpectra> pa, pc;
         for (int q = 0; q < kQuantities; ++q) {
-            pa[q] = std::norm(qa(q)) * sa;  // eq. (28)
-            pc[q] = std::norm(qc(q)) * sc;
+            pa[q] = abs2(qa(q)) * sa;  // eq. (28)
+            pc[q] = abs2(qc(q)) * sc;
         }
         pa[kTrackInputColumn] = sa;
         pc[kTrackInputColumn] = sc;

@@ -198,11 +198,12 @@ struct Lanes {
             // Reciprocal of the pivot, scaled; a zero, infinite or NaN pivot marks the lane.
             const V x = a.re[k][k], y = a.im[k][k];
             const Mask good = (best > 0) & (best <= std::numeric_limits<double>::max());
-            const V s = good ? vmax(vabs(x), vabs(y)) : splat(1.0);
-            const V xs = x / s, ys = y / s;
-            const V d = 1.0 / (xs * xs + ys * ys);
-            const V ir = good ? xs * d / s : splat(0.0);
-            const V ii = good ? -ys * d / s : splat(0.0);
+            // 1/(x + jy) = (xs - j ys) / (s (xs^2 + ys^2)), xs = x/s, ys = y/s: two divisions.
+            const V inv_s = 1.0 / (good ? vmax(vabs(x), vabs(y)) : splat(1.0));
+            const V xs = x * inv_s, ys = y * inv_s;
+            const V d = inv_s / (xs * xs + ys * ys);
+            const V ir = good ? xs * d : splat(0.0);
+            const V ii = good ? -ys * d : splat(0.0);
             a.inv_re[k] = ir;
             a.inv_im[k] = ii;
             a.ok = good ? a.ok : splat(0.0);
@@ -237,34 +238,87 @@ struct Lanes {
         xi -= ur * yi + ui * yr;
     }
 
-    /// Z x = b in place: P b, then L y = P b (unit diagonal), then U x = y.
+    /// x_i -= sum_j c_ij y_j over j in [j0, j1), c = (cr + j ci) as given by `coef`, with two
+    /// interleaved partial sums: half the dependent multiply-add chain of one sum.
+    template <class Coef>
+    static FR9DOF_INLINE void sub_dot(V& xr, V& xi, int j0, int j1, const LaneVec& y, Coef coef) {
+        V r0 = xr, i0 = xi, r1 = splat(0.0), i1 = splat(0.0);
+        for (int j = j0; j < j1; ++j) {
+            V cr, ci;
+            coef(j, cr, ci);
+            if ((j - j0) % 2 == 0)
+                sub_mul(r0, i0, cr, ci, y.re[j], y.im[j]);
+            else
+                sub_mul(r1, i1, cr, ci, y.re[j], y.im[j]);
+        }
+        xr = r0 + r1;
+        xi = i0 + i1;
+    }
+
+    /// Z x = b in place: P b, then L y = P b (unit diagonal), then U x = y. One right-hand
+    /// side (the estimator's); lane_solve_many for several.
     static FR9DOF_INLINE void lane_solve(const LaneLu& a, LaneVec& x) {
         for (int k = 0; k < kN; ++k)
             for (int i = k + 1; i < kN; ++i) lane_swap(a, k, i, x);
         for (int i = 1; i < kN; ++i)
-            for (int j = 0; j < i; ++j) sub_mul(x.re[i], x.im[i], a.re[i][j], a.im[i][j], x.re[j], x.im[j]);
+            sub_dot(x.re[i], x.im[i], 0, i, x, [&](int j, V& cr, V& ci) {
+                cr = a.re[i][j];
+                ci = a.im[i][j];
+            });
         for (int i = kN - 1; i >= 0; --i) {
-            for (int j = i + 1; j < kN; ++j)
-                sub_mul(x.re[i], x.im[i], a.re[i][j], a.im[i][j], x.re[j], x.im[j]);
+            sub_dot(x.re[i], x.im[i], i + 1, kN, x, [&](int j, V& cr, V& ci) {
+                cr = a.re[i][j];
+                ci = a.im[i][j];
+            });
             const V xr = x.re[i], xi = x.im[i];
             x.re[i] = xr * a.inv_re[i] - xi * a.inv_im[i];
             x.im[i] = xr * a.inv_im[i] + xi * a.inv_re[i];
         }
     }
 
+    /// lane_solve of R right-hand sides at once, each with exactly lane_solve's operations:
+    /// the R substitution chains are independent, so they overlap instead of each waiting
+    /// for its own multiply-add latencies (a single solve is latency-bound).
+    template <int R>
+    static FR9DOF_INLINE void lane_solve_many(const LaneLu& a, LaneVec* const (&x)[R]) {
+        for (int k = 0; k < kN; ++k)
+            for (int i = k + 1; i < kN; ++i)
+                for (int r = 0; r < R; ++r) lane_swap(a, k, i, *x[r]);
+        for (int i = 1; i < kN; ++i)
+            for (int j = 0; j < i; ++j)
+                for (int r = 0; r < R; ++r)
+                    sub_mul(x[r]->re[i], x[r]->im[i], a.re[i][j], a.im[i][j], x[r]->re[j],
+                            x[r]->im[j]);
+        for (int i = kN - 1; i >= 0; --i) {
+            for (int j = i + 1; j < kN; ++j)
+                for (int r = 0; r < R; ++r)
+                    sub_mul(x[r]->re[i], x[r]->im[i], a.re[i][j], a.im[i][j], x[r]->re[j],
+                            x[r]->im[j]);
+            for (int r = 0; r < R; ++r) {
+                const V xr = x[r]->re[i], xi = x[r]->im[i];
+                x[r]->re[i] = xr * a.inv_re[i] - xi * a.inv_im[i];
+                x[r]->im[i] = xr * a.inv_im[i] + xi * a.inv_re[i];
+            }
+        }
+    }
+
     /// Z^H x = b in place: U^H y = b, L^H z = y, x = P^T z.
     static FR9DOF_INLINE void lane_solve_adjoint(const LaneLu& a, LaneVec& x) {
         for (int i = 0; i < kN; ++i) {
-            for (int j = 0; j < i; ++j)  // conj(u_ji) y_j
-                sub_mul(x.re[i], x.im[i], a.re[j][i], -a.im[j][i], x.re[j], x.im[j]);
+            sub_dot(x.re[i], x.im[i], 0, i, x, [&](int j, V& cr, V& ci) {  // conj(u_ji) y_j
+                cr = a.re[j][i];
+                ci = -a.im[j][i];
+            });
             const V vr = a.inv_re[i], vi = -a.inv_im[i];  // 1 / conj(u_ii) = conj(1 / u_ii)
             const V xr = x.re[i], xi = x.im[i];
             x.re[i] = xr * vr - xi * vi;
             x.im[i] = xr * vi + xi * vr;
         }
         for (int i = kN - 1; i >= 0; --i)
-            for (int j = i + 1; j < kN; ++j)
-                sub_mul(x.re[i], x.im[i], a.re[j][i], -a.im[j][i], x.re[j], x.im[j]);
+            sub_dot(x.re[i], x.im[i], i + 1, kN, x, [&](int j, V& cr, V& ci) {  // conj(l_ji)
+                cr = a.re[j][i];
+                ci = -a.im[j][i];
+            });
         for (int k = kN - 1; k >= 0; --k)
             for (int i = k + 1; i < kN; ++i) lane_swap(a, k, i, x);
     }
@@ -300,9 +354,9 @@ struct Lanes {
             for (int i = 0; i < kN; ++i) {  // complex sign v / |v| (1 where v = 0)
                 const V m = vsqrt(v.re[i] * v.re[i] + v.im[i] * v.im[i]);
                 const Mask zero = !(m > 0);
-                const V d = zero ? splat(1.0) : m;
-                v.re[i] = zero ? splat(1.0) : v.re[i] / d;
-                v.im[i] = zero ? splat(0.0) : v.im[i] / d;
+                const V inv = 1.0 / (zero ? splat(1.0) : m);
+                v.re[i] = zero ? splat(1.0) : v.re[i] * inv;
+                v.im[i] = zero ? splat(0.0) : v.im[i] * inv;
             }
             lane_solve_adjoint(a, v);
             V index = splat(0.0), biggest = vabs(v.re[0]);

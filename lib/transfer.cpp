@@ -100,10 +100,7 @@ FR9DOF_INLINE void transfer_lanes(const VehicleModel& m, const double* w, int co
         xc.im[i] = k0i + wl * k1r;
     }
     K::lane_estimator_starts(v, alt);
-    K::lane_solve(lu, xa);
-    K::lane_solve(lu, xc);
-    K::lane_solve(lu, v);
-    K::lane_solve(lu, alt);
+    K::template lane_solve_many<4>(lu, {&xa, &xc, &v, &alt});
     const V rcond = K::lane_rcond(lu, v, K::lane_norm1(alt));
 
     for (int l = 0; l < count; ++l) {
