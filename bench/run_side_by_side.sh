@@ -63,6 +63,20 @@ MALLOC_MMAP_THRESHOLD_=268435456 MALLOC_TRIM_THRESHOLD_=1073741824 \
 if [ "$quick" = 0 ]; then
     "$build/bench/bench_sweep" --benchmark_format=json >"$tmp/sweep.json" 2>/dev/null
 fi
+# Paired measurements for the ratio: this VM's speed drifts by 20-40 % over minutes, so
+# NumPy and C++ are timed back to back, three times, and the ratio is taken per pair.
+for pair in 1 2 3; do
+    MALLOC_MMAP_THRESHOLD_=268435456 MALLOC_TRIM_THRESHOLD_=1073741824 \
+        "$python" bench/numpy_reference.py "$tmp/model.json" --json --repeat 3 --min-time 0.5 \
+        >"$tmp/pair_numpy_$pair.json"
+    MALLOC_MMAP_THRESHOLD_=268435456 MALLOC_TRIM_THRESHOLD_=1073741824 \
+        "$build/bench/bench_sample_run" --benchmark_filter='BM_analyse_speed_(no_stability|reused)/' \
+        --benchmark_min_time=0.5 --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+        --benchmark_format=json >"$tmp/pair_cpp_$pair.json" 2>/dev/null
+    "$build/bench/bench_frequency_point" --benchmark_filter='BM_frequency_point|BM_transfer_solve$' \
+        --benchmark_min_time=0.5 --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+        --benchmark_format=json >"$tmp/pair_point_$pair.json" 2>/dev/null
+done
 echo "load after:  $(cut -d' ' -f1-3 /proc/loadavg)"
 
 "$python" - "$tmp" "$quick" <<'EOF'
@@ -121,6 +135,21 @@ for name, b in sorted(point.items()):
         row("  " + name.split("/", 1)[1], b["points_per_s"], flops(b))
 for name in ("BM_eigen_solve_rcond", "BM_solve_kernel", "BM_lu_only"):
     row(name + " (Eigen, before)", point[name]["points_per_s"], flops(point[name]))
+
+print("Paired (NumPy malloc tuned, then C++, back to back; 3 pairs; ratio per pair, median):")
+pairs = {}
+for pair in (1, 2, 3):
+    npr = json.load(open(os.path.join(tmp, f"pair_numpy_{pair}.json")))["points_per_s"]
+    cpp = medians(os.path.join(tmp, f"pair_cpp_{pair}.json"))
+    cpp.update(medians(os.path.join(tmp, f"pair_point_{pair}.json")))
+    for name, b in cpp.items():
+        pairs.setdefault(name, []).append(b["points_per_s"] / npr)
+for name in ("BM_analyse_speed_no_stability/1000", "BM_analyse_speed_reused/1000",
+             "BM_frequency_point", "BM_transfer_solve"):
+    r = sorted(pairs.get(name, []))
+    if r:
+        print(f"  {name:<46} {statistics.median(r):5.1f}x numpy  (pairs: "
+              + ", ".join(f"{x:.1f}" for x in r) + ")")
 
 if not quick:
     runs = {}

@@ -99,8 +99,10 @@ std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
 
 /// @brief Which cases to run and how.
 struct SweepOptions {
-    /// Worker threads; 0 = std::thread::hardware_concurrency() (at least 1). With 1, the
-    /// cases run on the calling thread. The thread count never changes the results.
+    /// Threads computing cases, the calling thread included (threads - 1 are started; the
+    /// calling thread delivers the results in order and computes cases while it waits);
+    /// 0 = std::thread::hardware_concurrency() (at least 1). With 1, every case runs on the
+    /// calling thread. The thread count never changes the results.
     unsigned threads = 0;
     /// Shard: run only the cases with index % shard_count == shard_index (0-based; the
     /// CLI's --shard K/N is shard_index = K-1, shard_count = N). The union of the N
