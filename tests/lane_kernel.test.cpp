@@ -270,3 +270,54 @@ TEST_CASE("lane kernel: the vectorised sine and cosine agree with libm", "[trans
     CHECK(std::isnan(s[0]));
     CHECK(std::isnan(c[1]));
 }
+
+namespace {
+/// Everything analyse_speed computes, compared exactly (NaN == NaN).
+bool same_double(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+
+void require_identical(const SpeedResult& a, const SpeedResult& b) {
+    REQUIRE(a.speed == b.speed);
+    REQUIRE(a.f_hz == b.f_hz);
+    REQUIRE(a.rcond == b.rcond);
+    for (const auto& [x, y] : {std::pair{&a.alignment, &b.alignment}, std::pair{&a.crosslevel, &b.crosslevel}}) {
+        REQUIRE(x->transfer.rows() == y->transfer.rows());
+        CHECK((x->transfer.array() == y->transfer.array()).all());
+        CHECK((x->psd.array() == y->psd.array()).all());
+        for (int q = 0; q < kSpectra; ++q) {
+            CHECK(same_double(x->rms[q], y->rms[q]));
+            CHECK(same_double(x->cutoff_share[q], y->cutoff_share[q]));
+        }
+    }
+    REQUIRE(a.warnings.size() == b.warnings.size());
+    for (std::size_t k = 0; k < a.warnings.size(); ++k) {
+        CHECK(a.warnings[k].code == b.warnings[k].code);
+        CHECK(a.warnings[k].message == b.warnings[k].message);
+    }
+    CHECK(a.stability.checked == b.stability.checked);
+    CHECK(a.stability.stable == b.stability.stable);
+    CHECK(same_double(a.stability.max_real_part, b.stability.max_real_part));
+    CHECK(a.stability.unstable_modes == b.stability.unstable_modes);
+}
+}  // namespace
+
+TEST_CASE("analyse_speed into a reused result equals a fresh one, whatever it held", "[analysis][kernel]") {
+    const VehicleParams car = sample_hopper_car();
+    const TrackPsdParams track = sample_track();
+    AnalysisOptions unstable_big;  // 40 m/s is above the critical speed: more warnings
+    const std::vector<double> big = log_grid(0.05, 50.0, 1000);
+    const std::vector<double> small = fr9dof_grid(0.1, 40, 20);
+    AnalysisOptions fr9dof_opt;
+    fr9dof_opt.model = ModelOptions::for_formulation(Formulation::fr9dof);
+    fr9dof_opt.check_stability = false;
+
+    SpeedResult reused;
+    analyse_speed(car, track, 40.0, big, unstable_big, reused);
+    REQUIRE_FALSE(reused.stability.stable);
+    require_identical(reused, analyse_speed(car, track, 40.0, big, unstable_big));
+    // Smaller grid, other formulation, no stability check, into the big unstable result.
+    analyse_speed(car, track, 12.192, small, fr9dof_opt, reused);
+    require_identical(reused, analyse_speed(car, track, 12.192, small, fr9dof_opt));
+    // And back to a bigger grid.
+    analyse_speed(car, track, 20.0, big, AnalysisOptions{}, reused);
+    require_identical(reused, analyse_speed(car, track, 20.0, big, AnalysisOptions{}));
+}
