@@ -33,16 +33,6 @@ const std::vector<double>& grid() {
     return g;
 }
 
-void set_counters(benchmark::State& state, double flops_per_point) {
-    const auto n = double(state.iterations());
-    state.counters["points_per_s"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
-    state.counters["flop_per_s"] =
-        benchmark::Counter(n * flops_per_point, benchmark::Counter::kIsRate);
-    state.counters["frac_peak_avx512"] =
-        benchmark::Counter(n * flops_per_point / bench::kPeakAvx512, benchmark::Counter::kIsRate);
-    state.counters["frac_peak_sse2"] =
-        benchmark::Counter(n * flops_per_point / bench::kPeakSse2, benchmark::Counter::kIsRate);
-}
 
 /// Counters per point for a benchmark that handles `per_iteration` points per iteration.
 void set_block_counters(benchmark::State& state, double flops_per_point, int per_iteration) {
@@ -80,9 +70,8 @@ void BM_frequency_point(benchmark::State& state) {
 }
 BENCHMARK(BM_frequency_point);
 
-/// TransferSolver::solve alone on blocks of kTransferBlock frequencies (the condition
-/// estimate included, not counted as FLOPs).
-void BM_transfer_solve(benchmark::State& state) {
+/// The block solve loop of BM_transfer_solve and BM_transfer_solve_version.
+void transfer_solve_loop(benchmark::State& state) {
     const TransferSolver solver(sample_model());
     const auto& f = grid();
     std::size_t k = 0;
@@ -95,6 +84,15 @@ void BM_transfer_solve(benchmark::State& state) {
     }
     set_block_counters(state, bench::kFlopsKernel, kTransferBlock);
 }
+
+/// Counters per point for a benchmark that handles one point per iteration.
+void set_counters(benchmark::State& state, double flops_per_point) {
+    set_block_counters(state, flops_per_point, 1);
+}
+
+/// TransferSolver::solve alone on blocks of kTransferBlock frequencies (the condition
+/// estimate included, not counted as FLOPs).
+void BM_transfer_solve(benchmark::State& state) { transfer_solve_loop(state); }
 BENCHMARK(BM_transfer_solve);
 
 /// BM_transfer_solve on each instruction-set version of the kernel this CPU runs.
@@ -103,18 +101,8 @@ void BM_transfer_solve_version(benchmark::State& state, const std::string& versi
         state.SkipWithError("kernel version not available");
         return;
     }
-    const TransferSolver solver(sample_model());
-    const auto& f = grid();
-    std::size_t k = 0;
-    TransferPoint p[kTransferBlock];
-    for (auto _ : state) {
-        solver.solve(f.data() + k, kTransferBlock, p);
-        benchmark::DoNotOptimize(p);
-        k += kTransferBlock;
-        if (k + kTransferBlock > f.size()) k = 0;
-    }
+    transfer_solve_loop(state);
     select_transfer_kernel("auto");
-    set_block_counters(state, bench::kFlopsKernel, kTransferBlock);
 }
 const int kRegisterVersions = [] {
     for (const std::string& v : transfer_kernel_versions())
@@ -137,10 +125,11 @@ void BM_transfer_solve_single(benchmark::State& state) {
 }
 BENCHMARK(BM_transfer_solve_single);
 
-/// Before the lane kernel (for comparison): the solve without the condition estimate with
-/// Eigen's fixed-size complex PartialPivLU, one frequency per call,
-/// both right-hand sides (input_vector) and both solves. This is the FLOP-counted work.
-void BM_solve_kernel(benchmark::State& state) {
+/// Before the lane kernel (for comparison): Eigen's fixed-size complex PartialPivLU, one
+/// frequency per call, both right-hand sides (input_vector) and both solves, with or
+/// without its rcond() estimate (with it: what TransferSolver::solve did until then).
+template <bool with_rcond>
+void eigen_solve_loop(benchmark::State& state) {
     const VehicleModel& m = sample_model();
     const TransferSolver solver(m);
     const auto& f = grid();
@@ -151,6 +140,10 @@ void BM_solve_kernel(benchmark::State& state) {
         Z.real() = m.stiffness - w * w * m.mass;
         Z.imag() = w * m.damping;
         const Eigen::PartialPivLU<Matrix9c> lu(Z);
+        if constexpr (with_rcond) {
+            double rcond = lu.rcond();
+            benchmark::DoNotOptimize(rcond);
+        }
         Vector9c xa = lu.solve(input_vector(m, TrackInput::alignment, w));
         Vector9c xc = lu.solve(input_vector(m, TrackInput::crosslevel, w));
         benchmark::DoNotOptimize(xa);
@@ -159,31 +152,9 @@ void BM_solve_kernel(benchmark::State& state) {
     }
     set_counters(state, bench::kFlopsKernel);
 }
+void BM_solve_kernel(benchmark::State& state) { eigen_solve_loop<false>(state); }
 BENCHMARK(BM_solve_kernel);
-
-/// Before the lane kernel (for comparison): what TransferSolver::solve did until then,
-/// Eigen's PartialPivLU with its rcond() estimate, one frequency per call.
-void BM_eigen_solve_rcond(benchmark::State& state) {
-    const VehicleModel& m = sample_model();
-    const TransferSolver solver(m);
-    const auto& f = grid();
-    std::size_t k = 0;
-    for (auto _ : state) {
-        const double w = solver.omega_of(f[k]);
-        Matrix9c Z;
-        Z.real() = m.stiffness - w * w * m.mass;
-        Z.imag() = w * m.damping;
-        const Eigen::PartialPivLU<Matrix9c> lu(Z);
-        double rcond = lu.rcond();
-        Vector9c xa = lu.solve(input_vector(m, TrackInput::alignment, w));
-        Vector9c xc = lu.solve(input_vector(m, TrackInput::crosslevel, w));
-        benchmark::DoNotOptimize(rcond);
-        benchmark::DoNotOptimize(xa);
-        benchmark::DoNotOptimize(xc);
-        if (++k == f.size()) k = 0;
-    }
-    set_counters(state, bench::kFlopsKernel);
-}
+void BM_eigen_solve_rcond(benchmark::State& state) { eigen_solve_loop<true>(state); }
 BENCHMARK(BM_eigen_solve_rcond);
 
 /// The 9x9 complex LU alone on a prebuilt Z (the O(n^3) part), Eigen's.

@@ -55,12 +55,11 @@ void BM_analyse_speed_no_stability(benchmark::State& state) {
 }
 BENCHMARK(BM_analyse_speed_no_stability)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
-/// The same into one SpeedResult reused from call to call (analyse_speed(..., out)), as
-/// run_sweep's workers do: no large allocation, so no fresh pages to fault in per call.
-void BM_analyse_speed_reused(benchmark::State& state) {
+/// analyse_speed on log_grid(0.1, 20, n) into one SpeedResult reused from call to call.
+void analyse_reused_loop(benchmark::State& state, std::size_t n) {
     const VehicleParams car = sample_hopper_car();
     const TrackPsdParams track = sample_track();
-    const std::vector<double> f = log_grid(0.1, 20, std::size_t(state.range(0)));
+    const std::vector<double> f = log_grid(0.1, 20, n);
     AnalysisOptions options;
     options.check_stability = false;
     SpeedResult r;
@@ -69,6 +68,12 @@ void BM_analyse_speed_reused(benchmark::State& state) {
         benchmark::DoNotOptimize(r.alignment.rms);
     }
     points_counter(state, f.size());
+}
+
+/// The same into one SpeedResult reused from call to call (analyse_speed(..., out)), as
+/// run_sweep's threads do: no large allocation, so no fresh pages to fault in per call.
+void BM_analyse_speed_reused(benchmark::State& state) {
+    analyse_reused_loop(state, std::size_t(state.range(0)));
 }
 BENCHMARK(BM_analyse_speed_reused)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
@@ -79,18 +84,8 @@ void BM_analyse_speed_version(benchmark::State& state, const std::string& versio
         state.SkipWithError("kernel version not available");
         return;
     }
-    const VehicleParams car = sample_hopper_car();
-    const TrackPsdParams track = sample_track();
-    const std::vector<double> f = log_grid(0.1, 20, 1000);
-    AnalysisOptions options;
-    options.check_stability = false;
-    SpeedResult r;
-    for (auto _ : state) {
-        analyse_speed(car, track, kSampleSpeed, f, options, r);
-        benchmark::DoNotOptimize(r.alignment.rms);
-    }
+    analyse_reused_loop(state, 1000);
     select_transfer_kernel("auto");
-    points_counter(state, f.size());
 }
 const int kRegisterVersions = [] {
     for (const std::string& v : transfer_kernel_versions())

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -77,21 +78,24 @@ struct Lanes {
     /// True when any lane of m is set: a reduction tree over register halves (GCC lowers the
     /// memcpys to extracts), not a lane-by-lane scan.
     static FR9DOF_INLINE bool any(Mask m) {
-        if constexpr (W == 8) {
-            typename VectorTypes<4>::Mask a, b;
+        if constexpr (W > 2) {
+            typename VectorTypes<W / 2>::Mask a, b;
             std::memcpy(&a, &m, sizeof a);
             std::memcpy(&b, reinterpret_cast<const char*>(&m) + sizeof a, sizeof b);
-            return Lanes<4>::any(a | b);
-        } else if constexpr (W == 4) {
-            typename VectorTypes<2>::Mask a, b;
-            std::memcpy(&a, &m, sizeof a);
-            std::memcpy(&b, reinterpret_cast<const char*>(&m) + sizeof a, sizeof b);
-            return Lanes<2>::any(a | b);
+            return Lanes<W / 2>::any(a | b);
         } else {
             std::int64_t r = 0;
             for (int l = 0; l < W; ++l) r |= m[l];
             return r != 0;
         }
+    }
+
+    /// c[0] + x (c[1] + x (c[2] + ...)), innermost first.
+    template <std::size_t N>
+    static FR9DOF_INLINE V horner(V x, const double (&c)[N]) {
+        V r = splat(c[N - 1]);
+        for (int i = int(N) - 2; i >= 0; --i) r = c[i] + x * r;
+        return r;
     }
 
     /// sin x and cos x per lane, |x| <= kSinCosFastLimit: Cody-Waite reduction by pi/2 in
@@ -120,26 +124,15 @@ struct Lanes {
         const Mask qi = (Mask)t;                          // low bits: q mod 4
         const V r = ((x - q * pio2_a) - q * pio2_b) - q * pio2_c;
         const V r2 = r * r;
-        const V sp =
-            r + r * r2 *
-                    (-1.0 / 6 +
-                     r2 * (1.0 / 120 +
-                           r2 * (-1.0 / 5040 +
-                                 r2 * (1.0 / 362880 +
-                                       r2 * (-1.0 / 39916800 +
-                                             r2 * (1.0 / 6227020800 +
-                                                   r2 * (-1.0 / 1307674368000 +
-                                                         r2 * (1.0 / 355687428096000))))))));
-        const V cp =
-            1.0 + r2 * (-0.5 +
-                        r2 * (1.0 / 24 +
-                              r2 * (-1.0 / 720 +
-                                    r2 * (1.0 / 40320 +
-                                          r2 * (-1.0 / 3628800 +
-                                                r2 * (1.0 / 479001600 +
-                                                      r2 * (-1.0 / 87178291200 +
-                                                            r2 * (1.0 / 20922789888000 +
-                                                                  r2 * (-1.0 / 6402373705728000)))))))));
+        // 1/k! with alternating signs: sin r = r + r^3 S(r^2), cos r = 1 + r^2 C(r^2).
+        constexpr double sin_c[] = {-1.0 / 6, 1.0 / 120, -1.0 / 5040, 1.0 / 362880,
+                                    -1.0 / 39916800, 1.0 / 6227020800, -1.0 / 1307674368000,
+                                    1.0 / 355687428096000};
+        constexpr double cos_c[] = {-0.5, 1.0 / 24, -1.0 / 720, 1.0 / 40320, -1.0 / 3628800,
+                                    1.0 / 479001600, -1.0 / 87178291200, 1.0 / 20922789888000,
+                                    -1.0 / 6402373705728000};
+        const V sp = r + r * r2 * horner(r2, sin_c);
+        const V cp = 1.0 + r2 * horner(r2, cos_c);
         const Mask swap = (qi & 1) != 0;
         const V s0 = swap ? cp : sp, c0 = swap ? sp : cp;
         s = (qi & 2) != 0 ? -s0 : s0;
