@@ -33,7 +33,6 @@ const std::vector<double>& grid() {
     return g;
 }
 
-
 /// Counters per point for a benchmark that handles `per_iteration` points per iteration.
 void set_block_counters(benchmark::State& state, double flops_per_point, int per_iteration) {
     const auto n = double(state.iterations()) * per_iteration;

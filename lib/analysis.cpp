@@ -38,9 +38,9 @@ bool spectra_at(const ResponseEvaluator& response, const TrackPsdParams& track, 
 // Variance of every column outside the band [f_1, f_n], evaluated with the model itself on
 // two decades below and one decade above the band (not an extrapolation).
 void outside_variance(const TransferSolver& solver, const ResponseEvaluator& response,
-                      const TrackPsdParams& track, double speed,
-                      double cross_factor, double f1, double fn,
-                      std::array<double, kSpectra>& out_a, std::array<double, kSpectra>& out_c) {
+                      const TrackPsdParams& track, double speed, double cross_factor, double f1,
+                      double fn, std::array<double, kSpectra>& out_a,
+                      std::array<double, kSpectra>& out_c) {
     out_a.fill(0.0);
     out_c.fill(0.0);
     for (const auto& g : {log_grid(f1 / 100, f1, 41), log_grid(fn, 10 * fn, 21)}) {
@@ -81,26 +81,25 @@ void integrate(InputResponse& r, const std::vector<double>& f, std::size_t point
             continue;
         }
         r.rms[q] = std::sqrt(band[q]);
-        r.cutoff_share[q] =
-            band[q] + outside[q] > 0 ? outside[q] / (band[q] + outside[q]) : 0.0;
+        r.cutoff_share[q] = band[q] + outside[q] > 0 ? outside[q] / (band[q] + outside[q]) : 0.0;
     }
     // One warning per input naming every column whose band misses most of the variance.
     std::string names;
     double worst = 0;
     for (int q = 0; q < kSpectra; ++q)
         if (r.cutoff_share[q] > opt.band_cutoff_warning) {
-            names += (names.empty() ? "" : ", ") +
-                     (q == kTrackInputColumn ? std::string("track_input")
-                                             : std::string(quantity_names()[q]));
+            names += (names.empty() ? "" : ", ") + (q == kTrackInputColumn
+                                                        ? std::string("track_input")
+                                                        : std::string(quantity_names()[q]));
             worst = std::max(worst, r.cutoff_share[q]);
         }
     if (!names.empty())
         warnings.push_back({"band_cutoff",
-                            input_name + ": up to " + fmt_g(100 * worst) + " % of the variance of " +
-                                names + " between " + fmt_g(f.front() / 100) + " and " +
-                                fmt_g(10 * f.back()) + " Hz lies outside the band " +
-                                fmt_g(f.front()) + "-" + fmt_g(f.back()) +
-                                " Hz: their rms values are band values",
+                            input_name + ": up to " + fmt_g(100 * worst) +
+                                " % of the variance of " + names + " between " +
+                                fmt_g(f.front() / 100) + " and " + fmt_g(10 * f.back()) +
+                                " Hz lies outside the band " + fmt_g(f.front()) + "-" +
+                                fmt_g(f.back()) + " Hz: their rms values are band values",
                             std::numeric_limits<double>::quiet_NaN()});
 }
 
@@ -150,8 +149,8 @@ void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double
         const double fk = f[std::size_t(k)];
         const auto lane = std::size_t(k) % kTransferBlock;
         if (lane == 0)
-            solver.solve(f.data() + k, std::min<std::size_t>(kTransferBlock, f.size() - std::size_t(k)),
-                         block);
+            solver.solve(f.data() + k,
+                         std::min<std::size_t>(kTransferBlock, f.size() - std::size_t(k)), block);
         const TransferPoint& tp = block[lane];
         double sa, sc;
         const bool ok = spectra_at(response, track, speed, cross_factor, tp, qa, qc, sa, sc);
@@ -205,7 +204,8 @@ void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double
                                   " Hz (reciprocal condition " + fmt_g(worst_rcond) + ")",
                               worst_f});
     std::array<double, kSpectra> out_a{}, out_c{};
-    outside_variance(solver, response, track, speed, cross_factor, f.front(), f.back(), out_a, out_c);
+    outside_variance(solver, response, track, speed, cross_factor, f.front(), f.back(), out_a,
+                     out_c);
     integrate(r.alignment, f, valid_points, band_a, out_a, "alignment", opt, r.warnings);
     integrate(r.crosslevel, f, valid_points, band_c, out_c, "crosslevel", opt, r.warnings);
 
@@ -213,7 +213,8 @@ void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double
         r.stability = stability_flag(r.model);
         if (!r.stability.stable) {
             std::string modes;
-            for (const auto& d : r.stability.unstable_modes) modes += (modes.empty() ? "" : "; ") + d;
+            for (const auto& d : r.stability.unstable_modes)
+                modes += (modes.empty() ? "" : "; ") + d;
             r.warnings.push_back({"unstable_speed",
                                   "the linear model is unstable at this speed (max Re(s) = " +
                                       fmt_g(r.stability.max_real_part) +

@@ -6,8 +6,8 @@
 // The arithmetic is written on GCC/Clang vector types of W doubles (V): every
 // operation acts on all lanes with the same instruction, which the compiler maps onto one
 // register of the instruction set the kernel is built for (W = 8 with AVX-512, 4 with AVX2,
-// 2 with SSE2: wider generic vectors are lowered badly, lane by lane). Data-dependent choices (the pivot
-// row, the estimator's stopping test) are per-lane selects, never branches on one lane's
+// 2 with SSE2: wider generic vectors are lowered badly, lane by lane). Data-dependent choices (the
+// pivot row, the estimator's stopping test) are per-lane selects, never branches on one lane's
 // value: the lanes stay in lock step, and a lane's result does not depend on which other
 // frequencies share its block (no lane reads another lane's data). Compile with
 // -fno-math-errno so that the element-wise square roots vectorise.
@@ -115,21 +115,27 @@ struct Lanes {
             return;
         }
         constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
-        constexpr double pio2_a = 0x1.921fb548p+0;      // pi/2 = a + b + c
+        constexpr double pio2_a = 0x1.921fb548p+0;  // pi/2 = a + b + c
         constexpr double pio2_b = -0x1.de973ddp-31;
         constexpr double pio2_c = 0x1.313198a2e037p-61;
-        constexpr double round_magic = 0x1.8p52;        // t + magic - magic = rint(t)
+        constexpr double round_magic = 0x1.8p52;  // t + magic - magic = rint(t)
         const V t = x * two_over_pi + round_magic;
         const V q = t - round_magic;
-        const Mask qi = (Mask)t;                          // low bits: q mod 4
+        const Mask qi = (Mask)t;  // low bits: q mod 4
         const V r = ((x - q * pio2_a) - q * pio2_b) - q * pio2_c;
         const V r2 = r * r;
         // 1/k! with alternating signs: sin r = r + r^3 S(r^2), cos r = 1 + r^2 C(r^2).
-        constexpr double sin_c[] = {-1.0 / 6, 1.0 / 120, -1.0 / 5040, 1.0 / 362880,
-                                    -1.0 / 39916800, 1.0 / 6227020800, -1.0 / 1307674368000,
-                                    1.0 / 355687428096000};
-        constexpr double cos_c[] = {-0.5, 1.0 / 24, -1.0 / 720, 1.0 / 40320, -1.0 / 3628800,
-                                    1.0 / 479001600, -1.0 / 87178291200, 1.0 / 20922789888000,
+        constexpr double sin_c[] = {
+            -1.0 / 6,        1.0 / 120,        -1.0 / 5040,          1.0 / 362880,
+            -1.0 / 39916800, 1.0 / 6227020800, -1.0 / 1307674368000, 1.0 / 355687428096000};
+        constexpr double cos_c[] = {-0.5,
+                                    1.0 / 24,
+                                    -1.0 / 720,
+                                    1.0 / 40320,
+                                    -1.0 / 3628800,
+                                    1.0 / 479001600,
+                                    -1.0 / 87178291200,
+                                    1.0 / 20922789888000,
                                     -1.0 / 6402373705728000};
         const V sp = r + r * r2 * horner(r2, sin_c);
         const V cp = 1.0 + r2 * horner(r2, cos_c);
@@ -144,10 +150,10 @@ struct Lanes {
         V im[kN][kN];
         V inv_re[kN];  ///< 1 / u_kk
         V inv_im[kN];
-        V piv[kN];     ///< row exchanged with row k at step k
+        V piv[kN];           ///< row exchanged with row k at step k
         bool swaps[kN][kN];  ///< swaps[k][i]: some lane exchanged rows k and i at step k
-        V norm1;       ///< ||Z||_1 (moduli), before factorising
-        V ok;          ///< 1: every pivot nonzero and finite; 0: singular
+        V norm1;             ///< ||Z||_1 (moduli), before factorising
+        V ok;                ///< 1: every pivot nonzero and finite; 0: singular
     };
 
     /// A right-hand side (or solution) per lane.
@@ -161,7 +167,8 @@ struct Lanes {
         a.ok = splat(1.0);
         for (int j = 0; j < kN; ++j) {
             V s = splat(0.0);
-            for (int i = 0; i < kN; ++i) s += vsqrt(a.re[i][j] * a.re[i][j] + a.im[i][j] * a.im[i][j]);
+            for (int i = 0; i < kN; ++i)
+                s += vsqrt(a.re[i][j] * a.re[i][j] + a.im[i][j] * a.im[i][j]);
             a.norm1 = vmax(s, a.norm1);
         }
         for (int k = 0; k < kN; ++k) {

@@ -5,11 +5,20 @@ namespace fr9dof {
 
 const std::array<std::string_view, kQuantities>& quantity_names() noexcept {
     static const std::array<std::string_view, kQuantities> n = {
-        "front_truck_lateral", "front_truck_yaw", "front_truck_warp",
-        "rear_truck_lateral",  "rear_truck_yaw",  "rear_truck_warp",
-        "car_body_lateral",    "car_body_yaw",    "car_body_roll",
-        "axle_1_lateral_force", "axle_2_lateral_force", "axle_3_lateral_force",
-        "axle_4_lateral_force", "centerplate_force_lateral_position",
+        "front_truck_lateral",
+        "front_truck_yaw",
+        "front_truck_warp",
+        "rear_truck_lateral",
+        "rear_truck_yaw",
+        "rear_truck_warp",
+        "car_body_lateral",
+        "car_body_yaw",
+        "car_body_roll",
+        "axle_1_lateral_force",
+        "axle_2_lateral_force",
+        "axle_3_lateral_force",
+        "axle_4_lateral_force",
+        "centerplate_force_lateral_position",
         "centerplate_lateral_force"};
     return n;
 }
@@ -37,23 +46,24 @@ ResponseEvaluator::ResponseEvaluator(const VehicleModel& m) {
     // Lateral contact force, per wheel, axle i (FR(3)..FR(6)), docs/model.md sec. 6.
     const double F11 = p.creep.lateral, F12 = p.creep.lateral_spin, R0 = p.wheel_radius,
                  X = p.semi_gauge, L1 = p.semi_wheelbase;
-    const double WF = (4 * p.wheelset_mass + 4 * p.sideframe_mass + p.car_body_mass +
-                       2 * p.bolster_mass) / 4 * g_;
-    const double WN = WF / 2;                 // wheel load
+    const double WF =
+        (4 * p.wheelset_mass + 4 * p.sideframe_mass + p.car_body_mass + 2 * p.bolster_mass) / 4 *
+        g_;
+    const double WN = WF / 2;  // wheel load
     const double T61 = F12 / R0;
-    const double T60 = F12 / V;               // [R13] spin creep from wheelset yaw rate
+    const double T60 = F12 / V;  // [R13] spin creep from wheelset yaw rate
     for (int ax = 0; ax < kAxles; ++ax) {
         const double lev = (ax % 2 == 0) ? L1 : -L1;
         const AxleContact& c = p.axles[ax];
         const double G = c.roll_coefficient, Dl = c.contact_angle_coefficient;
         Axle& a = axle_[std::size_t(ax)];
         // a: in phase with displacement, b: with velocity (per unit w).
-        a.a_x = -((G + Dl) * WN - T61 * Dl) / X;              // TERM41
-        a.bx_per_w = -F11 / V * (1 + R0 * G / X);             // TERM40 [R13]
-        a.a_t = F11 + lev / X * (T61 * Dl - (G + Dl) * WN);   // TERM43
-        a.bt_per_w = a.bx_per_w * lev - T60;                  // TERM42
-        a.a_w = F11;                                          // F11 * X(3)
-        a.bw_per_w = cor.warp_rate_spin_force ? -T60 : 0.0;   // TERM38 [D6]
+        a.a_x = -((G + Dl) * WN - T61 * Dl) / X;             // TERM41
+        a.bx_per_w = -F11 / V * (1 + R0 * G / X);            // TERM40 [R13]
+        a.a_t = F11 + lev / X * (T61 * Dl - (G + Dl) * WN);  // TERM43
+        a.bt_per_w = a.bx_per_w * lev - T60;                 // TERM42
+        a.a_w = F11;                                         // F11 * X(3)
+        a.bw_per_w = cor.warp_rate_spin_force ? -T60 : 0.0;  // TERM38 [D6]
         const double stat = cor.no_static_force_in_transfer
                                 ? 0.0
                                 : c.initial_contact_angle * (WN - T61);  // TERM44 [D5]
@@ -78,9 +88,9 @@ void ResponseEvaluator::evaluate(double w, const Vector9c& x, TrackInput input,
     // phi_C - w^2 x_C / g
     const double body_r = x(8).real() + T64 * x(6).real() / g_;
     const double body_i = x(8).imag() + T64 * x(6).imag() / g_;
-    out(kCenterplatePosition) = cd(t65_ * T64 * x(8).real() - h2_ * body_r,   // FR(1)
+    out(kCenterplatePosition) = cd(t65_ * T64 * x(8).real() - h2_ * body_r,  // FR(1)
                                    t65_ * T64 * x(8).imag() - h2_ * body_i);
-    out(kCenterplateForce) = cd(wc_ * body_r, wc_ * body_i);                  // FR(2)
+    out(kCenterplateForce) = cd(wc_ * body_r, wc_ * body_i);  // FR(2)
     for (int ax = 0; ax < kAxles; ++ax) {
         const int b = ax < 2 ? 0 : 3;
         const Axle& a = axle_[std::size_t(ax)];

@@ -77,7 +77,8 @@ FR9DOF_INLINE void transfer_lanes(const VehicleModel& m, const double* w, int co
     // Right-hand sides b = (B0 + j w B1) U: U8 repeats U4 for the two rails of an axle.
     const double sgn = delay_sign(m);
     V ur[4], ui[4];
-    for (int a = 0; a < 4; ++a) K::vsincos(sgn * wl * m.axle_delay_distance[a] / m.speed, ui[a], ur[a]);
+    for (int a = 0; a < 4; ++a)
+        K::vsincos(sgn * wl * m.axle_delay_distance[a] / m.speed, ui[a], ur[a]);
     LaneVec xa, xc, v, alt;
     for (int i = 0; i < kN; ++i) {
         V a0r{}, a0i{}, a1r{}, a1i{}, k0r{}, k0i{}, k1r{}, k1i{};
@@ -126,7 +127,8 @@ template <int W>
 FR9DOF_INLINE void transfer_block(const VehicleModel& m, const double* w, int count,
                                   TransferPoint* out) {
     static_assert(kTransferBlock % W == 0, "whole lane groups per block");
-    for (int l0 = 0; l0 < count; l0 += W) transfer_lanes<W>(m, w + l0, std::min(W, count - l0), out + l0);
+    for (int l0 = 0; l0 < count; l0 += W)
+        transfer_lanes<W>(m, w + l0, std::min(W, count - l0), out + l0);
 }
 
 using KernelFn = void (*)(const VehicleModel&, const double*, int, TransferPoint*);
@@ -207,11 +209,13 @@ Vector9c input_vector(const VehicleModel& m, TrackInput input, double omega) {
     const std::complex<double> jw(0.0, omega);
     if (input == TrackInput::crosslevel)
         return (m.crosslevel_constant.cast<std::complex<double>>() +
-                jw * m.crosslevel_rate.cast<std::complex<double>>()) * u4;
+                jw * m.crosslevel_rate.cast<std::complex<double>>()) *
+               u4;
     Vector8c u8;
     for (int i = 0; i < 4; ++i) u8(2 * i) = u8(2 * i + 1) = u4(i);  // UR(1)=UR(2)=1, ...
     return (m.alignment_constant.cast<std::complex<double>>() +
-            jw * m.alignment_rate.cast<std::complex<double>>()) * u8;
+            jw * m.alignment_rate.cast<std::complex<double>>()) *
+           u8;
 }
 
 TransferSolver::TransferSolver(const VehicleModel& model) : model_(model) {}

@@ -4,9 +4,8 @@
 // estimate. Matrices: the sample car over speeds and frequencies, random complex matrices
 // (every pivot order), matrices with zero diagonals, badly scaled ones, singular ones and
 // NaN; blocks mixing good and singular lanes.
-#include <catch2/catch.hpp>
-
 #include <Eigen/LU>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -42,16 +41,16 @@ Matrix9c z_of(const VehicleModel& m, double w) {
 
 double exact_rcond(const Matrix9c& z) {
     const Matrix9c inv = z.fullPivLu().inverse();
-    return 1.0 / (z.cwiseAbs().colwise().sum().maxCoeff() *
-                  inv.cwiseAbs().colwise().sum().maxCoeff());
+    return 1.0 /
+           (z.cwiseAbs().colwise().sum().maxCoeff() * inv.cwiseAbs().colwise().sum().maxCoeff());
 }
 
 double rel_err(const Vector9c& a, const Vector9c& e) { return (a - e).norm() / e.norm(); }
 
 struct Worst {
-    double x = 0;            ///< largest relative error of a solution vs Eigen's LU
-    double over = 0;         ///< largest estimate / exact rcond
-    double under = 1e300;    ///< smallest estimate / exact rcond
+    double x = 0;          ///< largest relative error of a solution vs Eigen's LU
+    double over = 0;       ///< largest estimate / exact rcond
+    double under = 1e300;  ///< smallest estimate / exact rcond
     int points = 0;
 };
 
@@ -71,7 +70,8 @@ void compare(const VehicleModel& m, const TransferPoint& p, Worst& worst) {
 
 }  // namespace
 
-TEST_CASE("lane kernel: the sample car in both formulations matches Eigen's LU", "[transfer][kernel]") {
+TEST_CASE("lane kernel: the sample car in both formulations matches Eigen's LU",
+          "[transfer][kernel]") {
     Worst worst;
     for (Formulation formulation : {Formulation::fr9dof, Formulation::corrected}) {
         for (double v : {2.0, 12.192, 26.0, 40.0}) {  // [m/s], 40 is above the critical speed
@@ -82,8 +82,8 @@ TEST_CASE("lane kernel: the sample car in both formulations matches Eigen's LU",
             for (const TransferPoint& p : s.solve(f)) compare(m, p, worst);
         }
     }
-    INFO("points " << worst.points << ", max rel. error " << worst.x << ", rcond estimate / exact in ["
-                   << worst.under << ", " << worst.over << "]");
+    INFO("points " << worst.points << ", max rel. error " << worst.x
+                   << ", rcond estimate / exact in [" << worst.under << ", " << worst.over << "]");
     CHECK(worst.points == 2 * 4 * 301);
     CHECK(worst.x < 1e-12);
     // Hager's estimate of ||Z^-1||_1 is a lower bound: rcond is over-estimated, never under
@@ -101,8 +101,8 @@ TEST_CASE("lane kernel: random complex matrices, every pivot order", "[transfer]
         Matrix9c z;
         for (int i = 0; i < 9; ++i)
             for (int j = 0; j < 9; ++j) z(i, j) = {g(rng), g(rng)};
-        if (trial % 4 == 1) z.diagonal().setZero();                     // every step must pivot
-        if (trial % 4 == 2) z.row(trial % 9) *= 1e-8;                   // badly scaled rows
+        if (trial % 4 == 1) z.diagonal().setZero();    // every step must pivot
+        if (trial % 4 == 2) z.row(trial % 9) *= 1e-8;  // badly scaled rows
         if (trial % 4 == 3) z *= std::pow(10.0, double(trial % 40) * 7 - 140);  // 1e-140..1e133
         const VehicleModel m = model_with_z(z, f);
         const TransferPoint p = TransferSolver(m).solve(f);
@@ -115,7 +115,8 @@ TEST_CASE("lane kernel: random complex matrices, every pivot order", "[transfer]
     CHECK(worst.over < 10.0);
 }
 
-TEST_CASE("lane kernel: singular lanes are flagged and leave their neighbours alone", "[transfer][kernel][singular]") {
+TEST_CASE("lane kernel: singular lanes are flagged and leave their neighbours alone",
+          "[transfer][kernel][singular]") {
     // Nine uncoupled oscillators; Z(f0) has an exactly zero first column at w0^2 = k_1.
     VehicleModel m = build_model(sample_hopper_car(), 12.192, ModelOptions{});
     const TransferSolver probe(m);
@@ -134,7 +135,7 @@ TEST_CASE("lane kernel: singular lanes are flagged and leave their neighbours al
         const TransferPoint one = s.solve(f[k]);
         INFO("f = " << f[k]);
         CHECK(block[k].singular == (k == 3));
-        CHECK(block[k].rcond == one.rcond);                      // bit for bit
+        CHECK(block[k].rcond == one.rcond);  // bit for bit
         CHECK((block[k].alignment.array() == one.alignment.array()).all());
         CHECK((block[k].crosslevel.array() == one.crosslevel.array()).all());
     }
@@ -152,7 +153,8 @@ TEST_CASE("lane kernel: singular lanes are flagged and leave their neighbours al
     }
 }
 
-TEST_CASE("lane kernel: near-singular, rank-deficient and NaN matrices are singular", "[transfer][kernel][singular]") {
+TEST_CASE("lane kernel: near-singular, rank-deficient and NaN matrices are singular",
+          "[transfer][kernel][singular]") {
     std::mt19937_64 rng(7);
     std::normal_distribution<double> g(0.0, 1.0);
     Matrix9c z;
@@ -192,8 +194,10 @@ TEST_CASE("lane kernel: near-singular, rank-deficient and NaN matrices are singu
     }
 }
 
-TEST_CASE("lane kernel: a grid solve equals solve(f) point by point, bit for bit", "[transfer][kernel]") {
-    const VehicleModel m = build_model(sample_hopper_car(), 12.192, ModelOptions::for_formulation(Formulation::fr9dof));
+TEST_CASE("lane kernel: a grid solve equals solve(f) point by point, bit for bit",
+          "[transfer][kernel]") {
+    const VehicleModel m = build_model(sample_hopper_car(), 12.192,
+                                       ModelOptions::for_formulation(Formulation::fr9dof));
     const TransferSolver s(m);
     const std::vector<double> f = fr9dof_grid(0.1, 40, 20);  // 146: not a multiple of 8
     const std::vector<TransferPoint> grid = s.solve(f);
@@ -249,15 +253,17 @@ TEST_CASE("lane kernel: the vectorised sine and cosine agree with libm", "[trans
         K::V x = {a, b}, s, c;
         K::vsincos(x, s, c);
         for (int l = 0; l < 2; ++l) {
-            worst = std::max({worst, std::abs(s[l] - std::sin(x[l])), std::abs(c[l] - std::cos(x[l]))});
+            worst =
+                std::max({worst, std::abs(s[l] - std::sin(x[l])), std::abs(c[l] - std::cos(x[l]))});
             if (!(std::abs(x[l]) <= detail::kSinCosFastLimit)) ++fallback_checked;
         }
     };
-    std::uniform_real_distribution<double> small(-4.0, 4.0), big(-detail::kSinCosFastLimit,
-                                                                  detail::kSinCosFastLimit);
+    std::uniform_real_distribution<double> small(-4.0, 4.0),
+        big(-detail::kSinCosFastLimit, detail::kSinCosFastLimit);
     for (int i = 0; i < 200000; ++i) check(small(rng), big(rng));
     // Quadrant edges, multiples of pi/4, zero, signed zero, tiny arguments, the limit.
-    for (int k = -4000; k <= 4000; ++k) check(k * 0.78539816339744830962, std::nextafter(k * 1.5707963267948966, 1e9));
+    for (int k = -4000; k <= 4000; ++k)
+        check(k * 0.78539816339744830962, std::nextafter(k * 1.5707963267948966, 1e9));
     check(0.0, -0.0);
     check(1e-300, -1e-20);
     check(detail::kSinCosFastLimit, -detail::kSinCosFastLimit);
@@ -265,7 +271,8 @@ TEST_CASE("lane kernel: the vectorised sine and cosine agree with libm", "[trans
     INFO("max |vsincos - libm| = " << worst);
     CHECK(worst < 4 * std::numeric_limits<double>::epsilon());  // absolute, on values <= 1
     CHECK(fallback_checked == 1);
-    K::V x = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}, s, c;
+    K::V x = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}, s,
+         c;
     K::vsincos(x, s, c);
     CHECK(std::isnan(s[0]));
     CHECK(std::isnan(c[1]));
@@ -279,7 +286,8 @@ void require_identical(const SpeedResult& a, const SpeedResult& b) {
     REQUIRE(a.speed == b.speed);
     REQUIRE(a.f_hz == b.f_hz);
     REQUIRE(a.rcond == b.rcond);
-    for (const auto& [x, y] : {std::pair{&a.alignment, &b.alignment}, std::pair{&a.crosslevel, &b.crosslevel}}) {
+    for (const auto& [x, y] :
+         {std::pair{&a.alignment, &b.alignment}, std::pair{&a.crosslevel, &b.crosslevel}}) {
         REQUIRE(x->transfer.rows() == y->transfer.rows());
         CHECK((x->transfer.array() == y->transfer.array()).all());
         CHECK((x->psd.array() == y->psd.array()).all());
@@ -300,7 +308,8 @@ void require_identical(const SpeedResult& a, const SpeedResult& b) {
 }
 }  // namespace
 
-TEST_CASE("analyse_speed into a reused result equals a fresh one, whatever it held", "[analysis][kernel]") {
+TEST_CASE("analyse_speed into a reused result equals a fresh one, whatever it held",
+          "[analysis][kernel]") {
     const VehicleParams car = sample_hopper_car();
     const TrackPsdParams track = sample_track();
     AnalysisOptions unstable_big;  // 40 m/s is above the critical speed: more warnings

@@ -57,7 +57,7 @@ public:
 private:
     struct Axle {
         double a_x, bx_per_w, a_t, bt_per_w, a_w, bw_per_w;  ///< force coefficients
-        double static_alignment, static_crosslevel;           ///< FR9DOF's TERM44 [D5]
+        double static_alignment, static_crosslevel;          ///< FR9DOF's TERM44 [D5]
     };
     std::array<Axle, 4> axle_{};
     double wc_ = 0, t65_ = 0, h2_ = 0, g_ = 0;  ///< W_c [N], I_roll/W_c [m s^2], h [m], g [m/s^2]

@@ -35,13 +35,13 @@ inline constexpr int kTransferBlock = 8;
 
 /// @brief Transfer functions at one frequency, per unit input amplitude.
 struct TransferPoint {
-    double f_hz = 0;      ///< frequency [Hz]
-    double omega = 0;     ///< circular frequency used in Z(w) [rad/s] (6.2832 f in fr9dof)
-    Vector9c alignment;   ///< X / u_a : [m/m] for lateral DOFs, [rad/m] for angles
-    Vector9c crosslevel;  ///< X / u_phi : [m/rad] for lateral DOFs, [rad/rad] for angles
-    double rcond = 0;     ///< reciprocal 1-norm condition estimate of Z(w) (LAPACK zgecon's
-                          ///< Hager-Higham estimator), 0 where a pivot is zero or not finite
-    bool singular = false;///< rcond < kSingularRcond: alignment/crosslevel are zero, not valid
+    double f_hz = 0;        ///< frequency [Hz]
+    double omega = 0;       ///< circular frequency used in Z(w) [rad/s] (6.2832 f in fr9dof)
+    Vector9c alignment;     ///< X / u_a : [m/m] for lateral DOFs, [rad/m] for angles
+    Vector9c crosslevel;    ///< X / u_phi : [m/rad] for lateral DOFs, [rad/rad] for angles
+    double rcond = 0;       ///< reciprocal 1-norm condition estimate of Z(w) (LAPACK zgecon's
+                            ///< Hager-Higham estimator), 0 where a pivot is zero or not finite
+    bool singular = false;  ///< rcond < kSingularRcond: alignment/crosslevel are zero, not valid
 };
 
 /// @brief Solves eq. (18) for a fixed model; cheap to copy, thread-safe to share (const).
