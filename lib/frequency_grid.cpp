@@ -79,9 +79,12 @@ void validate_grid(const std::vector<double>& f) {
         p.push_back({"frequency_grid", double(f.size()),
                      "has more than the limit of " + std::to_string(kMaxFrequencyPoints) + " points"});
     for (std::size_t k = 0; k < f.size() && p.size() < 20; ++k) {
-        const std::string where = "frequency_grid/" + std::to_string(k);
-        if (!std::isfinite(f[k]) || !(f[k] > 0)) p.push_back({where, f[k], "must be a finite frequency > 0"});
-        else if (k > 0 && !(f[k] > f[k - 1])) p.push_back({where, f[k], "must be greater than the previous point"});
+        // The JSON pointer is built only for a point that breaks a rule (this runs per call).
+        auto where = [k] { return "frequency_grid/" + std::to_string(k); };
+        if (!std::isfinite(f[k]) || !(f[k] > 0))
+            p.push_back({where(), f[k], "must be a finite frequency > 0"});
+        else if (k > 0 && !(f[k] > f[k - 1]))
+            p.push_back({where(), f[k], "must be greater than the previous point"});
     }
     if (!p.empty()) throw InvalidParameter(std::move(p));
 }
