@@ -195,11 +195,13 @@ struct Lanes {
                     a.im[i][j] = m ? ik : ii;
                 }
             }
-            // Reciprocal of the pivot, scaled; a zero, infinite or NaN pivot marks the lane.
-            const V x = a.re[k][k], y = a.im[k][k];
+            // Reciprocal of the pivot, scaled; a zero, infinite or NaN pivot marks the lane,
+            // which then divides 1 by 1, so that no lane raises a floating-point exception
+            // (a user may run with traps enabled; tests/fpe.test.cpp does).
             const Mask good = (best > 0) & (best <= std::numeric_limits<double>::max());
+            const V x = good ? a.re[k][k] : splat(1.0), y = good ? a.im[k][k] : splat(0.0);
             // 1/(x + jy) = (xs - j ys) / (s (xs^2 + ys^2)), xs = x/s, ys = y/s: two divisions.
-            const V inv_s = 1.0 / (good ? vmax(vabs(x), vabs(y)) : splat(1.0));
+            const V inv_s = 1.0 / vmax(vabs(x), vabs(y));
             const V xs = x * inv_s, ys = y * inv_s;
             const V d = inv_s / (xs * xs + ys * ys);
             const V ir = good ? xs * d : splat(0.0);
