@@ -303,6 +303,31 @@ TEST_CASE("a failing run leaves nothing behind", "[cli][output]") {
                     tmp / "run.log") == 64);
         CHECK_FALSE(fs::exists(tmp / "out"));
     }
+    SECTION("--speed obeys the config's limits on speeds and on speed x frequency pairs") {
+        std::string many;
+        for (int k = 0; k < 10001; ++k) many += (k ? "," : "") + std::to_string(10 + k % 90);
+        CHECK(run_cli({"run", kSampleConfig.string(), "-o", (tmp / "out").string(), "--speed", many},
+                      tmp / "run.log") == 64);
+        CHECK_FALSE(fs::exists(tmp / "out"));
+        CHECK(slurp(tmp / "run.log").find("--speed: 10001 speeds, more than the limit of 10000") !=
+              std::string::npos);
+        // The sample car on 1,000 frequencies: 2,001 speeds are 2,001,000 evaluations.
+        nlohmann::json cfg = nlohmann::json::parse(slurp(kSampleConfig));
+        cfg["frequency_grid"] = {{"kind", "log"}, {"from_hz", 0.1}, {"to_hz", 20}, {"points", 1000}};
+        {
+            std::ofstream(tmp / "fine.json") << cfg.dump(2);
+        }
+        many.clear();
+        for (int k = 0; k < 2001; ++k) many += (k ? "," : "") + std::to_string(10 + k % 90);
+        CHECK(run_cli({"run", (tmp / "fine.json").string(), "-o", (tmp / "out").string(), "--speed",
+                       many},
+                      tmp / "run.log") == 64);
+        CHECK_FALSE(fs::exists(tmp / "out"));
+        const std::string log = slurp(tmp / "run.log");
+        INFO(log);
+        CHECK(log.find("--speed: 2001 speeds x 1000 frequencies = 2001000 evaluations, more than "
+                       "the limit of 2000000") != std::string::npos);
+    }
 }
 
 TEST_CASE("run never overwrites its input and asks before writing into a foreign folder",

@@ -122,8 +122,11 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 /// formulation's defaults keeping the config's gravity (a property of the study).
 ModelOptions model_options_with_override(const RunConfig& config, const std::string& formulation);
 
-/// --speed values in the config's unit system -> [m/s]. @throws CliError 64 for a value <= 0
-std::vector<double> command_line_speeds(const std::vector<double>& speeds, UnitSystem system);
+/// --speed values in the config's unit system -> [m/s]. @throws CliError 64 for a value <= 0,
+/// for more speeds than a config may list, or (frequencies > 0: the run's grid) for more
+/// speed x frequency evaluations than a config may ask for: the limits of config.md.
+std::vector<double> command_line_speeds(const std::vector<double>& speeds, UnitSystem system,
+                                        std::size_t frequencies = 0);
 
 // Subcommand registration (each in its own cmd_*.cpp). Each adds a subcommand to app
 // whose callback throws CliError/CliErrors on failure; main.cpp maps them to exit codes.

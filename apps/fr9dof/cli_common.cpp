@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include "cli.hpp"
+#include "input_detail.hpp"
 
 namespace fr9dof::cli {
 
@@ -14,7 +15,15 @@ ModelOptions model_options_with_override(const RunConfig& config, const std::str
     return o;
 }
 
-std::vector<double> command_line_speeds(const std::vector<double>& speeds, UnitSystem system) {
+std::vector<double> command_line_speeds(const std::vector<double>& speeds, UnitSystem system,
+                                        std::size_t frequencies) {
+    if (speeds.size() > detail::kMaxSpeeds)
+        throw CliError(usage, "--speed",
+                       fmt::format("{} speeds, more than the limit of {}", speeds.size(),
+                                   detail::kMaxSpeeds));
+    if (frequencies > 0)
+        if (auto m = detail::check_evaluation_count(speeds.size(), frequencies); !m.empty())
+            throw CliError(usage, "--speed", m);
     std::vector<double> out;
     out.reserve(speeds.size());
     for (double v : speeds) {

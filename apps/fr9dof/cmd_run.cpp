@@ -91,7 +91,7 @@ void run(const RunOptions& o) {
 
     // 2. Overrides of the command line.
     config.analysis.model = model_options_with_override(config, o.formulation);
-    if (!o.speeds.empty()) config.speeds = command_line_speeds(o.speeds, s);
+    if (!o.speeds.empty()) config.speeds = command_line_speeds(o.speeds, s, config.f_hz.size());
     if (o.no_stability_check) config.analysis.check_stability = false;
     if (config.speeds.empty()) throw CliError(data_error, o.config, "no speed to compute");
 
