@@ -301,6 +301,35 @@ TEST_CASE("configs: every problem at once, located by JSON pointer", "[cli_input
     CHECK(e[2] == "m.json: /speeds/1: value -40 must be > 0");
 }
 
+TEST_CASE("configs: band_cutoff_warning is a share in [0, 1]", "[cli_input][json]") {
+    nlohmann::json j = nlohmann::json::parse(read_text(kExamples / "hopper.json"));
+    j["band_cutoff_warning"] = 1.5;
+    const auto e = errors_of(j.dump(), "b.json");
+    REQUIRE(e.size() == 1);
+    CHECK(e[0] == "b.json: /band_cutoff_warning: value 1.5 must be a share between 0 and 1 "
+                  "(1: never warn)");
+    j["band_cutoff_warning"] = "half";
+    const auto e2 = errors_of(j.dump(), "b.json");
+    REQUIRE(e2.size() == 1);
+    CHECK(e2[0] == "b.json: /band_cutoff_warning: expected a number, got the string \"half\"");
+    // The sample car warns of its alignment band at the default 0.5, not at 1.
+    j["band_cutoff_warning"] = 1;
+    AnalysisOptions opt = load_text(j.dump(), "b.json").analysis;
+    const SpeedResult quiet = analyse_speed(sample_hopper_car(), sample_track(), 12.192,
+                                            fr9dof_grid(0.1, 40, 20), opt);
+    opt.band_cutoff_warning = 0.5;
+    const SpeedResult loud = analyse_speed(sample_hopper_car(), sample_track(), 12.192,
+                                           fr9dof_grid(0.1, 40, 20), opt);
+    auto has_band_warning = [](const SpeedResult& r) {
+        for (const Warning& w : r.warnings)
+            if (w.code == "band_cutoff") return true;
+        return false;
+    };
+    CHECK_FALSE(has_band_warning(quiet));
+    CHECK(has_band_warning(loud));
+    CHECK(quiet.alignment.cutoff_share == loud.alignment.cutoff_share);
+}
+
 TEST_CASE("configs: speeds, grids, corrections and outputs", "[cli_input][json]") {
     nlohmann::json j = nlohmann::json::parse(read_text(kExamples / "hopper.json"));
     j["speeds"] = {{"from", 40}, {"to", 100}, {"step", 20}};
@@ -309,6 +338,7 @@ TEST_CASE("configs: speeds, grids, corrections and outputs", "[cli_input][json]"
     j["corrections"] = {{"exact_two_pi", false}};
     j["outputs"] = {{"plots", false}};
     j["stability_check"] = false;
+    j["band_cutoff_warning"] = 1;
     const RunConfig c = load_text(j.dump(), "c.json");
     REQUIRE(c.speeds.size() == 4);
     CHECK(c.speeds.back() == to_si(100.0, Dimension::speed, UnitSystem::US));
@@ -321,9 +351,11 @@ TEST_CASE("configs: speeds, grids, corrections and outputs", "[cli_input][json]"
     CHECK_FALSE(c.outputs.plots);
     CHECK(c.outputs.report);
     CHECK_FALSE(c.analysis.check_stability);
+    CHECK(c.analysis.band_cutoff_warning == 1.0);
 
     // Written back: the same study, the range kept as a range.
     const nlohmann::json back = cli::to_json_config(c);
+    CHECK(back["band_cutoff_warning"] == 1.0);
     CHECK(back["speeds"] == nlohmann::json({{"from", 40}, {"to", 100}, {"step", 20}}));
     CHECK(back["corrections"] == nlohmann::json({{"exact_two_pi", false}}));
     const RunConfig again = load_text(input::dump_config_json(back), "again.json");

@@ -66,10 +66,11 @@ void convert(const ConvertOptions& o) {
         const OutputSelection all;
         if (!cfg.analysis.check_stability || cfg.outputs.report != all.report ||
             cfg.outputs.csv != all.csv || cfg.outputs.plots != all.plots ||
-            cfg.outputs.results_json != all.results_json)
+            cfg.outputs.results_json != all.results_json ||
+            cfg.analysis.band_cutoff_warning != AnalysisOptions{}.band_cutoff_warning)
             fmt::print(stderr,
-                       "fr9dof: warning: {}: a deck has no place for \"outputs\" and "
-                       "\"stability_check\": they were dropped\n",
+                       "fr9dof: warning: {}: a deck has no place for \"outputs\", "
+                       "\"stability_check\" and \"band_cutoff_warning\": they were dropped\n",
                        name);
         if (cfg.raw.is_object() && cfg.raw.contains("sweep"))
             fmt::print(stderr,

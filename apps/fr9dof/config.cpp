@@ -943,7 +943,8 @@ private:
         const ParamNode& tree = parameter_tree();
         std::vector<std::string> known = {
             "$schema",         "unit_system", "label",          "formulation", "corrections",
-            "stability_check", "speeds",      "frequency_grid", "outputs",     "sweep"};
+            "stability_check", "speeds",      "frequency_grid", "outputs",     "sweep",
+            "band_cutoff_warning"};
         for (const auto& name : tree.names()) known.push_back(name);
         unknown_keys(root, "", known);
 
@@ -1005,6 +1006,15 @@ private:
         if (root.contains("stability_check"))
             if (auto b = boolean(root["stability_check"], "/stability_check"))
                 cfg.analysis.check_stability = *b;
+        if (root.contains("band_cutoff_warning"))
+            if (auto x = number(root["band_cutoff_warning"], "/band_cutoff_warning", "")) {
+                if (*x >= 0 && *x <= 1)
+                    cfg.analysis.band_cutoff_warning = *x;
+                else
+                    error("/band_cutoff_warning",
+                          fmt::format("value {} must be a share between 0 and 1 (1: never warn)",
+                                      format_number(*x)));
+            }
 
         if (root.contains("outputs")) read_outputs(root["outputs"], cfg);
 
@@ -1418,9 +1428,11 @@ void put_at(nlohmann::json& root, const std::vector<std::string>& segments, nloh
 // Key orders for dump_config_json.
 std::vector<std::string> preferred_order(const std::vector<std::string>& path) {
     if (path.empty()) {
-        std::vector<std::string> order = {"$schema",     "unit_system", "label",
-                                          "formulation", "corrections", "stability_check",
-                                          "outputs",     "speeds",      "frequency_grid"};
+        std::vector<std::string> order = {"$schema",         "unit_system",
+                                          "label",           "formulation",
+                                          "corrections",     "stability_check",
+                                          "band_cutoff_warning", "outputs",
+                                          "speeds",          "frequency_grid"};
         for (const auto& n : parameter_tree().names()) order.push_back(n);
         order.push_back("sweep");
         return order;
@@ -1568,6 +1580,8 @@ nlohmann::json to_json_config(const RunConfig& config) {
         if (config.analysis.model.corrections.*c.member != defaults.*c.member)
             j["corrections"][std::string(c.name)] = config.analysis.model.corrections.*c.member;
     j["stability_check"] = config.analysis.check_stability;
+    if (config.analysis.band_cutoff_warning != AnalysisOptions{}.band_cutoff_warning)
+        j["band_cutoff_warning"] = config.analysis.band_cutoff_warning;
     for (std::size_t i = 0; i < std::size(detail::kOutputKeys); ++i)
         j["outputs"][detail::kOutputKeys[i]] = config.outputs.*detail::kOutputMembers[i];
 
