@@ -7,6 +7,7 @@
 
 #include "fr9dof/fr9dof.hpp"
 #include "fr9dof/stability.hpp"
+#include "support/models.hpp"
 
 using namespace fr9dof;
 
@@ -32,7 +33,8 @@ TEST_CASE("no invalid operation or division by zero in an analysis", "[fpe]") {
             SpeedResult r;
             {
                 TrapGuard guard;
-                r = analyse_speed(sample_hopper_car(), sample_track(), v_ft_s * us::foot_m, grid, opt);
+                r = analyse_speed(sample_hopper_car(), sample_track(), v_ft_s * us::foot_m, grid,
+                                  opt);
             }
             CHECK(std::fetestexcept(FE_INVALID | FE_DIVBYZERO) == 0);
             for (int q = 0; q < kSpectra; ++q) {
@@ -43,18 +45,12 @@ TEST_CASE("no invalid operation or division by zero in an analysis", "[fpe]") {
     }
 }
 
-TEST_CASE("a singular frequency raises no invalid operation or division by zero", "[fpe][singular]") {
+TEST_CASE("a singular frequency raises no invalid operation or division by zero",
+          "[fpe][singular]") {
     // Uncoupled oscillators whose Z(f0) has an exactly zero first column (w0^2 = k_1): the
     // kernel's lane for f0 meets a zero pivot while its neighbours in the block are regular.
-    VehicleModel m = build_model(sample_hopper_car(), 12.192, ModelOptions{});
-    const TransferSolver probe(m);
-    const double f0 = 1.25, w0 = probe.omega_of(f0);
-    m.mass.setIdentity();
-    m.damping.setZero();
-    m.stiffness.setZero();
-    m.stiffness(0, 0) = w0 * w0;
-    for (int i = 1; i < 9; ++i) m.stiffness(i, i) = 3.0 * (i + 1);
-    const TransferSolver s(m);
+    const double f0 = 1.25;
+    const TransferSolver s(test::singular_oscillators(f0));
     const std::vector<double> f = {0.3, 0.5, 0.9, f0, 1.6, 2.0, 2.5, 3.0, 3.5, f0};
     std::vector<TransferPoint> out;
     {

@@ -13,6 +13,7 @@
 
 #include "../lib/lane_lu.hpp"  // the kernel internals: vsincos
 #include "fr9dof/fr9dof.hpp"
+#include "support/models.hpp"
 
 using namespace fr9dof;
 using cd = std::complex<double>;
@@ -118,15 +119,8 @@ TEST_CASE("lane kernel: random complex matrices, every pivot order", "[transfer]
 TEST_CASE("lane kernel: singular lanes are flagged and leave their neighbours alone",
           "[transfer][kernel][singular]") {
     // Nine uncoupled oscillators; Z(f0) has an exactly zero first column at w0^2 = k_1.
-    VehicleModel m = build_model(sample_hopper_car(), 12.192, ModelOptions{});
-    const TransferSolver probe(m);
-    const double f0 = 1.25, w0 = probe.omega_of(f0);
-    m.mass.setIdentity();
-    m.damping.setZero();
-    m.stiffness.setZero();
-    m.stiffness(0, 0) = w0 * w0;
-    for (int i = 1; i < 9; ++i) m.stiffness(i, i) = 3.0 * (i + 1);
-    m.damping(5, 5) = 0.2;
+    const double f0 = 1.25;
+    const VehicleModel m = test::singular_oscillators(f0);
     const TransferSolver s(m);
     // A block: singular lane 3, good lanes around it.
     std::vector<double> f = {0.3, 0.5, 0.9, f0, 1.6, 2.0, 2.5, 3.0, 3.5};
