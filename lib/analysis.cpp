@@ -7,7 +7,6 @@
 #include <string>
 
 #include "fr9dof/frequency_grid.hpp"
-#include "fr9dof/integrator.hpp"
 #include "fr9dof/stability.hpp"
 
 namespace fr9dof {
@@ -23,7 +22,8 @@ std::string fmt_g(double v) {
     return b;
 }
 
-// PSDs of every column at a frequency from its solve; false when Z(f) is singular.
+// The response quantities of both inputs at a frequency from its solve and the temporal
+// track PSDs there; false when Z(f) is singular.
 bool spectra_at(const ResponseEvaluator& response, const TrackPsdParams& track, double speed,
                 double cross_factor, const TransferPoint& tp, QuantityVector& qa,
                 QuantityVector& qc, double& sa, double& sc) {
@@ -35,6 +35,43 @@ bool spectra_at(const ResponseEvaluator& response, const TrackPsdParams& track, 
     return true;
 }
 
+/// The PSD columns of one input: |q|^2 S for the 15 quantities (eq. 28) and S itself.
+std::array<double, kSpectra> psd_row(const QuantityVector& q, double s) {
+    std::array<double, kSpectra> p;
+    for (int k = 0; k < kQuantities; ++k) p[k] = abs2(q(k)) * s;
+    p[kTrackInputColumn] = s;
+    return p;
+}
+
+/// Trapezoid sums of the PSD columns of both inputs over the points added, in their order
+/// (trapezoid_integral's arithmetic), starting from `a`, `c`.
+struct TrapezoidSums {
+    std::array<double, kSpectra> a{}, c{};
+    std::size_t points = 0;
+
+    TrapezoidSums() = default;
+    TrapezoidSums(const std::array<double, kSpectra>& a0, const std::array<double, kSpectra>& c0)
+        : a(a0), c(c0) {}
+
+    void add(double f, const std::array<double, kSpectra>& pa,
+             const std::array<double, kSpectra>& pc) {
+        if (points++ > 0) {
+            const double half_df = 0.5 * (f - f_prev_);
+            for (int q = 0; q < kSpectra; ++q) {
+                a[q] += half_df * (pa_prev_[q] + pa[q]);
+                c[q] += half_df * (pc_prev_[q] + pc[q]);
+            }
+        }
+        f_prev_ = f;
+        pa_prev_ = pa;
+        pc_prev_ = pc;
+    }
+
+private:
+    double f_prev_ = 0;
+    std::array<double, kSpectra> pa_prev_{}, pc_prev_{};
+};
+
 // Variance of every column outside the band [f_1, f_n], evaluated with the model itself on
 // two decades below and one decade above the band (not an extrapolation).
 void outside_variance(const TransferSolver& solver, const ResponseEvaluator& response,
@@ -44,28 +81,15 @@ void outside_variance(const TransferSolver& solver, const ResponseEvaluator& res
     out_a.fill(0.0);
     out_c.fill(0.0);
     for (const auto& g : {log_grid(f1 / 100, f1, 41), log_grid(fn, 10 * fn, 21)}) {
-        std::vector<double> fk;
-        std::vector<std::array<double, kSpectra>> pa, pc;
+        TrapezoidSums sums(out_a, out_c);  // the second range adds to the first
         QuantityVector qa, qc;
         for (const TransferPoint& tp : solver.solve(g)) {
             double sa, sc;
-            if (!spectra_at(response, track, speed, cross_factor, tp, qa, qc, sa, sc)) continue;
-            std::array<double, kSpectra> a{}, c{};
-            for (int q = 0; q < kQuantities; ++q) {
-                a[q] = abs2(qa(q)) * sa;
-                c[q] = abs2(qc(q)) * sc;
-            }
-            a[kTrackInputColumn] = sa;
-            c[kTrackInputColumn] = sc;
-            fk.push_back(tp.f_hz);
-            pa.push_back(a);
-            pc.push_back(c);
+            if (spectra_at(response, track, speed, cross_factor, tp, qa, qc, sa, sc))
+                sums.add(tp.f_hz, psd_row(qa, sa), psd_row(qc, sc));
         }
-        for (std::size_t k = 1; k < fk.size(); ++k)
-            for (int q = 0; q < kSpectra; ++q) {
-                out_a[q] += 0.5 * (fk[k] - fk[k - 1]) * (pa[k - 1][q] + pa[k][q]);
-                out_c[q] += 0.5 * (fk[k] - fk[k - 1]) * (pc[k - 1][q] + pc[k][q]);
-            }
+        out_a = sums.a;
+        out_c = sums.c;
     }
 }
 
@@ -142,9 +166,7 @@ void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double
     double worst_rcond = 1.0, worst_f = 0.0;
     TransferPoint block[kTransferBlock];
     QuantityVector qa, qc;  // out of the loop: std::complex zero-fills on construction
-    std::array<double, kSpectra> band_a{}, band_c{}, pa_prev{}, pc_prev{};
-    std::size_t valid_points = 0;
-    double f_prev = 0;
+    TrapezoidSums band;
     for (Eigen::Index k = 0; k < n; ++k) {
         const double fk = f[std::size_t(k)];
         const auto lane = std::size_t(k) % kTransferBlock;
@@ -175,28 +197,12 @@ void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double
         }
         r.alignment.transfer.row(k) = qa.transpose();
         r.crosslevel.transfer.row(k) = qc.transpose();
-        std::array<double, kSpectra> pa, pc;
-        for (int q = 0; q < kQuantities; ++q) {
-            pa[q] = abs2(qa(q)) * sa;  // eq. (28)
-            pc[q] = abs2(qc(q)) * sc;
-        }
-        pa[kTrackInputColumn] = sa;
-        pc[kTrackInputColumn] = sc;
+        const std::array<double, kSpectra> pa = psd_row(qa, sa), pc = psd_row(qc, sc);
         for (int q = 0; q < kSpectra; ++q) {
             r.alignment.psd(k, q) = pa[q];
             r.crosslevel.psd(k, q) = pc[q];
         }
-        // Trapezoid sums over the valid points, in grid order (as trapezoid_integral).
-        if (valid_points++ > 0) {
-            const double half_df = 0.5 * (fk - f_prev);
-            for (int q = 0; q < kSpectra; ++q) {
-                band_a[q] += half_df * (pa_prev[q] + pa[q]);
-                band_c[q] += half_df * (pc_prev[q] + pc[q]);
-            }
-        }
-        f_prev = fk;
-        pa_prev = pa;
-        pc_prev = pc;
+        band.add(fk, pa, pc);  // the trapezoid sums over the valid points
     }
     if (singular_count == 0 && worst_rcond < opt.ill_conditioned_rcond)
         r.warnings.push_back({"ill_conditioned",
@@ -206,8 +212,8 @@ void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double
     std::array<double, kSpectra> out_a{}, out_c{};
     outside_variance(solver, response, track, speed, cross_factor, f.front(), f.back(), out_a,
                      out_c);
-    integrate(r.alignment, f, valid_points, band_a, out_a, "alignment", opt, r.warnings);
-    integrate(r.crosslevel, f, valid_points, band_c, out_c, "crosslevel", opt, r.warnings);
+    integrate(r.alignment, f, band.points, band.a, out_a, "alignment", opt, r.warnings);
+    integrate(r.crosslevel, f, band.points, band.c, out_c, "crosslevel", opt, r.warnings);
 
     if (opt.check_stability) {
         r.stability = stability_flag(r.model);
