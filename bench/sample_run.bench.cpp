@@ -25,55 +25,43 @@ void points_counter(benchmark::State& state, std::size_t points_per_iteration) {
         n * bench::kFlopsPoint / bench::kPeakAvx512, benchmark::Counter::kIsRate);
 }
 
-/// analyse_speed at 12.192 m/s on FR9DOF's grid, stability on (the CLI's `run` of the sample).
-void BM_sample_run(benchmark::State& state) {
+/// analyse_speed of the sample car at 12.192 m/s on grid `f`: a fresh result per call, or
+/// (reuse) one SpeedResult reused from call to call; points counted per second.
+void analyse_loop(benchmark::State& state, const std::vector<double>& f, bool check_stability,
+                  bool reuse) {
     const VehicleParams car = sample_hopper_car();
     const TrackPsdParams track = sample_track();
-    const std::vector<double> f = fr9dof_grid(0.1, 40, 20);
     AnalysisOptions options;
-    options.check_stability = true;
+    options.check_stability = check_stability;
+    SpeedResult reused;
     for (auto _ : state) {
-        SpeedResult r = analyse_speed(car, track, kSampleSpeed, f, options);
-        benchmark::DoNotOptimize(r.alignment.rms);
+        if (reuse) {
+            analyse_speed(car, track, kSampleSpeed, f, options, reused);
+            benchmark::DoNotOptimize(reused.alignment.rms);
+        } else {
+            SpeedResult r = analyse_speed(car, track, kSampleSpeed, f, options);
+            benchmark::DoNotOptimize(r.alignment.rms);
+        }
     }
     points_counter(state, f.size());
+}
+
+/// analyse_speed at 12.192 m/s on FR9DOF's grid, stability on (the CLI's `run` of the sample).
+void BM_sample_run(benchmark::State& state) {
+    analyse_loop(state, fr9dof_grid(0.1, 40, 20), true, false);
 }
 BENCHMARK(BM_sample_run)->Unit(benchmark::kMicrosecond);
 
 /// analyse_speed on log_grid(0.1, 20, N), no stability check: the NumPy reference's work.
 void BM_analyse_speed_no_stability(benchmark::State& state) {
-    const VehicleParams car = sample_hopper_car();
-    const TrackPsdParams track = sample_track();
-    const std::vector<double> f = log_grid(0.1, 20, std::size_t(state.range(0)));
-    AnalysisOptions options;
-    options.check_stability = false;
-    for (auto _ : state) {
-        SpeedResult r = analyse_speed(car, track, kSampleSpeed, f, options);
-        benchmark::DoNotOptimize(r.alignment.rms);
-    }
-    points_counter(state, f.size());
+    analyse_loop(state, log_grid(0.1, 20, std::size_t(state.range(0))), false, false);
 }
 BENCHMARK(BM_analyse_speed_no_stability)->Arg(1000)->Unit(benchmark::kMicrosecond);
-
-/// analyse_speed on log_grid(0.1, 20, n) into one SpeedResult reused from call to call.
-void analyse_reused_loop(benchmark::State& state, std::size_t n) {
-    const VehicleParams car = sample_hopper_car();
-    const TrackPsdParams track = sample_track();
-    const std::vector<double> f = log_grid(0.1, 20, n);
-    AnalysisOptions options;
-    options.check_stability = false;
-    SpeedResult r;
-    for (auto _ : state) {
-        analyse_speed(car, track, kSampleSpeed, f, options, r);
-        benchmark::DoNotOptimize(r.alignment.rms);
-    }
-    points_counter(state, f.size());
-}
 
 /// The same into one SpeedResult reused from call to call (analyse_speed(..., out)), as
 /// run_sweep's threads do: no large allocation, so no fresh pages to fault in per call.
 void BM_analyse_speed_reused(benchmark::State& state) {
-    analyse_reused_loop(state, std::size_t(state.range(0)));
+    analyse_loop(state, log_grid(0.1, 20, std::size_t(state.range(0))), false, true);
 }
 BENCHMARK(BM_analyse_speed_reused)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
@@ -84,7 +72,7 @@ void BM_analyse_speed_version(benchmark::State& state, const std::string& versio
         state.SkipWithError("kernel version not available");
         return;
     }
-    analyse_reused_loop(state, 1000);
+    analyse_loop(state, log_grid(0.1, 20, 1000), false, true);
     select_transfer_kernel("auto");
 }
 const int kRegisterVersions = [] {

@@ -300,24 +300,21 @@ const std::vector<ParameterLeaf>& parameter_leaves() {
     static const std::vector<ParameterLeaf> leaves = [] {
         std::vector<ParameterLeaf> out;
         std::vector<std::vector<std::string>> original;
-        for (const auto& f : parameter_fields()) {
-            ParameterLeaf leaf;
-            leaf.symbol = f.symbol;
-            leaf.description = f.description;
-            leaf.dimension = f.dimension;
-            leaf.vehicle = &f;
-            out.push_back(leaf);
-            original.push_back(split_path(f.path));
-        }
-        for (const auto& f : track_fields()) {
-            ParameterLeaf leaf;
-            leaf.symbol = f.symbol;
-            leaf.description = f.description;
-            leaf.dimension = f.dimension;
-            leaf.track = &f;
-            out.push_back(leaf);
-            original.push_back(split_path(f.path));
-        }
+        // One leaf per field of the vehicle and track tables; `owner` is the leaf's pointer
+        // member for the field's type (ParameterLeaf::vehicle or ParameterLeaf::track).
+        auto add = [&](const auto& fields, auto owner) {
+            for (const auto& f : fields) {
+                ParameterLeaf leaf;
+                leaf.symbol = f.symbol;
+                leaf.description = f.description;
+                leaf.dimension = f.dimension;
+                leaf.*owner = &f;
+                out.push_back(leaf);
+                original.push_back(split_path(f.path));
+            }
+        };
+        add(parameter_fields(), &ParameterLeaf::vehicle);
+        add(track_fields(), &ParameterLeaf::track);
         // Numeric segments index arrays: renumber them 0.. in order, whatever base the
         // library uses ("axles/1" or "axles/0").
         std::map<std::string, std::set<long long>> indices;
