@@ -75,6 +75,22 @@ set_source_files_properties(lib/transfer.cpp PROPERTIES
     COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno;-Wno-psabi>")
 
 # ---------------------------------------------------------------------------------------------
+# I/O library (target fr9dof_io, fr9dof::io): JSON configs, FR9DOF decks, sweep definitions,
+# results.json, CSV tables, report.txt and SVG plots. nlohmann_json and fmt are private to it:
+# no public header of include/fr9dof/io names them.
+file(GLOB FR9DOF_IO_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/lib/io/*.cpp")
+add_library(fr9dof_io ${FR9DOF_IO_SOURCES})
+add_library(fr9dof::io ALIAS fr9dof_io)
+target_link_libraries(fr9dof_io
+    PUBLIC fr9dof
+    PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+set_target_properties(fr9dof_io PROPERTIES
+    EXPORT_NAME io
+    VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR})
+fr9dof_set_warnings(fr9dof_io)
+
+# ---------------------------------------------------------------------------------------------
 # CLI (target fr9dof_cli, program "fr9dof"); the subdirectory skips itself without sources.
 if(EXISTS "${PROJECT_SOURCE_DIR}/apps/fr9dof/CMakeLists.txt")
     find_package(CLI11 CONFIG QUIET)
@@ -93,7 +109,7 @@ file(GLOB FR9DOF_EXAMPLE_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/exampl
 foreach(example_source IN LISTS FR9DOF_EXAMPLE_SOURCES)
     get_filename_component(example_name "${example_source}" NAME_WE)
     add_executable(example_${example_name} "${example_source}")
-    target_link_libraries(example_${example_name} PRIVATE fr9dof::fr9dof)
+    target_link_libraries(example_${example_name} PRIVATE fr9dof::fr9dof fr9dof::io)
     fr9dof_set_warnings(example_${example_name})
 endforeach()
 

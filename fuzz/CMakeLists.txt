@@ -2,22 +2,24 @@
 #   fr9dof_fuzz_deck, fr9dof_fuzz_config  libFuzzer + ASan + UBSan, clang only (FR9DOF_FUZZ=ON)
 #   fr9dof_fuzz_{deck,config}_replay      the same targets replaying fuzz/corpus/* under any
 #                                         compiler, registered as ctests
-# The targets compile the CLI's config.cpp and deck.cpp themselves (they are not a library).
+# The replay targets link the I/O library; the libFuzzer targets compile its sources
+# themselves, with the fuzzer's instrumentation.
 option(FR9DOF_FUZZ "Build the libFuzzer targets of the deck and config parsers (clang only)" OFF)
 
-set(FR9DOF_INPUT_DIR "${PROJECT_SOURCE_DIR}/apps/fr9dof")
-set(FR9DOF_INPUT_SOURCES "${FR9DOF_INPUT_DIR}/config.cpp" "${FR9DOF_INPUT_DIR}/deck.cpp")
-foreach(source IN LISTS FR9DOF_INPUT_SOURCES)
-    if(NOT EXISTS "${source}")
-        message(STATUS "fr9dof: ${source} missing, fuzz targets not built")
-        return()
-    endif()
-endforeach()
+set(FR9DOF_INPUT_DIR "${PROJECT_SOURCE_DIR}/lib/io")
 
+# fr9dof_add_input_target(NAME [INSTRUMENTED] SOURCES...): a target of the config and deck
+# readers; INSTRUMENTED compiles the I/O library's sources into it instead of linking it.
 function(fr9dof_add_input_target name)
-    add_executable(${name} ${ARGN} ${FR9DOF_INPUT_SOURCES})
+    cmake_parse_arguments(arg "INSTRUMENTED" "" "" ${ARGN})
+    if(arg_INSTRUMENTED)
+        add_executable(${name} ${arg_UNPARSED_ARGUMENTS} ${FR9DOF_IO_SOURCES})
+        target_link_libraries(${name} PRIVATE fr9dof::fr9dof fmt::fmt nlohmann_json::nlohmann_json)
+    else()
+        add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
+        target_link_libraries(${name} PRIVATE fr9dof::io fr9dof::fr9dof nlohmann_json::nlohmann_json)
+    endif()
     target_include_directories(${name} PRIVATE "${FR9DOF_INPUT_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}")
-    target_link_libraries(${name} PRIVATE fr9dof::fr9dof fmt::fmt nlohmann_json::nlohmann_json)
     fr9dof_set_warnings(${name})
 endfunction()
 
@@ -35,7 +37,7 @@ if(FR9DOF_FUZZ)
         message(FATAL_ERROR "FR9DOF_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
     endif()
     foreach(kind deck config)
-        fr9dof_add_input_target(fr9dof_fuzz_${kind} fuzz_${kind}.cpp)
+        fr9dof_add_input_target(fr9dof_fuzz_${kind} INSTRUMENTED fuzz_${kind}.cpp)
         target_compile_options(fr9dof_fuzz_${kind} PRIVATE
             -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
             -fno-omit-frame-pointer -g)

@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "input_detail.hpp"
+#include "detail.hpp"
 
 namespace fr9dof::fuzz {
 
@@ -18,25 +18,25 @@ namespace fr9dof::fuzz {
 }
 
 /// Messages follow the CLI's style: located, lower-case start, no final period.
-inline void check_message(const cli::CliError& e) {
+inline void check_message(const io::IoError& e) {
     const std::string m = e.what();
     if (m.empty()) fail("empty message", e.where());
     if (std::isupper(static_cast<unsigned char>(m.front())) != 0)
         fail("message starts upper-case", m);
     if (m.back() == '.' && m.size() > 1 && m[m.size() - 2] != '.')
         fail("message ends with a period", m);
-    if (e.code() != cli::data_error) fail("parse error with a code other than 65", m);
+    if (e.code() != io::data_error) fail("parse error with a code other than 65", m);
     if (e.where().empty()) fail("message without location", m);
 }
 
 /// A loaded study is complete and finite.
-inline void check_config(const cli::RunConfig& c) {
-    for (const auto& leaf : cli::detail::parameter_leaves())
+inline void check_config(const io::Study& c) {
+    for (const auto& leaf : io::parameter_leaves())
         if (!std::isfinite(leaf.get(c))) fail("non-finite parameter accepted", leaf.pointer);
-    if (c.speeds.empty() || c.speeds.size() > cli::detail::kMaxSpeeds) fail("speeds", "count");
+    if (c.speeds.empty() || c.speeds.size() > io::kMaxSpeeds) fail("speeds", "count");
     for (const double v : c.speeds)
         if (!(v > 0) || !std::isfinite(v)) fail("speed accepted", std::to_string(v));
-    if (c.f_hz.empty() || c.f_hz.size() > cli::detail::kMaxGridPoints) fail("grid", "count");
+    if (c.f_hz.empty() || c.f_hz.size() > io::kMaxGridPoints) fail("grid", "count");
     for (std::size_t i = 0; i < c.f_hz.size(); ++i)
         if (!(c.f_hz[i] > 0) || !std::isfinite(c.f_hz[i]) ||
             (i > 0 && !(c.f_hz[i] > c.f_hz[i - 1])))
@@ -46,9 +46,9 @@ inline void check_config(const cli::RunConfig& c) {
 }
 
 /// Two studies hold the same physics: parameters within rel (0 = bit-identical).
-inline void check_same(const cli::RunConfig& a, const cli::RunConfig& b, double rel,
+inline void check_same(const io::Study& a, const io::Study& b, double rel,
                        const char* what) {
-    for (const auto& leaf : cli::detail::parameter_leaves()) {
+    for (const auto& leaf : io::parameter_leaves()) {
         const double x = leaf.get(a), y = leaf.get(b);
         if (rel == 0 ? x != y : std::abs(x - y) > rel * std::max(std::abs(x), std::abs(y)))
             fail(what, leaf.pointer);
@@ -64,54 +64,54 @@ inline void check_same(const cli::RunConfig& a, const cli::RunConfig& b, double 
 /// Runs `load`; checks messages of a failure or the config and its round trips on success.
 template <typename Load>
 void run_one(Load&& load) {
-    using cli::CliError;
-    using cli::CliErrors;
-    using cli::RunConfig;
-    RunConfig cfg;
+    using io::IoError;
+    using io::IoErrors;
+    using io::Study;
+    io::Study cfg;
     try {
         cfg = load();
-    } catch (const CliErrors& e) {
-        if (e.errors().empty()) fail("CliErrors without errors", "");
+    } catch (const io::IoErrors& e) {
+        if (e.errors().empty()) fail("io::IoErrors without errors", "");
         for (const auto& err : e.errors()) check_message(err);
         return;
-    } catch (const CliError& e) {
+    } catch (const io::IoError& e) {
         check_message(e);
         return;
     }
     check_config(cfg);
     // JSON round trip in the input's unit system: bit-identical parameters.
-    const std::string json = cli::detail::dump_config_json(cli::to_json_config(cfg));
-    RunConfig back;
+    const std::string json = io::write_config(cfg);
+    io::Study back;
     try {
-        back = cli::detail::load_run_config_from_string(json, "roundtrip.json",
-                                                        cli::detail::InputKind::json);
-    } catch (const CliErrors& e) {
+        back = io::load_study_from_string(json, "roundtrip.json",
+                                                        io::InputKind::json);
+    } catch (const io::IoErrors& e) {
         fail("JSON written by to_json_config does not load", e.errors().front().located());
     }
     check_same(cfg, back, 0.0, "JSON round trip");
     // The other unit system: the same physics.
-    RunConfig other = cfg;
+    io::Study other = cfg;
     other.unit_system =
         cfg.unit_system == fr9dof::UnitSystem::US ? fr9dof::UnitSystem::SI : fr9dof::UnitSystem::US;
     try {
-        back = cli::detail::load_run_config_from_string(
-            cli::detail::dump_config_json(cli::to_json_config(other)), "units.json",
-            cli::detail::InputKind::json);
-    } catch (const CliErrors& e) {
+        back = io::load_study_from_string(
+            io::write_config(other), "units.json",
+            io::InputKind::json);
+    } catch (const io::IoErrors& e) {
         fail("JSON in the other unit system does not load", e.errors().front().located());
     }
     check_same(cfg, back, 1e-12, "unit system round trip");
     // Deck round trip when the study fits in a deck.
     std::string deck;
     try {
-        deck = cli::to_deck(cfg);
-    } catch (const CliError&) {
+        deck = io::write_deck(cfg);
+    } catch (const io::IoError&) {
         return;  // a list grid, uneven speeds, corrections, a long label: not a deck
     }
     try {
-        back = cli::detail::load_run_config_from_string(deck, "roundtrip.deck",
-                                                        cli::detail::InputKind::deck);
-    } catch (const CliErrors& e) {
+        back = io::load_study_from_string(deck, "roundtrip.deck",
+                                                        io::InputKind::deck);
+    } catch (const io::IoErrors& e) {
         fail("deck written by to_deck does not load", e.errors().front().located() + "\n" + deck);
     }
     // Bit-identical from a US study; from SI a decimal in ft may miss the last bits.

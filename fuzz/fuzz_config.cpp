@@ -1,4 +1,4 @@
-// libFuzzer target: the JSON config loader (apps/fr9dof/config.cpp) on arbitrary bytes.
+// libFuzzer target: the JSON config loader (lib/io/config.cpp) on arbitrary bytes.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -8,8 +8,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     fr9dof::fuzz::run_one([&] {
-        return fr9dof::cli::detail::load_run_config_from_string(
-            text, "fuzz.json", fr9dof::cli::detail::InputKind::json);
+        return fr9dof::io::load_study_from_string(
+            text, "fuzz.json", fr9dof::io::InputKind::json);
     });
     return 0;
 }

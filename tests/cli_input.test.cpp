@@ -17,19 +17,16 @@
 #include <string>
 #include <vector>
 
-#ifndef FR9DOF_CLI_INPUT_LINKED
-#error "tests/cli_input.test.cpp needs the fr9dof_cli_input library (apps/fr9dof/CMakeLists.txt)"
-#endif
-#include "../apps/fr9dof/input_detail.hpp"
+#include "../lib/io/detail.hpp"  // the I/O library's internals: JSON forms, leaf lookup
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace fr9dof;
-using fr9dof::cli::CliError;
-using fr9dof::cli::CliErrors;
-using fr9dof::cli::RunConfig;
-namespace input = fr9dof::cli::detail;
+using fr9dof::io::IoError;
+using fr9dof::io::IoErrors;
+using fr9dof::io::Study;
+namespace input = fr9dof::io::detail;
 
 const fs::path kSourceDir = FR9DOF_SOURCE_DIR;
 const fs::path kExamples = kSourceDir / "examples";
@@ -63,15 +60,15 @@ struct TempDir {
     TempDir& operator=(const TempDir&) = delete;
 };
 
-RunConfig load_text(const std::string& text, const std::string& name) {
-    return input::load_run_config_from_string(text, name, input::input_kind_for(name));
+Study load_text(const std::string& text, const std::string& name) {
+    return io::load_study_from_string(text, name, io::input_kind_for(name));
 }
 
 /// The messages of a failed load, one "located" line each.
 std::vector<std::string> errors_of(const std::string& text, const std::string& name) {
     try {
         load_text(text, name);
-    } catch (const CliErrors& e) {
+    } catch (const IoErrors& e) {
         std::vector<std::string> out;
         for (const auto& err : e.errors()) out.push_back(err.located());
         return out;
@@ -79,9 +76,9 @@ std::vector<std::string> errors_of(const std::string& text, const std::string& n
     return {};
 }
 
-bool same_parameters(const RunConfig& a, const RunConfig& b, double rel) {
+bool same_parameters(const Study& a, const Study& b, double rel) {
     bool ok = true;
-    for (const auto& leaf : input::parameter_leaves()) {
+    for (const auto& leaf : io::parameter_leaves()) {
         const double x = leaf.get(a), y = leaf.get(b);
         const bool same =
             rel == 0 ? x == y : std::abs(x - y) <= rel * std::max(std::abs(x), std::abs(y));
@@ -110,22 +107,22 @@ std::string replace_line(const std::string& text, std::size_t index, const std::
 // The sample car
 
 TEST_CASE("the sample car: deck and configs load to the same parameters", "[cli_input]") {
-    const RunConfig us = cli::load_run_config(kExamples / "hopper.json");
-    const RunConfig deck = cli::load_run_config(kExamples / "hopper.deck");
-    const RunConfig si = cli::load_run_config(kExamples / "hopper_si.json");
+    const Study us = io::load_study(kExamples / "hopper.json");
+    const Study deck = io::load_study(kExamples / "hopper.deck");
+    const Study si = io::load_study(kExamples / "hopper_si.json");
 
     // Deck and US config: the same conversion of the same numbers, bit-identical.
     CHECK(same_parameters(deck, us, 0.0));
     // SI config: the same physics.
     CHECK(same_parameters(si, us, 1e-12));
     // And the library's own sample car.
-    RunConfig library;
+    Study library;
     library.vehicle = sample_hopper_car();
     library.track = sample_track();
     CHECK(same_parameters(library, us, 1e-12));
 
     const double v40 = to_si(40.0, Dimension::speed, UnitSystem::US);
-    for (const RunConfig* c : {&us, &deck, &si}) {
+    for (const Study* c : {&us, &deck, &si}) {
         INFO(c->source);
         REQUIRE(c->speeds.size() == 1);
         CHECK(std::abs(c->speeds[0] - v40) <= 1e-12 * v40);
@@ -150,7 +147,8 @@ TEST_CASE("the sample config holds every value of the published listing", "[cli_
     const std::map<std::string, std::string> ocr = {
         {"XKICPF", "XKTCPF"}, {"XKICPR", "XKTCPR"}, {"XKITWF", "XKTWF"}, {"XKITWR", "XKTWR"},
         {"DIWF", "DTWF"},     {"DIWR", "DTWR"},     {"DICPF", "DTCPF"},  {"DICPR", "DTCPR"}};
-    const RunConfig us = cli::load_run_config(kExamples / "hopper.json");
+    const Study us = io::load_study(kExamples / "hopper.json");  // it loads, and as written:
+    const auto raw = nlohmann::json::parse(read_text(kExamples / "hopper.json"));
     std::istringstream csv(read_text(fs::path(FR9DOF_TEST_DATA_DIR) / "reference" / "params.csv"));
     std::string line;
     std::getline(csv, line);  // header
@@ -160,20 +158,22 @@ TEST_CASE("the sample config holds every value of the published listing", "[cli_
         std::string name = line.substr(0, c1);
         if (auto it = ocr.find(name); it != ocr.end()) name = it->second;
         const double value = std::stod(line.substr(c1 + 1, c2 - c1 - 1));
-        const input::ParameterLeaf* leaf = input::find_leaf_for_problem(name);
+        const io::ParameterLeaf* leaf = input::find_leaf_for_problem(name);
         INFO(name);
         REQUIRE(leaf != nullptr);
-        CHECK(us.raw.at(nlohmann::json::json_pointer(leaf->pointer)).get<double>() == value);
+        CHECK(raw.at(nlohmann::json::json_pointer(leaf->pointer)).get<double>() == value);
+        CHECK(from_si(leaf->get(us), leaf->dimension, UnitSystem::US) ==
+              Approx(value).epsilon(1e-15).margin(0));
         ++checked;
     }
-    CHECK(checked == static_cast<int>(input::parameter_leaves().size()));
+    CHECK(checked == static_cast<int>(io::parameter_leaves().size()));
 }
 
 // ------------------------------------------------------------------------------------------
 // Decks
 
 TEST_CASE("decks: Fortran list-directed forms read like the plain deck", "[cli_input][deck]") {
-    const RunConfig plain = cli::load_run_config(kExamples / "hopper.deck");
+    const Study plain = io::load_study(kExamples / "hopper.deck");
     // Commas, repeats, D and sign-only exponents, comment lines (even inside a card), blank
     // lines, tabs, CR LF line ends, a '/' comment, sequence numbers in columns 73-80.
     const std::string seq(72 - 15, ' ');
@@ -199,7 +199,7 @@ TEST_CASE("decks: Fortran list-directed forms read like the plain deck", "[cli_i
         "3035 9520 265800 24000\r\n3035 9520 265800 24000\r\n"
         "2220 13220 0 3.81E+06\r\n2220 13220 0 381D4\r\n"
         "C FR9DOF-FORMULATION FR9DOF\r\n";
-    const RunConfig forms = load_text(text, "forms.deck");
+    const Study forms = load_text(text, "forms.deck");
     CHECK(same_parameters(forms, plain, 0.0));
     CHECK(forms.speeds == plain.speeds);
     CHECK(forms.f_hz == plain.f_hz);
@@ -221,8 +221,8 @@ TEST_CASE("decks: cards 11-14 per axle (default) and per coefficient", "[cli_inp
     REQUIRE(at != std::string::npos);
     per_coefficient.erase(at, std::string("C FR9DOF-AXLE-LAYOUT PER-AXLE\n").size());
 
-    const RunConfig a = load_text(per_axle, "axle.deck");
-    const RunConfig c = load_text(per_coefficient, "coefficient.deck");
+    const Study a = load_text(per_axle, "axle.deck");
+    const Study c = load_text(per_coefficient, "coefficient.deck");
     CHECK(a.deck_axle_layout == "per_axle");
     CHECK(c.deck_axle_layout == "per_coefficient");
     for (int i = 0; i < 4; ++i) {
@@ -241,7 +241,7 @@ TEST_CASE("decks: cards 11-14 per axle (default) and per coefficient", "[cli_inp
         CHECK(fr9dof::test::within_rel(c.vehicle.axles[i].conicity, 0.04 + column, 1e-12, 0.0));
     }
     // Written back, each deck keeps its layout and values.
-    const RunConfig back = load_text(cli::to_deck(c), "back.deck");
+    const Study back = load_text(io::write_deck(c), "back.deck");
     CHECK(back.deck_axle_layout == "per_coefficient");
     CHECK(same_parameters(back, c, 0.0));
 }
@@ -280,9 +280,9 @@ TEST_CASE("decks: errors name file, line, column, card and parameter", "[cli_inp
               "from line 8: a card with too few values takes those of the next card");
     }
     SECTION("a label that starts like a comment is written indented") {
-        RunConfig c = cli::load_run_config(kExamples / "hopper.deck");
+        Study c = io::load_study(kExamples / "hopper.deck");
         c.label = "C 40 FT/S";
-        const std::string deck = cli::to_deck(c);
+        const std::string deck = io::write_deck(c);
         CHECK(deck.find("\n C 40 FT/S\n") != std::string::npos);
         CHECK(load_text(deck, "c.deck").label == "C 40 FT/S");
     }
@@ -339,7 +339,7 @@ TEST_CASE("configs: speeds, grids, corrections and outputs", "[cli_input][json]"
     j["outputs"] = {{"plots", false}};
     j["stability_check"] = false;
     j["band_cutoff_warning"] = 1;
-    const RunConfig c = load_text(j.dump(), "c.json");
+    const Study c = load_text(j.dump(), "c.json");
     REQUIRE(c.speeds.size() == 4);
     CHECK(c.speeds.back() == to_si(100.0, Dimension::speed, UnitSystem::US));
     CHECK(c.f_hz.size() == 50);
@@ -354,25 +354,25 @@ TEST_CASE("configs: speeds, grids, corrections and outputs", "[cli_input][json]"
     CHECK(c.analysis.band_cutoff_warning == 1.0);
 
     // Written back: the same study, the range kept as a range.
-    const nlohmann::json back = cli::to_json_config(c);
+    const nlohmann::json back = input::to_json_config(c);
     CHECK(back["band_cutoff_warning"] == 1.0);
     CHECK(back["speeds"] == nlohmann::json({{"from", 40}, {"to", 100}, {"step", 20}}));
     CHECK(back["corrections"] == nlohmann::json({{"exact_two_pi", false}}));
-    const RunConfig again = load_text(input::dump_config_json(back), "again.json");
+    const Study again = load_text(input::dump_config_json(back), "again.json");
     CHECK(same_parameters(again, c, 0.0));
     CHECK(again.speeds == c.speeds);
     CHECK(again.f_hz == c.f_hz);
     CHECK_FALSE(again.analysis.model.corrections.exact_two_pi);
     CHECK_FALSE(again.outputs.plots);
     // A log grid cannot be written to a deck.
-    CHECK_THROWS_AS(cli::to_deck(c), CliError);
+    CHECK_THROWS_AS(io::write_deck(c), IoError);
 }
 
 TEST_CASE("configs: values in the wrong unit system give warnings", "[cli_input][json]") {
     nlohmann::json us = nlohmann::json::parse(read_text(kExamples / "hopper.json"));
     us["car_body"]["mass"] = 16082;  // kg written into a US config
     us["truck_geometry"]["semi_gauge"] = 0.75;
-    const RunConfig c = load_text(us.dump(), "w.json");
+    const Study c = load_text(us.dump(), "w.json");
     REQUIRE(c.warnings.size() == 2);
     CHECK(c.warnings[0].rfind("w.json: /car_body/mass: XMC = 16082 slug looks like a value in SI "
                               "units",
@@ -381,31 +381,31 @@ TEST_CASE("configs: values in the wrong unit system give warnings", "[cli_input]
 
     nlohmann::json si = nlohmann::json::parse(read_text(kExamples / "hopper_si.json"));
     si["truck_geometry"]["semi_gauge"] = 2.46;  // ft written into an SI config
-    const RunConfig s = load_text(si.dump(), "s.json");
+    const Study s = load_text(si.dump(), "s.json");
     REQUIRE(s.warnings.size() == 1);
     CHECK(s.warnings[0].find("/truck_geometry/semi_gauge: A = 2.46 m looks like a value in US "
                              "units") != std::string::npos);
 }
 
 TEST_CASE("convert: JSON and deck round trips", "[cli_input][convert]") {
-    const RunConfig us = cli::load_run_config(kExamples / "hopper.json");
+    const Study us = io::load_study(kExamples / "hopper.json");
     // The example deck is exactly what to_deck writes for the example config.
-    CHECK(cli::to_deck(us) == read_text(kExamples / "hopper.deck"));
+    CHECK(io::write_deck(us) == read_text(kExamples / "hopper.deck"));
     // US -> SI -> US: bit-identical parameters.
-    RunConfig si = us;
+    Study si = us;
     si.unit_system = UnitSystem::SI;
-    const RunConfig si_back =
-        load_text(input::dump_config_json(cli::to_json_config(si)), "si.json");
+    const Study si_back =
+        load_text(input::dump_config_json(input::to_json_config(si)), "si.json");
     CHECK(same_parameters(si_back, us, 0.0));
-    RunConfig us_again = si_back;
+    Study us_again = si_back;
     us_again.unit_system = UnitSystem::US;
-    const RunConfig us_back =
-        load_text(input::dump_config_json(cli::to_json_config(us_again)), "us.json");
+    const Study us_back =
+        load_text(input::dump_config_json(input::to_json_config(us_again)), "us.json");
     CHECK(same_parameters(us_back, us, 0.0));
     // The SI example is what convert writes.
     nlohmann::json si_example = nlohmann::json::parse(read_text(kExamples / "hopper_si.json"));
     si_example.erase("$schema");
-    CHECK(si_example == cli::to_json_config(si));
+    CHECK(si_example == input::to_json_config(si));
 }
 
 // ------------------------------------------------------------------------------------------
@@ -417,7 +417,7 @@ TEST_CASE("the schema and docs/config.md name every parameter", "[cli_input][sch
     const std::string docs = read_text(kSourceDir / "docs" / "config.md");
     CHECK(schema["$schema"] == "https://json-schema.org/draft/2020-12/schema");
     CHECK(schema["additionalProperties"] == false);
-    for (const auto& leaf : input::parameter_leaves()) {
+    for (const auto& leaf : io::parameter_leaves()) {
         INFO(leaf.pointer);
         const nlohmann::json* node = &schema;
         for (const auto& seg : leaf.segments) {

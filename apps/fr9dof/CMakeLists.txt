@@ -5,19 +5,8 @@ if(NOT FR9DOF_CLI_SOURCES)
     return()
 endif()
 
-# The input side (JSON configs, FR9DOF decks) is a static library so that the tests link
-# it instead of compiling it again; the fuzz targets compile it with their instrumentation.
-set(FR9DOF_CLI_INPUT_SOURCES
-    "${CMAKE_CURRENT_SOURCE_DIR}/config.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/deck.cpp")
-list(REMOVE_ITEM FR9DOF_CLI_SOURCES ${FR9DOF_CLI_INPUT_SOURCES})
-add_library(fr9dof_cli_input STATIC ${FR9DOF_CLI_INPUT_SOURCES})
-target_include_directories(fr9dof_cli_input PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(fr9dof_cli_input PUBLIC fr9dof::fr9dof fmt::fmt nlohmann_json::nlohmann_json)
-fr9dof_set_warnings(fr9dof_cli_input)
-
 add_executable(fr9dof_cli ${FR9DOF_CLI_SOURCES})
-target_link_libraries(fr9dof_cli PRIVATE
-    fr9dof_cli_input fr9dof::fr9dof fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(fr9dof_cli PRIVATE fr9dof::io fr9dof::fr9dof fmt::fmt CLI11::CLI11)
 set_target_properties(fr9dof_cli PROPERTIES
     OUTPUT_NAME fr9dof
     RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

@@ -13,7 +13,7 @@
 #include <system_error>
 
 #include "cli.hpp"
-#include "output_detail.hpp"
+#include "output_dir.hpp"
 
 namespace fr9dof::cli {
 namespace fs = std::filesystem;
@@ -203,6 +203,19 @@ void precheck_output_dir(const fs::path& outdir, const fs::path& input, bool for
     if (ec) {
         throw CliError(cant_create, outdir.string(),
                        fmt::format("cannot read output folder: {}", ec.message()));
+    }
+}
+
+void write_output_set(const fs::path& outdir, const std::vector<OutputFile>& files) {
+    const bool created = ensure_output_dir(outdir);
+    try {
+        write_files_atomically(outdir, files);
+    } catch (...) {
+        if (created) {
+            std::error_code ec;
+            fs::remove(outdir, ec);  // only removes it when empty
+        }
+        throw;
     }
 }
 

@@ -20,13 +20,10 @@
 #include <vector>
 
 #include "cli.hpp"
-#include "output_detail.hpp"
 #include "fr9dof/stability.hpp"
 
 namespace fr9dof::cli {
 namespace {
-
-using nlohmann::json;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -43,20 +40,12 @@ struct CriticalOptions {
 };
 
 /// Speed [m/s] -> config units, 12 significant digits (results_json.cpp).
-constexpr auto in_units = detail::speed_in_units;
-
-json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
-
-json series_json(const std::vector<double>& v) {
-    json a = json::array();
-    for (double x : v) a.push_back(number_or_null(x));
-    return a;
-}
+constexpr auto in_units = io::speed_in_units;
 
 // ---------------------------------------------------------------------------------------
 // The SVG plot (hand-written): two panels sharing the speed axis, a legend below.
 
-using detail::xml_escape;  // svg_plot.cpp
+using io::xml_escape;
 
 /// "Nice" tick positions covering [lo, hi] (steps of 1, 2 or 5 times a power of ten).
 std::vector<double> nice_ticks(double lo, double hi, int target = 6) {
@@ -255,10 +244,10 @@ std::vector<Curve> plot_curves(const CriticalSpeedResult& r, UnitSystem units) {
 // ---------------------------------------------------------------------------------------
 
 void run_critical_speed(const CriticalOptions& o) {
-    const RunConfig config = load_run_config(o.config);
+    const io::Study config = io::load_study(o.config);
     const UnitSystem units = config.unit_system;
     const std::string unit(unit_label(Dimension::speed, units));
-    const ModelOptions options = model_options_with_override(config, o.formulation);
+    const ModelOptions options = io::model_options_with_override(config, o.formulation);
 
     if (!std::isfinite(o.from) || o.from <= 0)
         throw CliError(usage, "--from", fmt::format("speed {:g} {} must be > 0", o.from, unit));
@@ -270,7 +259,7 @@ void run_critical_speed(const CriticalOptions& o) {
         throw CliError(usage, "--tol", fmt::format("tolerance {:g} {} must be > 0", o.tol, unit));
     if (o.steps < 1 || o.steps > 100000)
         throw CliError(usage, "--steps", fmt::format("{} must be in 1 .. 100000", o.steps));
-    for (const auto& w : config.warnings) fmt::print(stderr, "fr9dof: warning: {}\n", w);
+    print_input_warnings(config);
 
     const CriticalSpeedResult r = critical_speed(
         config.vehicle, options, to_si(o.from, Dimension::speed, units),
@@ -287,50 +276,13 @@ void run_critical_speed(const CriticalOptions& o) {
     }
 
     if (o.json) {
-        json out{
-            {"command", "critical-speed"},
-            {"source", config.source.string()},
-            {"critical_speed",
-             r.critical_speed ? json(in_units(*r.critical_speed, units)) : json(nullptr)},
-            {"critical_speed_m_per_s", r.critical_speed ? json(*r.critical_speed) : json(nullptr)},
-            {"unit", unit},
-            {"formulation", formulation},
-            {"status", std::string(to_string(r.status))},
-            {"range", {{"from", o.from}, {"to", o.to}}},
-            {"tolerance", o.tol},
-            {"steps", o.steps},
-            {"bracket", r.status == CriticalSpeedStatus::found
-                            ? json{{"low", in_units(r.bracket_low, units)},
-                                   {"high", in_units(r.bracket_high, units)}}
-                            : json(nullptr)},
-            {"evaluations", r.evaluations},
-            {"min_tracking_mac", r.min_tracking_mac}};
-        if (r.mode) {
-            out["mode"] = {{"frequency_hz", r.mode->damped_frequency_hz},
-                           {"natural_frequency_hz", r.mode->natural_frequency_hz},
-                           {"damping_ratio", r.mode->damping_ratio},
-                           {"eigenvalue",
-                            {{"re", r.mode->eigenvalue.real()}, {"im", r.mode->eigenvalue.imag()}}},
-                           {"kinematic", r.mode->kinematic},
-                           {"description", r.mode->description}};
-        } else {
-            out["mode"] = nullptr;
-        }
-        if (o.loci) {
-            json speeds = json::array();
-            for (double v : r.speeds) speeds.push_back(in_units(v, units));
-            json loci = json::array();
-            for (std::size_t l = 0; l < r.loci.size(); ++l) {
-                const ModeLocus& locus = r.loci[l];
-                loci.push_back({{"description", locus.description},
-                                {"goes_unstable", static_cast<int>(l) == r.locus},
-                                {"damped_frequency_hz", series_json(locus.damped_frequency_hz)},
-                                {"natural_frequency_hz", series_json(locus.natural_frequency_hz)},
-                                {"damping_ratio", series_json(locus.damping_ratio)}});
-            }
-            out["loci"] = {{"speeds", speeds}, {"modes", loci}};
-        }
-        fmt::print("{}\n", out.dump(2));
+        io::CriticalSpeedRequest request;
+        request.from = o.from;
+        request.to = o.to;
+        request.tolerance = o.tol;
+        request.steps = o.steps;
+        request.loci = o.loci;
+        fmt::print("{}", io::critical_speed_json(config, options, r, request));
     } else {
         fmt::print(
             "fr9dof critical-speed: {}{}formulation {}, {:g} .. {:g} {}, tolerance {:g} {}\n",

@@ -17,13 +17,10 @@
 #include <vector>
 
 #include "cli.hpp"
-#include "output_detail.hpp"
 #include "fr9dof/stability.hpp"
 
 namespace fr9dof::cli {
 namespace {
-
-using nlohmann::json;
 
 struct ModesOptions {
     std::string config;
@@ -32,39 +29,6 @@ struct ModesOptions {
     bool json = false;
     bool shapes = false;
 };
-
-using detail::speed_in_units;  // results_json.cpp
-
-json complex_json(std::complex<double> z) { return json{{"re", z.real()}, {"im", z.imag()}}; }
-
-json mode_json(const Mode& m) {
-    json dominant = json::array();
-    for (const ModeComponent& c : m.dominant) {
-        dominant.push_back({{"dof", std::string(dof_names()[static_cast<std::size_t>(c.dof)])},
-                            {"amplitude", c.amplitude},
-                            {"phase_deg", c.phase_deg}});
-    }
-    json shape = json::array();
-    for (int i = 0; i < kDofs; ++i) {
-        shape.push_back({{"dof", std::string(dof_names()[static_cast<std::size_t>(i)])},
-                         {"re", m.shape(i).real()},
-                         {"im", m.shape(i).imag()}});
-    }
-    return json{{"eigenvalue", complex_json(m.eigenvalue)},
-                {"natural_frequency_hz", m.natural_frequency_hz},
-                {"damped_frequency_hz", m.damped_frequency_hz},
-                {"damping_ratio", m.damping_ratio},
-                {"oscillatory", m.oscillatory},
-                {"stable", m.stable},
-                {"kinematic", m.kinematic},
-                {"description", m.description},
-                {"energy_share",
-                 {{"front_truck", m.energy.front_truck},
-                  {"rear_truck", m.energy.rear_truck},
-                  {"car_body", m.energy.car_body}}},
-                {"dominant", dominant},
-                {"shape", shape}};
-}
 
 std::string dominant_text(const Mode& m) {
     std::string text;
@@ -77,29 +41,20 @@ std::string dominant_text(const Mode& m) {
 }
 
 void run_modes(const ModesOptions& o) {
-    const RunConfig config = load_run_config(o.config);
+    const io::Study config = io::load_study(o.config);
     const UnitSystem units = config.unit_system;
     const std::string speed_unit(unit_label(Dimension::speed, units));
     const std::string length_unit(unit_label(Dimension::length, units));
-    const ModelOptions options = model_options_with_override(config, o.formulation);
+    const ModelOptions options = io::model_options_with_override(config, o.formulation);
 
     const std::vector<double> speeds =  // [m/s]
         o.speeds.empty() ? config.speeds : command_line_speeds(o.speeds, units);
     if (speeds.empty()) {
         throw CliError(data_error, o.config, "no speed to compute: give --speed");
     }
-    for (const auto& w : config.warnings) fmt::print(stderr, "fr9dof: warning: {}\n", w);
+    print_input_warnings(config);
 
     const double length_scale = mode_length_scale(config.vehicle);
-    json out{{"command", "modes"},
-             {"source", config.source.string()},
-             {"formulation", std::string(to_string(options.formulation))},
-             {"unit", speed_unit},
-             {"length_scale",
-              {{"value", from_si(length_scale, Dimension::length, units)},
-               {"unit", length_unit},
-               {"meaning", "semi gauge a: lateral DOFs are divided by it in mode shapes"}}},
-             {"speeds", json::array()}};
     std::string text = fmt::format(
         "fr9dof modes: {}{}formulation {}\n"
         "shapes: lateral DOFs divided by the semi gauge a = {:.4g} {}; amplitude relative to "
@@ -107,52 +62,38 @@ void run_modes(const ModesOptions& o) {
         config.label, config.label.empty() ? "" : ", ", to_string(options.formulation),
         from_si(length_scale, Dimension::length, units), length_unit);
 
+    std::vector<io::ModesAtSpeed> all;
     for (double v : speeds) {
-        const VehicleModel model = build_model(config.vehicle, v, options);
-        const std::vector<Mode> ms = modes(model);
-        double max_re = -std::numeric_limits<double>::infinity();
-        bool stable = true;
-        for (const Mode& m : ms) {
-            max_re = std::max(max_re, m.eigenvalue.real());
-            stable = stable && m.stable;
-        }
-        const double f_truck = truck_kinematic_frequency_hz(config.vehicle, v);
-        const double f_wheelset = wheelset_kinematic_frequency_hz(config.vehicle, v);
-        json js{{"speed", speed_in_units(v, units)},
-                {"speed_m_per_s", v},
-                {"stable", stable},
-                {"max_real_part", max_re},
-                {"kinematic_frequency_hz", {{"truck", f_truck}, {"wheelset", f_wheelset}}},
-                {"modes", json::array()}};
+        io::ModesAtSpeed s = io::modes_at_speed(config, options, v);
         text += fmt::format(
             "\nspeed {:g} {}{}: {}, max Re(s) = {:.4g} 1/s; kinematic frequency "
             "{:.4g} Hz (rigid truck), {:.4g} Hz (wheelset)\n",
-            speed_in_units(v, units), speed_unit,
+            io::speed_in_units(v, units), speed_unit,
             units == UnitSystem::SI ? std::string() : fmt::format(" ({:.6g} m/s)", v),
-            stable ? "stable" : "UNSTABLE", max_re, f_truck, f_wheelset);
+            s.stable ? "stable" : "UNSTABLE", s.max_real_part, s.truck_kinematic_hz,
+            s.wheelset_kinematic_hz);
         text += fmt::format("  {:>2}  {:>9}  {:>9}  {:>8}  {:>10}  {:>10}  {:<6}  {}\n", "#",
                             "f_n [Hz]", "f_d [Hz]", "damping", "Re(s) 1/s", "Im(s) 1/s", "stable",
                             "description");
         int index = 0;
-        for (const Mode& m : ms) {
-            js["modes"].push_back(mode_json(m));
+        for (const Mode& m : s.modes) {
             text += fmt::format(
                 "  {:>2}  {:>9.4f}  {:>9.4f}  {:>8.4f}  {:>10.4g}  {:>10.4g}  {:<6}  {}\n", ++index,
                 m.natural_frequency_hz, m.damped_frequency_hz, m.damping_ratio, m.eigenvalue.real(),
                 m.eigenvalue.imag(), m.stable ? "yes" : "NO", m.description);
             if (o.shapes) text += fmt::format("  {:>2}  {}\n", "", dominant_text(m));
         }
-        out["speeds"].push_back(std::move(js));
-        if (!stable) {
+        if (!s.stable) {
             fmt::print(stderr,
                        "fr9dof: note: speed {:g} {}: the car is unstable (a mode has a damping "
                        "ratio <= 0); a forced response at this speed is not a stationary "
                        "response\n",
-                       speed_in_units(v, units), speed_unit);
+                       io::speed_in_units(v, units), speed_unit);
         }
+        all.push_back(std::move(s));
     }
     if (o.json) {
-        fmt::print("{}\n", out.dump(2));
+        fmt::print("{}", io::modes_json(config, options, all));
     } else {
         fmt::print("{}", text);
     }

@@ -1,6 +1,6 @@
 // `fr9dof run CONFIG [-o OUTDIR] [--formulation fr9dof|corrected] [--speed V ...]
 //                    [--no-stability-check] [--force]`
-// and write_run_outputs(): report.txt, CSV tables, results.json and SVG plots.
+// The files are the I/O library's (io::render_run_outputs); this side writes them.
 //
 // Order of work, so that a failure leaves nothing behind: read and check the config,
 // apply the overrides, check OUTDIR (not a file, not the input, no foreign files unless
@@ -15,59 +15,10 @@
 #include <memory>
 
 #include "cli.hpp"
-#include "output_detail.hpp"
+#include "output_dir.hpp"
 
 namespace fr9dof::cli {
 namespace fs = std::filesystem;
-
-void write_run_outputs(const RunConfig& config, const std::vector<SpeedResult>& results,
-                       const fs::path& outdir) {
-    using namespace detail;
-    std::vector<OutputFile> files;
-    const auto tags = speed_tags(config, results);
-    if (config.outputs.report) files.push_back({"report.txt", render_report(config, results)});
-    if (config.outputs.csv) {
-        for (std::size_t k = 0; k < results.size(); ++k) {
-            for (TrackInput input : {TrackInput::alignment, TrackInput::crosslevel}) {
-                files.push_back({fmt::format("{}_v{}.csv", input_name(input), tags[k]),
-                                 render_input_csv(config, results[k], input)});
-            }
-        }
-        files.push_back({"rms.csv", render_rms_csv(config, results)});
-    }
-    if (config.outputs.results_json || config.outputs.plots) {
-        const nlohmann::json j = results_to_json(config, results);
-        // Non-finite numbers became null in results.json: say so, never silently.
-        for (const auto& run : j["runs"]) {
-            for (const auto& w : run["warnings"]) {
-                if (w.value("code", "") != "non_finite_output") continue;
-                fmt::print(stderr, "fr9dof: warning: speed {:g} {}: {}\n",
-                           run["speed"].is_number() ? run["speed"].get<double>() : 0.0,
-                           unit_label(Dimension::speed, config.unit_system),
-                           w.value("message", ""));
-            }
-        }
-        if (config.outputs.plots) {
-            for (auto& f : render_plots(j, "results")) files.push_back(std::move(f));
-        }
-        if (config.outputs.results_json) files.push_back({"results.json", j.dump(2) + "\n"});
-    }
-
-    std::vector<std::string> names;
-    for (const auto& f : files) names.push_back(f.name);
-    refuse_overwriting_input(outdir, names, config.source);
-
-    const bool created = ensure_output_dir(outdir);
-    try {
-        write_files_atomically(outdir, files);
-    } catch (...) {
-        if (created) {
-            std::error_code ec;
-            fs::remove(outdir, ec);  // only removes it when empty
-        }
-        throw;
-    }
-}
 
 namespace {
 
@@ -81,16 +32,16 @@ struct RunOptions {
 };
 
 std::string speed_text(double v_si, UnitSystem s) {
-    return fmt::format("{:g} {}", detail::speed_in_units(v_si, s), unit_label(Dimension::speed, s));
+    return fmt::format("{:g} {}", io::speed_in_units(v_si, s), unit_label(Dimension::speed, s));
 }
 
 void run(const RunOptions& o) {
     // 1. The config, before anything else (its errors leave nothing behind).
-    RunConfig config = load_run_config(o.config);
+    io::Study config = io::load_study(o.config);
     const UnitSystem s = config.unit_system;
 
     // 2. Overrides of the command line.
-    config.analysis.model = model_options_with_override(config, o.formulation);
+    config.analysis.model = io::model_options_with_override(config, o.formulation);
     if (!o.speeds.empty()) config.speeds = command_line_speeds(o.speeds, s, config.f_hz.size());
     if (o.no_stability_check) config.analysis.check_stability = false;
     if (config.speeds.empty()) throw CliError(data_error, o.config, "no speed to compute");
@@ -103,7 +54,7 @@ void run(const RunOptions& o) {
     if (config.source.empty()) config.source = o.config;
 
     // The input side's warnings carry their location already ("FILE: /pointer: ...").
-    for (const auto& w : config.warnings) fmt::print(stderr, "fr9dof: warning: {}\n", w);
+    print_input_warnings(config);
 
     // 4. The computation, with a progress line on a terminal when the run is long.
     std::vector<SpeedResult> results;
@@ -126,7 +77,7 @@ void run(const RunOptions& o) {
 
     // 5. What the user must see, then the files.
     for (const auto& r : results) {
-        for (const auto& w : detail::effective_warnings(r)) {
+        for (const auto& w : io::effective_warnings(r)) {
             fmt::print(stderr, "fr9dof: warning: speed {}: {}\n", speed_text(r.speed, s),
                        w.message);
         }
@@ -139,7 +90,12 @@ void run(const RunOptions& o) {
                        speed_text(r.speed, s));
         }
     }
-    write_run_outputs(config, results, outdir);
+    const io::RunOutputs outputs = io::render_run_outputs(config, results);
+    for (const auto& w : outputs.warnings) fmt::print(stderr, "fr9dof: warning: {}\n", w);
+    std::vector<std::string> names;
+    for (const auto& f : outputs.files) names.push_back(f.name);
+    detail::refuse_overwriting_input(outdir, names, config.source);
+    detail::write_output_set(outdir, outputs.files);
     fmt::print(stderr, "fr9dof: results of {} speed{} in {}\n", results.size(),
                results.size() == 1 ? "" : "s", outdir.string());
 }

@@ -1,6 +1,6 @@
 // `fr9dof validate FILE...`: reads each config or deck, reports every problem and warning on
 // stderr, prints "FILE: ok (N speeds, M frequencies, formulation X)" on stdout for each good
-// one, and computes nothing. Exit 65 when any file has a data error, else 66 when a file is
+// one, and computes nothing. A config's "sweep" is checked as `sweep` checks it. Exit 65 when any file has a data error, else 66 when a file is
 // missing or unreadable, else 0.
 #include <fmt/core.h>
 
@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "cli.hpp"
-#include "input_detail.hpp"
 
 namespace fr9dof::cli {
 namespace {
@@ -24,11 +23,13 @@ void validate(const std::vector<std::string>& files) {
     std::optional<CliError> missing;  // the last unreadable file, reported through main()
     for (const auto& file : files) {
         try {
-            const RunConfig cfg = load_run_config(file);
-            for (const auto& w : cfg.warnings) fmt::print(stderr, "fr9dof: warning: {}\n", w);
+            const io::Study cfg = io::load_study(file);
+            print_input_warnings(cfg);
             std::string extra;
             if (cfg.source_kind == "deck")
                 extra = fmt::format(", deck layout {}", cfg.deck_axle_layout);
+            if (cfg.sweep)
+                extra += fmt::format(", sweep of {} cases", case_count(cfg.sweep->definition));
             fmt::print(
                 stdout, "{}: ok ({} speeds, {} frequencies, formulation {}{})\n", file,
                 cfg.speeds.size(), cfg.f_hz.size(),
@@ -49,7 +50,7 @@ void validate(const std::vector<std::string>& files) {
         } catch (const InvalidParameter& e) {
             for (const auto& p : e.problems())
                 fmt::print(stderr, "fr9dof: {}: {}: value {} {}\n", file, p.field,
-                           detail::format_number(p.value), p.rule);
+                           io::format_number(p.value), p.rule);
             data_errors = true;
         } catch (const Error& e) {
             fmt::print(stderr, "fr9dof: {}: {}\n", file, e.what());

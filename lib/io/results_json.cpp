@@ -9,10 +9,10 @@
 #include <set>
 #include <stdexcept>
 
-#include "cli.hpp"
-#include "output_detail.hpp"
+#include "detail.hpp"
 
-namespace fr9dof::cli {
+namespace fr9dof::io {
+using namespace detail;  // this file implements both
 namespace detail {
 namespace {
 
@@ -113,11 +113,15 @@ Matrix9 matrix_in_units(const Matrix9& m_si, UnitSystem system) {
     return m;
 }
 
+}  // namespace detail
+
 double speed_in_units(double speed_m_per_s, UnitSystem system) {
     const double v = from_si(speed_m_per_s, Dimension::speed, system);
     if (!std::isfinite(v)) return v;
     return std::stod(fmt::format("{:.12g}", v));
 }
+
+namespace detail {
 
 std::string speed_tag(double v) {
     std::string s = fmt::format("{:.6f}", v);
@@ -127,11 +131,14 @@ std::string speed_tag(double v) {
     return s;
 }
 
+}  // namespace detail
+
 std::string_view input_name(TrackInput input) {
     return input == TrackInput::alignment ? "alignment" : "crosslevel";
 }
 
-std::vector<std::string> speed_tags(const RunConfig& config,
+
+std::vector<std::string> speed_tags(const Study& config,
                                     const std::vector<SpeedResult>& results) {
     std::vector<std::string> tags;
     std::set<std::string> used;
@@ -144,6 +151,7 @@ std::vector<std::string> speed_tags(const RunConfig& config,
     }
     return tags;
 }
+
 
 std::vector<Warning> effective_warnings(const SpeedResult& r) {
     std::vector<Warning> w = r.warnings;
@@ -162,6 +170,8 @@ std::vector<Warning> effective_warnings(const SpeedResult& r) {
     }
     return w;
 }
+
+namespace detail {
 
 namespace {
 
@@ -239,7 +249,7 @@ json input_units_json(TrackInput input, UnitSystem s) {
     return {{"psd", psd}, {"rms", rms}, {"transfer", transfer}, {"cutoff_share", "-"}};
 }
 
-json input_json(const RunConfig& config, const SpeedResult& r, const InputResponse& resp,
+json input_json(const Study& config, const SpeedResult& r, const InputResponse& resp,
                 TrackInput input, NumberSink& sink, const std::string& where) {
     const UnitSystem s = config.unit_system;
     const auto n = static_cast<Eigen::Index>(r.f_hz.size());
@@ -296,10 +306,8 @@ json warning_json(const Warning& w) {
 }
 
 }  // namespace
-}  // namespace detail
 
-nlohmann::json results_to_json(const RunConfig& config, const std::vector<SpeedResult>& results) {
-    using namespace detail;
+nlohmann::json results_to_json(const Study& config, const std::vector<SpeedResult>& results) {
     using nlohmann::json;
     const UnitSystem s = config.unit_system;
     NumberSink sink;
@@ -403,4 +411,10 @@ nlohmann::json results_to_json(const RunConfig& config, const std::vector<SpeedR
     return j;
 }
 
-}  // namespace fr9dof::cli
+}  // namespace detail
+
+std::string results_json(const Study& study, const std::vector<SpeedResult>& results) {
+    return detail::results_to_json(study, results).dump(2) + "\n";
+}
+
+}  // namespace fr9dof::io

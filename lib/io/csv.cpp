@@ -9,10 +9,10 @@
 
 #include <cmath>
 
-#include "cli.hpp"
-#include "output_detail.hpp"
+#include "detail.hpp"
 
-namespace fr9dof::cli {
+namespace fr9dof::io {
+using namespace detail;  // this file implements both
 namespace detail {
 namespace {
 
@@ -44,7 +44,9 @@ std::string csv_field(std::string_view text) {
     return q;
 }
 
-std::string render_input_csv(const RunConfig& config, const SpeedResult& r, TrackInput input) {
+}  // namespace detail
+
+std::string render_input_csv(const Study& config, const SpeedResult& r, TrackInput input) {
     const UnitSystem s = config.unit_system;
     const InputResponse& resp = input == TrackInput::alignment ? r.alignment : r.crosslevel;
     const auto& names = quantity_names();
@@ -84,7 +86,8 @@ std::string render_input_csv(const RunConfig& config, const SpeedResult& r, Trac
     return out;
 }
 
-std::string render_rms_csv(const RunConfig& config, const std::vector<SpeedResult>& results) {
+
+std::string render_rms_csv(const Study& config, const std::vector<SpeedResult>& results) {
     const UnitSystem s = config.unit_system;
     const auto& names = quantity_names();
     std::vector<std::string> header{fmt::format("speed [{}]", unit_label(Dimension::speed, s)),
@@ -119,5 +122,4 @@ std::string render_rms_csv(const RunConfig& config, const std::vector<SpeedResul
     return out;
 }
 
-}  // namespace detail
-}  // namespace fr9dof::cli
+}  // namespace fr9dof::io

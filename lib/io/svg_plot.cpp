@@ -18,13 +18,15 @@
 #include <limits>
 #include <string>
 
-#include "cli.hpp"
-#include "output_detail.hpp"
+#include "detail.hpp"
 
-namespace fr9dof::cli {
+namespace fr9dof::io {
+using namespace detail;  // this file implements both
 namespace detail {
 
 /// Escapes & < > " for SVG text and attributes.
+}  // namespace detail
+
 std::string xml_escape(std::string_view s) {
     std::string out;
     for (char c : s) {
@@ -47,6 +49,8 @@ std::string xml_escape(std::string_view s) {
     }
     return out;
 }
+
+namespace detail {
 
 namespace {
 
@@ -373,7 +377,7 @@ public:
     const json& at(const std::string& pointer) const {
         const json::json_pointer ptr(pointer);
         if (!j_.contains(ptr))
-            throw CliError(data_error, source_ + ": " + pointer, "missing in results file");
+            throw IoError(data_error, source_ + ": " + pointer, "missing in results file");
         return j_.at(ptr);
     }
     std::string text(const std::string& pointer, const std::string& fallback) const {
@@ -384,14 +388,14 @@ public:
     double number(const std::string& pointer) const {
         const json& v = at(pointer);
         if (!v.is_number())
-            throw CliError(data_error, source_ + ": " + pointer, "expected a number");
+            throw IoError(data_error, source_ + ": " + pointer, "expected a number");
         return v.get<double>();
     }
     /// An array of numbers; null entries become NaN.
     std::vector<double> numbers(const std::string& pointer) const {
         const json& v = at(pointer);
         if (!v.is_array())
-            throw CliError(data_error, source_ + ": " + pointer, "expected an array of numbers");
+            throw IoError(data_error, source_ + ": " + pointer, "expected an array of numbers");
         std::vector<double> out;
         out.reserve(v.size());
         for (std::size_t i = 0; i < v.size(); ++i) {
@@ -400,7 +404,7 @@ public:
             } else if (v[i].is_number()) {
                 out.push_back(v[i].get<double>());
             } else {
-                throw CliError(data_error, fmt::format("{}: {}/{}", source_, pointer, i),
+                throw IoError(data_error, fmt::format("{}: {}/{}", source_, pointer, i),
                                "expected a number or null");
             }
         }
@@ -421,7 +425,7 @@ struct RunView {
 
 std::vector<RunView> run_views(const Reader& rd, const json& results) {
     const json& runs = rd.at("/runs");
-    if (!runs.is_array()) throw CliError(data_error, "/runs", "expected an array");
+    if (!runs.is_array()) throw IoError(data_error, "/runs", "expected an array");
     const std::string speed_unit = rd.text("/units/speed", "");
     std::vector<RunView> views;
     for (std::size_t k = 0; k < runs.size(); ++k) {
@@ -509,4 +513,4 @@ std::vector<OutputFile> render_plots(const json& results, const std::string& sou
 }
 
 }  // namespace detail
-}  // namespace fr9dof::cli
+}  // namespace fr9dof::io

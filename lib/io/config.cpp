@@ -1,4 +1,4 @@
-// JSON configs (load_run_config for .json files, to_json_config) and the helpers that configs
+// JSON configs (load_study for .json files, to_json_config) and the helpers that configs
 // and decks share (files, text positions, parameter leaves, speed ranges, grids, warnings).
 //
 // The parameter keys of a config are not listed here: they are the `path`s of the library's
@@ -23,11 +23,10 @@
 #include <utility>
 #include <vector>
 
-#include "cli.hpp"
-#include "input_detail.hpp"
+#include "detail.hpp"
 
-namespace fr9dof::cli {
-namespace detail {
+namespace fr9dof::io {
+using namespace detail;  // this file implements both
 
 namespace fs = std::filesystem;
 using ojson = nlohmann::ordered_json;
@@ -42,6 +41,8 @@ InputKind input_kind_for(const fs::path& file) {
     return ext == ".json" ? InputKind::json : InputKind::deck;
 }
 
+namespace detail {
+
 namespace {
 
 std::string lower_first(std::string s) {
@@ -53,31 +54,34 @@ bool is_continuation_byte(unsigned char c) { return (c & 0xC0) == 0x80; }
 
 }  // namespace
 
-std::string read_input_file(const fs::path& file) {
+}  // namespace detail
+
+std::string read_input_file(const fs::path& file, std::size_t max_bytes) {
     const std::string name = file.string();
     std::error_code ec;
-    if (fs::is_directory(file, ec)) throw CliError(no_input, name, "is a folder, not a file");
+    if (fs::is_directory(file, ec)) throw IoError(no_input, name, "is a folder, not a file");
     errno = 0;
     std::ifstream in(file, std::ios::binary);
     if (!in) {
         const int e = errno != 0 ? errno : ENOENT;
-        throw CliError(no_input, name, "cannot open: " + lower_first(std::strerror(e)));
+        throw IoError(no_input, name, "cannot open: " + detail::lower_first(std::strerror(e)));
     }
     std::string text;
     char buffer[65536];
     while (in) {
         in.read(buffer, sizeof buffer);
         const auto got = static_cast<std::size_t>(in.gcount());
-        if (text.size() + got > kMaxInputBytes)
-            throw CliError(
-                data_error, name,
-                fmt::format("file is larger than the limit of {} MiB", kMaxInputBytes >> 20));
+        if (text.size() + got > max_bytes)
+            throw IoError(data_error, name,
+                          fmt::format("file is larger than the limit of {} MiB", max_bytes >> 20));
         text.append(buffer, got);
     }
     if (in.bad())
-        throw CliError(no_input, name, "cannot read: " + lower_first(std::strerror(errno)));
+        throw IoError(no_input, name, "cannot read: " + detail::lower_first(std::strerror(errno)));
     return text;
 }
+
+namespace detail {
 
 TextPosition position_of(std::string_view text, std::size_t byte_offset) {
     byte_offset = std::min(byte_offset, text.size());
@@ -193,10 +197,14 @@ std::string printable(std::string_view token) {
     return out;
 }
 
+}  // namespace detail
+
 std::string format_number(double v) {
     if (v == 0) return "0";  // no "-0"
     return fmt::format("{}", v);
 }
+
+namespace detail {
 
 double clean_from_si(double si, Dimension dim, UnitSystem system) {
     const double raw = from_si(si, dim, system);
@@ -212,9 +220,13 @@ double clean_from_si(double si, Dimension dim, UnitSystem system) {
     return raw;
 }
 
+}  // namespace detail
+
 std::string describe_unit_system(UnitSystem s) {
     return s == UnitSystem::US ? "US (slug, ft, lb, s, rad)" : "SI (kg, m, N, s, rad)";
 }
+
+namespace detail {
 
 // ==========================================================================================
 // Parameter leaves
@@ -279,11 +291,14 @@ const LeafIndex& leaf_index();
 
 }  // namespace
 
-double ParameterLeaf::get(const RunConfig& c) const {
+}  // namespace detail
+
+double ParameterLeaf::get(const Study& c) const {
     return vehicle != nullptr ? vehicle->get(c.vehicle) : track->get(c.track);
 }
 
-void ParameterLeaf::set(RunConfig& c, double value_si) const {
+
+void ParameterLeaf::set(Study& c, double value_si) const {
     if (vehicle != nullptr) {
         vehicle->ref(c.vehicle) = value_si;
     } else {
@@ -291,10 +306,12 @@ void ParameterLeaf::set(RunConfig& c, double value_si) const {
     }
 }
 
-const double* ParameterLeaf::address(const RunConfig& c) const {
-    auto& m = const_cast<RunConfig&>(c);
+
+const double* ParameterLeaf::address(const Study& c) const {
+    auto& m = const_cast<Study&>(c);
     return vehicle != nullptr ? &vehicle->ref(m.vehicle) : &track->ref(m.track);
 }
+
 
 const std::vector<ParameterLeaf>& parameter_leaves() {
     static const std::vector<ParameterLeaf> leaves = [] {
@@ -339,6 +356,8 @@ const std::vector<ParameterLeaf>& parameter_leaves() {
     }();
     return leaves;
 }
+
+namespace detail {
 
 namespace {
 
@@ -396,7 +415,7 @@ const ParameterLeaf* find_leaf_for_problem(std::string_view field) {
     return matches == 1 ? found : nullptr;
 }
 
-void set_all_parameters_nan(RunConfig& c) {
+void set_all_parameters_nan(Study& c) {
     for (const auto& l : parameter_leaves()) l.set(c, std::numeric_limits<double>::quiet_NaN());
 }
 
@@ -477,10 +496,12 @@ std::vector<ItemIssue> build_fr9dof_grid(double fstart, double ppd, double fstop
             issues.push_back(
                 {"", fmt::format("{}: value {} {}", p.field, format_number(p.value), p.rule)});
     } catch (const Error& e) {
-        issues.push_back({"", lower_first(e.what())});
+        issues.push_back({"", detail::lower_first(e.what())});
     }
     return issues;
 }
+
+}  // namespace detail
 
 std::string check_evaluation_count(std::size_t speeds, std::size_t frequencies) {
     const double total = static_cast<double>(speeds) * static_cast<double>(frequencies);
@@ -488,6 +509,8 @@ std::string check_evaluation_count(std::size_t speeds, std::size_t frequencies) 
     return fmt::format("{} speeds x {} frequencies = {} evaluations, more than the limit of {}",
                        speeds, frequencies, format_number(total), kMaxEvaluations);
 }
+
+namespace detail {
 
 namespace {
 
@@ -511,7 +534,7 @@ const PlausibleRange kPlausibleRanges[] = {
 
 }  // namespace
 
-void add_unit_plausibility_warnings(RunConfig& c,
+void add_unit_plausibility_warnings(Study& c,
                                     const std::function<std::string(const ParameterLeaf&)>& where,
                                     const std::string& hint) {
     const UnitSystem given = c.unit_system;
@@ -788,8 +811,8 @@ public:
     JsonConfigReader(std::string_view text, std::string name)
         : text_(text), name_(std::move(name)) {}
 
-    RunConfig read() {
-        RunConfig cfg;
+    Study read() {
+        Study cfg;
         cfg.source = name_;
         cfg.source_kind = "json";
         set_all_parameters_nan(cfg);
@@ -798,12 +821,12 @@ public:
             located_error(bad,
                           fmt::format("invalid UTF-8 byte 0x{:02x}: a config must be UTF-8 text",
                                       static_cast<unsigned char>(text_[bad])));
-            throw CliErrors(std::move(errors_));
+            throw IoErrors(std::move(errors_));
         }
         if (text_.find_first_not_of(" \t\r\n") == std::string_view::npos ||
             text_ == "\xEF\xBB\xBF") {
             errors_.emplace_back(data_error, name_, "the file is empty: expected a JSON object");
-            throw CliErrors(std::move(errors_));
+            throw IoErrors(std::move(errors_));
         }
 
         ojson root;
@@ -813,11 +836,20 @@ public:
             error(d, "duplicate key: the key appears more than once in its object");
         if (builder.failed()) {
             report_parse_failure(builder.failure());
-            throw CliErrors(std::move(errors_));
+            throw IoErrors(std::move(errors_));
         }
         read_root(root, cfg);
-        if (!errors_.empty()) throw CliErrors(std::move(errors_));
-        cfg.raw = nlohmann::json::parse(root.dump());
+        if (!errors_.empty()) throw IoErrors(std::move(errors_));
+        if (root.contains("sweep")) {
+            try {
+                cfg.sweep = read_sweep(nlohmann::json::parse(root.at("sweep").dump()), cfg, name_);
+            } catch (const IoError& e) {
+                errors_.push_back(e);
+            }
+            if (cfg.sweep)
+                for (auto& e : sweep_errors(cfg, name_)) errors_.push_back(std::move(e));
+            if (!errors_.empty()) throw IoErrors(std::move(errors_));
+        }
         return cfg;
     }
 
@@ -932,7 +964,7 @@ private:
     }
 
     // --- the document
-    void read_root(const ojson& root, RunConfig& cfg) {
+    void read_root(const ojson& root, Study& cfg) {
         if (!root.is_object()) {
             error("", fmt::format("a config must be a JSON object, got {}", describe_json(root)));
             return;
@@ -1050,7 +1082,7 @@ private:
         }
     }
 
-    void read_corrections(const ojson& v, RunConfig& cfg) {
+    void read_corrections(const ojson& v, Study& cfg) {
         if (!expect_object(v, "/corrections", "an object of true/false per correction")) return;
         std::vector<std::string> known;
         for (const auto& c : correction_table()) known.emplace_back(c.name);
@@ -1063,7 +1095,7 @@ private:
         }
     }
 
-    void read_outputs(const ojson& v, RunConfig& cfg) {
+    void read_outputs(const ojson& v, Study& cfg) {
         if (!expect_object(v, "/outputs", "an object of true/false per output")) return;
         std::vector<std::string> known(std::begin(kOutputKeys), std::end(kOutputKeys));
         unknown_keys(v, "/outputs", known);
@@ -1103,7 +1135,7 @@ private:
                                leaves.size(), leaves.size() == 1 ? "" : "s", symbols));
     }
 
-    void read_params(const ojson& v, const ParamNode& node, const std::string& ptr, RunConfig& cfg,
+    void read_params(const ojson& v, const ParamNode& node, const std::string& ptr, Study& cfg,
                      UnitSystem us, bool is_root) {
         if (node.leaf != nullptr) {
             const auto& l = *node.leaf;
@@ -1151,7 +1183,7 @@ private:
         }
     }
 
-    void check_problems(RunConfig& cfg, UnitSystem us) {
+    void check_problems(Study& cfg, UnitSystem us) {
         std::vector<ParameterProblem> problems = cfg.vehicle.problems();
         for (auto& p : cfg.track.problems()) problems.push_back(std::move(p));
         for (const auto& p : problems) {
@@ -1171,7 +1203,7 @@ private:
         }
     }
 
-    void read_speeds(const ojson& v, RunConfig& cfg, UnitSystem us) {
+    void read_speeds(const ojson& v, Study& cfg, UnitSystem us) {
         const std::string unit(unit_label(Dimension::speed, us));
         std::vector<double> speeds;
         if (v.is_array()) {
@@ -1231,7 +1263,7 @@ private:
         for (const double s : speeds) cfg.speeds.push_back(to_si(s, Dimension::speed, us));
     }
 
-    void read_grid(const ojson& v, RunConfig& cfg) {
+    void read_grid(const ojson& v, Study& cfg) {
         static const std::vector<std::string> kinds = {"fr9dof", "log", "linear", "list"};
         if (!expect_object(v, "/frequency_grid", "an object with a \"kind\"")) return;
         if (!v.contains("kind")) {
@@ -1326,7 +1358,7 @@ private:
                 f = *kind == "log" ? log_grid(f0, f1, static_cast<std::size_t>(n))
                                    : linear_grid(f0, f1, static_cast<std::size_t>(n));
             } catch (const Error& e) {
-                error("/frequency_grid", lower_first(e.what()));
+                error("/frequency_grid", detail::lower_first(e.what()));
                 return;
             }
             spec.fstart_hz = f0;
@@ -1337,7 +1369,7 @@ private:
         cfg.f_hz = std::move(f);
     }
 
-    void read_grid_list(const ojson& v, RunConfig& cfg, GridSpec& spec) {
+    void read_grid_list(const ojson& v, Study& cfg, GridSpec& spec) {
         const std::string ptr = "/frequency_grid/f_hz";
         if (!v.contains("f_hz")) {
             error(ptr, "missing: a \"list\" grid needs f_hz, a list of frequencies [Hz]");
@@ -1382,7 +1414,7 @@ private:
         try {
             validate_grid(f);
         } catch (const Error& e) {
-            error(ptr, lower_first(e.what()));
+            error(ptr, detail::lower_first(e.what()));
             return;
         }
         spec.fstart_hz = f.front();
@@ -1394,17 +1426,21 @@ private:
 
     std::string_view text_;
     std::string name_;
-    std::vector<CliError> errors_;
+    std::vector<IoError> errors_;
     std::set<std::string> bad_;                   // leaves already reported
     std::map<std::string, std::string> written_;  // leaf pointer -> value as written
 };
 
 // ---------------------------------------------------------------------------- JSON writing
 
+}  // namespace
+
 nlohmann::json json_number(double v) {
     if (v == std::floor(v) && std::abs(v) < 1e15) return static_cast<std::int64_t>(v);
     return v;
 }
+
+namespace {
 
 void put_at(nlohmann::json& root, const std::vector<std::string>& segments, nlohmann::json value) {
     nlohmann::json* node = &root;
@@ -1541,31 +1577,50 @@ std::string dump_config_json(const nlohmann::json& config) {
     return out;
 }
 
-RunConfig load_json_config(std::string_view text, const std::string& name) {
-    return JsonConfigReader(text, name).read();
-}
-
-RunConfig load_run_config_from_string(std::string_view text, const std::string& name,
-                                      InputKind kind) {
-    return kind == InputKind::json ? load_json_config(text, name) : load_deck(text, name);
-}
-
 }  // namespace detail
 
 // ==========================================================================================
-// Public interface (cli.hpp)
+// Public interface (fr9dof/io/config.hpp)
 
-RunConfig load_run_config(const std::filesystem::path& file) {
-    const std::string text = detail::read_input_file(file);
-    RunConfig cfg =
-        detail::load_run_config_from_string(text, file.string(), detail::input_kind_for(file));
+Study parse_config(std::string_view text, const std::string& name) {
+    return detail::JsonConfigReader(text, name).read();
+}
+
+Study load_study_from_string(std::string_view text, const std::string& name, InputKind kind) {
+    return kind == InputKind::json ? parse_config(text, name) : parse_deck(text, name);
+}
+
+Study load_study(const std::filesystem::path& file) {
+    const std::string text = read_input_file(file);
+    Study cfg = load_study_from_string(text, file.string(), input_kind_for(file));
     cfg.source = file;
     return cfg;
 }
 
-nlohmann::json to_json_config(const RunConfig& config) {
-    using detail::clean_from_si;
-    using detail::json_number;
+std::string write_config(const Study& study) {
+    return detail::dump_config_json(detail::to_json_config(study));
+}
+
+ModelOptions model_options_with_override(const Study& study, const std::string& formulation) {
+    if (formulation.empty()) return study.analysis.model;
+    ModelOptions o = ModelOptions::for_formulation(formulation == "fr9dof" ? Formulation::fr9dof
+                                                                           : Formulation::corrected);
+    o.gravity = study.analysis.model.gravity;  // a property of the study, not the formulation
+    return o;
+}
+
+const ParameterLeaf* find_parameter(std::string_view pointer_or_path) {
+    if (pointer_or_path.empty()) return nullptr;
+    const std::string_view path =
+        pointer_or_path.front() == '/' ? pointer_or_path.substr(1) : pointer_or_path;
+    for (const auto& leaf : parameter_leaves())
+        if (std::string_view(leaf.pointer).substr(1) == path) return &leaf;
+    return nullptr;
+}
+
+namespace detail {
+
+nlohmann::json to_json_config(const Study& config) {
     const UnitSystem us = config.unit_system;
     nlohmann::json j = nlohmann::json::object();
     j["unit_system"] = std::string(to_string(us));
@@ -1621,12 +1676,13 @@ nlohmann::json to_json_config(const RunConfig& config) {
     }
     j["frequency_grid"] = grid;
 
-    for (const auto& leaf : detail::parameter_leaves())
+    for (const auto& leaf : parameter_leaves())
         detail::put_at(j, leaf.segments,
                        json_number(clean_from_si(leaf.get(config), leaf.dimension, us)));
 
-    if (config.raw.is_object() && config.raw.contains("sweep")) j["sweep"] = config.raw["sweep"];
+    if (config.sweep) j["sweep"] = sweep_to_json(*config.sweep, us);
     return j;
 }
 
-}  // namespace fr9dof::cli
+}  // namespace detail
+}  // namespace fr9dof::io

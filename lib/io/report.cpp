@@ -15,11 +15,10 @@
 #include <cmath>
 #include <string>
 
-#include "cli.hpp"
-#include "output_detail.hpp"
+#include "detail.hpp"
 
-namespace fr9dof::cli {
-namespace detail {
+namespace fr9dof::io {
+using namespace detail;  // this file implements both
 
 std::string fortran_e(double value, int digits) {
     if (std::isnan(value)) return "NaN";
@@ -35,6 +34,8 @@ std::string fortran_e(double value, int digits) {
     return fmt::format("{}0.{}E{}{:02d}", value < 0 ? "-" : "", mantissa, exponent < 0 ? '-' : '+',
                        std::abs(exponent));
 }
+
+namespace detail {
 
 namespace {
 
@@ -79,7 +80,7 @@ std::string humanise(std::string_view name) {
 
 class Report {
 public:
-    Report(const RunConfig& config, const std::vector<SpeedResult>& results)
+    Report(const Study& config, const std::vector<SpeedResult>& results)
         : c_(config), r_(results), s_(config.unit_system) {}
 
     std::string render() {
@@ -370,7 +371,7 @@ private:
         }
     }
 
-    const RunConfig& c_;
+    const Study& c_;
     const std::vector<SpeedResult>& r_;
     UnitSystem s_;
     std::string out_;
@@ -378,9 +379,10 @@ private:
 
 }  // namespace
 
-std::string render_report(const RunConfig& config, const std::vector<SpeedResult>& results) {
+}  // namespace detail
+
+std::string render_report(const Study& config, const std::vector<SpeedResult>& results) {
     return Report(config, results).render();
 }
 
-}  // namespace detail
-}  // namespace fr9dof::cli
+}  // namespace fr9dof::io

@@ -1,5 +1,5 @@
 // FR9DOF card decks: the 19 cards of the manual's "Input Formats", read with Fortran
-// list-directed rules (load_deck), and written back (to_deck). Always US customary units.
+// list-directed rules (parse_deck), and written back (write_deck). Always US customary units.
 //
 // Reading follows what FR9DOF's READ (1,*) statements did, with two extensions (docs/config.md):
 //   - a READ takes values from as many lines as it needs and skips the rest of its last line;
@@ -23,10 +23,9 @@
 #include <utility>
 #include <vector>
 
-#include "cli.hpp"
-#include "input_detail.hpp"
+#include "detail.hpp"
 
-namespace fr9dof::cli {
+namespace fr9dof::io {
 namespace detail {
 namespace {
 
@@ -163,7 +162,7 @@ std::string card_title(const Card& card) {
 
 /// The library leaf of a deck item (by the address of the field), or nullptr for controls.
 const ParameterLeaf* leaf_of(const DeckItem& item) {
-    static RunConfig probe;
+    static Study probe;
     const double* address = nullptr;
     if (item.slot == Slot::vehicle) address = &item.vref(probe.vehicle);
     if (item.slot == Slot::track) address = &item.tref(probe.track);
@@ -358,8 +357,8 @@ class DeckReader {
 public:
     DeckReader(std::string_view text, std::string name) : text_(text), name_(std::move(name)) {}
 
-    RunConfig read() {
-        RunConfig cfg;
+    Study read() {
+        Study cfg;
         cfg.source = name_;
         cfg.source_kind = "deck";
         cfg.unit_system = UnitSystem::US;
@@ -408,7 +407,6 @@ public:
         for (const auto& [where, message] : warnings_)
             deck_warnings.push_back(where + ": " + message);
         cfg.warnings.insert(cfg.warnings.begin(), deck_warnings.begin(), deck_warnings.end());
-        cfg.raw = to_json_config(cfg);
         return cfg;
     }
 
@@ -416,11 +414,11 @@ private:
     /// Throws every error, preceded by the warnings so far (they often explain the errors,
     /// e.g. a label card made of numbers).
     [[noreturn]] void fail() {
-        std::vector<CliError> all;
+        std::vector<IoError> all;
         for (const auto& [where, message] : warnings_)
             all.emplace_back(data_error, where, "warning: " + message);
         for (auto& e : errors_) all.push_back(std::move(e));
-        throw CliErrors(std::move(all));
+        throw IoErrors(std::move(all));
     }
 
     // --- messages
@@ -689,7 +687,7 @@ private:
         return true;
     }
 
-    bool read_label(const Card&, RunConfig& cfg) {
+    bool read_label(const Card&, Study& cfg) {
         const Line* line = next_record();
         if (line == nullptr) {
             filled_at_eof_ = 0;
@@ -781,9 +779,9 @@ private:
         }
     }
 
-    // --- values into the RunConfig, with every rule
+    // --- values into the Study, with every rule
     void assign(const std::vector<Card>& cards, const std::vector<std::vector<ItemValue>>& values,
-                RunConfig& cfg) {
+                Study& cfg) {
         std::map<Slot, const ItemValue*> controls;
         std::map<Slot, const DeckItem*> control_items;
         std::map<const ParameterLeaf*, std::pair<const Card*, std::size_t>> where;
@@ -898,7 +896,7 @@ private:
     std::string name_;
     std::vector<Line> lines_;
     std::size_t next_line_ = 0;
-    std::vector<CliError> errors_;
+    std::vector<IoError> errors_;
     std::vector<std::pair<std::string, std::string>> warnings_;  // where, message
     bool per_coefficient_ = false;
     bool fr9dof_formulation_ = false;
@@ -939,13 +937,13 @@ void write_card(std::string& out, const std::vector<std::string>& tokens,
 
 }  // namespace
 
-RunConfig load_deck(std::string_view text, const std::string& name) {
-    return DeckReader(text, name).read();
-}
-
 }  // namespace detail
 
-std::string to_deck(const RunConfig& config) {
+Study parse_deck(std::string_view text, const std::string& name) {
+    return detail::DeckReader(text, name).read();
+}
+
+std::string write_deck(const Study& config) {
     using namespace detail;
     const std::string where = config.source.string();
     const UnitSystem us = UnitSystem::US;
@@ -956,16 +954,16 @@ std::string to_deck(const RunConfig& config) {
     for (const auto& c : correction_fields())
         same_corrections = same_corrections && given.*c.member == defaults.*c.member;
     if (!same_corrections)
-        throw CliError(data_error, where,
+        throw IoError(data_error, where,
                        "individual corrections cannot be written to a deck: a deck selects only a "
                        "formulation (C FR9DOF-FORMULATION FR9DOF|CORRECTED)");
     if (config.grid.kind != "fr9dof")
-        throw CliError(
+        throw IoError(
             data_error, where,
             fmt::format("a \"{}\" frequency grid cannot be written to a deck: card 2 holds "
                         "FR9DOF's grid (FSTART, FSTEP, FSTOP)",
                         config.grid.kind));
-    if (config.speeds.empty()) throw CliError(data_error, where, "no speeds to write on card 1");
+    if (config.speeds.empty()) throw IoError(data_error, where, "no speeds to write on card 1");
     std::vector<double> speeds;
     for (const double s : config.speeds) speeds.push_back(clean_from_si(s, Dimension::speed, us));
     double step = 1;
@@ -977,7 +975,7 @@ std::string to_deck(const RunConfig& config) {
         for (std::size_t i = 0; even && i < speeds.size(); ++i)
             even = std::abs(expanded[i] - speeds[i]) <= 1e-9 * std::abs(speeds[i]);
         if (!even)
-            throw CliError(data_error, where,
+            throw IoError(data_error, where,
                            "the speeds are not an evenly spaced range: card 1 holds IVO, IVF and "
                            "IDV (from, to, step)");
     }
@@ -987,7 +985,7 @@ std::string to_deck(const RunConfig& config) {
     if (label_columns > kMaxLabelLength ||
         std::any_of(config.label.begin(), config.label.end(),
                     [](unsigned char ch) { return ch < 0x20 || ch == 0x7F; }))
-        throw CliError(
+        throw IoError(
             data_error, where,
             fmt::format("the label cannot be written to a deck: card 4 holds one line of "
                         "at most {} characters",
@@ -1040,4 +1038,4 @@ std::string to_deck(const RunConfig& config) {
     return out;
 }
 
-}  // namespace fr9dof::cli
+}  // namespace fr9dof::io

@@ -1,0 +1,27 @@
+/// @file io/format.hpp
+/// @brief Number and unit-system texts shared by every file and message of fr9dof.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "fr9dof/units.hpp"
+
+namespace fr9dof::io {
+
+/// @brief Shortest decimal that round-trips (fmt's "{}"), e.g. "1102", "3.81e+06",
+/// "1.104e-07"; "nan", "inf", "-inf" for non-finite values.
+std::string format_number(double v);
+
+/// @brief Fortran E format with `digits` significant digits and a leading zero, as the
+/// FR9DOF listing prints: fortran_e(1102, 4) == "0.1102E+04", fortran_e(-48000, 3) ==
+/// "-0.480E+05", fortran_e(0, 4) == "0.0". Non-finite: "NaN", "Inf".
+std::string fortran_e(double value, int digits);
+
+/// @brief Escapes & < > " for SVG (XML) text and attributes.
+std::string xml_escape(std::string_view text);
+
+/// @brief The unit system with its units for messages: "US (slug, ft, lb, s, rad)".
+std::string describe_unit_system(UnitSystem s);
+
+}  // namespace fr9dof::io

@@ -1,0 +1,65 @@
+/// @file io/results.hpp
+/// @brief What `fr9dof run` writes, as in-memory files: report.txt, the CSV tables,
+/// results.json and the SVG plots, in the study's unit system.
+///
+/// The renderers are pure functions of a Study and its results (analyse_speed() at each of
+/// study.speeds); writing the files (atomically, into a folder) is the caller's business.
+/// Numbers that are not finite are written as null in results.json and reported in
+/// RunOutputs::warnings, never silently.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fr9dof/analysis.hpp"
+#include "fr9dof/io/study.hpp"
+
+namespace fr9dof::io {
+
+/// @brief One output file: name inside the output folder and content.
+struct OutputFile {
+    std::string name;     ///< e.g. "report.txt", "alignment_v40.csv"
+    std::string content;  ///< the bytes of the file
+};
+
+/// @brief Every file of a run and the warnings that rendering them raised.
+struct RunOutputs {
+    std::vector<OutputFile> files;      ///< in the order report, CSVs, rms.csv, plots, results.json
+    std::vector<std::string> warnings;  ///< e.g. "speed 40 ft/s: ... non-finite ... written as null"
+};
+
+/// @brief The files `fr9dof run` writes for `results` (one per speed of the run, in its
+/// order), as selected by study.outputs.
+RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>& results);
+
+/// @brief results.json: every speed's matrices, transfer functions, PSDs, RMS values,
+/// warnings and stability flag, in the study's units (units named in the file).
+std::string results_json(const Study& study, const std::vector<SpeedResult>& results);
+
+/// @brief report.txt, laid out like the FR9DOF listing.
+std::string render_report(const Study& study, const std::vector<SpeedResult>& results);
+
+/// @brief The per-speed, per-input CSV table (RFC 4180, CRLF line ends).
+std::string render_input_csv(const Study& study, const SpeedResult& result, TrackInput input);
+
+/// @brief rms.csv: one row per speed and input.
+std::string render_rms_csv(const Study& study, const std::vector<SpeedResult>& results);
+
+/// @brief Every SVG plot of a results.json text (as results_json() writes it).
+/// @param[in] text the file's bytes @param[in] name the file name for messages
+/// @throws IoError (65) located in the file when it is not a results.json of fr9dof
+std::vector<OutputFile> render_plots_from_results(std::string_view text, const std::string& name);
+
+/// @brief The tag of each result's speed in file names ("40", "40.5"; a second speed
+/// printing as "40" gets "40_2"), in the study's units.
+std::vector<std::string> speed_tags(const Study& study, const std::vector<SpeedResult>& results);
+
+/// @brief "alignment" | "crosslevel".
+std::string_view input_name(TrackInput input);
+
+/// @brief The warnings of a result, plus "unstable_speed" if the flag says so and the
+/// library did not report it already.
+std::vector<Warning> effective_warnings(const SpeedResult& result);
+
+}  // namespace fr9dof::io

@@ -1,0 +1,47 @@
+/// @file io/stability_output.hpp
+/// @brief The JSON documents of `fr9dof modes --json` and `fr9dof critical-speed --json`
+/// (docs/stability.md): eigenvalues, modes and the critical speed, speeds in the study's
+/// unit system (and in m/s), frequencies in Hz, real parts in 1/s.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fr9dof/io/study.hpp"
+#include "fr9dof/stability.hpp"
+
+namespace fr9dof::io {
+
+/// @brief The modes of the car at one speed and what is said of them.
+struct ModesAtSpeed {
+    double speed = 0;                    ///< [m/s]
+    std::vector<Mode> modes;             ///< stability.hpp's modes(), in its order
+    bool stable = true;                  ///< every mode stable
+    double max_real_part = 0;            ///< largest Re(s) [1/s]
+    double truck_kinematic_hz = 0;       ///< rigid-truck kinematic frequency [Hz]
+    double wheelset_kinematic_hz = 0;    ///< free-wheelset kinematic frequency [Hz]
+};
+
+/// @brief Builds the model of the study's car at `speed` [m/s] with `options` and computes
+/// its modes. @throws fr9dof::Error as build_model() and modes()
+ModesAtSpeed modes_at_speed(const Study& study, const ModelOptions& options, double speed);
+
+/// @brief The document of `fr9dof modes --json` (ends with "\n").
+std::string modes_json(const Study& study, const ModelOptions& options,
+                       const std::vector<ModesAtSpeed>& speeds);
+
+/// @brief What a critical-speed search was asked for, in the study's units.
+struct CriticalSpeedRequest {
+    double from = 0;        ///< lowest speed [study units]
+    double to = 0;          ///< highest speed [study units]
+    double tolerance = 0;   ///< bisection tolerance [study units]
+    int steps = 100;        ///< coarse scan steps [-]
+    bool loci = false;      ///< add the tracked modes at every speed of the scan
+};
+
+/// @brief The document of `fr9dof critical-speed --json` (ends with "\n").
+std::string critical_speed_json(const Study& study, const ModelOptions& options,
+                                const CriticalSpeedResult& result,
+                                const CriticalSpeedRequest& request);
+
+}  // namespace fr9dof::io

@@ -1,0 +1,120 @@
+/// @file io/study.hpp
+/// @brief A study as read from a JSON config or an FR9DOF deck: the car, the track, the
+/// speeds, the grid, the formulation, the outputs and an optional parameter sweep.
+///
+/// Every physical value of a Study is SI (kg, m, N, s, rad, Hz); `unit_system` is the unit
+/// system the file was written in, and the one its outputs use. Types here are plain
+/// structs and standard containers: their layout does not depend on compiler flags.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fr9dof/analysis.hpp"
+#include "fr9dof/frequency_grid.hpp"
+#include "fr9dof/sweep.hpp"
+#include "fr9dof/track_psd.hpp"
+#include "fr9dof/units.hpp"
+#include "fr9dof/vehicle.hpp"
+
+namespace fr9dof::io {
+
+/// @name Limits that every input obeys (docs/reliability.md)
+/// @{
+inline constexpr std::size_t kMaxInputBytes = 16u << 20;         ///< 16 MiB per config or deck
+inline constexpr std::size_t kMaxResultsBytes = std::size_t{1} << 30;  ///< 1 GiB per results.json read
+inline constexpr std::size_t kMaxSpeeds = 10'000;                ///< speeds of one study
+inline constexpr std::size_t kMaxGridPoints = 100'000;           ///< frequencies of one grid
+inline constexpr std::size_t kMaxEvaluations = 2'000'000;        ///< speeds x frequencies
+inline constexpr std::size_t kMaxLabelLength = 80;               ///< FR9DOF's 20A4 label card
+/// @}
+
+/// @brief How the frequency grid was specified (echoed in reports and results.json).
+struct GridSpec {
+    std::string kind = "fr9dof";  ///< "fr9dof" | "log" | "linear" | "list"
+    double fstart_hz = 0.1;       ///< first frequency [Hz]
+    double fstop_hz = 20.0;       ///< last frequency [Hz]
+    int points_per_decade = 40;   ///< fr9dof kind [1/decade]
+    std::size_t points = 0;       ///< log / linear kinds: number of points [-]
+};
+
+/// @brief Which outputs a run writes.
+struct OutputSelection {
+    bool report = true;        ///< report.txt
+    bool csv = true;           ///< per speed and input CSV tables, rms.csv
+    bool plots = true;         ///< SVG plots
+    bool results_json = true;  ///< results.json
+};
+
+/// @brief The "sweep" object of a config, typed, in SI and validated on load.
+struct SweepSpec {
+    /// Speeds [m/s] and axes (scale factors [-] or values [SI unit of the field]).
+    SweepDefinition definition;
+    /// True when the sweep gave its own "speeds"; false when it uses the study's speeds.
+    bool speeds_given = false;
+};
+
+/// @brief A study as read from a JSON config or an FR9DOF deck. Physics values are SI.
+struct Study {
+    std::filesystem::path source;      ///< the file it was read from (may be empty)
+    std::string source_kind;           ///< "json" | "deck"
+    std::string label;                 ///< FR9DOF card 4 / "label"
+    UnitSystem unit_system = UnitSystem::US;  ///< of the input; outputs use it too
+    VehicleParams vehicle{};           ///< [SI]
+    TrackPsdParams track{};            ///< [SI]
+    std::vector<double> speeds;        ///< [m/s]
+    GridSpec grid;                     ///< as specified
+    std::vector<double> f_hz;          ///< the grid [Hz]
+    AnalysisOptions analysis;          ///< formulation, corrections, gravity, guards
+    OutputSelection outputs;           ///< what a run writes
+    std::optional<SweepSpec> sweep;    ///< the config's "sweep" object, if any
+    std::string deck_axle_layout;      ///< decks only: "per_axle" | "per_coefficient"
+    /// Located warnings of the input, e.g. "FILE: /car_body/mass: ... looks like SI but
+    /// unit_system is US".
+    std::vector<std::string> warnings;
+};
+
+/// @brief One scalar parameter of a study as files name it: the vehicle fields
+/// (parameter_fields()) and the track fields (track_fields()) under their JSON pointers.
+struct ParameterLeaf {
+    std::string pointer;                ///< JSON pointer, e.g. "/wheel_rail/axles/0/conicity"
+    std::vector<std::string> segments;  ///< pointer segments (array positions 0-based)
+    std::string_view symbol;            ///< FR9DOF symbol, e.g. "ALAM11"
+    std::string_view description;       ///< FR9DOF description
+    Dimension dimension = Dimension::dimensionless;  ///< unit of the value
+    const ParameterField* vehicle = nullptr;  ///< exactly one of vehicle / track is set
+    const TrackField* track = nullptr;
+
+    /// @brief The value in `s` [SI].
+    double get(const Study& s) const;
+    /// @brief Sets the value in `s` [SI]. Does not validate.
+    void set(Study& s, double value_si) const;
+    /// @brief Address of the field inside `s`.
+    const double* address(const Study& s) const;
+};
+
+/// @brief Vehicle leaves (parameter_fields() order) then track leaves (track_fields() order).
+const std::vector<ParameterLeaf>& parameter_leaves();
+
+/// @brief The leaf of a JSON pointer ("/car_body/mass") or of a library path
+/// ("car_body/mass"), or nullptr.
+const ParameterLeaf* find_parameter(std::string_view pointer_or_path);
+
+/// @brief The model options of a study, or with `formulation` ("fr9dof" | "corrected") that
+/// formulation's defaults keeping the study's gravity (a property of the study, not of the
+/// formulation). An empty name keeps the study's options.
+ModelOptions model_options_with_override(const Study& study, const std::string& formulation);
+
+/// @brief The limit on speeds x frequencies (kMaxEvaluations) as a message, or "" when
+/// `speeds` speeds on a grid of `frequencies` points are within it.
+std::string check_evaluation_count(std::size_t speeds, std::size_t frequencies);
+
+/// @brief The speed [m/s] in the study's unit system, rounded to 12 significant digits (no
+/// conversion noise): 12.192 m/s -> 40 ft/s.
+double speed_in_units(double speed_m_per_s, UnitSystem system);
+
+}  // namespace fr9dof::io

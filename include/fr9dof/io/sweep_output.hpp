@@ -1,0 +1,33 @@
+/// @file io/sweep_output.hpp
+/// @brief The files of a parameter sweep (docs/batch.md), one case at a time so that a
+/// sweep's output streams: cases.jsonl (one JSON object per line and case), summary.csv
+/// (one row per case) and sweep.json (what was swept, the columns and their units).
+/// Values are in the study's unit system; the axes' values as the config gives them.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "fr9dof/io/study.hpp"
+#include "fr9dof/sweep.hpp"
+
+namespace fr9dof::io {
+
+/// @brief One line of cases.jsonl for a case result (ends with "\n").
+std::string sweep_case_line(const Study& study, const SweepDefinition& sweep,
+                            const SweepCaseResult& result);
+
+/// @brief The header row of summary.csv (ends with "\n").
+std::string sweep_csv_header(const Study& study, const SweepDefinition& sweep);
+
+/// @brief The summary.csv row of a case result (ends with "\n").
+std::string sweep_csv_row(const Study& study, const SweepDefinition& sweep,
+                          const SweepCaseResult& result);
+
+/// @brief sweep.json: the sweep, its shard (0-based index of shard_count), the counts of the
+/// finished run and the units of every column (ends with "\n").
+std::string sweep_description_json(const Study& study, const SweepDefinition& sweep,
+                                   const SweepSummary& summary, std::size_t shard_index,
+                                   std::size_t shard_count);
+
+}  // namespace fr9dof::io

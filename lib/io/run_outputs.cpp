@@ -1,0 +1,72 @@
+// Every file of a run in memory (render_run_outputs) and the plots of a results.json text
+// (render_plots_from_results): what `fr9dof run` and `fr9dof plot` write.
+#include <fmt/core.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "detail.hpp"
+
+namespace fr9dof::io {
+
+RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>& results) {
+    RunOutputs out;
+    std::vector<OutputFile>& files = out.files;
+    const auto tags = speed_tags(study, results);
+    if (study.outputs.report) files.push_back({"report.txt", render_report(study, results)});
+    if (study.outputs.csv) {
+        for (std::size_t k = 0; k < results.size(); ++k) {
+            for (TrackInput input : {TrackInput::alignment, TrackInput::crosslevel}) {
+                files.push_back({fmt::format("{}_v{}.csv", input_name(input), tags[k]),
+                                 render_input_csv(study, results[k], input)});
+            }
+        }
+        files.push_back({"rms.csv", render_rms_csv(study, results)});
+    }
+    if (study.outputs.results_json || study.outputs.plots) {
+        const nlohmann::json j = detail::results_to_json(study, results);
+        // Non-finite numbers became null in results.json: say so, never silently.
+        for (const auto& run : j["runs"]) {
+            for (const auto& w : run["warnings"]) {
+                if (w.value("code", "") != "non_finite_output") continue;
+                out.warnings.push_back(fmt::format(
+                    "speed {:g} {}: {}", run["speed"].is_number() ? run["speed"].get<double>() : 0.0,
+                    unit_label(Dimension::speed, study.unit_system), w.value("message", "")));
+            }
+        }
+        if (study.outputs.plots) {
+            for (auto& f : detail::render_plots(j, "results")) files.push_back(std::move(f));
+        }
+        if (study.outputs.results_json) files.push_back({"results.json", j.dump(2) + "\n"});
+    }
+    return out;
+}
+
+namespace detail {
+
+nlohmann::json parse_json_text(std::string_view text, const std::string& name) {
+    try {
+        return nlohmann::json::parse(text.begin(), text.end());
+    } catch (const nlohmann::json::parse_error& e) {
+        const TextPosition p = position_of(text, e.byte == 0 ? 0 : e.byte - 1);
+        // nlohmann's text: "[json.exception.parse_error.101] parse error at line 1, column 1:
+        // syntax error while parsing value - ..."; keep what follows the location.
+        std::string what = e.what();
+        const auto at = what.find(": ", what.find("parse error"));
+        if (at != std::string::npos) what = what.substr(at + 2);
+        throw IoError(data_error, fmt::format("{}:{}:{}", name, p.line, p.column), what);
+    }
+}
+
+}  // namespace detail
+
+std::vector<OutputFile> render_plots_from_results(std::string_view text, const std::string& name) {
+    const nlohmann::json j = detail::parse_json_text(text, name);
+    if (!j.is_object() || !j.contains("runs"))
+        throw IoError(data_error, name + ": /runs", "not a results.json of fr9dof run");
+    return detail::render_plots(j, name);
+}
+
+}  // namespace fr9dof::io

@@ -1,0 +1,149 @@
+// The JSON documents of the stability commands (fr9dof/io/stability_output.hpp).
+#include "fr9dof/io/stability_output.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "detail.hpp"
+
+namespace fr9dof::io {
+namespace {
+
+using nlohmann::json;
+
+json complex_json(std::complex<double> z) { return json{{"re", z.real()}, {"im", z.imag()}}; }
+
+json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+json series_json(const std::vector<double>& v) {
+    json a = json::array();
+    for (double x : v) a.push_back(number_or_null(x));
+    return a;
+}
+
+json mode_json(const Mode& m) {
+    json dominant = json::array();
+    for (const ModeComponent& c : m.dominant) {
+        dominant.push_back({{"dof", std::string(dof_names()[static_cast<std::size_t>(c.dof)])},
+                            {"amplitude", c.amplitude},
+                            {"phase_deg", c.phase_deg}});
+    }
+    json shape = json::array();
+    for (int i = 0; i < kDofs; ++i) {
+        shape.push_back({{"dof", std::string(dof_names()[static_cast<std::size_t>(i)])},
+                         {"re", m.shape(i).real()},
+                         {"im", m.shape(i).imag()}});
+    }
+    return json{{"eigenvalue", complex_json(m.eigenvalue)},
+                {"natural_frequency_hz", m.natural_frequency_hz},
+                {"damped_frequency_hz", m.damped_frequency_hz},
+                {"damping_ratio", m.damping_ratio},
+                {"oscillatory", m.oscillatory},
+                {"stable", m.stable},
+                {"kinematic", m.kinematic},
+                {"description", m.description},
+                {"energy_share",
+                 {{"front_truck", m.energy.front_truck},
+                  {"rear_truck", m.energy.rear_truck},
+                  {"car_body", m.energy.car_body}}},
+                {"dominant", dominant},
+                {"shape", shape}};
+}
+
+}  // namespace
+
+ModesAtSpeed modes_at_speed(const Study& study, const ModelOptions& options, double speed) {
+    ModesAtSpeed out;
+    out.speed = speed;
+    const VehicleModel model = build_model(study.vehicle, speed, options);
+    out.modes = modes(model);
+    out.max_real_part = -std::numeric_limits<double>::infinity();
+    for (const Mode& m : out.modes) {
+        out.max_real_part = std::max(out.max_real_part, m.eigenvalue.real());
+        out.stable = out.stable && m.stable;
+    }
+    out.truck_kinematic_hz = truck_kinematic_frequency_hz(study.vehicle, speed);
+    out.wheelset_kinematic_hz = wheelset_kinematic_frequency_hz(study.vehicle, speed);
+    return out;
+}
+
+std::string modes_json(const Study& study, const ModelOptions& options,
+                       const std::vector<ModesAtSpeed>& speeds) {
+    const UnitSystem units = study.unit_system;
+    const double length_scale = mode_length_scale(study.vehicle);
+    json out{{"command", "modes"},
+             {"source", study.source.string()},
+             {"formulation", std::string(to_string(options.formulation))},
+             {"unit", std::string(unit_label(Dimension::speed, units))},
+             {"length_scale",
+              {{"value", from_si(length_scale, Dimension::length, units)},
+               {"unit", std::string(unit_label(Dimension::length, units))},
+               {"meaning", "semi gauge a: lateral DOFs are divided by it in mode shapes"}}},
+             {"speeds", json::array()}};
+    for (const ModesAtSpeed& s : speeds) {
+        json js{{"speed", speed_in_units(s.speed, units)},
+                {"speed_m_per_s", s.speed},
+                {"stable", s.stable},
+                {"max_real_part", s.max_real_part},
+                {"kinematic_frequency_hz",
+                 {{"truck", s.truck_kinematic_hz}, {"wheelset", s.wheelset_kinematic_hz}}},
+                {"modes", json::array()}};
+        for (const Mode& m : s.modes) js["modes"].push_back(mode_json(m));
+        out["speeds"].push_back(std::move(js));
+    }
+    return out.dump(2) + "\n";
+}
+
+std::string critical_speed_json(const Study& study, const ModelOptions& options,
+                                const CriticalSpeedResult& r, const CriticalSpeedRequest& o) {
+    const UnitSystem units = study.unit_system;
+    json out{
+        {"command", "critical-speed"},
+        {"source", study.source.string()},
+        {"critical_speed",
+         r.critical_speed ? json(speed_in_units(*r.critical_speed, units)) : json(nullptr)},
+        {"critical_speed_m_per_s", r.critical_speed ? json(*r.critical_speed) : json(nullptr)},
+        {"unit", std::string(unit_label(Dimension::speed, units))},
+        {"formulation", std::string(to_string(options.formulation))},
+        {"status", std::string(to_string(r.status))},
+        {"range", {{"from", o.from}, {"to", o.to}}},
+        {"tolerance", o.tolerance},
+        {"steps", o.steps},
+        {"bracket", r.status == CriticalSpeedStatus::found
+                        ? json{{"low", speed_in_units(r.bracket_low, units)},
+                               {"high", speed_in_units(r.bracket_high, units)}}
+                        : json(nullptr)},
+        {"evaluations", r.evaluations},
+        {"min_tracking_mac", r.min_tracking_mac}};
+    if (r.mode) {
+        out["mode"] = {{"frequency_hz", r.mode->damped_frequency_hz},
+                       {"natural_frequency_hz", r.mode->natural_frequency_hz},
+                       {"damping_ratio", r.mode->damping_ratio},
+                       {"eigenvalue", complex_json(r.mode->eigenvalue)},
+                       {"kinematic", r.mode->kinematic},
+                       {"description", r.mode->description}};
+    } else {
+        out["mode"] = nullptr;
+    }
+    if (o.loci) {
+        json speeds = json::array();
+        for (double v : r.speeds) speeds.push_back(speed_in_units(v, units));
+        json loci = json::array();
+        for (std::size_t l = 0; l < r.loci.size(); ++l) {
+            const ModeLocus& locus = r.loci[l];
+            loci.push_back({{"description", locus.description},
+                            {"goes_unstable", static_cast<int>(l) == r.locus},
+                            {"damped_frequency_hz", series_json(locus.damped_frequency_hz)},
+                            {"natural_frequency_hz", series_json(locus.natural_frequency_hz)},
+                            {"damping_ratio", series_json(locus.damping_ratio)}});
+        }
+        out["loci"] = {{"speeds", speeds}, {"modes", loci}};
+    }
+    return out.dump(2) + "\n";
+}
+
+}  // namespace fr9dof::io

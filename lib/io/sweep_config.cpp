@@ -1,0 +1,291 @@
+// The "sweep" object of a JSON config (docs/batch.md): read into a typed SweepSpec in SI
+// (read_sweep), checked against every parameter variant (sweep_errors) and written back in
+// any unit system (sweep_to_json). A config that loads has a sweep that runs.
+#include <fmt/core.h>
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "detail.hpp"
+
+namespace fr9dof::io::detail {
+namespace {
+
+/// Reads the "sweep" object of a config: where errors point, and the unit system of values.
+class SweepReader {
+public:
+    SweepReader(const Study& config, std::string name) : config_(config), name_(std::move(name)) {}
+
+    SweepSpec read(const nlohmann::json& s) {
+        if (!s.is_object()) fail("/sweep", "must be an object");
+        for (const auto& [key, value] : s.items()) {
+            (void)value;
+            if (key != "speeds" && key != "parameters" && key != "creep_scale")
+                fail("/sweep/" + key,
+                     "unknown key (expected \"speeds\", \"parameters\", \"creep_scale\")");
+        }
+
+        SweepSpec spec;
+        SweepDefinition& def = spec.definition;
+        spec.speeds_given = s.contains("speeds");
+        if (s.contains("speeds")) {
+            for (double v : number_list(s.at("speeds"), "/sweep/speeds"))
+                def.speeds.push_back(to_si(v, Dimension::speed, config_.unit_system));
+        } else {
+            def.speeds = config_.speeds;
+        }
+        if (def.speeds.empty()) fail("/sweep/speeds", "no speeds: give sweep.speeds or speeds");
+
+        if (s.contains("parameters")) {
+            const auto& p = s.at("parameters");
+            if (p.is_object()) {
+                // Object form: axes in the order of their names (JSON objects are unordered).
+                for (const auto& [name, spec] : p.items())
+                    def.axes.push_back(axis(name, spec, "/sweep/parameters/" + escape(name)));
+            } else if (p.is_array()) {
+                // Array form: axes in the given order; each entry names "path" or "name"+"paths".
+                for (std::size_t i = 0; i < p.size(); ++i) {
+                    const std::string ptr = fmt::format("/sweep/parameters/{}", i);
+                    const auto& spec = p[i];
+                    if (!spec.is_object()) fail(ptr, "must be an object");
+                    std::string name;
+                    if (spec.contains("name") && spec.at("name").is_string())
+                        name = spec.at("name").get<std::string>();
+                    else if (spec.contains("path") && spec.at("path").is_string())
+                        name = spec.at("path").get<std::string>();
+                    else
+                        fail(ptr, "needs \"path\" (or \"name\" with \"paths\")");
+                    def.axes.push_back(axis(name, spec, ptr));
+                }
+            } else {
+                fail("/sweep/parameters", "must be an object or an array");
+            }
+        }
+        if (s.contains("creep_scale")) {
+            for (const auto& a : def.axes)
+                if (a.name == "creep_scale")
+                    fail("/sweep/creep_scale", "creep_scale is given twice (also in parameters)");
+            def.axes.push_back(
+                creep_scale_axis(number_list(s.at("creep_scale"), "/sweep/creep_scale")));
+        }
+        return spec;
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& pointer, const std::string& message) const {
+        throw IoError(data_error, fmt::format("{}: {}", name_, pointer), message);
+    }
+
+    static std::string escape(const std::string& key) {  // JSON pointer escaping (RFC 6901)
+        std::string out;
+        for (char c : key) {
+            if (c == '~')
+                out += "~0";
+            else if (c == '/')
+                out += "~1";
+            else
+                out += c;
+        }
+        return out;
+    }
+
+    /// [v, ...], {"from": a, "to": b, "count": n} (n points, ends included) or
+    /// {"from": a, "to": b, "step": h} (as the config's speed ranges, end included).
+    std::vector<double> number_list(const nlohmann::json& j, const std::string& ptr) const {
+        std::vector<double> out;
+        if (j.is_array()) {
+            for (std::size_t i = 0; i < j.size(); ++i) {
+                if (!j[i].is_number()) fail(fmt::format("{}/{}", ptr, i), "must be a number");
+                out.push_back(j[i].get<double>());
+            }
+        } else if (j.is_object()) {
+            for (const auto& [key, value] : j.items()) {
+                (void)value;
+                if (key != "from" && key != "to" && key != "count" && key != "step")
+                    fail(ptr + "/" + escape(key),
+                         "unknown key (expected \"from\", \"to\" and "
+                         "\"count\" or \"step\")");
+            }
+            for (const char* key : {"from", "to"})
+                if (!j.contains(key)) fail(ptr, fmt::format("range needs \"{}\"", key));
+            if (j.contains("count") == j.contains("step"))
+                fail(ptr, "range needs exactly one of \"count\" and \"step\"");
+            const auto& from = j.at("from");
+            const auto& to = j.at("to");
+            if (!from.is_number()) fail(ptr + "/from", "must be a number");
+            if (!to.is_number()) fail(ptr + "/to", "must be a number");
+            const double a = from.get<double>(), b = to.get<double>();
+            if (j.contains("step")) {
+                if (!j.at("step").is_number()) fail(ptr + "/step", "must be a number");
+                const auto issues =
+                    expand_speed_range(a, b, j.at("step").get<double>(), out);
+                if (!issues.empty()) fail(ptr + "/" + issues.front().item, issues.front().message);
+            } else {
+                const auto& count = j.at("count");
+                if (!count.is_number_integer() || count.get<long long>() < 1 ||
+                    count.get<long long>() > 10'000'000)
+                    fail(ptr + "/count", "must be an integer from 1 to 10000000");
+                const auto n = static_cast<std::size_t>(count.get<long long>());
+                for (std::size_t i = 0; i < n; ++i)
+                    out.push_back(n == 1 ? a : a + (b - a) * double(i) / double(n - 1));
+            }
+        } else {
+            fail(ptr,
+                 "must be an array of numbers or a range {\"from\", \"to\", \"count\" | \"step\"}");
+        }
+        if (out.empty()) fail(ptr, "must list at least one value");
+        return out;
+    }
+
+    std::optional<Dimension> dimension_of(const std::string& path) const {
+        for (const auto& f : parameter_fields())
+            if (f.path == path) return f.dimension;
+        for (const auto& f : track_fields())
+            if (f.path == path) return f.dimension;
+        return std::nullopt;
+    }
+
+    SweepAxis axis(const std::string& name, const nlohmann::json& spec,
+                   const std::string& ptr) const {
+        if (!spec.is_object()) fail(ptr, "must be an object with \"scale\" or \"values\"");
+        if (name == "creep_scale") {
+            if (!spec.contains("scale") || spec.contains("values") || spec.contains("paths"))
+                fail(ptr, "creep_scale takes \"scale\" only");
+            return creep_scale_axis(number_list(spec.at("scale"), ptr + "/scale"));
+        }
+        for (const auto& [key, value] : spec.items()) {
+            (void)value;
+            if (key != "scale" && key != "values" && key != "paths" && key != "path" &&
+                key != "name")
+                fail(ptr + "/" + escape(key),
+                     "unknown key (expected \"scale\", \"values\", \"paths\", \"path\", \"name\")");
+        }
+        SweepAxis a;
+        a.name = name;
+        if (spec.contains("paths")) {
+            const auto& paths = spec.at("paths");
+            if (!paths.is_array() || paths.empty())
+                fail(ptr + "/paths", "must be a non-empty array");
+            for (std::size_t i = 0; i < paths.size(); ++i) {
+                if (!paths[i].is_string())
+                    fail(fmt::format("{}/paths/{}", ptr, i), "must be a string");
+                a.paths.push_back(paths[i].get<std::string>());
+            }
+        } else if (spec.contains("path")) {
+            if (!spec.at("path").is_string()) fail(ptr + "/path", "must be a string");
+            a.paths.push_back(spec.at("path").get<std::string>());
+        } else {
+            a.paths.push_back(name);
+        }
+        std::optional<Dimension> dim;
+        for (std::size_t i = 0; i < a.paths.size(); ++i) {
+            const auto d = dimension_of(a.paths[i]);
+            const std::string where =
+                spec.contains("paths") ? fmt::format("{}/paths/{}", ptr, i) : ptr;
+            if (!d)
+                fail(where, fmt::format("\"{}\" is not a parameter path (see `fr9dof validate` or "
+                                        "docs/config.md for the paths)",
+                                        a.paths[i]));
+            if (dim && *d != *dim)
+                fail(where, "all paths of one axis must have the same dimension");
+            dim = d;
+        }
+        const bool has_scale = spec.contains("scale"), has_values = spec.contains("values");
+        if (has_scale == has_values) fail(ptr, "needs exactly one of \"scale\" and \"values\"");
+        if (has_scale) {
+            a.kind = AxisKind::scale;
+            a.values = number_list(spec.at("scale"), ptr + "/scale");
+        } else {
+            a.kind = AxisKind::value;
+            for (double v : number_list(spec.at("values"), ptr + "/values"))
+                a.values.push_back(to_si(v, *dim, config_.unit_system));
+        }
+        return a;
+    }
+
+    const Study& config_;
+    std::string name_;
+};
+
+
+std::optional<Dimension> axis_dimension(const SweepAxis& axis) {
+    for (const auto& f : parameter_fields())
+        if (f.path == axis.paths.front()) return f.dimension;
+    for (const auto& f : track_fields())
+        if (f.path == axis.paths.front()) return f.dimension;
+    return std::nullopt;
+}
+
+/// True for the axis creep_scale_axis() makes (its name and its four paths).
+bool is_creep_scale_axis(const SweepAxis& axis) {
+    const SweepAxis creep = creep_scale_axis({1.0});
+    return axis.name == creep.name && axis.paths == creep.paths && axis.kind == AxisKind::scale;
+}
+
+}  // namespace
+
+SweepSpec read_sweep(const nlohmann::json& sweep, const Study& study, const std::string& name) {
+    return SweepReader(study, name).read(sweep);
+}
+
+std::vector<IoError> sweep_errors(const Study& study, const std::string& name) {
+    std::vector<IoError> out;
+    if (!study.sweep) return out;
+    const UnitSystem us = study.unit_system;
+    for (const auto& p : sweep_problems(study.vehicle, study.track, study.sweep->definition)) {
+        // The library names the variant and the field; its value is SI: quote it in the
+        // config's units when the field is a parameter of the config.
+        std::string value = format_number(p.value);
+        const auto colon = p.field.rfind(": ");
+        const std::string field = colon == std::string::npos ? p.field : p.field.substr(colon + 2);
+        if (const ParameterLeaf* leaf = find_leaf_for_problem(field))
+            value = fmt::format("{} {}", format_number(from_si(p.value, leaf->dimension, us)),
+                                unit_label(leaf->dimension, us));
+        out.emplace_back(data_error, name + ": /sweep",
+                         fmt::format("{}: value {} {}", p.field, value, p.rule));
+    }
+    return out;
+}
+
+nlohmann::json sweep_to_json(const SweepSpec& sweep, UnitSystem system) {
+    nlohmann::json j = nlohmann::json::object();
+    const SweepDefinition& def = sweep.definition;
+    if (sweep.speeds_given) {
+        j["speeds"] = nlohmann::json::array();
+        for (double v : def.speeds)
+            j["speeds"].push_back(json_number(clean_from_si(v, Dimension::speed, system)));
+    }
+    nlohmann::json parameters = nlohmann::json::array();
+    for (std::size_t k = 0; k < def.axes.size(); ++k) {
+        const SweepAxis& a = def.axes[k];
+        nlohmann::json values = nlohmann::json::array();
+        const auto dim = axis_dimension(a);
+        for (double v : a.values)
+            values.push_back(json_number(a.kind == AxisKind::scale || !dim
+                                             ? v
+                                             : clean_from_si(v, *dim, system)));
+        if (is_creep_scale_axis(a)) {
+            if (k + 1 == def.axes.size()) {  // the config's own form: last in case order
+                j["creep_scale"] = std::move(values);
+            } else {
+                parameters.push_back({{"name", a.name}, {"scale", std::move(values)}});
+            }
+            continue;
+        }
+        nlohmann::json axis = nlohmann::json::object();
+        if (a.paths.size() == 1 && a.paths.front() == a.name) {
+            axis["path"] = a.name;
+        } else {
+            axis["name"] = a.name;
+            axis["paths"] = a.paths;
+        }
+        axis[a.kind == AxisKind::scale ? "scale" : "values"] = std::move(values);
+        parameters.push_back(std::move(axis));
+    }
+    if (!parameters.empty()) j["parameters"] = std::move(parameters);
+    return j;
+}
+
+}  // namespace fr9dof::io::detail
