@@ -56,7 +56,7 @@ target_include_directories(fr9dof PUBLIC
 target_compile_features(fr9dof PUBLIC cxx_std_17)
 target_link_libraries(fr9dof
     PUBLIC Eigen3::Eigen
-    PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+    PRIVATE Threads::Threads)
 target_compile_definitions(fr9dof PRIVATE "FR9DOF_VERSION_STRING=\"${PROJECT_VERSION}\"")
 set_target_properties(fr9dof PROPERTIES
     VERSION ${PROJECT_VERSION}
@@ -134,6 +134,28 @@ if(BUILD_TESTING)
     set_tests_properties(consumer_find_package PROPERTIES
         LABELS "consumer"
         TIMEOUT 300)
+
+    # Every example is run. example_embed_config must write what `fr9dof run` writes.
+    if(TARGET fr9dof_cli)
+        foreach(input hopper.json hopper.deck hopper_si.json)
+            add_test(NAME example_embed_config_${input}
+                COMMAND "${CMAKE_COMMAND}"
+                    "-DCLI=$<TARGET_FILE:fr9dof_cli>"
+                    "-DEXAMPLE=$<TARGET_FILE:example_embed_config>"
+                    "-DCONFIG=${PROJECT_SOURCE_DIR}/examples/${input}"
+                    "-DWORK_DIR=${PROJECT_BINARY_DIR}/example-embed-${input}"
+                    -P "${PROJECT_SOURCE_DIR}/tests/cmake/compare_run_outputs.cmake")
+            set_tests_properties(example_embed_config_${input} PROPERTIES LABELS "example")
+        endforeach()
+    endif()
+    # Its first row (FR9DOF formulation, alignment) holds the published RMS of the front truck
+    # lateral and warp (tests/data/reference/rms.csv: 4.060E-03 ft, 1.040E-04 rad) within
+    # one unit of the third printed digit.
+    add_test(NAME example_compare_formulations COMMAND example_compare_formulations)
+    set_tests_properties(example_compare_formulations PROPERTIES LABELS "example"
+        PASS_REGULAR_EXPRESSION "fr9dof +4\\.0[56][0-9]e-03 1\\.0[34][0-9]e-04")
+    add_test(NAME example_dump_model COMMAND example_dump_model)
+    set_tests_properties(example_dump_model PROPERTIES LABELS "example")
 endif()
 
 # ---------------------------------------------------------------------------------------------

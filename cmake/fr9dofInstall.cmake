@@ -1,10 +1,11 @@
-# Install rules and the exported CMake package: find_package(fr9dof) gives fr9dof::fr9dof.
+# Install rules and the exported CMake package: find_package(fr9dof) gives fr9dof::fr9dof
+# (the core) and fr9dof::io (configs, decks, results files); COMPONENTS io asks for the latter.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(FR9DOF_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/fr9dof")
 
-install(TARGETS fr9dof
+install(TARGETS fr9dof fr9dof_io
     EXPORT fr9dofTargets
     ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
     LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
@@ -18,7 +19,7 @@ install(EXPORT fr9dofTargets
 
 # A static libfr9dof.a carries its private dependencies into the consumer's link line
 # ($<LINK_ONLY:fmt::fmt>, ...), so the package config must find them too.
-get_target_property(_fr9dof_type fr9dof TYPE)
+get_target_property(_fr9dof_type fr9dof_io TYPE)
 if(_fr9dof_type STREQUAL "STATIC_LIBRARY")
     set(FR9DOF_STATIC ON)
 else()

@@ -10,19 +10,20 @@
 
 #include "fr9dof/stability.hpp"
 
-#include <fmt/core.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <utility>
 
 #include "fr9dof/error.hpp"
 #include "fr9dof/transfer.hpp"
+#include "detail/text.hpp"
 
 namespace fr9dof {
 
@@ -99,7 +100,8 @@ EigenDecomposition decompose(const VehicleModel& model, bool with_vectors) {
     Eigen::EigenSolver<Matrix18> solver(a, with_vectors);
     FR9DOF_CHECK(
         solver.info() == Eigen::Success,
-        fmt::format("eigenvalues of the state matrix did not converge at V = {} m/s", model.speed));
+        "eigenvalues of the state matrix did not converge at V = " +
+            detail::number_text(model.speed) + " m/s");
     EigenDecomposition d;
     d.values = solver.eigenvalues();
     if (with_vectors) d.vectors = scale.asDiagonal() * solver.eigenvectors();
@@ -548,7 +550,8 @@ std::vector<Mode> modes(const VehicleModel& model) {
 
 StabilityFlag stability_flag(const VehicleModel& model, double tolerance) {
     FR9DOF_CHECK(tolerance >= 0.0 && std::isfinite(tolerance),
-                 fmt::format("stability tolerance must be finite and >= 0, not {}", tolerance));
+                 "stability tolerance must be finite and >= 0, not " +
+                     detail::number_text(tolerance));
     StabilityFlag flag;
     flag.checked = true;
     const std::vector<Mode> ms = modes(model);
@@ -557,9 +560,11 @@ StabilityFlag stability_flag(const VehicleModel& model, double tolerance) {
     for (const Mode& m : ms) {
         if (m.damping_ratio <= tolerance || m.eigenvalue.real() >= 0.0) {
             flag.stable = false;
-            flag.unstable_modes.push_back(fmt::format(
-                "{}: {:.4g} Hz, damping ratio {:.4g}", m.description,
-                m.oscillatory ? m.damped_frequency_hz : m.natural_frequency_hz, m.damping_ratio));
+            char numbers[96];
+            std::snprintf(numbers, sizeof numbers, ": %.4g Hz, damping ratio %.4g",
+                          m.oscillatory ? m.damped_frequency_hz : m.natural_frequency_hz,
+                          m.damping_ratio);
+            flag.unstable_modes.push_back(m.description + numbers);
         }
     }
     return flag;

@@ -7,7 +7,6 @@
 // thread count, the scheduling or the shard, and they are analyse_speed()'s own.
 #include "fr9dof/sweep.hpp"
 
-#include <fmt/core.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,6 +20,7 @@
 
 #include "fr9dof/error.hpp"
 #include "fr9dof/frequency_grid.hpp"
+#include "detail/text.hpp"
 
 namespace fr9dof {
 namespace {
@@ -98,7 +98,7 @@ std::string problems_text(const InvalidParameter& e) {
     std::string text;
     for (const auto& p : e.problems()) {
         if (!text.empty()) text += "; ";
-        text += fmt::format("{}: value {} {}", p.field, p.value, p.rule);
+        text += p.field + ": value " + detail::number_text(p.value) + " " + p.rule;
     }
     return text.empty() ? std::string(e.what()) : text;
 }
@@ -204,12 +204,12 @@ SweepCase sweep_case(const VehicleParams& base_vehicle, const TrackPsdParams& ba
     const std::size_t total = case_count(sweep);
     if (index >= total)
         throw InvalidParameter(
-            {{"case index", double(index), fmt::format("must be < the case count {}", total)}});
+            {{"case index", double(index), "must be < the case count " + std::to_string(total)}});
     const auto axes = resolve(sweep);
     for (const auto& r : axes)
         for (std::size_t i = 0; i < r.fields.size(); ++i)
             if (!r.fields[i])
-                throw InvalidParameter({{fmt::format("axis {}: {}", r.axis->name, r.axis->paths[i]),
+                throw InvalidParameter({{"axis " + r.axis->name + ": " + r.axis->paths[i],
                                          kNaN, "is not a parameter path"}});
     SweepCase c;
     c.index = index;
@@ -233,13 +233,13 @@ std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
     for (std::size_t i = 0; i < sweep.speeds.size(); ++i) {
         const double v = sweep.speeds[i];
         if (!(std::isfinite(v) && v > 0))
-            problems.push_back({fmt::format("speeds[{}]", i), v, "must be finite and > 0 [m/s]"});
+            problems.push_back({"speeds[" + std::to_string(i) + "]", v, "must be finite and > 0 [m/s]"});
     }
     const auto axes = resolve(sweep);
     bool axes_ok = true;
     for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
         const SweepAxis& axis = sweep.axes[k];
-        const std::string name = axis.name.empty() ? fmt::format("axes[{}]", k) : axis.name;
+        const std::string name = axis.name.empty() ? "axes[" + std::to_string(k) + "]" : axis.name;
         if (axis.paths.empty()) {
             problems.push_back({name, kNaN, "must change at least one parameter"});
             axes_ok = false;
@@ -247,7 +247,7 @@ std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
         for (std::size_t i = 0; i < axis.paths.size(); ++i) {
             if (!axes[k].fields[i]) {
                 problems.push_back(
-                    {fmt::format("{}: {}", name, axis.paths[i]), kNaN,
+                    {name + ": " + axis.paths[i], kNaN,
                      "is not a parameter path (parameter_fields(), track_fields())"});
                 axes_ok = false;
             }
@@ -259,7 +259,7 @@ std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
         for (std::size_t i = 0; i < axis.values.size(); ++i) {
             if (!std::isfinite(axis.values[i])) {
                 problems.push_back(
-                    {fmt::format("{}[{}]", name, i), axis.values[i], "must be finite"});
+                    {name + "[" + std::to_string(i) + "]", axis.values[i], "must be finite"});
                 axes_ok = false;
             }
         }
@@ -279,7 +279,7 @@ std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
         for (std::size_t k = 0; k < axes.size(); ++k) {
             const double value = sweep.axes[k].values[idx[k]];
             apply(axes[k], value, car, track);
-            label += fmt::format("{}{}={}", label.empty() ? "" : ", ", sweep.axes[k].name, value);
+            label += (label.empty() ? "" : ", ") + sweep.axes[k].name + "=" + detail::number_text(value);
         }
         auto found = car.problems();
         const auto track_found = track.problems();
@@ -293,7 +293,7 @@ std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
     if (problems.size() >= kMaxProblems)
         problems.push_back(
             {"sweep", kNaN,
-             fmt::format("more problems not listed (first {} shown)", kMaxProblems)});
+             "more problems not listed (first " + std::to_string(kMaxProblems) + " shown)"});
     return problems;
 }
 
@@ -307,7 +307,7 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackPsdParams& 
             problems.push_back({"shard_count", 0.0, "must be >= 1"});
         else if (options.shard_index >= options.shard_count)
             problems.push_back({"shard_index", double(options.shard_index),
-                                fmt::format("must be < shard_count {}", options.shard_count)});
+                                "must be < shard_count " + std::to_string(options.shard_count)});
         if (!problems.empty()) throw InvalidParameter(std::move(problems));
     }
     validate_grid(f_hz);

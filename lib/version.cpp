@@ -1,6 +1,4 @@
 #include <Eigen/Core>
-#include <fmt/core.h>
-#include <nlohmann/json.hpp>
 
 #include "fr9dof/fr9dof.hpp"
 
@@ -13,10 +11,8 @@ namespace fr9dof {
 std::string version_string() { return FR9DOF_VERSION_STRING; }
 
 std::string dependency_versions() {
-    return fmt::format("Eigen {}.{}.{}, fmt {}.{}.{}, nlohmann_json {}.{}.{}", EIGEN_WORLD_VERSION,
-                       EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION, FMT_VERSION / 10000,
-                       FMT_VERSION / 100 % 100, FMT_VERSION % 100, NLOHMANN_JSON_VERSION_MAJOR,
-                       NLOHMANN_JSON_VERSION_MINOR, NLOHMANN_JSON_VERSION_PATCH);
+    return "Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." +
+           std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION);
 }
 
 }  // namespace fr9dof

@@ -20,8 +20,9 @@ int main(int argc, char** argv) {
     CLI::App app{"fr9dof: linear forced lateral response of a rail freight car (9 DOF) to track\n"
                  "alignment and crosslevel irregularities, successor of FRA's FR9DOF"};
     app.set_version_flag("--version",
-                         fmt::format("fr9dof {} ({}; transfer kernel {})",
+                         fmt::format("fr9dof {} ({}, {}; transfer kernel {})",
                                      fr9dof::version_string(), fr9dof::dependency_versions(),
+                                     fr9dof::io::dependency_versions(),
                                      fr9dof::transfer_kernel_version()));
     app.require_subcommand(1);
     register_run_command(app);

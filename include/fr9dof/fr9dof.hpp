@@ -19,6 +19,7 @@
 namespace fr9dof {
 /// @brief The library version, e.g. "0.1.0".
 std::string version_string();
-/// @brief Versions of the libraries it was built with, e.g. "Eigen 3.4.0, fmt 9.1.0, nlohmann_json 3.11.2".
+/// @brief Versions of the libraries the core was built with, e.g. "Eigen 3.4.0" (the I/O
+/// library adds its own: io::dependency_versions()).
 std::string dependency_versions();
 }  // namespace fr9dof

@@ -11,6 +11,12 @@
 
 namespace fr9dof::io {
 
+std::string dependency_versions() {
+    return fmt::format("fmt {}.{}.{}, nlohmann_json {}.{}.{}", FMT_VERSION / 10000,
+                       FMT_VERSION / 100 % 100, FMT_VERSION % 100, NLOHMANN_JSON_VERSION_MAJOR,
+                       NLOHMANN_JSON_VERSION_MINOR, NLOHMANN_JSON_VERSION_PATCH);
+}
+
 RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>& results) {
     RunOutputs out;
     std::vector<OutputFile>& files = out.files;

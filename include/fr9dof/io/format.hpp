@@ -24,4 +24,8 @@ std::string xml_escape(std::string_view text);
 /// @brief The unit system with its units for messages: "US (slug, ft, lb, s, rad)".
 std::string describe_unit_system(UnitSystem s);
 
+/// @brief Versions of the libraries the I/O library was built with, e.g. "fmt 9.1.0,
+/// nlohmann_json 3.11.2".
+std::string dependency_versions();
+
 }  // namespace fr9dof::io
