@@ -54,6 +54,9 @@ target_include_directories(fr9dof PUBLIC
     "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
     "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_compile_features(fr9dof PUBLIC cxx_std_17)
+# The public headers hold no Eigen type (fr9dof/matrix.hpp: their layout does not depend on
+# the user's compile flags). Eigen is the library's own arithmetic (lib/detail/eigen_view.hpp);
+# the interface keeps its include path only for the optional views of fr9dof/eigen.hpp.
 target_link_libraries(fr9dof
     PUBLIC Eigen3::Eigen
     PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
@@ -69,7 +72,7 @@ option(FR9DOF_MULTIVERSION "Multi-versioned transfer kernel (GCC/Clang, x86-64)"
 if(FR9DOF_MULTIVERSION)
     target_compile_definitions(fr9dof PRIVATE FR9DOF_MULTIVERSION)
 endif()
-# The lane kernel's element-wise square roots vectorise only without errno (lib/lane_lu.hpp);
+# The lane kernel's element-wise square roots vectorise only without errno (lib/detail/lane_lu.hpp);
 # -Wno-psabi: its 64-byte vector types never cross a function boundary (all inlined).
 set_source_files_properties(lib/transfer.cpp PROPERTIES
     COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno;-Wno-psabi>")

@@ -8,10 +8,13 @@
 
 #include "fr9dof/frequency_grid.hpp"
 #include "fr9dof/stability.hpp"
+#include "detail/eigen_view.hpp"
 
 namespace fr9dof {
 
 namespace {
+
+using detail::as_eigen;
 
 /// |z|^2 as re^2 + im^2: libstdc++'s std::norm squares std::abs (a square root per call).
 inline double abs2(std::complex<double> z) { return z.real() * z.real() + z.imag() * z.imag(); }
@@ -186,8 +189,8 @@ void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double
                                   fk});
             const double nan = std::numeric_limits<double>::quiet_NaN();
             for (InputResponse* ir : {&r.alignment, &r.crosslevel}) {
-                ir->transfer.row(k).setConstant({nan, nan});
-                ir->psd.row(k).setConstant(nan);
+                as_eigen(ir->transfer).row(k).setConstant({nan, nan});
+                as_eigen(ir->psd).row(k).setConstant(nan);
             }
             continue;
         }
@@ -195,8 +198,8 @@ void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double
             worst_rcond = tp.rcond;
             worst_f = fk;
         }
-        r.alignment.transfer.row(k) = qa.transpose();
-        r.crosslevel.transfer.row(k) = qc.transpose();
+        as_eigen(r.alignment.transfer).row(k) = as_eigen(qa).transpose();
+        as_eigen(r.crosslevel.transfer).row(k) = as_eigen(qc).transpose();
         const std::array<double, kSpectra> pa = psd_row(qa, sa), pc = psd_row(qc, sc);
         for (int q = 0; q < kSpectra; ++q) {
             r.alignment.psd(k, q) = pa[q];

@@ -29,7 +29,11 @@ Dimension quantity_dimension(int q) noexcept {
     return Dimension::force;
 }
 
-Vector9c accelerations(double omega, const Vector9c& x) { return -omega * omega * x; }
+Vector9c accelerations(double omega, const Vector9c& x) {
+    Vector9c a;
+    for (int i = 0; i < kDofs; ++i) a(i) = -omega * omega * x(i);
+    return a;
+}
 
 ResponseEvaluator::ResponseEvaluator(const VehicleModel& m) {
     const VehicleParams& p = m.params;

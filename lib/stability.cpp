@@ -23,6 +23,7 @@
 
 #include "fr9dof/error.hpp"
 #include "fr9dof/transfer.hpp"
+#include "detail/eigen_view.hpp"
 
 namespace fr9dof {
 
@@ -31,8 +32,19 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+using detail::as_eigen;
+using detail::to_fixed;
+
+// The Eigen types of the computations (the public types are plain: fr9dof/matrix.hpp).
+using EMatrix9 = Eigen::Matrix<double, kDofs, kDofs>;
+using EVector9 = Eigen::Matrix<double, kDofs, 1>;
+using EVector9c = Eigen::Matrix<std::complex<double>, kDofs, 1>;
+using EMatrix18 = Eigen::Matrix<double, kStates, kStates>;
+using EVector18c = Eigen::Matrix<std::complex<double>, kStates, 1>;
 using Matrix18c = Eigen::Matrix<std::complex<double>, kStates, kStates>;
 using Vector18 = Eigen::Matrix<double, kStates, 1>;
+
+EMatrix18 state_matrix_eigen(const VehicleModel& model);  // state_matrix() in Eigen
 
 // DOF indices (0-based) in FR9DOF's order.
 constexpr int kFrontLateral = 0, kFrontYaw = 1, kFrontWarp = 2;
@@ -49,7 +61,7 @@ constexpr bool is_lateral(int dof) {
 /// dgebal (row and column 1-norms of similar size; Parlett & Reinsch 1969). It makes the
 /// eigenvalues of A, whose blocks have very different scales, accurate to near machine
 /// precision relative to each eigenvalue's own scale. A is overwritten by D^-1 A D.
-Vector18 balance(Matrix18& a) {
+Vector18 balance(EMatrix18& a) {
     constexpr double radix = 2.0;
     constexpr double radix2 = radix * radix;
     Vector18 scale = Vector18::Ones();
@@ -89,14 +101,14 @@ Vector18 balance(Matrix18& a) {
 }
 
 struct EigenDecomposition {
-    Vector18c values;
+    EVector18c values;
     Matrix18c vectors;  // columns: eigenvectors of A (not normalised)
 };
 
 EigenDecomposition decompose(const VehicleModel& model, bool with_vectors) {
-    Matrix18 a = state_matrix(model);
+    EMatrix18 a = state_matrix_eigen(model);
     const Vector18 scale = balance(a);
-    Eigen::EigenSolver<Matrix18> solver(a, with_vectors);
+    Eigen::EigenSolver<EMatrix18> solver(a, with_vectors);
     FR9DOF_CHECK(
         solver.info() == Eigen::Success,
         fmt::format("eigenvalues of the state matrix did not converge at V = {} m/s", model.speed));
@@ -116,9 +128,9 @@ double relative_phase_deg(std::complex<double> a, std::complex<double> b) {
 }
 
 /// Modal kinetic energy per body, from the physical shape and the symmetric part of M.
-BodyShares body_shares(const Matrix9& mass, const Vector9c& physical) {
-    const Matrix9 m_sym = 0.5 * (mass + mass.transpose());
-    const Vector9c mv = m_sym.cast<std::complex<double>>() * physical;
+BodyShares body_shares(const Matrix9& mass, const EVector9c& physical) {
+    const EMatrix9 m_sym = 0.5 * (as_eigen(mass) + as_eigen(mass).transpose());
+    const EVector9c mv = m_sym.cast<std::complex<double>>() * physical;
     std::array<double, 3> e{};
     for (int i = 0; i < kDofs; ++i) {
         e[static_cast<std::size_t>(i / 3)] +=
@@ -250,7 +262,7 @@ std::string describe(Mode& m, const VehicleParams& p, double speed) {
     return text;
 }
 
-Mode make_mode(const VehicleModel& model, std::complex<double> s, const Vector9c& physical_raw) {
+Mode make_mode(const VehicleModel& model, std::complex<double> s, const EVector9c& physical_raw) {
     Mode m;
     m.eigenvalue = s;
     m.oscillatory = s.imag() > 0.0;
@@ -261,16 +273,16 @@ Mode make_mode(const VehicleModel& model, std::complex<double> s, const Vector9c
     m.stable = s.real() < 0.0;
     m.length_scale = mode_length_scale(model.params);
 
-    Vector9c scaled = physical_raw;
+    EVector9c scaled = physical_raw;
     for (int i = 0; i < kDofs; ++i)
         if (is_lateral(i)) scaled(i) /= m.length_scale;
     Eigen::Index top = 0;
     scaled.cwiseAbs().maxCoeff(&top);
     if (std::abs(scaled(top)) > 0.0) scaled /= scaled(top);
     scaled(top) = 1.0;  // exactly 1, phase 0
-    m.shape = scaled;
+    m.shape = to_fixed(scaled);
 
-    Vector9c physical = scaled;
+    EVector9c physical = scaled;
     for (int i = 0; i < kDofs; ++i)
         if (is_lateral(i)) physical(i) *= m.length_scale;
     m.energy = body_shares(model.mass, physical);
@@ -472,35 +484,41 @@ private:
 
 // ---------------------------------------------------------------------------------------------
 
-Matrix18 state_matrix(const VehicleModel& model) {
+namespace {
+EMatrix18 state_matrix_eigen(const VehicleModel& model) {
     // Symmetric diagonal scaling S = diag(1/sqrt|M_ii|) so that the condition estimate does
     // not depend on the mix of units (kg, kg m^2): M^-1 = S (S M S)^-1 S.
-    Vector9 s = Vector9::Ones();
+    EVector9 s = EVector9::Ones();
     for (int i = 0; i < kDofs; ++i) {
         const double d = std::abs(model.mass(i, i));
         if (d > 0.0 && std::isfinite(d)) s(i) = 1.0 / std::sqrt(d);
     }
-    const Matrix9 scaled = s.asDiagonal() * model.mass * s.asDiagonal();
+    const EMatrix9 scaled = s.asDiagonal() * as_eigen(model.mass) * s.asDiagonal();
     // Reciprocal 2-norm condition number from the singular values (Eigen's LU rcond()
     // estimate does not see an exactly zero pivot).
-    const Vector9 sigma = Eigen::JacobiSVD<Matrix9>(scaled).singularValues();
+    const EVector9 sigma = Eigen::JacobiSVD<EMatrix9>(scaled).singularValues();
     const double rcond = sigma(0) > 0.0 ? sigma(kDofs - 1) / sigma(0) : 0.0;
     if (!(rcond >= kSingularRcond)) {
         throw SingularSystem(std::numeric_limits<double>::infinity(),
                              std::isfinite(rcond) ? rcond : 0.0);
     }
-    const Eigen::PartialPivLU<Matrix9> lu(scaled);
-    Matrix18 a = Matrix18::Zero();
+    const Eigen::PartialPivLU<EMatrix9> lu(scaled);
+    EMatrix18 a = EMatrix18::Zero();
     a.topRightCorner<kDofs, kDofs>().setIdentity();
     // FR9DOF eq. 17 without inputs: x'' = -M^-1 K x - M^-1 C x'.
     a.bottomLeftCorner<kDofs, kDofs>() =
-        -(s.asDiagonal() * lu.solve(s.asDiagonal() * model.stiffness));
+        -(s.asDiagonal() * lu.solve(s.asDiagonal() * as_eigen(model.stiffness)));
     a.bottomRightCorner<kDofs, kDofs>() =
-        -(s.asDiagonal() * lu.solve(s.asDiagonal() * model.damping));
+        -(s.asDiagonal() * lu.solve(s.asDiagonal() * as_eigen(model.damping)));
     return a;
 }
+}  // namespace
 
-Vector18c eigenvalues(const VehicleModel& model) { return decompose(model, false).values; }
+Matrix18 state_matrix(const VehicleModel& model) { return to_fixed(state_matrix_eigen(model)); }
+
+Vector18c eigenvalues(const VehicleModel& model) {
+    return to_fixed(decompose(model, false).values);
+}
 
 double mode_length_scale(const VehicleParams& params) noexcept { return params.semi_gauge; }
 
@@ -524,10 +542,10 @@ double truck_kinematic_frequency_hz(const VehicleParams& params, double speed) n
 }
 
 double modal_assurance(const Vector9c& a, const Vector9c& b) noexcept {
-    const double na = a.squaredNorm();
-    const double nb = b.squaredNorm();
+    const double na = as_eigen(a).squaredNorm();
+    const double nb = as_eigen(b).squaredNorm();
     if (!(na > 0.0) || !(nb > 0.0)) return 0.0;
-    return std::min(1.0, std::norm(a.dot(b)) / (na * nb));  // dot() conjugates a
+    return std::min(1.0, std::norm(as_eigen(a).dot(as_eigen(b))) / (na * nb));  // dot() conjugates a
 }
 
 std::vector<Mode> modes(const VehicleModel& model) {
@@ -537,7 +555,7 @@ std::vector<Mode> modes(const VehicleModel& model) {
     for (int k = 0; k < kStates; ++k) {
         const std::complex<double> s = d.values(k);
         if (s.imag() < 0.0) continue;  // the conjugate of a pair already kept
-        const Vector9c dof_part = d.vectors.col(k).head<kDofs>();
+        const EVector9c dof_part = d.vectors.col(k).head<kDofs>();
         result.push_back(make_mode(model, s, dof_part));
     }
     std::stable_sort(result.begin(), result.end(), [](const Mode& a, const Mode& b) {

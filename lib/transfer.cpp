@@ -1,6 +1,7 @@
 // Transfer functions, eqs. (18)-(27): one LU factorisation per frequency, two solves, the
-// condition estimate; kTransferBlock frequencies at a time in SIMD lanes (lib/lane_lu.hpp).
+// condition estimate; kTransferBlock frequencies at a time in SIMD lanes (lib/detail/lane_lu.hpp).
 #include "fr9dof/transfer.hpp"
+#include "fr9dof/detail/kernel.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -9,7 +10,8 @@
 #include <iterator>
 #include <string>
 
-#include "lane_lu.hpp"
+#include "detail/eigen_view.hpp"
+#include "detail/lane_lu.hpp"
 
 // The block kernel is compiled for several instruction sets and the best one the CPU has is
 // chosen at the first solve (x86-64 with GCC or Clang): x86-64-v4 (AVX-512), x86-64-v3 (AVX2
@@ -183,39 +185,43 @@ std::atomic<const KernelVersion*>& current_version() {
     return v;
 }
 
-}  // namespace detail
-
 std::vector<std::string> transfer_kernel_versions() {
     std::vector<std::string> out;
-    for (const detail::KernelVersion& v : detail::kVersions)
+    for (const KernelVersion& v : kVersions)
         if (v.supported()) out.emplace_back(v.name);
     return out;
 }
 
-std::string transfer_kernel_version() { return detail::current_version().load()->name; }
-
 bool select_transfer_kernel(const std::string& name) {
-    const detail::KernelVersion* chosen =
-        name.empty() || name == "auto" ? detail::best_version() : nullptr;
-    for (const detail::KernelVersion& v : detail::kVersions)
+    const KernelVersion* chosen = name.empty() || name == "auto" ? best_version() : nullptr;
+    for (const KernelVersion& v : kVersions)
         if (!chosen && name == v.name && v.supported()) chosen = &v;
     if (!chosen) return false;
-    detail::current_version().store(chosen);
+    current_version().store(chosen);
     return true;
 }
 
+}  // namespace detail
+
+std::string transfer_kernel_version() { return detail::current_version().load()->name; }
+
 Vector9c input_vector(const VehicleModel& m, TrackInput input, double omega) {
+    using detail::as_eigen;
     const Vector4c u4 = delay_vector(m, omega);
     const std::complex<double> jw(0.0, omega);
-    if (input == TrackInput::crosslevel)
-        return (m.crosslevel_constant.cast<std::complex<double>>() +
-                jw * m.crosslevel_rate.cast<std::complex<double>>()) *
-               u4;
+    Vector9c b;
+    if (input == TrackInput::crosslevel) {
+        as_eigen(b) = (as_eigen(m.crosslevel_constant).cast<std::complex<double>>() +
+                       jw * as_eigen(m.crosslevel_rate).cast<std::complex<double>>()) *
+                      u4;
+        return b;
+    }
     Vector8c u8;
     for (int i = 0; i < 4; ++i) u8(2 * i) = u8(2 * i + 1) = u4(i);  // UR(1)=UR(2)=1, ...
-    return (m.alignment_constant.cast<std::complex<double>>() +
-            jw * m.alignment_rate.cast<std::complex<double>>()) *
-           u8;
+    as_eigen(b) = (as_eigen(m.alignment_constant).cast<std::complex<double>>() +
+                   jw * as_eigen(m.alignment_rate).cast<std::complex<double>>()) *
+                  u8;
+    return b;
 }
 
 TransferSolver::TransferSolver(const VehicleModel& model) : model_(model) {}

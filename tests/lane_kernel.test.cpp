@@ -1,4 +1,4 @@
-// The SIMD-lane transfer kernel (lib/lane_lu.hpp through TransferSolver) against an
+// The SIMD-lane transfer kernel (lib/detail/lane_lu.hpp through TransferSolver) against an
 // independent reference: Eigen's complex LU for the solutions, and the exact reciprocal
 // condition number 1 / (||Z||_1 ||Z^-1||_1) from Eigen's full-pivoting inverse for the
 // estimate. Matrices: the sample car over speeds and frequencies, random complex matrices
@@ -11,7 +11,7 @@
 #include <random>
 #include <vector>
 
-#include "../lib/lane_lu.hpp"  // the kernel internals: vsincos
+#include "../lib/detail/lane_lu.hpp"  // the kernel internals: vsincos
 #include "fr9dof/fr9dof.hpp"
 #include "support/models.hpp"
 

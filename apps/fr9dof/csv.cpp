@@ -64,7 +64,7 @@ std::string render_input_csv(const RunConfig& config, const SpeedResult& r, Trac
     for (int q = 0; q < kQuantities; ++q) k_tf[q] = transfer_from_si_multiplier(q, input, s);
     std::vector<std::string> row;
     for (std::size_t i = 0; i < r.f_hz.size(); ++i) {
-        const auto ri = static_cast<Eigen::Index>(i);
+        const auto ri = static_cast<Index>(i);
         row.clear();
         row.push_back(number(r.f_hz[i]));
         for (int c = 0; c < kSpectra; ++c)

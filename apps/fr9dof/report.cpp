@@ -267,7 +267,7 @@ private:
             std::string row = fmt::format("  {:>10.5f}", r.f_hz[i]);
             for (int q = 0; q < kDofs; ++q)
                 row +=
-                    fmt::format(" {:>11}", fortran_e(resp.psd(static_cast<Eigen::Index>(i), q) *
+                    fmt::format(" {:>11}", fortran_e(resp.psd(static_cast<Index>(i), q) *
                                                          spectrum_from_si_multiplier(q, input, s_),
                                                      4));
             line("{}{}", row, row_flag(r, i));
@@ -309,7 +309,7 @@ private:
         line("  {:>14}   {:>11} {:>11} {:>11} {:>11}   {:>18} {:>18}", "", "AXLE 1", "AXLE 2",
              "AXLE 3", "AXLE 4", "LATERAL POSITION", "LATERAL MAGNITUDE");
         for (std::size_t i = 0; i < r.f_hz.size(); ++i) {
-            const auto row_i = static_cast<Eigen::Index>(i);
+            const auto row_i = static_cast<Index>(i);
             auto cell = [&](int q) {
                 return fortran_e(resp.psd(row_i, q) * spectrum_from_si_multiplier(q, input, s_), 4);
             };

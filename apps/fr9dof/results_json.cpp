@@ -242,7 +242,7 @@ json input_units_json(TrackInput input, UnitSystem s) {
 json input_json(const RunConfig& config, const SpeedResult& r, const InputResponse& resp,
                 TrackInput input, NumberSink& sink, const std::string& where) {
     const UnitSystem s = config.unit_system;
-    const auto n = static_cast<Eigen::Index>(r.f_hz.size());
+    const auto n = static_cast<Index>(r.f_hz.size());
     if (resp.psd.rows() != n || resp.transfer.rows() != n) {
         throw std::logic_error(
             fmt::format("{}: {} frequencies but {} PSD rows and {} transfer rows", where, n,
@@ -256,7 +256,7 @@ json input_json(const RunConfig& config, const SpeedResult& r, const InputRespon
         const std::string name =
             c == kTrackInputColumn ? std::string("track_input") : std::string(names[c]);
         const double k = spectrum_from_si_multiplier(c, input, s);
-        for (Eigen::Index i = 0; i < n; ++i) column[i] = resp.psd(i, c) * k;
+        for (Index i = 0; i < n; ++i) column[i] = resp.psd(i, c) * k;
         psd[name] = sink.array(column, where + "/psd/" + name);
         rms[name] =
             sink.number(resp.rms[c] * rms_from_si_multiplier(c, input, s), where + "/rms/" + name);
@@ -266,7 +266,7 @@ json input_json(const RunConfig& config, const SpeedResult& r, const InputRespon
     for (int q = 0; q < kQuantities; ++q) {
         const std::string name(names[q]);
         const double k = transfer_from_si_multiplier(q, input, s);
-        for (Eigen::Index i = 0; i < n; ++i) {
+        for (Index i = 0; i < n; ++i) {
             const auto t = resp.transfer(i, q);
             column[i] = std::abs(t) * k;
             phase[i] = std::arg(t) * 180.0 / 3.14159265358979323846;

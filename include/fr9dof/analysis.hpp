@@ -7,14 +7,15 @@
 /// frequency, a band that cuts off variance, an unstable speed) become warnings.
 #pragma once
 
-#include <Eigen/Core>
 #include <array>
 #include <complex>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "fr9dof/matrix.hpp"
 #include "fr9dof/response.hpp"
+#include "fr9dof/stability.hpp"
 #include "fr9dof/track_psd.hpp"
 #include "fr9dof/transfer.hpp"
 #include "fr9dof/vehicle.hpp"
@@ -35,23 +36,16 @@ struct Warning {
 /// @brief Response to one input at one speed.
 struct InputResponse {
     TrackInput input = TrackInput::alignment;
-    /// Transfer functions per unit input: rows = frequencies, cols = the 15 quantities.
-    Eigen::Matrix<std::complex<double>, Eigen::Dynamic, kQuantities> transfer;
+    /// Transfer functions per unit input: rows = frequencies, cols = the 15 quantities
+    /// (column-major Table of fr9dof/matrix.hpp: col(q) is contiguous).
+    Table<std::complex<double>, kQuantities> transfer;
     /// PSDs [SI unit^2/Hz]: rows = frequencies, cols = 15 quantities + track input.
-    Eigen::Matrix<double, Eigen::Dynamic, kSpectra> psd;
+    Table<double, kSpectra> psd;
     /// RMS over the band [SI unit], same columns as psd.
     std::array<double, kSpectra> rms{};
     /// Share of each column's variance between f_1/100 and 10 f_n that lies outside the
     /// band [f_1, f_n], evaluated with the model on those two extra decades.
     std::array<double, kSpectra> cutoff_share{};
-};
-
-/// @brief Stability at the speed (filled by the stability module's guard).
-struct StabilityFlag {
-    bool checked = false;  ///< false when the guard was not run
-    bool stable = true;    ///< all eigenvalues have negative real parts
-    double max_real_part = std::numeric_limits<double>::quiet_NaN();  ///< [1/s]
-    std::vector<std::string> unstable_modes;  ///< descriptions of modes with Re(s) >= 0
 };
 
 /// @brief Everything computed at one speed.

@@ -27,7 +27,8 @@ inline constexpr int kAxleForce0 = 9;
 inline constexpr int kCenterplatePosition = 13;
 inline constexpr int kCenterplateForce = 14;
 
-using QuantityVector = Eigen::Matrix<std::complex<double>, kQuantities, 1>;
+/// The 15 response quantities per unit input, in the order above (fr9dof/matrix.hpp).
+using QuantityVector = FixedMatrix<std::complex<double>, kQuantities, 1>;
 
 /// @brief Names used in files: the 9 dof_names(), "axle_1_lateral_force" .. "axle_4_lateral_force",
 /// "centerplate_force_lateral_position", "centerplate_lateral_force".

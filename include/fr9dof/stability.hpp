@@ -26,21 +26,30 @@
 /// (MAC) of their scaled shapes, not by sorting eigenvalues (docs/stability.md section 4).
 #pragma once
 
-#include <Eigen/Core>
 #include <complex>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "fr9dof/analysis.hpp"
+#include "fr9dof/matrix.hpp"
 #include "fr9dof/vehicle.hpp"
 
 namespace fr9dof {
 
 inline constexpr int kStates = 2 * kDofs;  ///< number of first-order states (18)
 
-using Matrix18 = Eigen::Matrix<double, kStates, kStates>;
-using Vector18c = Eigen::Matrix<std::complex<double>, kStates, 1>;
+/// Plain column-major 18x18 matrix and 18-vector (fr9dof/matrix.hpp); states [x; x'].
+using Matrix18 = FixedMatrix<double, kStates, kStates>;
+using Vector18c = FixedMatrix<std::complex<double>, kStates, 1>;
+
+/// @brief Stability at the speed (filled by stability_flag(); part of SpeedResult).
+struct StabilityFlag {
+    bool checked = false;  ///< false when the guard was not run
+    bool stable = true;    ///< all eigenvalues have negative real parts
+    double max_real_part = std::numeric_limits<double>::quiet_NaN();  ///< [1/s]
+    std::vector<std::string> unstable_modes;  ///< descriptions of modes with Re(s) >= 0
+};
 
 /// @brief The 18x18 state matrix A of the model (eq. S1).
 /// @param[in] model M, C(V), K at one speed [SI]

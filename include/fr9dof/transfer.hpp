@@ -8,7 +8,7 @@
 /// A singular or badly conditioned Z is reported with its frequency (rcond, flag),
 /// never returned as numbers.
 ///
-/// Frequencies are solved kTransferBlock at a time, one per SIMD lane (lib/lane_lu.hpp,
+/// Frequencies are solved kTransferBlock at a time, one per SIMD lane (lib/detail/lane_lu.hpp,
 /// docs/performance.md): pass a whole grid to solve(const std::vector<double>&) or
 /// solve(const double*, std::size_t, TransferPoint*) for speed. A frequency's result does
 /// not depend on which other frequencies share its block, and solve(f) of one frequency
@@ -23,9 +23,6 @@
 #include "fr9dof/vehicle.hpp"
 
 namespace fr9dof {
-
-/// @brief The two track inputs.
-enum class TrackInput { alignment, crosslevel };
 
 /// Reciprocal condition number (1-norm estimate) below which Z(w) counts as singular.
 inline constexpr double kSingularRcond = 1e-14;
@@ -63,16 +60,11 @@ private:
     VehicleModel model_;
 };
 
-/// @brief The instruction-set versions of the solve kernel this CPU can run, best first:
-/// "x86-64-v4" (AVX-512), "x86-64-v3" (AVX2, FMA), "x86-64" (SSE2); "portable" on other
-/// targets or with FR9DOF_MULTIVERSION=OFF.
-std::vector<std::string> transfer_kernel_versions();
-/// @brief The version every TransferSolver uses now (the best the CPU has, unless selected).
+/// @brief The instruction-set version of the solve kernel every TransferSolver uses now:
+/// "x86-64-v4" (AVX-512), "x86-64-v3" (AVX2, FMA), "x86-64" (SSE2), or "portable" on other
+/// targets or with FR9DOF_MULTIVERSION=OFF (the best the CPU has, unless a test selected
+/// one: fr9dof/detail/kernel.hpp).
 std::string transfer_kernel_version();
-/// @brief Selects a version by name ("auto": the best) for all solvers of the process, for
-/// tests and benchmarks. Results of versions agree to rounding, not bit for bit (FMA).
-/// @return false (and nothing changes) when the name is unknown or the CPU cannot run it.
-bool select_transfer_kernel(const std::string& name);
 
 /// @brief The right-hand side b(w) of eq. (18) for one input, per unit amplitude.
 Vector9c input_vector(const VehicleModel& model, TrackInput input, double omega);

@@ -17,13 +17,13 @@
 /// customary inputs. The builder is a free function; speed is an argument, not state.
 #pragma once
 
-#include <Eigen/Core>
 #include <array>
 #include <complex>
 #include <string_view>
 #include <vector>
 
 #include "fr9dof/error.hpp"
+#include "fr9dof/matrix.hpp"
 #include "fr9dof/units.hpp"
 
 namespace fr9dof {
@@ -31,11 +31,16 @@ namespace fr9dof {
 inline constexpr int kDofs = 9;     ///< number of degrees of freedom
 inline constexpr int kAxles = 4;    ///< number of wheelsets (axles)
 
-using Matrix9 = Eigen::Matrix<double, 9, 9>;
-using Vector9 = Eigen::Matrix<double, 9, 1>;
-using Vector9c = Eigen::Matrix<std::complex<double>, 9, 1>;
-using Matrix9x4 = Eigen::Matrix<double, 9, 4>;
-using Matrix9x8 = Eigen::Matrix<double, 9, 8>;
+/// Plain column-major matrices (fr9dof/matrix.hpp; same layout for any compile flags).
+/// Rows and columns of the 9-DOF matrices follow the DOF order above; units per field.
+using Matrix9 = FixedMatrix<double, 9, 9>;
+using Vector9 = FixedMatrix<double, 9, 1>;
+using Vector9c = FixedMatrix<std::complex<double>, 9, 1>;
+using Matrix9x4 = FixedMatrix<double, 9, 4>;  ///< rows: DOFs, cols: axles 1..4
+using Matrix9x8 = FixedMatrix<double, 9, 8>;  ///< rows: DOFs, cols: 2 per axle (two rails)
+
+/// @brief The two track inputs.
+enum class TrackInput { alignment, crosslevel };
 
 /// @brief Suspension of one truck (FR9DOF cards 16-19).
 struct Suspension {
