@@ -59,7 +59,9 @@ target_compile_features(fr9dof PUBLIC cxx_std_17)
 # the interface keeps its include path only for the optional views of fr9dof/eigen.hpp.
 target_link_libraries(fr9dof
     PUBLIC Eigen3::Eigen
-    PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+    # nlohmann_json is header-only and only names its version (lib/version.cpp): build
+    # interface only, so that the installed package does not require it.
+    PRIVATE fmt::fmt $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> Threads::Threads)
 target_compile_definitions(fr9dof PRIVATE "FR9DOF_VERSION_STRING=\"${PROJECT_VERSION}\"")
 set_target_properties(fr9dof PROPERTIES
     VERSION ${PROJECT_VERSION}
@@ -105,22 +107,57 @@ endforeach()
 if(BUILD_TESTING)
     add_subdirectory(tests)
 
-    # Install into a prefix under the build tree, then configure, build and run
-    # examples/consumer against it with find_package(fr9dof).
+    # The consumer tests (cmake/fr9dofConsumerTest.cmake): install into a prefix under the
+    # build tree, then build examples/consumer against it with find_package(fr9dof), once
+    # with the build's flags and once per flag set that changes Eigen's layout and
+    # vectorisation, and with pkg-config; each program computes the sample run and
+    # compares its numbers with fr9dof_consumer_reference (the same source built here).
+    add_executable(fr9dof_consumer_reference examples/consumer/main.cpp)
+    target_link_libraries(fr9dof_consumer_reference PRIVATE fr9dof::fr9dof)
+    fr9dof_set_warnings(fr9dof_consumer_reference)
+    find_program(FR9DOF_PKG_CONFIG_EXECUTABLE NAMES pkg-config pkgconf)
+    set(_consumer_args
+        "-DFR9DOF_BUILD_DIR=${PROJECT_BINARY_DIR}"
+        "-DFR9DOF_CONSUMER_SOURCE_DIR=${PROJECT_SOURCE_DIR}/examples/consumer"
+        "-DFR9DOF_WORK_DIR=${PROJECT_BINARY_DIR}/consumer-test"
+        "-DFR9DOF_CONFIG=$<CONFIG>"
+        "-DFR9DOF_VERSION=${PROJECT_VERSION}"
+        "-DFR9DOF_GENERATOR=${CMAKE_GENERATOR}"
+        "-DFR9DOF_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
+        "-DFR9DOF_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+        "-DFR9DOF_REFERENCE_EXE=$<TARGET_FILE:fr9dof_consumer_reference>"
+        "-DFR9DOF_PKG_CONFIG=${FR9DOF_PKG_CONFIG_EXECUTABLE}")
+    set(_consumer_script "${PROJECT_SOURCE_DIR}/cmake/fr9dofConsumerTest.cmake")
     add_test(NAME consumer_find_package
-        COMMAND "${CMAKE_COMMAND}"
-            "-DFR9DOF_BUILD_DIR=${PROJECT_BINARY_DIR}"
-            "-DFR9DOF_CONSUMER_SOURCE_DIR=${PROJECT_SOURCE_DIR}/examples/consumer"
-            "-DFR9DOF_WORK_DIR=${PROJECT_BINARY_DIR}/consumer-test"
-            "-DFR9DOF_CONFIG=$<CONFIG>"
-            "-DFR9DOF_VERSION=${PROJECT_VERSION}"
-            "-DFR9DOF_GENERATOR=${CMAKE_GENERATOR}"
-            "-DFR9DOF_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
-            "-DFR9DOF_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
-            -P "${PROJECT_SOURCE_DIR}/cmake/fr9dofConsumerTest.cmake")
+        COMMAND "${CMAKE_COMMAND}" ${_consumer_args} -DFR9DOF_MODE=build -P "${_consumer_script}")
     set_tests_properties(consumer_find_package PROPERTIES
         LABELS "consumer"
-        TIMEOUT 300)
+        TIMEOUT 600
+        FIXTURES_SETUP fr9dof_consumer)
+    # The variants of examples/consumer/CMakeLists.txt (FR9DOF_CONSUMER_FLAG_VARIANTS).
+    foreach(_variant native x86-64-v3 O0_g eigen_dont_vectorize)
+        add_test(NAME consumer_flags_${_variant}
+            COMMAND "${CMAKE_COMMAND}" ${_consumer_args} -DFR9DOF_MODE=run
+                "-DFR9DOF_VARIANT=${_variant}" -P "${_consumer_script}")
+        set_tests_properties(consumer_flags_${_variant} PROPERTIES
+            LABELS "consumer"
+            TIMEOUT 120
+            FIXTURES_REQUIRED fr9dof_consumer
+            SKIP_REGULAR_EXPRESSION "consumer test skipped")
+    endforeach()
+    # Every public header but fr9dof/eigen.hpp compiles alone without Eigen's include path.
+    add_test(NAME public_headers_without_eigen
+        COMMAND "${CMAKE_COMMAND}" "-DFR9DOF_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+            "-DFR9DOF_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
+            -P "${PROJECT_SOURCE_DIR}/cmake/fr9dofHeaderTest.cmake")
+    set_tests_properties(public_headers_without_eigen PROPERTIES LABELS "consumer" TIMEOUT 300)
+    add_test(NAME consumer_pkg_config
+        COMMAND "${CMAKE_COMMAND}" ${_consumer_args} -DFR9DOF_MODE=pkg_config -P "${_consumer_script}")
+    set_tests_properties(consumer_pkg_config PROPERTIES
+        LABELS "consumer"
+        TIMEOUT 300
+        FIXTURES_REQUIRED fr9dof_consumer
+        SKIP_REGULAR_EXPRESSION "consumer test skipped")
 endif()
 
 # ---------------------------------------------------------------------------------------------

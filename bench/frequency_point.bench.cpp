@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "bench_common.hpp"
+#include "fr9dof/detail/kernel.hpp"
+#include "fr9dof/eigen.hpp"
 #include "fr9dof/fr9dof.hpp"
 
 namespace {
@@ -19,6 +21,8 @@ namespace {
 using namespace fr9dof;
 using cd = std::complex<double>;
 using Matrix9c = Eigen::Matrix<cd, 9, 9>;
+using detail::select_transfer_kernel;
+using detail::transfer_kernel_versions;
 
 constexpr double kSampleSpeed = 12.192;  // [m/s] = 40 ft/s, the manual's sample run
 
@@ -136,15 +140,15 @@ void eigen_solve_loop(benchmark::State& state) {
     for (auto _ : state) {
         const double w = solver.omega_of(f[k]);
         Matrix9c Z;
-        Z.real() = m.stiffness - w * w * m.mass;
-        Z.imag() = w * m.damping;
+        Z.real() = as_eigen(m.stiffness) - w * w * as_eigen(m.mass);
+        Z.imag() = w * as_eigen(m.damping);
         const Eigen::PartialPivLU<Matrix9c> lu(Z);
         if constexpr (with_rcond) {
             double rcond = lu.rcond();
             benchmark::DoNotOptimize(rcond);
         }
-        Vector9c xa = lu.solve(input_vector(m, TrackInput::alignment, w));
-        Vector9c xc = lu.solve(input_vector(m, TrackInput::crosslevel, w));
+        Vector9c xa = to_fixed(lu.solve(as_eigen(input_vector(m, TrackInput::alignment, w))));
+        Vector9c xc = to_fixed(lu.solve(as_eigen(input_vector(m, TrackInput::crosslevel, w))));
         benchmark::DoNotOptimize(xa);
         benchmark::DoNotOptimize(xc);
         if (++k == f.size()) k = 0;
@@ -161,8 +165,8 @@ void BM_lu_only(benchmark::State& state) {
     const VehicleModel& m = sample_model();
     const double w = 2 * 3.14159265358979 * 1.3;
     Matrix9c Z;
-    Z.real() = m.stiffness - w * w * m.mass;
-    Z.imag() = w * m.damping;
+    Z.real() = as_eigen(m.stiffness) - w * w * as_eigen(m.mass);
+    Z.imag() = w * as_eigen(m.damping);
     for (auto _ : state) {
         benchmark::DoNotOptimize(Z.data());
         Eigen::PartialPivLU<Matrix9c> lu(Z);

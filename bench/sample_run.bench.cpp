@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bench_common.hpp"
+#include "fr9dof/detail/kernel.hpp"
 #include "fr9dof/fr9dof.hpp"
 #include "fr9dof/stability.hpp"
 
@@ -68,15 +69,15 @@ BENCHMARK(BM_analyse_speed_reused)->Arg(1000)->Unit(benchmark::kMicrosecond);
 /// BM_analyse_speed_reused on each kernel version this CPU runs (what a machine without
 /// AVX-512, or without AVX2, would get).
 void BM_analyse_speed_version(benchmark::State& state, const std::string& version) {
-    if (!select_transfer_kernel(version)) {
+    if (!detail::select_transfer_kernel(version)) {
         state.SkipWithError("kernel version not available");
         return;
     }
     analyse_loop(state, log_grid(0.1, 20, 1000), false, true);
-    select_transfer_kernel("auto");
+    detail::select_transfer_kernel("auto");
 }
 const int kRegisterVersions = [] {
-    for (const std::string& v : transfer_kernel_versions())
+    for (const std::string& v : detail::transfer_kernel_versions())
         benchmark::RegisterBenchmark(("BM_analyse_speed_version/" + v).c_str(),
                                      BM_analyse_speed_version, v)
             ->Unit(benchmark::kMicrosecond);

@@ -38,5 +38,37 @@ install(FILES
     "${PROJECT_BINARY_DIR}/fr9dofConfig.cmake"
     "${PROJECT_BINARY_DIR}/fr9dofConfigVersion.cmake"
     DESTINATION "${FR9DOF_INSTALL_CMAKEDIR}")
+# pkg-config: fr9dof.pc, relative to its own directory (${pcfiledir}) so that
+# `cmake --install --prefix` anywhere gives a working file. A static libfr9dof.a needs its
+# link dependencies in Libs/Requires (plain `pkg-config --libs` must link): fmt (Debian's
+# fmt.pc) and -pthread (lib/sweep.cpp); a shared one only in the .private fields. eigen3
+# (Debian's eigen3.pc) is for the Cflags of the optional fr9dof/eigen.hpp.
+foreach(_dir LIBDIR INCLUDEDIR)
+    if(IS_ABSOLUTE "${CMAKE_INSTALL_${_dir}}")
+        set(FR9DOF_PC_${_dir} "${CMAKE_INSTALL_${_dir}}")
+    else()
+        set(FR9DOF_PC_${_dir} "\${prefix}/${CMAKE_INSTALL_${_dir}}")
+    endif()
+endforeach()
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+    set(FR9DOF_PC_RELATIVE_PREFIX "${CMAKE_INSTALL_PREFIX}")
+else()
+    file(RELATIVE_PATH FR9DOF_PC_RELATIVE_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
+endif()
+if(FR9DOF_STATIC)
+    set(FR9DOF_PC_REQUIRES "eigen3 fmt")
+    set(FR9DOF_PC_REQUIRES_PRIVATE "")
+    set(FR9DOF_PC_LIBS "-pthread")
+    set(FR9DOF_PC_LIBS_PRIVATE "")
+else()
+    set(FR9DOF_PC_REQUIRES "eigen3")
+    set(FR9DOF_PC_REQUIRES_PRIVATE "fmt")
+    set(FR9DOF_PC_LIBS "")
+    set(FR9DOF_PC_LIBS_PRIVATE "-pthread")
+endif()
+configure_file("${PROJECT_SOURCE_DIR}/cmake/fr9dof.pc.in" "${PROJECT_BINARY_DIR}/fr9dof.pc" @ONLY)
+install(FILES "${PROJECT_BINARY_DIR}/fr9dof.pc"
+    DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
+
 install(FILES "${PROJECT_SOURCE_DIR}/LICENSE"
     DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/fr9dof")

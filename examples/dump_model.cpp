@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "fr9dof/eigen.hpp"  // Eigen views of the library's plain matrices
 #include "fr9dof/fr9dof.hpp"
 
 namespace {
@@ -53,7 +54,7 @@ ResponseMatrix response_matrix(const fr9dof::VehicleModel& model, double w) {
     for (int k = 0; k < fr9dof::kDofs; ++k) {
         fr9dof::Vector9c e = fr9dof::Vector9c::Zero();
         e(k) = 1.0;
-        r.col(k) = fr9dof::response_quantities(model, w, e);
+        r.col(k) = fr9dof::as_eigen(fr9dof::response_quantities(model, w, e));
     }
     return r;
 }
@@ -154,13 +155,13 @@ int main(int argc, char** argv) {
                 return 70;
             }
             std::printf("%s{\n\"speed\": %.17g,\n", s ? ",\n" : "", m.speed);
-            print_real("M", m.mass);
-            print_real("C", m.damping);
-            print_real("K", m.stiffness);
-            print_real("Ba0", m.alignment_constant);
-            print_real("Ba1", m.alignment_rate);
-            print_real("Bc0", m.crosslevel_constant);
-            print_real("Bc1", m.crosslevel_rate);
+            print_real("M", fr9dof::as_eigen(m.mass));
+            print_real("C", fr9dof::as_eigen(m.damping));
+            print_real("K", fr9dof::as_eigen(m.stiffness));
+            print_real("Ba0", fr9dof::as_eigen(m.alignment_constant));
+            print_real("Ba1", fr9dof::as_eigen(m.alignment_rate));
+            print_real("Bc0", fr9dof::as_eigen(m.crosslevel_constant));
+            print_real("Bc1", fr9dof::as_eigen(m.crosslevel_rate));
             print_vector("axle_delay_distance", std::vector<double>(m.axle_delay_distance.begin(),
                                                                     m.axle_delay_distance.end()));
             print_complex("R0", r0);

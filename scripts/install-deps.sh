@@ -13,6 +13,7 @@ packages=(
     libcli11-dev
     libbenchmark-dev
     python3-numpy
+    pkg-config
 )
 
 missing=()

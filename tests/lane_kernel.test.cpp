@@ -12,12 +12,16 @@
 #include <vector>
 
 #include "../lib/detail/lane_lu.hpp"  // the kernel internals: vsincos
+#include "fr9dof/detail/kernel.hpp"  // the test switches of the kernel versions
+#include "fr9dof/eigen.hpp"
 #include "fr9dof/fr9dof.hpp"
 #include "support/models.hpp"
 
 using namespace fr9dof;
 using cd = std::complex<double>;
 using Matrix9c = Eigen::Matrix<cd, 9, 9>;
+using detail::select_transfer_kernel;
+using detail::transfer_kernel_versions;
 
 namespace {
 
@@ -27,16 +31,16 @@ VehicleModel model_with_z(const Matrix9c& z, double f_hz) {
     VehicleModel m = build_model(sample_hopper_car(), 12.192, ModelOptions{});
     const double w = TransferSolver(m).omega_of(f_hz);
     m.mass.setZero();
-    m.stiffness = z.real();
-    m.damping = z.imag() / w;
+    as_eigen(m.stiffness) = z.real();
+    as_eigen(m.damping) = z.imag() / w;
     return m;
 }
 
 /// Z(f) of a model, as the kernel forms it.
 Matrix9c z_of(const VehicleModel& m, double w) {
     Matrix9c z;
-    z.real() = m.stiffness - w * w * m.mass;
-    z.imag() = w * m.damping;
+    z.real() = as_eigen(m.stiffness) - w * w * as_eigen(m.mass);
+    z.imag() = w * as_eigen(m.damping);
     return z;
 }
 
@@ -46,7 +50,9 @@ double exact_rcond(const Matrix9c& z) {
            (z.cwiseAbs().colwise().sum().maxCoeff() * inv.cwiseAbs().colwise().sum().maxCoeff());
 }
 
-double rel_err(const Vector9c& a, const Vector9c& e) { return (a - e).norm() / e.norm(); }
+double rel_err(const Vector9c& a, const Vector9c& e) {
+    return (as_eigen(a) - as_eigen(e)).norm() / as_eigen(e).norm();
+}
 
 struct Worst {
     double x = 0;          ///< largest relative error of a solution vs Eigen's LU
@@ -59,8 +65,8 @@ struct Worst {
 void compare(const VehicleModel& m, const TransferPoint& p, Worst& worst) {
     const Matrix9c z = z_of(m, p.omega);
     const Eigen::PartialPivLU<Matrix9c> lu(z);
-    const Vector9c xa = lu.solve(input_vector(m, TrackInput::alignment, p.omega));
-    const Vector9c xc = lu.solve(input_vector(m, TrackInput::crosslevel, p.omega));
+    const Vector9c xa = to_fixed(lu.solve(as_eigen(input_vector(m, TrackInput::alignment, p.omega))));
+    const Vector9c xc = to_fixed(lu.solve(as_eigen(input_vector(m, TrackInput::crosslevel, p.omega))));
     const double rc = exact_rcond(z);
     REQUIRE_FALSE(p.singular);
     worst.x = std::max({worst.x, rel_err(p.alignment, xa), rel_err(p.crosslevel, xc)});
@@ -130,12 +136,12 @@ TEST_CASE("lane kernel: singular lanes are flagged and leave their neighbours al
         INFO("f = " << f[k]);
         CHECK(block[k].singular == (k == 3));
         CHECK(block[k].rcond == one.rcond);  // bit for bit
-        CHECK((block[k].alignment.array() == one.alignment.array()).all());
-        CHECK((block[k].crosslevel.array() == one.crosslevel.array()).all());
+        CHECK((as_eigen(block[k].alignment).array() == as_eigen(one.alignment).array()).all());
+        CHECK((as_eigen(block[k].crosslevel).array() == as_eigen(one.crosslevel).array()).all());
     }
     CHECK(block[3].rcond == 0.0);
-    CHECK(block[3].alignment.isZero(0.0));
-    CHECK(block[3].crosslevel.isZero(0.0));
+    CHECK(as_eigen(block[3].alignment).isZero(0.0));
+    CHECK(as_eigen(block[3].crosslevel).isZero(0.0));
     // The good lanes against the closed form x_i = b_i / (k_i - w^2 + j w c_i).
     for (std::size_t k : {0u, 2u, 4u, 8u}) {
         const TransferPoint& p = block[k];
@@ -162,7 +168,7 @@ TEST_CASE("lane kernel: near-singular, rank-deficient and NaN matrices are singu
     INFO("rcond of a rank-8 matrix " << p.rcond);
     CHECK(p.singular);
     CHECK(p.rcond < kSingularRcond);
-    CHECK(p.alignment.isZero(0.0));
+    CHECK(as_eigen(p.alignment).isZero(0.0));
 
     Matrix9c zero_col = z;
     zero_col.col(4).setZero();
@@ -174,8 +180,8 @@ TEST_CASE("lane kernel: near-singular, rank-deficient and NaN matrices are singu
     nan(3, 6) = {std::numeric_limits<double>::quiet_NaN(), 0.0};
     p = TransferSolver(model_with_z(nan, f)).solve(f);
     CHECK(p.singular);
-    CHECK(p.alignment.isZero(0.0));
-    CHECK(p.crosslevel.isZero(0.0));
+    CHECK(as_eigen(p.alignment).isZero(0.0));
+    CHECK(as_eigen(p.crosslevel).isZero(0.0));
 
     // Well conditioned but tiny and huge: not singular (the pivots' reciprocals are scaled).
     for (double scale : {1e-150, 1e150}) {
@@ -200,8 +206,8 @@ TEST_CASE("lane kernel: a grid solve equals solve(f) point by point, bit for bit
     for (std::size_t k = 0; k < f.size(); ++k) {
         const TransferPoint one = s.solve(f[k]);
         same += grid[k].f_hz == f[k] && grid[k].omega == one.omega && grid[k].rcond == one.rcond &&
-                (grid[k].alignment.array() == one.alignment.array()).all() &&
-                (grid[k].crosslevel.array() == one.crosslevel.array()).all();
+                (as_eigen(grid[k].alignment).array() == as_eigen(one.alignment).array()).all() &&
+                (as_eigen(grid[k].crosslevel).array() == as_eigen(one.crosslevel).array()).all();
     }
     CHECK(same == f.size());
 }
@@ -283,8 +289,8 @@ void require_identical(const SpeedResult& a, const SpeedResult& b) {
     for (const auto& [x, y] :
          {std::pair{&a.alignment, &b.alignment}, std::pair{&a.crosslevel, &b.crosslevel}}) {
         REQUIRE(x->transfer.rows() == y->transfer.rows());
-        CHECK((x->transfer.array() == y->transfer.array()).all());
-        CHECK((x->psd.array() == y->psd.array()).all());
+        CHECK((as_eigen(x->transfer).array() == as_eigen(y->transfer).array()).all());
+        CHECK((as_eigen(x->psd).array() == as_eigen(y->psd).array()).all());
         for (int q = 0; q < kSpectra; ++q) {
             CHECK(same_double(x->rms[q], y->rms[q]));
             CHECK(same_double(x->cutoff_share[q], y->cutoff_share[q]));

@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "fr9dof/eigen.hpp"
 #include "fr9dof/fr9dof.hpp"
 #include "support/approx.hpp"
 
@@ -23,13 +24,13 @@ Vector9c rigid_translation() {
 
 TEST_CASE("corrected mass matrix is symmetric, fr9dof's is not (D1)", "[properties][mass]") {
     const auto c = build_model(sample_hopper_car(), kV, ModelOptions::for_formulation(Formulation::corrected));
-    CHECK((c.mass - c.mass.transpose()).cwiseAbs().maxCoeff() == 0.0);
+    CHECK((as_eigen(c.mass) - as_eigen(c.mass).transpose()).cwiseAbs().maxCoeff() == 0.0);
     CHECK(c.mass(8, 6) > 0);
     const auto f = build_model(sample_hopper_car(), kV, ModelOptions::for_formulation(Formulation::fr9dof));
     CHECK(f.mass(8, 6) == 0.0);                   // FR9DOF: M(9,7) = M(7,8) = MB (L2 - L3) = 0
     CHECK(within_rel(f.mass(6, 8), c.mass(8, 6), 1e-15, 0.0));
     // M positive definite (Cholesky succeeds)
-    Eigen::LLT<Matrix9> llt(c.mass);
+    Eigen::LLT<Eigen::Matrix<double, 9, 9>> llt(as_eigen(c.mass));
     CHECK(llt.info() == Eigen::Success);
 }
 
@@ -42,8 +43,8 @@ TEST_CASE("stiffness and damping of the suspension part are symmetric", "[proper
     ModelOptions o = ModelOptions::for_formulation(Formulation::corrected);
     o.gravity = 1e-30;            // no gravitational stiffness
     const auto m = build_model(p, kV, o);
-    CHECK_THAT(Eigen::MatrixXd(m.stiffness), IsCloseTo(Eigen::MatrixXd(m.stiffness.transpose()), 1e-9, 0.0));
-    CHECK_THAT(Eigen::MatrixXd(m.damping), IsCloseTo(Eigen::MatrixXd(m.damping.transpose()), 1e-12, 0.0));
+    CHECK_THAT(Eigen::MatrixXd(as_eigen(m.stiffness)), IsCloseTo(Eigen::MatrixXd(as_eigen(m.stiffness).transpose()), 1e-9, 0.0));
+    CHECK_THAT(Eigen::MatrixXd(as_eigen(m.damping)), IsCloseTo(Eigen::MatrixXd(as_eigen(m.damping).transpose()), 1e-12, 0.0));
 }
 
 TEST_CASE("low frequency alignment: the car follows the track as a rigid body", "[properties][limits]") {
@@ -53,7 +54,7 @@ TEST_CASE("low frequency alignment: the car follows the track as a rigid body", 
     const double f = 1e-8;  // [Hz]: phase terms w l / V and j w B_1 vanish with f
     const auto corrected = build_model(sample_hopper_car(), kV, ModelOptions::for_formulation(Formulation::corrected));
     const TransferPoint pc = TransferSolver(corrected).solve(f);
-    CHECK_THAT(Eigen::VectorXcd(pc.alignment), IsCloseTo(Eigen::VectorXcd(-rigid_translation()), 1e-5, 1e-6));
+    CHECK_THAT(Eigen::VectorXcd(as_eigen(pc.alignment)), IsCloseTo(Eigen::VectorXcd(-as_eigen(rigid_translation())), 1e-5, 1e-6));
 
     const auto orig = build_model(sample_hopper_car(), kV, ModelOptions::for_formulation(Formulation::fr9dof));
     const TransferPoint po = TransferSolver(orig).solve(f);
@@ -69,11 +70,11 @@ TEST_CASE("high frequency: response tends to (-w^2 M)^-1 j w B_1 U", "[propertie
     const TransferPoint p = s.solve(f);
     for (TrackInput in : {TrackInput::alignment, TrackInput::crosslevel}) {
         const Vector9c b = input_vector(m, in, p.omega);
-        const Eigen::Matrix<std::complex<double>, 9, 9> Z = (-p.omega * p.omega * m.mass).cast<std::complex<double>>();
-        const Vector9c asym = Z.partialPivLu().solve(b);
+        const Eigen::Matrix<std::complex<double>, 9, 9> Z = (-p.omega * p.omega * as_eigen(m.mass)).cast<std::complex<double>>();
+        const Vector9c asym = to_fixed(Z.partialPivLu().solve(as_eigen(b)));
         const Vector9c& x = in == TrackInput::alignment ? p.alignment : p.crosslevel;
         // relative error O(C / (w M)) ~ 1e-3 at 1e5 Hz
-        CHECK_THAT(Eigen::VectorXcd(x), IsCloseTo(Eigen::VectorXcd(asym), 1e-2, 0.0));
+        CHECK_THAT(Eigen::VectorXcd(as_eigen(x)), IsCloseTo(Eigen::VectorXcd(as_eigen(asym)), 1e-2, 0.0));
     }
 }
 
@@ -86,8 +87,8 @@ TEST_CASE("response PSDs are linear in the track constants", "[properties][linea
     t.alignment_constant *= 3.0;
     t.crosslevel_constant *= 0.25;
     const SpeedResult b = analyse_speed(sample_hopper_car(), t, kV, grid, opt);
-    CHECK_THAT(Eigen::MatrixXd(b.alignment.psd), IsCloseTo(Eigen::MatrixXd(3.0 * a.alignment.psd), 1e-13, 0.0));
-    CHECK_THAT(Eigen::MatrixXd(b.crosslevel.psd), IsCloseTo(Eigen::MatrixXd(0.25 * a.crosslevel.psd), 1e-13, 0.0));
+    CHECK_THAT(Eigen::MatrixXd(as_eigen(b.alignment.psd)), IsCloseTo(Eigen::MatrixXd(3.0 * as_eigen(a.alignment.psd)), 1e-13, 0.0));
+    CHECK_THAT(Eigen::MatrixXd(as_eigen(b.crosslevel.psd)), IsCloseTo(Eigen::MatrixXd(0.25 * as_eigen(a.crosslevel.psd)), 1e-13, 0.0));
     for (int q = 0; q < kSpectra; ++q) {
         CHECK(within_rel(b.alignment.rms[q], std::sqrt(3.0) * a.alignment.rms[q], 1e-12, 0.0));
         CHECK(within_rel(b.crosslevel.rms[q], 0.5 * a.crosslevel.rms[q], 1e-12, 0.0));
@@ -99,8 +100,8 @@ TEST_CASE("speed enters the delays and the track spectra through w/V", "[propert
     const auto m2 = build_model(sample_hopper_car(), 2 * kV, ModelOptions{});
     // Velocity-independent input parts see the same delays at (w, V) and (2w, 2V).
     for (double w : {0.7, 5.0, 40.0}) {
-        Vector9c d1 = input_vector(m1, TrackInput::crosslevel, w) - std::complex<double>(0, w) *
-                      (m1.crosslevel_rate.cast<std::complex<double>>() * Eigen::Vector4cd::Ones());
+        Eigen::VectorXcd d1 = as_eigen(input_vector(m1, TrackInput::crosslevel, w)) - std::complex<double>(0, w) *
+                      (as_eigen(m1.crosslevel_rate).cast<std::complex<double>>() * Eigen::Vector4cd::Ones());
         (void)d1;
         const double ph1 = w * m1.axle_delay_distance[3] / m1.speed;
         const double ph2 = 2 * w * m2.axle_delay_distance[3] / m2.speed;
@@ -136,7 +137,7 @@ TEST_CASE("all corrections off is exactly the fr9dof formulation", "[properties]
     ModelOptions c = a;
     c.corrections.symmetric_mass = true;
     const auto mc = build_model(sample_hopper_car(), kV, c);
-    Matrix9 diff = mc.mass - ma.mass;
+    Eigen::Matrix<double, 9, 9> diff = as_eigen(mc.mass) - as_eigen(ma.mass);
     CHECK(diff(8, 6) != 0.0);
     diff(8, 6) = 0;
     CHECK(diff.cwiseAbs().maxCoeff() == 0.0);
@@ -152,6 +153,6 @@ TEST_CASE("a singular system is reported with its frequency, not returned as num
     const TransferSolver s(m);
     const TransferPoint p = s.solve(0.0);
     CHECK(p.singular);
-    CHECK(p.alignment.cwiseAbs().maxCoeff() == 0.0);
+    CHECK(as_eigen(p.alignment).cwiseAbs().maxCoeff() == 0.0);
     CHECK(!s.solve(1.0).singular);
 }

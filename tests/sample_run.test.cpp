@@ -51,7 +51,7 @@ void check_table(const std::string& file, const InputResponse& r, const std::vec
     std::size_t cells = 0, within = 0;
     for (std::size_t i = 0; i < columns.size(); ++i) {
         const int q = columns[i];
-        const Eigen::VectorXd model = r.psd.col(q) * psd_to_us(q, r.input);
+        const Eigen::VectorXd model = as_eigen(r.psd).col(q) * psd_to_us(q, r.input);
         const auto s = column_stats(model, t.values.col(Eigen::Index(i + 1)));
         INFO(file << " column " << t.header[i + 1] << ": median relative error " << s.median_rel
                   << ", " << s.within << "/" << s.cells << " cells within 1 %");

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "fr9dof/eigen.hpp"
 #include "fr9dof/fr9dof.hpp"
 #include "support/approx.hpp"
 
@@ -39,9 +40,9 @@ VehicleModel diagonal_model(const Vector9& m, const Vector9& c, const Vector9& k
     model.params = sample_hopper_car();
     model.options = ModelOptions::for_formulation(Formulation::corrected);
     model.speed = 10.0;
-    model.mass = m.asDiagonal();
-    model.damping = c.asDiagonal();
-    model.stiffness = k.asDiagonal();
+    as_eigen(model.mass) = as_eigen(m).asDiagonal();
+    as_eigen(model.damping) = as_eigen(c).asDiagonal();
+    as_eigen(model.stiffness) = as_eigen(k).asDiagonal();
     model.alignment_constant.setZero();
     model.alignment_rate.setZero();
     model.crosslevel_constant.setZero();
@@ -109,11 +110,11 @@ TEST_CASE("stability: state matrix is [0 I; -M^-1 K, -M^-1 C]", "[stability]") {
     const VehicleModel model =
         build_model(sample_hopper_car(), 12.192, options_of(Formulation::fr9dof));
     const Matrix18 a = state_matrix(model);
-    const Matrix9 m_inv = model.mass.inverse();  // explicit inverse: only as the reference
-    Matrix18 expected = Matrix18::Zero();
+    const Eigen::Matrix<double, 9, 9> m_inv = as_eigen(model.mass).inverse();  // explicit inverse: only as the reference
+    Eigen::Matrix<double, 18, 18> expected = Eigen::Matrix<double, 18, 18>::Zero();
     expected.topRightCorner<9, 9>().setIdentity();
-    expected.bottomLeftCorner<9, 9>() = -m_inv * model.stiffness;
-    expected.bottomRightCorner<9, 9>() = -m_inv * model.damping;
+    expected.bottomLeftCorner<9, 9>() = -m_inv * as_eigen(model.stiffness);
+    expected.bottomRightCorner<9, 9>() = -m_inv * as_eigen(model.damping);
     REQUIRE_THAT(a, IsCloseTo(expected, 1e-12, 0.0));
 }
 
@@ -259,7 +260,7 @@ TEST_CASE("stability: two-DOF chain in a stiff, well-damped system", "[stability
 TEST_CASE("stability: modal assurance criterion", "[stability]") {
     Vector9c v;
     for (int i = 0; i < 9; ++i) v(i) = cd(1.0 + i, 0.5 * i - 2.0);
-    CHECK(within_rel(modal_assurance(v, v * cd(-0.3, 2.0)), 1.0, 1e-14, 0.0));
+    CHECK(within_rel(modal_assurance(v, to_fixed(as_eigen(v) * cd(-0.3, 2.0))), 1.0, 1e-14, 0.0));
     Vector9c e0 = Vector9c::Zero(), e1 = Vector9c::Zero();
     e0(0) = 1.0;
     e1(1) = cd(0.0, 1.0);
@@ -303,13 +304,13 @@ TEST_CASE("stability: sample car at 40 ft/s is stable with the kinematic truck m
             Vector9c x = m.shape;
             for (int i : {0, 3, 6}) x(i) *= m.length_scale;
             const cd s = m.eigenvalue;
-            const Eigen::Matrix<cd, 9, 9> z = (s * s) * model.mass.cast<cd>() +
-                                              s * model.damping.cast<cd>() +
-                                              model.stiffness.cast<cd>();
-            const double scale = (std::norm(s) * model.mass.norm() +
-                                  std::abs(s) * model.damping.norm() + model.stiffness.norm()) *
-                                 x.norm();
-            CHECK((z * x).norm() <= 1e-10 * scale);
+            const Eigen::Matrix<cd, 9, 9> z = (s * s) * as_eigen(model.mass).cast<cd>() +
+                                              s * as_eigen(model.damping).cast<cd>() +
+                                              as_eigen(model.stiffness).cast<cd>();
+            const double scale = (std::norm(s) * as_eigen(model.mass).norm() +
+                                  std::abs(s) * as_eigen(model.damping).norm() + as_eigen(model.stiffness).norm()) *
+                                 as_eigen(x).norm();
+            CHECK((z * as_eigen(x)).norm() <= 1e-10 * scale);
             if (m.kinematic) {
                 ++kinematic;
                 CHECK(m.oscillatory);

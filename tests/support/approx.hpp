@@ -26,6 +26,8 @@
 #include <sstream>
 #include <string>
 
+#include "fr9dof/eigen.hpp"  // views of the plain matrices (FixedMatrix, Table)
+
 namespace fr9dof::test {
 
 /// @brief Outcome of a tolerance check: converts to bool, streams its message, so
@@ -133,6 +135,15 @@ public:
         last_ = detail::compare_dense(actual, expected_, rel_tol_, abs_tol_);
         return last_.ok;
     }
+    /// The library's plain matrices, through their Eigen views.
+    template <int Rows, int Cols>
+    bool match(const fr9dof::FixedMatrix<Scalar, Rows, Cols>& actual) const {
+        return match(Matrix(fr9dof::as_eigen(actual)));
+    }
+    template <int Cols>
+    bool match(const fr9dof::Table<Scalar, Cols>& actual) const {
+        return match(Matrix(fr9dof::as_eigen(actual)));
+    }
 
     std::string describe() const override {
         std::string text =
@@ -160,6 +171,18 @@ template <typename Derived>
 MatrixNear<typename Derived::Scalar> IsCloseTo(const Eigen::DenseBase<Derived>& expected,
                                                double rel_tol, double abs_tol) {
     return MatrixNear<typename Derived::Scalar>(expected, rel_tol, abs_tol);
+}
+
+/// @brief IsCloseTo for the library's plain matrices (fr9dof/matrix.hpp) as expected values.
+template <typename Scalar, int Rows, int Cols>
+MatrixNear<Scalar> IsCloseTo(const fr9dof::FixedMatrix<Scalar, Rows, Cols>& expected,
+                             double rel_tol, double abs_tol) {
+    return MatrixNear<Scalar>(fr9dof::as_eigen(expected), rel_tol, abs_tol);
+}
+template <typename Scalar, int Cols>
+MatrixNear<Scalar> IsCloseTo(const fr9dof::Table<Scalar, Cols>& expected, double rel_tol,
+                             double abs_tol) {
+    return MatrixNear<Scalar>(fr9dof::as_eigen(expected), rel_tol, abs_tol);
 }
 
 /// @brief Scalar check |actual - expected| <= abs_tol + rel_tol * |expected|.
