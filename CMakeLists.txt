@@ -67,27 +67,9 @@ set_target_properties(fr9dof PROPERTIES
     VERSION ${PROJECT_VERSION}
     SOVERSION ${PROJECT_VERSION_MAJOR})
 fr9dof_set_warnings(fr9dof)
-# ABI rule (README "Embedding the library"): no public header instantiates an Eigen template
-# but the inline unaligned views of fr9dof/eigen.hpp, and the library's own instantiations
-# of Eigen templates are local symbols of libfr9dof.a (cmake/fr9dofLocalizeEigen.cmake):
-# a program's copies of the same templates, compiled with other SIMD flags, cannot
-# interpose them. GNU ld/objcopy on ELF, static library, no LTO.
-get_target_property(_fr9dof_lib_type fr9dof TYPE)
-set(_fr9dof_can_localize OFF)
-if(_fr9dof_lib_type STREQUAL "STATIC_LIBRARY" AND CMAKE_SYSTEM_NAME STREQUAL "Linux"
-   AND CMAKE_LINKER AND CMAKE_OBJCOPY AND CMAKE_AR AND NOT CMAKE_INTERPROCEDURAL_OPTIMIZATION)
-    set(_fr9dof_can_localize ON)
-endif()
-option(FR9DOF_LOCALIZE_EIGEN "Make the Eigen symbols of the static library local" ${_fr9dof_can_localize})
-if(FR9DOF_LOCALIZE_EIGEN)
-    add_custom_command(TARGET fr9dof POST_BUILD
-        COMMAND "${CMAKE_COMMAND}" "-DARCHIVE=$<TARGET_FILE:fr9dof>" "-DAR=${CMAKE_AR}"
-            "-DLINKER=${CMAKE_LINKER}" "-DOBJCOPY=${CMAKE_OBJCOPY}"
-            "-DWORK_DIR=${PROJECT_BINARY_DIR}/fr9dof_localize"
-            -P "${PROJECT_SOURCE_DIR}/cmake/fr9dofLocalizeEigen.cmake"
-        COMMENT "Localizing the Eigen symbols of libfr9dof.a"
-        VERBATIM)
-endif()
+# ABI rule (README "Embedding the library"): no public type, argument or return value is
+# an Eigen type, and no public header but the inline unaligned views of fr9dof/eigen.hpp
+# instantiates an Eigen template (ctest public_headers_without_eigen).
 # The transfer kernel (lib/transfer.cpp) is compiled for AVX-512, AVX2+FMA and baseline
 # x86-64, and the first solve picks the best the CPU has (GCC/Clang on x86-64; other
 # targets build the single version of their flags).
@@ -172,13 +154,6 @@ if(BUILD_TESTING)
             "-DFR9DOF_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
             -P "${PROJECT_SOURCE_DIR}/cmake/fr9dofHeaderTest.cmake")
     set_tests_properties(public_headers_without_eigen PROPERTIES LABELS "consumer" TIMEOUT 300)
-    if(FR9DOF_LOCALIZE_EIGEN)
-        # No global code or data symbol of namespace Eigen in libfr9dof.a (the static locals
-        # of Eigen's inline functions stay unique 'u' symbols: plain data, flag-independent).
-        add_test(NAME library_eigen_symbols_local
-            COMMAND sh -c "! nm --defined-only --extern-only \"$<TARGET_FILE:fr9dof>\" | grep -E ' [TtWwVvRrDdBb] _Z.*5Eigen'")
-        set_tests_properties(library_eigen_symbols_local PROPERTIES LABELS "consumer")
-    endif()
     add_test(NAME consumer_pkg_config
         COMMAND "${CMAKE_COMMAND}" ${_consumer_args} -DFR9DOF_MODE=pkg_config -P "${_consumer_script}")
     set_tests_properties(consumer_pkg_config PROPERTIES
