@@ -90,7 +90,7 @@ void BM_build_model(benchmark::State& state) {
     const ModelOptions options;
     for (auto _ : state) {
         VehicleModel m = build_model(car, kSampleSpeed, options);
-        benchmark::DoNotOptimize(m.stiffness.data());
+        benchmark::DoNotOptimize(m.stiffness.data.data());
     }
 }
 BENCHMARK(BM_build_model);
