@@ -54,6 +54,9 @@ target_include_directories(fr9dof PUBLIC
     "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
     "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_compile_features(fr9dof PUBLIC cxx_std_17)
+# The public headers hold no Eigen type (fr9dof/matrix.hpp: their layout does not depend on
+# the user's compile flags). Eigen is the library's own arithmetic (lib/detail/eigen_view.hpp);
+# the interface keeps its include path only for the optional views of fr9dof/eigen.hpp.
 target_link_libraries(fr9dof
     PUBLIC Eigen3::Eigen
     PRIVATE Threads::Threads)
@@ -62,6 +65,9 @@ set_target_properties(fr9dof PROPERTIES
     VERSION ${PROJECT_VERSION}
     SOVERSION ${PROJECT_VERSION_MAJOR})
 fr9dof_set_warnings(fr9dof)
+# ABI rule (README "Embedding the library"): no public type, argument or return value is
+# an Eigen type, and no public header but the inline unaligned views of fr9dof/eigen.hpp
+# instantiates an Eigen template (ctest public_headers_without_eigen).
 # The transfer kernel (lib/transfer.cpp) is compiled for AVX-512, AVX2+FMA and baseline
 # x86-64, and the first solve picks the best the CPU has (GCC/Clang on x86-64; other
 # targets build the single version of their flags).
@@ -69,7 +75,7 @@ option(FR9DOF_MULTIVERSION "Multi-versioned transfer kernel (GCC/Clang, x86-64)"
 if(FR9DOF_MULTIVERSION)
     target_compile_definitions(fr9dof PRIVATE FR9DOF_MULTIVERSION)
 endif()
-# The lane kernel's element-wise square roots vectorise only without errno (lib/lane_lu.hpp);
+# The lane kernel's element-wise square roots vectorise only without errno (lib/detail/lane_lu.hpp);
 # -Wno-psabi: its 64-byte vector types never cross a function boundary (all inlined).
 set_source_files_properties(lib/transfer.cpp PROPERTIES
     COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno;-Wno-psabi>")
@@ -83,7 +89,7 @@ add_library(fr9dof_io ${FR9DOF_IO_SOURCES})
 add_library(fr9dof::io ALIAS fr9dof_io)
 target_link_libraries(fr9dof_io
     PUBLIC fr9dof
-    PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+    PRIVATE fmt::fmt $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 set_target_properties(fr9dof_io PROPERTIES
     EXPORT_NAME io
     VERSION ${PROJECT_VERSION}
@@ -118,22 +124,57 @@ endforeach()
 if(BUILD_TESTING)
     add_subdirectory(tests)
 
-    # Install into a prefix under the build tree, then configure, build and run
-    # examples/consumer against it with find_package(fr9dof).
+    # The consumer tests (cmake/fr9dofConsumerTest.cmake): install into a prefix under the
+    # build tree, then build examples/consumer against it with find_package(fr9dof), once
+    # with the build's flags and once per flag set that changes Eigen's layout and
+    # vectorisation, and with pkg-config; each program computes the sample run and
+    # compares its numbers with fr9dof_consumer_reference (the same source built here).
+    add_executable(fr9dof_consumer_reference examples/consumer/main.cpp)
+    target_link_libraries(fr9dof_consumer_reference PRIVATE fr9dof::fr9dof fr9dof::io)
+    fr9dof_set_warnings(fr9dof_consumer_reference)
+    find_program(FR9DOF_PKG_CONFIG_EXECUTABLE NAMES pkg-config pkgconf)
+    set(_consumer_args
+        "-DFR9DOF_BUILD_DIR=${PROJECT_BINARY_DIR}"
+        "-DFR9DOF_CONSUMER_SOURCE_DIR=${PROJECT_SOURCE_DIR}/examples/consumer"
+        "-DFR9DOF_WORK_DIR=${PROJECT_BINARY_DIR}/consumer-test"
+        "-DFR9DOF_CONFIG=$<CONFIG>"
+        "-DFR9DOF_VERSION=${PROJECT_VERSION}"
+        "-DFR9DOF_GENERATOR=${CMAKE_GENERATOR}"
+        "-DFR9DOF_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
+        "-DFR9DOF_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+        "-DFR9DOF_REFERENCE_EXE=$<TARGET_FILE:fr9dof_consumer_reference>"
+        "-DFR9DOF_PKG_CONFIG=${FR9DOF_PKG_CONFIG_EXECUTABLE}")
+    set(_consumer_script "${PROJECT_SOURCE_DIR}/cmake/fr9dofConsumerTest.cmake")
     add_test(NAME consumer_find_package
-        COMMAND "${CMAKE_COMMAND}"
-            "-DFR9DOF_BUILD_DIR=${PROJECT_BINARY_DIR}"
-            "-DFR9DOF_CONSUMER_SOURCE_DIR=${PROJECT_SOURCE_DIR}/examples/consumer"
-            "-DFR9DOF_WORK_DIR=${PROJECT_BINARY_DIR}/consumer-test"
-            "-DFR9DOF_CONFIG=$<CONFIG>"
-            "-DFR9DOF_VERSION=${PROJECT_VERSION}"
-            "-DFR9DOF_GENERATOR=${CMAKE_GENERATOR}"
-            "-DFR9DOF_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
-            "-DFR9DOF_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
-            -P "${PROJECT_SOURCE_DIR}/cmake/fr9dofConsumerTest.cmake")
+        COMMAND "${CMAKE_COMMAND}" ${_consumer_args} -DFR9DOF_MODE=build -P "${_consumer_script}")
     set_tests_properties(consumer_find_package PROPERTIES
         LABELS "consumer"
-        TIMEOUT 300)
+        TIMEOUT 600
+        FIXTURES_SETUP fr9dof_consumer)
+    # The variants of examples/consumer/CMakeLists.txt (FR9DOF_CONSUMER_FLAG_VARIANTS).
+    foreach(_variant native x86-64-v3 O0_g eigen_dont_vectorize)
+        add_test(NAME consumer_flags_${_variant}
+            COMMAND "${CMAKE_COMMAND}" ${_consumer_args} -DFR9DOF_MODE=run
+                "-DFR9DOF_VARIANT=${_variant}" -P "${_consumer_script}")
+        set_tests_properties(consumer_flags_${_variant} PROPERTIES
+            LABELS "consumer"
+            TIMEOUT 120
+            FIXTURES_REQUIRED fr9dof_consumer
+            SKIP_REGULAR_EXPRESSION "consumer test skipped")
+    endforeach()
+    # Every public header but fr9dof/eigen.hpp compiles alone without Eigen's include path.
+    add_test(NAME public_headers_without_eigen
+        COMMAND "${CMAKE_COMMAND}" "-DFR9DOF_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+            "-DFR9DOF_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
+            -P "${PROJECT_SOURCE_DIR}/cmake/fr9dofHeaderTest.cmake")
+    set_tests_properties(public_headers_without_eigen PROPERTIES LABELS "consumer" TIMEOUT 300)
+    add_test(NAME consumer_pkg_config
+        COMMAND "${CMAKE_COMMAND}" ${_consumer_args} -DFR9DOF_MODE=pkg_config -P "${_consumer_script}")
+    set_tests_properties(consumer_pkg_config PROPERTIES
+        LABELS "consumer"
+        TIMEOUT 300
+        FIXTURES_REQUIRED fr9dof_consumer
+        SKIP_REGULAR_EXPRESSION "consumer test skipped")
 
     # Every example is run. example_embed_config must write what `fr9dof run` writes.
     if(TARGET fr9dof_cli)
