@@ -228,59 +228,98 @@ VehicleParams sample_hopper_car() {
     return convert(p, UnitSystem::US, UnitSystem::SI);
 }
 
-VehicleModel build_model(const VehicleParams& prm, double speed, const ModelOptions& options) {
-    {
-        auto problems = prm.problems();
-        if (!std::isfinite(speed) || !(speed > 0))
-            problems.push_back({"speed", speed, "must be a finite speed > 0"});
-        if (!std::isfinite(options.gravity) || !(options.gravity > 0))
-            problems.push_back({"gravity", options.gravity, "must be > 0"});
-        if (!problems.empty()) throw InvalidParameter(std::move(problems));
-    }
-    const Corrections& cor = options.corrections;
-    const double V = speed, g = options.gravity;
-    // FR9DOF names (listing EQUIVALENCE statements).
-    const double MW = prm.wheelset_mass, IWX = prm.wheelset_axle_inertia,
-                 IWY = prm.wheelset_yaw_inertia;
-    const double MB = prm.bolster_mass, IBY = prm.bolster_yaw_inertia, IBZ = prm.bolster_roll_inertia;
-    const double MSF = prm.sideframe_mass, ISFY = prm.sideframe_yaw_inertia;
-    const double MC = prm.car_body_mass, ICY = prm.car_body_yaw_inertia,
-                 ICZ = prm.car_body_roll_inertia, ICYZ = prm.car_body_product_of_inertia;
-    const double L1 = prm.semi_wheelbase, Dd = prm.semi_sideframe_spacing, R0 = prm.wheel_radius,
-                 X = prm.semi_gauge, H2 = prm.cg_height, L2 = prm.front_truck_distance,
-                 L3 = prm.rear_truck_distance;
-    const double F11 = prm.creep.lateral, F12 = prm.creep.lateral_spin, F22 = prm.creep.spin,
-                 F33 = prm.creep.longitudinal;
+// ---------------------------------------------------------------------------------------------
+// build_model and its builders, one per part of the model (docs/model.md, "Where each term
+// is built"). Every builder writes or adds to entries of a zeroed matrix; each entry keeps
+// FR9DOF's arithmetic, operand for operand, so the model is bit for bit what the single
+// function computed (where an entry is shared by two builders, the first term of the sum
+// is laid down by the builder that runs first and the second continues the sum).
+
+namespace {
+
+/// The FR9DOF names of the parameters (listing EQUIVALENCE statements; docs/model.md
+/// sec. 2, "Notation") and the loads of eq. (L1): what every builder reads.
+struct ListingNames {
+    double MW, IWX, IWY, MB, IBY, IBZ, MSF, ISFY, MC, ICY, ICZ, ICYZ;  // masses, inertias
+    double L1, Dd, R0, X, H2, L2, L3;                                  // TL, D, RO, A, HCG, CLF, CLR
+    double F11, F12, F22, F33;                                         // creep coefficients
+    double KXF, KXR, KYF, KYR, KTHBF, KTHBR, KTHWF, KTHWR;             // suspension stiffness
+    double DXF, DXR, DYF, DYR, DTHBF, DTHBR, DTHWF, DTHWR;             // suspension damping
+    double GAM[4], DT[4], DL0[4], LB[4];  // per axle: A1i = Gamma, DT1i = Delta, DL0i, LB1i = lambda
+    double WF, WR;                        // axle loads (L1)
+    double DELOF, DELOR;                  // static deflections of the vertical springs
+};
+
+ListingNames listing_names(const VehicleParams& prm, double g) {
+    ListingNames n;
+    n.MW = prm.wheelset_mass;  n.IWX = prm.wheelset_axle_inertia;  n.IWY = prm.wheelset_yaw_inertia;
+    n.MB = prm.bolster_mass;  n.IBY = prm.bolster_yaw_inertia;  n.IBZ = prm.bolster_roll_inertia;
+    n.MSF = prm.sideframe_mass;  n.ISFY = prm.sideframe_yaw_inertia;
+    n.MC = prm.car_body_mass;  n.ICY = prm.car_body_yaw_inertia;
+    n.ICZ = prm.car_body_roll_inertia;  n.ICYZ = prm.car_body_product_of_inertia;
+    n.L1 = prm.semi_wheelbase;  n.Dd = prm.semi_sideframe_spacing;  n.R0 = prm.wheel_radius;
+    n.X = prm.semi_gauge;  n.H2 = prm.cg_height;  n.L2 = prm.front_truck_distance;
+    n.L3 = prm.rear_truck_distance;
+    n.F11 = prm.creep.lateral;  n.F12 = prm.creep.lateral_spin;  n.F22 = prm.creep.spin;
+    n.F33 = prm.creep.longitudinal;
     const Suspension& sf = prm.front;
     const Suspension& sr = prm.rear;
-    double GAM[4], DT[4], DL0[4], LB[4];
+    n.KXF = sf.lateral_stiffness;  n.KXR = sr.lateral_stiffness;
+    n.KYF = sf.vertical_stiffness;  n.KYR = sr.vertical_stiffness;
+    n.KTHBF = sf.centerplate_stiffness;  n.KTHBR = sr.centerplate_stiffness;
+    n.KTHWF = sf.warp_stiffness;  n.KTHWR = sr.warp_stiffness;
+    n.DXF = sf.lateral_damping;  n.DXR = sr.lateral_damping;
+    n.DYF = sf.vertical_damping;  n.DYR = sr.vertical_damping;
+    n.DTHBF = sf.centerplate_damping;  n.DTHBR = sr.centerplate_damping;
+    n.DTHWF = sf.warp_damping;  n.DTHWR = sr.warp_damping;
     for (int i = 0; i < 4; ++i) {
-        GAM[i] = prm.axles[i].roll_coefficient;
-        DT[i] = prm.axles[i].contact_angle_coefficient;
-        DL0[i] = prm.axles[i].initial_contact_angle;
-        LB[i] = prm.axles[i].conicity;
+        n.GAM[i] = prm.axles[i].roll_coefficient;
+        n.DT[i] = prm.axles[i].contact_angle_coefficient;
+        n.DL0[i] = prm.axles[i].initial_contact_angle;
+        n.LB[i] = prm.axles[i].conicity;
     }
+    const double MW = n.MW, MSF = n.MSF, MC = n.MC, MB = n.MB, L2 = n.L2, L3 = n.L3;
     // Axle load and wheel load (listing 00190000): FR9DOF takes a quarter of the car weight
     // per axle for both trucks (WR = WF), docs/model.md eq. (L1).
-    const double WF = (4 * MW + 4 * MSF + MC + 2 * MB) / 4 * g;
-    const double WR = WF;
+    n.WF = (4 * MW + 4 * MSF + MC + 2 * MB) / 4 * g;
+    n.WR = n.WF;
     // Static deflections of the vertical springs (DELOF, DELOR): g/2 = FR9DOF's 16.1.
-    const double DELOF = g / 2 * (L3 * MC + (L2 + L3) * MB) / sf.vertical_stiffness / (L2 + L3);
-    const double DELOR = g / 2 * (L2 * MC + (L2 + L3) * MB) / sr.vertical_stiffness / (L2 + L3);
+    n.DELOF = g / 2 * (L3 * MC + (L2 + L3) * MB) / sf.vertical_stiffness / (L2 + L3);
+    n.DELOR = g / 2 * (L2 * MC + (L2 + L3) * MB) / sr.vertical_stiffness / (L2 + L3);
+    return n;
+}
 
-    VehicleModel m{};
-    m.speed = V;
-    m.params = prm;
-    m.options = options;
-    m.axle_delay_distance = {0.0, 2 * L1, L2 + L3, 2 * L1 + L2 + L3};
-    Matrix9& M = m.mass;
-    Matrix9& C = m.damping;
-    Matrix9& K = m.stiffness;
-    M.setZero();
-    C.setZero();
-    K.setZero();
+/// The speed-dependent creep and gyroscopic terms of VEL (docs/model.md sec. 2.3), shared
+/// by C(V) (add_creep_damping) and the alignment rate input (build_alignment_input).
+struct CreepRateTerms {
+    double T88;  ///< IWX V / (R0 X): gyroscopic (TERM83/TERM88) [R3]
+    double T93;  ///< 2 R0 F12 / (V X)
+    double T94;  ///< 4 L1^2 F11 / V
+    double T96;  ///< 4 F12 / V
+    double T98;  ///< 4 (F22 + X^2 F33) / V
+    double T99;  ///< 2 F11 R0 L1 / (X V)
+};
 
-    // ---- Mass matrix (SETUP, docs/model.md sec. 2.1)
+CreepRateTerms creep_rate_terms(const ListingNames& n, double V) {
+    const double IWX = n.IWX, R0 = n.R0, X = n.X, L1 = n.L1, F11 = n.F11, F12 = n.F12,
+                 F22 = n.F22, F33 = n.F33;
+    CreepRateTerms t;
+    t.T88 = IWX * V / (R0 * X);          // gyroscopic (TERM83/TERM88) [R3]
+    t.T93 = 2 * R0 * F12 / (V * X);
+    t.T94 = 4 * L1 * L1 * F11 / V;
+    t.T96 = 4 * F12 / V;
+    t.T98 = 4 * (F22 + X * X * F33) / V;
+    t.T99 = 2 * F11 * R0 * L1 / (X * V);
+    return t;
+}
+
+/// Mass matrix M (SETUP; docs/model.md sec. 2.1): FR9DOF M(1,1)..M(9,9), the rear truck
+/// block a copy of the front one, reconstructions R1 (M(2,2)) and R2 (M(9,9)), and M(9,7)
+/// from M(7,8) (fr9dof) or M(7,9) (corrected) [D1]. Writes every non-zero entry of a zeroed M.
+void build_mass_matrix(const ListingNames& n, const Corrections& cor, Matrix9& M) {
+    const double MW = n.MW, IWY = n.IWY, MB = n.MB, IBY = n.IBY, IBZ = n.IBZ, MSF = n.MSF,
+                 ISFY = n.ISFY, MC = n.MC, ICY = n.ICY, ICZ = n.ICZ, ICYZ = n.ICYZ;
+    const double L1 = n.L1, Dd = n.Dd, H2 = n.H2, L2 = n.L2, L3 = n.L3;
     M(0, 0) = 2 * (MSF + MW);                                            // M(1,1)
     M(1, 1) = 2 * (IWY + ISFY + Dd * Dd * MSF + L1 * L1 * MW) + IBY;     // M(2,2) [R1]
     M(1, 2) = IBY + 2 * IWY + 2 * MSF * Dd * Dd;                         // M(2,3)
@@ -297,12 +336,18 @@ VehicleModel build_model(const VehicleParams& prm, double speed, const ModelOpti
     M(8, 6) = cor.symmetric_mass ? M(6, 8) : M(6, 7);                    // M(9,7) [D1]
     M(8, 7) = M(7, 8);
     M(8, 8) = ICZ + 2 * IBZ + 2 * H2 * H2 * MB;                          // M(9,9) [R2]
+}
 
-    // ---- Damping, velocity independent (SETUP, sec. 2.2)
-    const double DXF = sf.lateral_damping, DXR = sr.lateral_damping, DYF = sf.vertical_damping,
-                 DYR = sr.vertical_damping, DTHBF = sf.centerplate_damping,
-                 DTHBR = sr.centerplate_damping, DTHWF = sf.warp_damping, DTHWR = sr.warp_damping;
-    const double A11 = GAM[0], A12 = GAM[1], A13 = GAM[2], A14 = GAM[3];
+/// Suspension damping of C, velocity independent: the lateral (DXF, DXR), vertical (DYF,
+/// DYR), centerplate (DTHBF, DTHBR) and warp (DTHWF, DTHWR) dampers (SETUP; docs/model.md
+/// sec. 2.2), and the suspension terms that lead the truck entries of sec. 2.3: 2 DXF of
+/// C(1,1), DTHBF of C(2,2), C(2,3), C(3,2) and DTHWF + DTHBF of C(3,3) [R6] (rear alike).
+/// Call on a zeroed C, before add_creep_damping, which completes those truck entries.
+void add_suspension_damping(const ListingNames& n, Matrix9& C) {
+    const double L1 = n.L1, Dd = n.Dd, X = n.X, H2 = n.H2, L2 = n.L2, L3 = n.L3;
+    const double DXF = n.DXF, DXR = n.DXR, DYF = n.DYF, DYR = n.DYR, DTHBF = n.DTHBF,
+                 DTHBR = n.DTHBR, DTHWF = n.DTHWF, DTHWR = n.DTHWR;
+    const double A11 = n.GAM[0], A12 = n.GAM[1], A13 = n.GAM[2], A14 = n.GAM[3];
     C(0, 6) = -2 * DXF;                                                  // C(1,7)
     C(0, 7) = -2 * DXF * L2;                                             // C(1,8)
     C(0, 8) = -2 * DXF * H2;                                             // C(1,9)
@@ -337,57 +382,70 @@ VehicleModel build_model(const VehicleParams& prm, double speed, const ModelOpti
     C(8, 7) = 2 * H2 * (DXF * L2 - DXR * L3);                            // C(9,8)
     C(8, 8) = 2 * Dd * Dd * (DYF + DYR) + 2 * H2 * H2 * (DXF + DXR);     // C(9,9)
 
-    // ---- Damping, velocity dependent (VEL, sec. 2.3): creep / V and gyroscopic * V
-    const double T88 = IWX * V / (R0 * X);          // gyroscopic (TERM83/TERM88) [R3]
-    const double T93 = 2 * R0 * F12 / (V * X);
-    const double T94 = 4 * L1 * L1 * F11 / V;
-    const double T96 = 4 * F12 / V;
-    const double T98 = 4 * (F22 + X * X * F33) / V;
-    const double T99 = 2 * F11 * R0 * L1 / (X * V);
-    struct TruckTerms { int b; double dx, dthb, dthw, gsum, gdif; };
-    const TruckTerms trucks[2] = {{0, DXF, DTHBF, DTHWF, A11 + A12, A11 - A12},    // TERM91/92
-                                  {3, DXR, DTHBR, DTHWR, A13 + A14, A13 - A14}};   // TERM89/90
+    // The suspension terms of the truck entries of VEL (sec. 2.3); add_creep_damping adds
+    // the creep and gyroscopic terms after them, in FR9DOF's order.
+    struct TruckTerms { int b; double dx, dthb, dthw; };
+    const TruckTerms trucks[2] = {{0, DXF, DTHBF, DTHWF}, {3, DXR, DTHBR, DTHWR}};
     for (const auto& t : trucks) {
         const int b = t.b;
-        C(b, b) = 4 * F11 / V + 2 * t.dx;                                   // C(1,1)
+        C(b, b) = 2 * t.dx;                                              // C(1,1): 2 DXF
+        C(b + 1, b + 1) = t.dthb;                                        // C(2,2): DTHBF [R4]
+        C(b + 1, b + 2) = t.dthb;                                        // C(2,3): DTHBF
+        C(b + 2, b + 1) = t.dthb;                                        // C(3,2): DTHBF [R5]
+        C(b + 2, b + 2) = t.dthw + t.dthb;                               // C(3,3): DTHWF + DTHBF [R6]
+    }
+}
+
+/// Creep and gyroscopic damping of C, speed dependent: the creep terms / V and the
+/// gyroscopic terms x V of the truck blocks (VEL; docs/model.md sec. 2.3; TERM88 [R3],
+/// TERM93-TERM99, TERM89-TERM92), reconstructions R4 (C(2,2)) and R5 (C(2,1), C(3,2)).
+/// Call after add_suspension_damping: C(1,1), C(2,2), C(2,3), C(3,2), C(3,3) continue the
+/// sums it starts (C(1,1) = 4 F11/V + 2 DXF, C(2,2) = DTHBF - ..., and so on).
+void add_creep_damping(const ListingNames& n, const CreepRateTerms& r, double V, Matrix9& C) {
+    const double L1 = n.L1, F11 = n.F11;
+    const double T88 = r.T88, T93 = r.T93, T94 = r.T94, T96 = r.T96, T98 = r.T98, T99 = r.T99;
+    const double A11 = n.GAM[0], A12 = n.GAM[1], A13 = n.GAM[2], A14 = n.GAM[3];
+    struct TruckTerms { int b; double gsum, gdif; };
+    const TruckTerms trucks[2] = {{0, A11 + A12, A11 - A12},    // TERM91/92
+                                  {3, A13 + A14, A13 - A14}};   // TERM89/90
+    for (const auto& t : trucks) {
+        const int b = t.b;
+        C(b, b) = 4 * F11 / V + C(b, b);                                    // C(1,1)
         C(b, b + 2) = T96 - T88 * t.gsum;                                   // C(1,3)
         C(b, b + 1) = C(b, b + 2) + T99 * t.gdif;                           // C(1,2)
-        C(b + 1, b + 1) = t.dthb - T93 * L1 * t.gdif + T98 + T94 + L1 * T99 * t.gsum;  // C(2,2) [R4]
-        C(b + 1, b + 2) = t.dthb - T88 * L1 * t.gdif + T98;                 // C(2,3)
+        C(b + 1, b + 1) = C(b + 1, b + 1) - T93 * L1 * t.gdif + T98 + T94 + L1 * T99 * t.gsum;  // C(2,2) [R4]
+        C(b + 1, b + 2) = C(b + 1, b + 2) - T88 * L1 * t.gdif + T98;       // C(2,3)
         C(b + 2, b) = (T88 - T93) * t.gsum - T96;                           // C(3,1)
         C(b + 1, b) = C(b + 2, b) + T99 * t.gdif;                           // C(2,1) [R5]
-        C(b + 2, b + 1) = t.dthb + (T88 - T93) * L1 * t.gdif + T98;         // C(3,2) [R5]
-        C(b + 2, b + 2) = t.dthw + t.dthb + T98;                            // C(3,3) [R6]
+        C(b + 2, b + 1) = C(b + 2, b + 1) + (T88 - T93) * L1 * t.gdif + T98;  // C(3,2) [R5]
+        C(b + 2, b + 2) = C(b + 2, b + 2) + T98;                            // C(3,3) [R6]
     }
+}
 
-    // ---- Stiffness (SETUP, sec. 2.4). Velocity independent.
-    const double KXF = sf.lateral_stiffness, KXR = sr.lateral_stiffness,
-                 KYF = sf.vertical_stiffness, KYR = sr.vertical_stiffness,
-                 KTHBF = sf.centerplate_stiffness, KTHBR = sr.centerplate_stiffness,
-                 KTHWF = sf.warp_stiffness, KTHWR = sr.warp_stiffness;
-    struct TruckK { int b; int a1; double kx, kthb, kthw, W, sgn_l; };
+/// Suspension stiffness of K: the lateral (KXF, KXR), vertical (KYF, KYR), centerplate
+/// (KTHBF, KTHBR) and warp (KTHWF, KTHWR) springs (SETUP; docs/model.md sec. 2.4):
+/// K(1,7..9), K(2,8), K(2,9), K(3,8), the car body rows 7-9 with R7, R8, R9, and the spring
+/// terms that lead the truck entries shared with add_gravity_and_creep_stiffness: 2 KXF of
+/// K(1,1), KTHBF of K(2,2), K(2,3), K(3,2), KTHWF of K(3,3) (which that builder completes as
+/// K(3,3) = K(2,3) + KTHWF [R7], the centerplate term coming in through K(2,3)), and the
+/// spring part of K(9,9). Call on a zeroed K, before add_gravity_and_creep_stiffness.
+void add_suspension_stiffness(const ListingNames& n, Matrix9& K) {
+    const double L1 = n.L1, Dd = n.Dd, X = n.X, H2 = n.H2, L2 = n.L2, L3 = n.L3;
+    const double KXF = n.KXF, KXR = n.KXR, KYF = n.KYF, KYR = n.KYR, KTHBF = n.KTHBF,
+                 KTHBR = n.KTHBR, KTHWF = n.KTHWF, KTHWR = n.KTHWR;
+    const double* GAM = n.GAM;
+    const double A11 = GAM[0], A12 = GAM[1], A13 = GAM[2], A14 = GAM[3];
+    struct TruckK { int b; int a1; double kx, kthb, kthw, sgn_l; };
     // Axle pair (a1, a1+1); sgn_l = +1 front (lever +L2), -1 rear (-L3).
-    const TruckK tk[2] = {{0, 0, KXF, KTHBF, KTHWF, WF, +1}, {3, 2, KXR, KTHBR, KTHWR, WR, -1}};
+    const TruckK tk[2] = {{0, 0, KXF, KTHBF, KTHWF, +1}, {3, 2, KXR, KTHBR, KTHWR, -1}};
     for (const auto& t : tk) {
         const int b = t.b;
-        const double Ga = GAM[t.a1], Gb = GAM[t.a1 + 1], Da = DT[t.a1], Db = DT[t.a1 + 1];
-        const double La = LB[t.a1], Lb = LB[t.a1 + 1], d0 = DL0[t.a1] + DL0[t.a1 + 1];
-        const double W = t.W;
-        K(b, b) = 2 * (t.kx - F12 * (Da + Db) / (X * R0) + W * (Ga + Gb + Da + Db) / X / 2);  // K(1,1)
-        K(b, b + 1) = -4 * F11 - 2 * L1 * F12 * (Da - Db) / (X * R0) +
-                      L1 * W * (Ga - Gb + Da - Db) / X;                                // K(1,2)
-        K(b, b + 2) = -4 * F11;                                                        // K(1,3)
-        K(b + 1, b) = W * L1 / X * (Da + Ga - Db - Gb) +
-                      2 * (-F22 / R0 / X * (Da + Db) + X * F33 / R0 * (La + Lb) -
-                           L1 * F12 / R0 / X * (Da - Db));                             // K(2,1)
-        K(b + 1, b + 1) = t.kthb + 4 * F12 - X * W * d0 + L1 * L1 * W * (Da + Db + Ga + Gb) / X -
-                          2 * L1 * F22 * (Da - Db) / (R0 * X) + 2 * X * F33 * L1 * (La - Lb) / R0 -
-                          2 * L1 * L1 * F12 * (Da + Db) / (R0 * X);                    // K(2,2)
-        K(b + 1, b + 2) = t.kthb + 4 * F12 - X * W * d0;                               // K(2,3)
-        K(b + 2, b) = 2 * X * F33 / R0 * (La + Lb) - 2 * F22 / R0 / X * (Da + Db);     // K(3,1)
-        K(b + 2, b + 1) = t.kthb + 4 * F12 - X * W * d0 - 2 * F22 * L1 / R0 / X * (Da - Db) +
-                          2 * X * X * F33 * L1 / R0 / X * (La - Lb);                   // K(3,2)
-        K(b + 2, b + 2) = K(b + 1, b + 2) + t.kthw;                                    // K(3,3) [R7]
+        const double Ga = GAM[t.a1], Gb = GAM[t.a1 + 1];
+        K(b, b) = 2 * t.kx;                                                            // K(1,1): 2 KXF
+        K(b + 1, b + 1) = t.kthb;                                                      // K(2,2): KTHBF
+        K(b + 1, b + 2) = t.kthb;                                                      // K(2,3): KTHBF
+        K(b + 2, b + 1) = t.kthb;                                                      // K(3,2): KTHBF
+        K(b + 2, b + 2) = t.kthw;                                                      // K(3,3): KTHWF [R7]
         K(b + 1, 7) = -t.kthb;                                                         // K(2,8)
         K(b + 2, 7) = K(b + 1, 7);                                                     // K(3,8) [R7]
         const double kyy = (b == 0) ? KYF : KYR;
@@ -416,11 +474,64 @@ VehicleModel build_model(const VehicleParams& prm, double speed, const ModelOpti
     K(8, 4) = -Dd * Dd * L1 / X * (A13 - A14) * KYR;                     // K(9,5) [R8]
     K(8, 6) = K(6, 8);                                                   // K(9,7) [R7]
     K(8, 7) = K(6, 7) * H2;                                              // K(9,8) [R9]
-    K(8, 8) = 2 * (H2 * H2 * (KXF + KXR) + Dd * Dd * (KYF + KYR) - H2 * DELOF * KYF -
-                   H2 * DELOR * KYR);                                    // K(9,9)
+    K(8, 8) = 2 * (H2 * H2 * (KXF + KXR) + Dd * Dd * (KYF + KYR));       // K(9,9): springs
+}
 
-    // ---- Alignment input (SETUP FAR, FREQ FAI; sec. 3). Two columns per wheelset,
-    // each with half the axle's coefficients (ALHn1 = GAM/2, EPLn1 = BDEL/2, RHOn1 = ALAM/2).
+/// Gravity and creep stiffness of K: the gravitational stiffness of the wheel loads (WF,
+/// WR through Gamma, Delta and delta_0) and the creep terms (F11, F12, F22, F33) of the
+/// truck blocks (SETUP; docs/model.md sec. 2.4), the gravity terms -2 H2 DELOF KYF,
+/// -2 H2 DELOR KYR of K(9,9), and K(3,3) = K(2,3) + KTHWF [R7]. K has no speed-dependent
+/// terms. Call after add_suspension_stiffness: the truck entries continue its sums.
+/// Bit for bit the single expressions of FR9DOF: K(1,1) = 2 (KXF - F12 ... + WF .../(2X))
+/// and K(9,9) = 2 (... - H2 DELOF KYF - H2 DELOR KYR) are computed as 2 KXF - 2 F12 ...
+/// + WF .../X and 2 (...) - 2 H2 DELOF KYF - ..., which rounds identically: scaling by 2
+/// is exact, so 2 fl(a +- b) = fl(2a +- 2b) (outside overflow and the subnormal range).
+void add_gravity_and_creep_stiffness(const ListingNames& n, Matrix9& K) {
+    const double L1 = n.L1, R0 = n.R0, X = n.X, H2 = n.H2;
+    const double F11 = n.F11, F12 = n.F12, F22 = n.F22, F33 = n.F33;
+    const double KYF = n.KYF, KYR = n.KYR, DELOF = n.DELOF, DELOR = n.DELOR;
+    const double *GAM = n.GAM, *DT = n.DT, *DL0 = n.DL0, *LB = n.LB;
+    struct TruckK { int b; int a1; double W; };
+    // Axle pair (a1, a1+1).
+    const TruckK tk[2] = {{0, 0, n.WF}, {3, 2, n.WR}};
+    for (const auto& t : tk) {
+        const int b = t.b;
+        const double Ga = GAM[t.a1], Gb = GAM[t.a1 + 1], Da = DT[t.a1], Db = DT[t.a1 + 1];
+        const double La = LB[t.a1], Lb = LB[t.a1 + 1], d0 = DL0[t.a1] + DL0[t.a1 + 1];
+        const double W = t.W;
+        K(b, b) = K(b, b) - 2 * F12 * (Da + Db) / (X * R0) + W * (Ga + Gb + Da + Db) / X;  // K(1,1)
+        K(b, b + 1) = -4 * F11 - 2 * L1 * F12 * (Da - Db) / (X * R0) +
+                      L1 * W * (Ga - Gb + Da - Db) / X;                                // K(1,2)
+        K(b, b + 2) = -4 * F11;                                                        // K(1,3)
+        K(b + 1, b) = W * L1 / X * (Da + Ga - Db - Gb) +
+                      2 * (-F22 / R0 / X * (Da + Db) + X * F33 / R0 * (La + Lb) -
+                           L1 * F12 / R0 / X * (Da - Db));                             // K(2,1)
+        K(b + 1, b + 1) = K(b + 1, b + 1) + 4 * F12 - X * W * d0 +
+                          L1 * L1 * W * (Da + Db + Ga + Gb) / X -
+                          2 * L1 * F22 * (Da - Db) / (R0 * X) + 2 * X * F33 * L1 * (La - Lb) / R0 -
+                          2 * L1 * L1 * F12 * (Da + Db) / (R0 * X);                    // K(2,2)
+        K(b + 1, b + 2) = K(b + 1, b + 2) + 4 * F12 - X * W * d0;                      // K(2,3)
+        K(b + 2, b) = 2 * X * F33 / R0 * (La + Lb) - 2 * F22 / R0 / X * (Da + Db);     // K(3,1)
+        K(b + 2, b + 1) = K(b + 2, b + 1) + 4 * F12 - X * W * d0 -
+                          2 * F22 * L1 / R0 / X * (Da - Db) +
+                          2 * X * X * F33 * L1 / R0 / X * (La - Lb);                   // K(3,2)
+        K(b + 2, b + 2) = K(b + 1, b + 2) + K(b + 2, b + 2);                           // K(3,3) = K(2,3) + KTHWF [R7]
+    }
+    K(8, 8) = K(8, 8) - 2 * H2 * DELOF * KYF - 2 * H2 * DELOR * KYR;     // K(9,9): gravity
+}
+
+/// Alignment input B_a0 (FAR of SETUP) and B_a1 (FAI / w of FREQ) (docs/model.md sec. 3):
+/// two columns per wheelset, each with half the axle's coefficients (ALHn1 = GAM/2, EPLn1 =
+/// BDEL/2, RHOn1 = ALAM/2); TERM1-TERM8 (FAR), TERM13-TERM20 and TERM75-TERM80 (FAI) with
+/// reconstructions R10, defects D2 (trailing yaw lever) and D3 (columns 1-8 filled with
+/// axles 1,2,3,4,1,2,3,4 in FR9DOF). Writes both matrices whole.
+void build_alignment_input(const ListingNames& n, const CreepRateTerms& r, double V,
+                           const Corrections& cor, Matrix9x8& Ba, Matrix9x8& Bar) {
+    const double L1 = n.L1, Dd = n.Dd, R0 = n.R0, X = n.X;
+    const double F11 = n.F11, F12 = n.F12, F22 = n.F22, F33 = n.F33;
+    const double KYF = n.KYF, KYR = n.KYR, DYF = n.DYF, DYR = n.DYR, WF = n.WF, WR = n.WR;
+    const double *GAM = n.GAM, *DT = n.DT, *LB = n.LB;
+    const double T88 = r.T88, T93 = r.T93;
     // FR9DOF fills columns 1-8 with axles 1,2,3,4,1,2,3,4 [D3].
     int col_axle[8];
     for (int c = 0; c < 8; ++c) col_axle[c] = cor.per_axle_alignment_columns ? c / 2 : c % 4;
@@ -428,8 +539,8 @@ VehicleModel build_model(const VehicleParams& prm, double speed, const ModelOpti
     const double T14 = T93 - T88 - L1 * T13;     // [R10] leading wheelset, yaw row
     const double T20 = T93 - T88 + L1 * T13;     // [R10] trailing wheelset, yaw row
     const double T15 = T93 - T88;                // [R10] warp row
-    m.alignment_constant.setZero();
-    m.alignment_rate.setZero();
+    Ba.setZero();
+    Bar.setZero();
     for (int c = 0; c < 8; ++c) {
         const int truck = c < 4 ? 0 : 1;
         const int b = 3 * truck;
@@ -445,7 +556,6 @@ VehicleModel build_model(const VehicleParams& prm, double speed, const ModelOpti
         const double T4 = L1 * W / X;                                           // TERM4/TERM12
         const double T5 = 2 * X * F33 / R0;                                     // TERM5 = TERM7
         const double T6 = 2 * F22 / R0 / X;                                     // TERM6
-        auto& Ba = m.alignment_constant;
         Ba(b, c) = -T1 * (ALH + EPL) + T2 * EPL;                                // FAR(1,j)
         if (leading || !cor.trailing_alignment_lever)
             Ba(b + 1, c) = T3 * EPL - T4 * ALH - T5 * RHO;                      // FAR(2,j) [D2]
@@ -453,18 +563,26 @@ VehicleModel build_model(const VehicleParams& prm, double speed, const ModelOpti
             Ba(b + 1, c) = T18 * EPL + T4 * ALH - T5 * RHO;
         Ba(b + 2, c) = T6 * EPL - T5 * RHO;                                     // FAR(3,j)
         Ba(8, c) = Dd * Dd * KY / X * ALH;                                      // FAR(9,j) TERM8/9
-        auto& Bar = m.alignment_rate;  // FAI / w
+        // FAI / w
         Bar(b, c) = -T13 * ALH;                                                 // TERM80 = -TERM13 w
         Bar(b + 1, c) = (leading ? T14 : T20) * ALH;                            // TERM79 / TERM75
         Bar(b + 2, c) = T15 * ALH;                                              // TERM78
         Bar(8, c) = Dd * Dd * DY / X * ALH;                                     // TERM77/76 = TERM16/17 w
     }
+}
 
-    // ---- Crosslevel input (FCLR reconstructed, FCLI of FREQ; sec. 4). One column per axle.
+/// Crosslevel input B_c0 (FCLR, reconstructed [R12]) and B_c1 (FCLI / w of FREQ [R11])
+/// (docs/model.md sec. 4): one column per axle, lever +L1 (leading) or -L1 (trailing);
+/// TERM21-TERM35, TERM73, TERM74. Writes both matrices whole.
+void build_crosslevel_input(const ListingNames& n, double V, Matrix9x4& Bc, Matrix9x4& Bcr) {
+    const double IWX = n.IWX, L1 = n.L1, Dd = n.Dd, R0 = n.R0, X = n.X;
+    const double F11 = n.F11, F12 = n.F12, F22 = n.F22, F33 = n.F33;
+    const double KYF = n.KYF, KYR = n.KYR, DYF = n.DYF, DYR = n.DYR, WF = n.WF, WR = n.WR;
+    const double *DT = n.DT, *LB = n.LB;
     const double T21 = 2 * F11 * R0 / V;                 // [R11]
     const double T26 = 2 * F12 * R0 / V - IWX * V / R0;  // [R11]
-    m.crosslevel_constant.setZero();
-    m.crosslevel_rate.setZero();
+    Bc.setZero();
+    Bcr.setZero();
     for (int i = 0; i < 4; ++i) {
         const int truck = i < 2 ? 0 : 1;
         const int b = 3 * truck;
@@ -476,17 +594,49 @@ VehicleModel build_model(const VehicleParams& prm, double speed, const ModelOpti
         const double T24 = (-W * R0 * lev + 2 * F22 + 2 * lev * F12) / X;    // TERM24/25, 30/31
         const double T23 = 2 * F33 * X;                                      // TERM23
         const double T28 = 2 * F22 / X;                                      // TERM28
-        auto& Bc = m.crosslevel_constant;
         Bc(b, i) = T22 * DT[i] - W;                                          // [R12]
         Bc(b + 1, i) = T24 * DT[i] - T23 * LB[i] - lev * W;                  // [R12]
         Bc(b + 2, i) = T28 * DT[i] - T23 * LB[i];                            // [R12]
         Bc(8, i) = Dd * Dd * KY;                                             // TERM32/33 [R12]
-        auto& Bcr = m.crosslevel_rate;  // FCLI / w
+        // FCLI / w
         Bcr(b, i) = -T21;                                                    // FCL1(1,j) = -w TERM21
         Bcr(b + 1, i) = T26 - lev * T21;                                     // TERM74 -+ TERM73
         Bcr(b + 2, i) = T26;                                                 // TERM74
         Bcr(8, i) = Dd * Dd * DY;                                            // TERM34/35 * w
     }
+}
+
+}  // namespace
+
+VehicleModel build_model(const VehicleParams& prm, double speed, const ModelOptions& options) {
+    {
+        auto problems = prm.problems();
+        if (!std::isfinite(speed) || !(speed > 0))
+            problems.push_back({"speed", speed, "must be a finite speed > 0"});
+        if (!std::isfinite(options.gravity) || !(options.gravity > 0))
+            problems.push_back({"gravity", options.gravity, "must be > 0"});
+        if (!problems.empty()) throw InvalidParameter(std::move(problems));
+    }
+    const Corrections& cor = options.corrections;
+    const double V = speed;
+    const ListingNames n = listing_names(prm, options.gravity);
+    const CreepRateTerms rates = creep_rate_terms(n, V);
+
+    VehicleModel m{};
+    m.speed = V;
+    m.params = prm;
+    m.options = options;
+    m.axle_delay_distance = {0.0, 2 * n.L1, n.L2 + n.L3, 2 * n.L1 + n.L2 + n.L3};
+    m.mass.setZero();
+    m.damping.setZero();
+    m.stiffness.setZero();
+    build_mass_matrix(n, cor, m.mass);                      // M, sec. 2.1
+    add_suspension_damping(n, m.damping);                   // C, sec. 2.2 (and 2.3's leads)
+    add_creep_damping(n, rates, V, m.damping);              // C(V), sec. 2.3
+    add_suspension_stiffness(n, m.stiffness);               // K, sec. 2.4: springs
+    add_gravity_and_creep_stiffness(n, m.stiffness);        // K, sec. 2.4: loads and creep
+    build_alignment_input(n, rates, V, cor, m.alignment_constant, m.alignment_rate);  // sec. 3
+    build_crosslevel_input(n, V, m.crosslevel_constant, m.crosslevel_rate);           // sec. 4
     return m;
 }
 
