@@ -7,6 +7,7 @@
 #include <string>
 
 #include "fr9dof/frequency_grid.hpp"
+#include "fr9dof/integrator.hpp"
 #include "fr9dof/stability.hpp"
 
 namespace fr9dof {
@@ -43,69 +44,43 @@ std::array<double, kSpectra> psd_row(const QuantityVector& q, double s) {
     return p;
 }
 
-/// Trapezoid sums of the PSD columns of both inputs over the points added, in their order
-/// (trapezoid_integral's arithmetic), starting from `a`, `c`.
-struct TrapezoidSums {
-    std::array<double, kSpectra> a{}, c{};
-    std::size_t points = 0;
-
-    TrapezoidSums() = default;
-    TrapezoidSums(const std::array<double, kSpectra>& a0, const std::array<double, kSpectra>& c0)
-        : a(a0), c(c0) {}
-
-    void add(double f, const std::array<double, kSpectra>& pa,
-             const std::array<double, kSpectra>& pc) {
-        if (points++ > 0) {
-            const double half_df = 0.5 * (f - f_prev_);
-            for (int q = 0; q < kSpectra; ++q) {
-                a[q] += half_df * (pa_prev_[q] + pa[q]);
-                c[q] += half_df * (pc_prev_[q] + pc[q]);
-            }
-        }
-        f_prev_ = f;
-        pa_prev_ = pa;
-        pc_prev_ = pc;
-    }
-
-private:
-    double f_prev_ = 0;
-    std::array<double, kSpectra> pa_prev_{}, pc_prev_{};
-};
+/// Trapezoid sums of one input's PSD columns (integrator.hpp).
+using ColumnSums = TrapezoidAccumulator<kSpectra>;
 
 // Variance of every column outside the band [f_1, f_n], evaluated with the model itself on
-// two decades below and one decade above the band (not an extrapolation).
+// outside_band_ranges (two decades below and one decade above the band; not an
+// extrapolation): V_out of cutoff_share.
 void outside_variance(const TransferSolver& solver, const ResponseEvaluator& response,
                       const TrackPsdParams& track, double speed, double cross_factor, double f1,
-                      double fn, std::array<double, kSpectra>& out_a,
-                      std::array<double, kSpectra>& out_c) {
-    out_a.fill(0.0);
-    out_c.fill(0.0);
-    for (const auto& g : {log_grid(f1 / 100, f1, 41), log_grid(fn, 10 * fn, 21)}) {
-        TrapezoidSums sums(out_a, out_c);  // the second range adds to the first
+                      double fn, ColumnSums& out_a, ColumnSums& out_c) {
+    for (const FrequencyRange& range : outside_band_ranges(f1, fn)) {
+        out_a.start_range();  // the second range adds to the first
+        out_c.start_range();
         QuantityVector qa, qc;
-        for (const TransferPoint& tp : solver.solve(g)) {
+        for (const TransferPoint& tp :
+             solver.solve(log_grid(range.from_hz, range.to_hz, range.points))) {
             double sa, sc;
-            if (spectra_at(response, track, speed, cross_factor, tp, qa, qc, sa, sc))
-                sums.add(tp.f_hz, psd_row(qa, sa), psd_row(qc, sc));
+            if (spectra_at(response, track, speed, cross_factor, tp, qa, qc, sa, sc)) {
+                out_a.add(tp.f_hz, psd_row(qa, sa));
+                out_c.add(tp.f_hz, psd_row(qc, sc));
+            }
         }
-        out_a = sums.a;
-        out_c = sums.c;
     }
 }
 
-/// RMS and cutoff shares from the trapezoid sums `band` over `points` valid frequencies.
-void integrate(InputResponse& r, const std::vector<double>& f, std::size_t points,
-               const std::array<double, kSpectra>& band,
-               const std::array<double, kSpectra>& outside, const std::string& input_name,
+/// RMS and cutoff shares (integrator.hpp) from the trapezoid sums over the band's valid
+/// frequencies and over the ranges outside it.
+void integrate(InputResponse& r, const std::vector<double>& f, const ColumnSums& band,
+               const ColumnSums& outside, const std::string& input_name,
                const AnalysisOptions& opt, std::vector<Warning>& warnings) {
     for (int q = 0; q < kSpectra; ++q) {
-        if (points < 2) {
+        if (band.points() < 2) {
             r.rms[q] = std::numeric_limits<double>::quiet_NaN();
             r.cutoff_share[q] = std::numeric_limits<double>::quiet_NaN();
             continue;
         }
-        r.rms[q] = std::sqrt(band[q]);
-        r.cutoff_share[q] = band[q] + outside[q] > 0 ? outside[q] / (band[q] + outside[q]) : 0.0;
+        r.rms[q] = band.rms(std::size_t(q));
+        r.cutoff_share[q] = cutoff_share(band.sums()[q], outside.sums()[q]);
     }
     // One warning per input naming every column whose band misses most of the variance.
     std::string names;
@@ -166,7 +141,7 @@ void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double
     double worst_rcond = 1.0, worst_f = 0.0;
     TransferPoint block[kTransferBlock];
     QuantityVector qa, qc;  // out of the loop: std::complex zero-fills on construction
-    TrapezoidSums band;
+    ColumnSums band_a, band_c;  // the trapezoid sums over the valid points of the band
     for (Eigen::Index k = 0; k < n; ++k) {
         const double fk = f[std::size_t(k)];
         const auto lane = std::size_t(k) % kTransferBlock;
@@ -202,18 +177,19 @@ void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double
             r.alignment.psd(k, q) = pa[q];
             r.crosslevel.psd(k, q) = pc[q];
         }
-        band.add(fk, pa, pc);  // the trapezoid sums over the valid points
+        band_a.add(fk, pa);
+        band_c.add(fk, pc);
     }
     if (singular_count == 0 && worst_rcond < opt.ill_conditioned_rcond)
         r.warnings.push_back({"ill_conditioned",
                               "system matrix badly conditioned at " + fmt_g(worst_f) +
                                   " Hz (reciprocal condition " + fmt_g(worst_rcond) + ")",
                               worst_f});
-    std::array<double, kSpectra> out_a{}, out_c{};
+    ColumnSums out_a, out_c;
     outside_variance(solver, response, track, speed, cross_factor, f.front(), f.back(), out_a,
                      out_c);
-    integrate(r.alignment, f, band.points, band.a, out_a, "alignment", opt, r.warnings);
-    integrate(r.crosslevel, f, band.points, band.c, out_c, "crosslevel", opt, r.warnings);
+    integrate(r.alignment, f, band_a, out_a, "alignment", opt, r.warnings);
+    integrate(r.crosslevel, f, band_c, out_c, "crosslevel", opt, r.warnings);
 
     if (opt.check_stability) {
         r.stability = stability_flag(r.model);

@@ -10,9 +10,9 @@ namespace fr9dof {
 double trapezoid_integral(const std::vector<double>& f, const std::vector<double>& s) {
     FR9DOF_CHECK(f.size() == s.size(), "trapezoid_integral: grid and psd sizes differ");
     FR9DOF_CHECK(f.size() >= 2, "trapezoid_integral: needs at least 2 points");
-    double sum = 0;
-    for (std::size_t k = 1; k < f.size(); ++k) sum += 0.5 * (f[k] - f[k - 1]) * (s[k - 1] + s[k]);
-    return sum;
+    TrapezoidAccumulator<1> sum;
+    for (std::size_t k = 0; k < f.size(); ++k) sum.add(f[k], {s[k]});
+    return sum.sums()[0];
 }
 
 double trapezoid_rms(const std::vector<double>& f, const std::vector<double>& s) {
@@ -46,9 +46,7 @@ double band_cutoff_share(const std::vector<double>& f, const std::vector<double>
         else if (p < -1) tails += s.back() * f.back() / (-p - 1);
         else return 1.0;                                               // unbounded above f_n
     }
-    const double total = band + tails;
-    if (!(total > 0)) return 0.0;
-    return tails / total;
+    return cutoff_share(band, tails);
 }
 
 }  // namespace fr9dof
