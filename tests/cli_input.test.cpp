@@ -162,8 +162,8 @@ TEST_CASE("the sample config holds every value of the published listing", "[cli_
         INFO(name);
         REQUIRE(leaf != nullptr);
         CHECK(raw.at(nlohmann::json::json_pointer(leaf->pointer)).get<double>() == value);
-        CHECK(from_si(leaf->get(us), leaf->dimension, UnitSystem::US) ==
-              Approx(value).epsilon(1e-15).margin(0));
+        CHECK(fr9dof::test::within_rel(from_si(leaf->get(us), leaf->dimension, UnitSystem::US),
+                                       value, 1e-15, 0.0));
         ++checked;
     }
     CHECK(checked == static_cast<int>(io::parameter_leaves().size()));

@@ -3,6 +3,7 @@
 // any unit system (sweep_to_json). A config that loads has a sweep that runs.
 #include <fmt/core.h>
 
+#include <cstdlib>
 #include <optional>
 #include <string>
 #include <utility>
@@ -234,17 +235,50 @@ std::vector<IoError> sweep_errors(const Study& study, const std::string& name) {
     std::vector<IoError> out;
     if (!study.sweep) return out;
     const UnitSystem us = study.unit_system;
-    for (const auto& p : sweep_problems(study.vehicle, study.track, study.sweep->definition)) {
-        // The library names the variant and the field; its value is SI: quote it in the
-        // config's units when the field is a parameter of the config.
+    const SweepDefinition& def = study.sweep->definition;
+    // The library names a variant "axis=value[, axis=value...]: field" with SI values; say it
+    // in the config's units, as the user wrote the sweep.
+    auto in_units = [&](const std::string& label) {
+        std::string text;
+        std::size_t start = 0;
+        while (start < label.size()) {
+            std::size_t end = label.find(", ", start);
+            if (end == std::string::npos) end = label.size();
+            const std::string item = label.substr(start, end - start);
+            const auto eq = item.rfind('=');
+            std::string shown = item;
+            if (eq != std::string::npos) {
+                for (const auto& a : def.axes) {
+                    if (a.name != item.substr(0, eq) || a.kind != AxisKind::value) continue;
+                    if (const auto dim = axis_dimension(a)) {
+                        const double si = std::strtod(item.c_str() + eq + 1, nullptr);
+                        shown = fmt::format("{}={} {}", a.name,
+                                            format_number(clean_from_si(si, *dim, us)),
+                                            unit_label(*dim, us));
+                    }
+                }
+            }
+            text += (text.empty() ? "" : ", ") + shown;
+            start = end + 2;
+        }
+        return text;
+    };
+    for (const auto& p : sweep_problems(study.vehicle, study.track, def)) {
         std::string value = format_number(p.value);
         const auto colon = p.field.rfind(": ");
         const std::string field = colon == std::string::npos ? p.field : p.field.substr(colon + 2);
-        if (const ParameterLeaf* leaf = find_leaf_for_problem(field))
-            value = fmt::format("{} {}", format_number(from_si(p.value, leaf->dimension, us)),
+        const std::string variant =
+            colon == std::string::npos ? std::string() : in_units(p.field.substr(0, colon)) + ": ";
+        if (const ParameterLeaf* leaf = find_leaf_for_problem(field)) {
+            value = fmt::format("{} {}", format_number(clean_from_si(p.value, leaf->dimension, us)),
                                 unit_label(leaf->dimension, us));
-        out.emplace_back(data_error, name + ": /sweep",
-                         fmt::format("{}: value {} {}", p.field, value, p.rule));
+            out.emplace_back(data_error, name + ": /sweep",
+                             fmt::format("{}{}: value {} {}", variant, leaf->pointer.substr(1),
+                                         value, p.rule));
+        } else {
+            out.emplace_back(data_error, name + ": /sweep",
+                             fmt::format("{}{}: value {} {}", variant, field, value, p.rule));
+        }
     }
     return out;
 }
