@@ -3,6 +3,8 @@
 // Indices here are 0-based: FR9DOF K(i,j) is k(i-1, j-1).
 #include "fr9dof/vehicle.hpp"
 
+#include "fr9dof/creep.hpp"
+
 #include <cmath>
 #include <string>
 
@@ -278,10 +280,10 @@ ListingNames listing_names(const VehicleParams& prm, double g) {
         n.DL0[i] = prm.axles[i].initial_contact_angle;
         n.LB[i] = prm.axles[i].conicity;
     }
-    const double MW = n.MW, MSF = n.MSF, MC = n.MC, MB = n.MB, L2 = n.L2, L3 = n.L3;
+    const double MC = n.MC, MB = n.MB, L2 = n.L2, L3 = n.L3;
     // Axle load and wheel load (listing 00190000): FR9DOF takes a quarter of the car weight
     // per axle for both trucks (WR = WF), docs/model.md eq. (L1).
-    n.WF = (4 * MW + 4 * MSF + MC + 2 * MB) / 4 * g;
+    n.WF = static_axle_load(prm, g);  // (4 MW + 4 MSF + MC + 2 MB) / 4 g, fr9dof/creep.hpp
     n.WR = n.WF;
     // Static deflections of the vertical springs (DELOF, DELOR): g/2 = FR9DOF's 16.1.
     n.DELOF = g / 2 * (L3 * MC + (L2 + L3) * MB) / sf.vertical_stiffness / (L2 + L3);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "fr9dof/analysis.hpp"
+#include "fr9dof/creep.hpp"
 #include "fr9dof/error.hpp"
 #include "fr9dof/frequency_grid.hpp"
 #include "fr9dof/integrator.hpp"

@@ -1,0 +1,95 @@
+/// @file creep.hpp
+/// @brief Creep coefficients from the wheel/rail contact (docs/model.md, "Creep coefficients
+/// from the contact"): the manual's eqs. (9)-(12) and Kalker's linear theory on a Hertz
+/// contact ellipse for any wheel and rail.
+///
+/// Everything is SI: loads [N], radii [m], moduli [Pa]. Coefficients per wheel, as
+/// VehicleParams::creep (F11 [N], F12 [N m], F22 [N m^2], F33 [N]).
+#pragma once
+
+#include <limits>
+
+#include "fr9dof/vehicle.hpp"
+
+namespace fr9dof {
+
+/// @brief Static axle load of the car as the model takes it (listing 00190000, docs/model.md
+/// eq. L1): a quarter of the weight of the car body, both bolsters, the four sideframes and
+/// the four wheelsets, WF = WR = (4 XMW + 4 XMS + XMC + 2 XMB) g / 4 [N]. build_model uses
+/// this function; it is the single definition.
+double static_axle_load(const VehicleParams& p, double gravity) noexcept;
+
+/// @brief Static load on one wheel: half the static axle load [N].
+double static_wheel_load(const VehicleParams& p, double gravity) noexcept;
+
+/// @brief The manual's eqs. (9)-(12) (new 33-inch AAR 1/20 wheels on rails with a 10-inch
+/// crown), with P the load on one wheel in lb:
+///   f11 = 3552 P^(2/3) lb,  f12 = 1.1447 P ft lb,  f22 = 4.1006e-4 P^(4/3) lb ft^2,
+///   f33 = 3839 P^(2/3) lb,
+/// each multiplied by `factor` (the manual recommends runs at 30-100 %).
+/// @param[in] wheel_load load on one wheel [N], > 0
+/// @param[in] factor     share of the formula's values [-], in (0, 1.5]
+/// @throws InvalidParameter for a load or factor out of range
+CreepCoefficients manual_creep_coefficients(double wheel_load, double factor = 1.0);
+
+/// @brief The wheel and rail at the contact point, one material for both.
+struct WheelRailContact {
+    double wheel_rolling_radius;  ///< R_w: rolling radius [m], > 0
+    /// R_p: transverse profile radius of the wheel tread at the contact [m]; infinite for a
+    /// cone (1/20 taper), positive for a convex tread, negative for a concave (worn, hollow)
+    /// tread, which must be flatter than the rail: |R_p| > R_r.
+    double wheel_profile_radius = std::numeric_limits<double>::infinity();
+    double rail_crown_radius;     ///< R_r: transverse radius of the rail head [m], > 0
+    double youngs_modulus;        ///< E of wheel and rail [Pa], > 0
+    double poisson_ratio;         ///< nu of wheel and rail [-], in [0, 0.5)
+};
+
+/// @brief The Hertz contact ellipse. Kalker's axes: x along the rolling direction, y lateral.
+struct ContactEllipse {
+    double a;              ///< semi-axis along the rolling direction [m]
+    double b;              ///< lateral semi-axis [m]
+    double eccentricity;   ///< e = sqrt(1 - (minor/major)^2) [-]
+    double curvature_longitudinal;  ///< A = 1/(2 R_w) [1/m]
+    double curvature_lateral;       ///< B = (1/R_r + 1/R_p)/2 [1/m]
+    double contact_modulus;         ///< E* = E / (2 (1 - nu^2)) [Pa]
+    double shear_modulus;           ///< G = E / (2 (1 + nu)) [Pa]
+    double max_pressure;            ///< p0 = 3 N / (2 pi a b) [Pa]
+};
+
+/// @brief Kalker's dimensionless linear creep coefficients (C11 longitudinal, C22 lateral,
+/// C23 lateral/spin, C33 spin).
+struct KalkerCoefficients {
+    double c11, c22, c23, c33;
+};
+
+/// @brief Everything Kalker's linear theory gives for one contact.
+struct KalkerCreep {
+    ContactEllipse contact;
+    KalkerCoefficients kalker;
+    /// f33 = G ab C11, f11 = G ab C22, f12 = G (ab)^(3/2) C23, f22 = G (ab)^2 C33, times factor.
+    CreepCoefficients creep;
+};
+
+/// @brief Every broken rule of a contact (field names: "wheel_rolling_radius", ...).
+std::vector<ParameterProblem> contact_problems(const WheelRailContact& c);
+
+/// @brief Hertz's ellipse under the normal load N: the eccentricity from the ratio of the
+/// relative curvatures by the complete elliptic integrals K(e), E(e) (std::comp_ellint_1/2),
+/// then the semi-axes (Johnson, Contact Mechanics, sec. 4.2).
+/// @throws InvalidParameter on a bad contact or load
+ContactEllipse hertz_contact(const WheelRailContact& c, double normal_load);
+
+/// @brief Kalker's C11, C22, C23, C33 for the aspect ratio a/b (a along the rolling
+/// direction) and Poisson's ratio: Kalker's table (1967 thesis; "Three-dimensional elastic
+/// bodies in rolling contact", 1990, Table E3), linear in g = a/b (a <= b) or g = b/a
+/// (a > b) between the rows g = 0.1, 0.2, ..., 1.0, and linear in nu between the columns
+/// nu = 0, 0.25, 0.5.
+/// @throws InvalidParameter for a/b outside [0.1, 10] or nu outside [0, 0.5]
+KalkerCoefficients kalker_coefficients(double a_over_b, double poisson_ratio);
+
+/// @brief The contact ellipse, Kalker's coefficients and the four creep coefficients.
+/// @param[in] factor share of Kalker's values [-], in (0, 1.5]
+/// @throws InvalidParameter on a bad contact, load, factor or an ellipse outside the table
+KalkerCreep kalker_creep(const WheelRailContact& c, double wheel_load, double factor = 1.0);
+
+}  // namespace fr9dof
