@@ -29,6 +29,7 @@ double si_factor(Dimension dim, UnitSystem system) noexcept {
         case Dimension::angle_psd: return 1.0;
         case Dimension::force_psd: return lbf * lbf;
         case Dimension::length_per_length: return 1.0;
+        case Dimension::pressure: return lbf / (ft * ft);
     }
     return 1.0;
 }
@@ -57,6 +58,7 @@ std::string_view unit_label(Dimension dim, UnitSystem system) noexcept {
         case Dimension::angle_psd: return "rad^2/Hz";
         case Dimension::force_psd: return si ? "N^2/Hz" : "lb^2/Hz";
         case Dimension::length_per_length: return "-";
+        case Dimension::pressure: return si ? "Pa" : "lb/ft^2";
     }
     return "?";
 }

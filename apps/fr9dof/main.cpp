@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
     register_modes_command(app);
     register_critical_speed_command(app);
     register_sweep_command(app);
+    register_creep_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

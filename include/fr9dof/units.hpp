@@ -40,6 +40,7 @@ enum class Dimension {
     angle_psd,            ///< [rad^2/Hz]
     force_psd,            ///< [N^2/Hz] | [lb^2/Hz]
     length_per_length,    ///< transfer function of a length to a length [m/m] = [-]
+    pressure,             ///< [Pa] | [lb/ft^2] (1 psi = 144 lb/ft^2; e.g. Young's modulus)
 };
 
 /// @brief Exact definitions of the US customary units in SI.

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "detail.hpp"
+#include "creep_config.hpp"
 
 namespace fr9dof::io {
 using namespace detail;  // this file implements both
@@ -1053,6 +1054,7 @@ private:
 
         // Parameters.
         read_params(root, tree, "", cfg, us, true);
+        if (creep_form_ != nullptr) read_creep_form(*creep_form_, name_, cfg, errors_);
         check_problems(cfg, us);
 
         // Speeds and grid.
@@ -1165,6 +1167,11 @@ private:
                 else
                     mark_bad(node.members[i].second);
             }
+            return;
+        }
+        if (ptr == "/creep" && is_creep_form(v)) {  // F11..F33 derived (creep_config.cpp)
+            mark_bad(node);
+            creep_form_ = &v;
             return;
         }
         if (!is_root) {
@@ -1429,6 +1436,7 @@ private:
     std::vector<IoError> errors_;
     std::set<std::string> bad_;                   // leaves already reported
     std::map<std::string, std::string> written_;  // leaf pointer -> value as written
+    const ojson* creep_form_ = nullptr;           // the "creep" form, read after the car
 };
 
 // ---------------------------------------------------------------------------- JSON writing

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "fr9dof/io/config.hpp"
+#include "fr9dof/io/creep.hpp"
 #include "fr9dof/io/error.hpp"
 #include "fr9dof/io/format.hpp"
 #include "fr9dof/io/results.hpp"

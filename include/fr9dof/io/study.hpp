@@ -16,6 +16,7 @@
 
 #include "fr9dof/analysis.hpp"
 #include "fr9dof/frequency_grid.hpp"
+#include "fr9dof/io/creep.hpp"
 #include "fr9dof/sweep.hpp"
 #include "fr9dof/track_psd.hpp"
 #include "fr9dof/units.hpp"
@@ -73,6 +74,7 @@ struct Study {
     OutputSelection outputs;           ///< what a run writes
     std::optional<SweepSpec> sweep;    ///< the config's "sweep" object, if any
     std::string deck_axle_layout;      ///< decks only: "per_axle" | "per_coefficient"
+    std::optional<CreepSource> creep_source;  ///< the "creep" form, if F11..F33 were derived
     /// Located warnings of the input, e.g. "FILE: /car_body/mass: ... looks like SI but
     /// unit_system is US".
     std::vector<std::string> warnings;

@@ -1,0 +1,25 @@
+// The "creep" forms of a JSON config (docs/config.md, "Creep coefficients from the contact"):
+// private to the I/O library, used by the config reader (config.cpp).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "fr9dof/io/error.hpp"
+#include "fr9dof/io/study.hpp"
+
+namespace fr9dof::io::detail {
+
+/// True when a config's "creep" value is a form ({"from": ...}), not the four numbers.
+bool is_creep_form(const nlohmann::ordered_json& creep);
+
+/// Reads the form at /creep of the config `file` in the study's unit system; the other
+/// parameters of the car (masses, wheelset/rolling_radius) must have been read. Sets
+/// study.vehicle.creep and study.creep_source, or appends located errors (FILE: /creep/KEY).
+/// When a parameter it needs (a mass, the rolling radius) is not a valid number, it derives
+/// nothing and reports nothing: that parameter's own error is reported.
+void read_creep_form(const nlohmann::ordered_json& creep, const std::string& file, Study& study,
+                     std::vector<IoError>& errors);
+
+}  // namespace fr9dof::io::detail
