@@ -65,7 +65,7 @@ public:
         src.from = *from;
 
         // wheel_load: "static" or a load on one wheel.
-        std::optional<double> load;
+        double load = std::numeric_limits<double>::quiet_NaN();  // [N]; NaN: not known
         if (!v_.contains("wheel_load")) {
             missing("wheel_load", fmt::format("\"static\" (the car's static wheel load) or the "
                                               "load on one wheel [{}]",
@@ -74,8 +74,8 @@ public:
             if (w.get<std::string>() == "static") {
                 src.static_wheel_load = true;
                 load = static_wheel_load(s_.vehicle, s_.analysis.model.gravity);
-                if (!std::isfinite(load.value()) || load.value() <= 0)
-                    load.reset();  // a mass is bad: its own error is reported
+                if (!(std::isfinite(load) && load > 0))
+                    load = std::numeric_limits<double>::quiet_NaN();  // a bad mass reports itself
             } else {
                 error("/creep/wheel_load",
                       fmt::format("'{}' is not a wheel load: use \"static\" or a number [{}]",
@@ -106,16 +106,16 @@ public:
         std::optional<WheelRailContact> contact;
         if (*from == "kalker") contact = read_contact();
 
-        if (errors_.size() != errors_before || !load || !factor) return;
-        src.wheel_load = *load;
+        if (errors_.size() != errors_before || std::isnan(load) || !factor) return;
+        src.wheel_load = load;
         src.factor = *factor;
         if (*from == "manual") {
-            src.creep = manual_creep_coefficients(*load, *factor);
+            src.creep = manual_creep_coefficients(load, *factor);
         } else {
             if (!contact) return;
             src.contact = contact;
             try {
-                src.kalker = kalker_creep(*contact, *load, *factor);
+                src.kalker = kalker_creep(*contact, load, *factor);
             } catch (const InvalidParameter& e) {
                 for (const auto& p : e.problems())
                     error("/creep", fmt::format("the contact ellipse: {} {} {}", p.field,
@@ -331,7 +331,7 @@ std::string creep_text(const Study& s) {
     for (const auto& c : kCoefs) {
         out += fmt::format("  {:<17} = {}", c.name, q(s.vehicle.creep.*c.member, c.dim));
         if (manual)
-            out += fmt::format("   ({:.4g} x eq. 9-12 at the static wheel load)",
+            out += fmt::format("   ({:.4g} of eqs. 9-12 at the static wheel load)",
                                s.vehicle.creep.*c.member / (*manual).*c.member);
         out += "\n";
     }
