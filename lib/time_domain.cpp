@@ -1,5 +1,5 @@
 // Time histories of the 9-DOF equations (include/fr9dof/time_domain.hpp, docs/model.md
-// section 10): state q = [x; x' - M^-1 F1 u], exact first-order-hold discretisation.
+// section 11): state q = [x; x' - M^-1 F1 u], exact first-order-hold discretisation.
 #include "fr9dof/time_domain.hpp"
 
 #include <Eigen/Core>

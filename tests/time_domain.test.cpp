@@ -1,6 +1,6 @@
 // Tests of include/fr9dof/time_domain.hpp: the time domain of the same equations against the
 // frequency domain (transfer.hpp, analysis.hpp): the whole chain of delays, signs and input
-// matrices checked by an independent integration (docs/model.md section 10).
+// matrices checked by an independent integration (docs/model.md section 11).
 #include "fr9dof/time_domain.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,6 +1,6 @@
 /// @file time_domain.hpp
 /// @brief Time histories of the same linear 9-DOF equations, as an independent check of
-/// the frequency domain (docs/model.md section 10).
+/// the frequency domain (docs/model.md section 11).
 ///
 /// The equations of motion (vehicle.hpp, docs/model.md eq. M1) in the time domain:
 ///   M x'' + C x' + K x = F0 u(t) + F1 u'(t),
