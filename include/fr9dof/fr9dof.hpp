@@ -11,6 +11,7 @@
 #include "fr9dof/integrator.hpp"
 #include "fr9dof/response.hpp"
 #include "fr9dof/stability.hpp"
+#include "fr9dof/statistics.hpp"
 #include "fr9dof/sweep.hpp"
 #include "fr9dof/time_domain.hpp"
 #include "fr9dof/track_psd.hpp"
