@@ -104,13 +104,14 @@ TEST_CASE("the static wheel load of the sample car", "[creep]") {
 }
 
 TEST_CASE("Hertz: the circle exactly, ellipses against Johnson's approximation", "[creep]") {
-    // Equal curvatures (rolling radius = rail crown radius, cone): a = b = (3 N R / (4 E*))^(1/3)
-    // with R = R_w / 2 (two spheres of radius R_w: 1/R = 2/R_w).
+    // Equal curvatures (rolling radius = rail crown radius, cone): two cylinders of radius R_w
+    // crossed at right angles touch like a sphere of radius R_w on a plane (A + B = 1/R_w):
+    // a = b = (3 N R_w / (4 E*))^(1/3).
     fr9dof::WheelRailContact c = manual_contact();
     c.rail_crown_radius = c.wheel_rolling_radius;
     const double N = 50e3, Estar = c.youngs_modulus / (2 * (1 - 0.25 * 0.25));
     const auto h = fr9dof::hertz_contact(c, N);
-    const double a = std::cbrt(3 * N * (c.wheel_rolling_radius / 2) / (4 * Estar));
+    const double a = std::cbrt(3 * N * c.wheel_rolling_radius / (4 * Estar));
     CHECK(within_rel(h.a, a, 1e-12, 0));
     CHECK(within_rel(h.b, a, 1e-12, 0));
     // Johnson (Contact Mechanics, eq. 4.33 and after): b/a ~ (A/B)^(2/3) for moderate
