@@ -278,7 +278,7 @@ constexpr Coef kCoefs[] = {
 };
 
 std::string from_text(const Study& s) {
-    if (!s.creep_source) return "the config's four numbers";
+    if (!s.creep_source) return "the four numbers of the input (JSON f11..f33 or deck card 15)";
     if (s.creep_source->from == "manual")
         return "the manual's eqs. 9-12 (33-inch AAR 1/20 wheel, 10-inch rail crown)";
     return "Kalker's linear theory on the Hertz contact ellipse";
