@@ -215,4 +215,5 @@ if(FR9DOF_BUILD_BENCH)
 endif()
 
 # ---------------------------------------------------------------------------------------------
+include(cmake/fr9dofPython.cmake)  # the Python module (python/, docs/python.md), option FR9DOF_PYTHON
 include(cmake/fr9dofInstall.cmake)

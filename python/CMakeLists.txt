@@ -1,0 +1,30 @@
+# The extension module `fr9dof` (docs/python.md); included by cmake/fr9dofPython.cmake.
+# NO_EXTRAS: no LTO and no strip (the libraries are not built with LTO); hidden visibility
+# is set below as pybind11 recommends.
+pybind11_add_module(fr9dof_python MODULE NO_EXTRAS fr9dof_module.cpp)
+target_link_libraries(fr9dof_python PRIVATE fr9dof::fr9dof fr9dof::io)
+set_target_properties(fr9dof_python PROPERTIES
+    OUTPUT_NAME fr9dof
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON
+    LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/python")
+target_compile_definitions(fr9dof_python PRIVATE "FR9DOF_PYTHON_VERSION=\"${PROJECT_VERSION}\"")
+fr9dof_set_warnings(fr9dof_python)
+install(TARGETS fr9dof_python
+    LIBRARY DESTINATION "${FR9DOF_PYTHON_INSTALL_DIR}" COMPONENT python)
+
+# pytest, one ctest per file of tests/python (exit 5, no test collected, fails as any non-zero).
+if(BUILD_TESTING)
+    file(GLOB _fr9dof_py_tests CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/tests/python/test_*.py")
+    foreach(_test_file IN LISTS _fr9dof_py_tests)
+        get_filename_component(_name "${_test_file}" NAME_WE)
+        string(REGEX REPLACE "^test_" "" _name "${_name}")
+        add_test(NAME python_${_name}
+            COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+                    --basetemp "${PROJECT_BINARY_DIR}/python-tests/${_name}" "${_test_file}")
+        set_tests_properties(python_${_name} PROPERTIES
+            LABELS "python"
+            TIMEOUT 600
+            ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MPLBACKEND=Agg;FR9DOF_SOURCE_DIR=${PROJECT_SOURCE_DIR};FR9DOF_CLI=$<TARGET_FILE:fr9dof_cli>;PYTHONDONTWRITEBYTECODE=1")
+    endforeach()
+endif()
