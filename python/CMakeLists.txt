@@ -21,7 +21,7 @@ if(BUILD_TESTING)
         string(REGEX REPLACE "^test_" "" _name "${_name}")
         add_test(NAME python_${_name}
             COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
-                    --basetemp "${PROJECT_BINARY_DIR}/python-tests/${_name}" "${_test_file}")
+                    --basetemp "${PROJECT_BINARY_DIR}/python-test-${_name}" "${_test_file}")
         set_tests_properties(python_${_name} PROPERTIES
             LABELS "python"
             TIMEOUT 600

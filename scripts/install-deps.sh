@@ -14,6 +14,13 @@ packages=(
     libbenchmark-dev
     python3-numpy
     pkg-config
+    # the Python module (python/, docs/python.md) and its tests and examples
+    pybind11-dev
+    python3-dev
+    python3-pytest
+    python3-dask
+    python3-distributed
+    python3-matplotlib
 )
 
 missing=()
