@@ -757,10 +757,13 @@ PYBIND11_MODULE(fr9dof, m) {
             check_study(s, v, f);
             std::vector<std::shared_ptr<SpeedResult>> out(v.size());
             for (auto& r : out) r = std::make_shared<SpeedResult>();
+            // Copies (small structs): another Python thread may change the study meanwhile.
+            const VehicleParams car = s.vehicle;
+            const TrackPsdParams track = s.track;
             {
                 py::gil_scoped_release release;
                 parallel_for(v.size(), threads, [&](std::size_t i) {
-                    analyse_speed(s.vehicle, s.track, v[i], f, options, *out[i]);  // in place
+                    analyse_speed(car, track, v[i], f, options, *out[i]);  // in place, no copy
                 });
             }
             return out;
@@ -824,8 +827,9 @@ PYBIND11_MODULE(fr9dof, m) {
             const double v = to_si(speed, Dimension::speed, s.unit_system);
             check_study(s, {v}, s.f_hz);
             const ModelOptions options = analysis_options(s, formulation).model;
+            const io::Study copy = s;  // another Python thread may change `s` meanwhile
             py::gil_scoped_release release;
-            return io::modes_at_speed(s, options, v);
+            return io::modes_at_speed(copy, options, v);
         },
         py::arg("study"), py::arg("speed"), py::kw_only(), py::arg("formulation") = py::none(),
         "Eigenvalues and modes at a speed [study units] (fr9dof modes).");
@@ -872,8 +876,9 @@ PYBIND11_MODULE(fr9dof, m) {
             const UnitSystem us = s.unit_system;
             check_study(s, s.speeds.empty() ? std::vector<double>{1.0} : s.speeds, s.f_hz);
             const ModelOptions options = analysis_options(s, formulation).model;
+            const VehicleParams car = s.vehicle;
             py::gil_scoped_release release;
-            return critical_speed(s.vehicle, options, to_si(v_from, Dimension::speed, us),
+            return critical_speed(car, options, to_si(v_from, Dimension::speed, us),
                                   to_si(v_to, Dimension::speed, us),
                                   to_si(tolerance, Dimension::speed, us), steps);
         },
@@ -970,8 +975,9 @@ PYBIND11_MODULE(fr9dof, m) {
             std::vector<std::uint8_t> stable, checked;
             {
                 py::gil_scoped_release release;
-                out->summary = run_sweep(
-                    s.vehicle, s.track, s.f_hz, s.analysis, out->definition, options,
+                out->summary = run_sweep(  // on the copy: `s` may change meanwhile
+                    out->study.vehicle, out->study.track, out->study.f_hz, out->study.analysis,
+                    out->definition, options,
                     [&](const SweepCaseResult& r) {
                         index.push_back(r.index);
                         speed.push_back(r.speed);

@@ -25,7 +25,7 @@ def load_study(config, sweep_json=None):
     """The config, with `sweep_json` (a JSON object, text or file) as its "sweep"."""
     if sweep_json is None:
         return fr9dof.load(str(config))
-    text = pathlib.Path(sweep_json).read_text() if pathlib.Path(sweep_json).is_file() else sweep_json
+    text = sweep_json if sweep_json.lstrip().startswith("{") else pathlib.Path(sweep_json).read_text()
     doc = json.loads(pathlib.Path(config).read_text())
     doc["sweep"] = json.loads(text)
     return fr9dof.loads(json.dumps(doc), str(config))

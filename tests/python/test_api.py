@@ -187,3 +187,23 @@ def test_errors_are_located_exceptions(examples, tmp_path):
     with pytest.raises(fr9dof.InputError) as e:
         fr9dof.sweep(study)
     assert e.value.where.endswith(": /sweep")
+
+
+def test_gil_released_during_analyse(examples):
+    # While a thread computes 150 speeds (about 0.5 s), the main thread keeps running: its
+    # longest pause is a small part of the call (with the GIL held it would be all of it).
+    import threading
+    import time
+    study = fr9dof.load(str(examples / "hopper.json"))
+    speeds = np.linspace(10, 110, 150)
+    t0 = time.perf_counter()
+    fr9dof.analyse(study, speeds=speeds)
+    duration = time.perf_counter() - t0
+    worker = threading.Thread(target=fr9dof.analyse, args=(study, speeds))
+    worker.start()
+    last, longest = time.perf_counter(), 0.0
+    while worker.is_alive():
+        now = time.perf_counter()
+        longest, last = max(longest, now - last), now
+    worker.join()
+    assert longest < duration / 3, (longest, duration)
