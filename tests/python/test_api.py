@@ -190,20 +190,24 @@ def test_errors_are_located_exceptions(examples, tmp_path):
 
 
 def test_gil_released_during_analyse(examples):
-    # While a thread computes 150 speeds (about 0.5 s), the main thread keeps running: its
-    # longest pause is a small part of the call (with the GIL held it would be all of it).
+    # While a thread computes 150 speeds, the main thread keeps running Python code: with the
+    # GIL held by the call, the loop below could not run at all until the call returned
+    # (a handful of iterations at its start and end); released, it runs thousands of times.
+    # A count, not a timing: it does not depend on how fast or loaded the machine is.
     import threading
-    import time
     study = fr9dof.load(str(examples / "hopper.json"))
     speeds = np.linspace(10, 110, 150)
-    t0 = time.perf_counter()
-    fr9dof.analyse(study, speeds=speeds)
-    duration = time.perf_counter() - t0
-    worker = threading.Thread(target=fr9dof.analyse, args=(study, speeds))
+    started = threading.Event()
+
+    def work():
+        started.set()
+        fr9dof.analyse(study, speeds=speeds)
+
+    worker = threading.Thread(target=work)
     worker.start()
-    last, longest = time.perf_counter(), 0.0
+    started.wait()
+    iterations = 0
     while worker.is_alive():
-        now = time.perf_counter()
-        longest, last = max(longest, now - last), now
+        iterations += 1
     worker.join()
-    assert longest < duration / 3, (longest, duration)
+    assert iterations > 1000, iterations
