@@ -190,24 +190,34 @@ def test_errors_are_located_exceptions(examples, tmp_path):
 
 
 def test_gil_released_during_analyse(examples):
-    # While a thread computes 150 speeds, the main thread keeps running Python code: with the
-    # GIL held by the call, the loop below could not run at all until the call returned
-    # (a handful of iterations at its start and end); released, it runs thousands of times.
-    # A count, not a timing: it does not depend on how fast or loaded the machine is.
+    # Deterministic, not timed: with a switch interval of 100 s the interpreter never takes
+    # the GIL from the worker by itself, so the main thread can count during the worker's
+    # call only if the call released the GIL. Held, the count during the call is exactly 0.
+    import sys
     import threading
+    import time
     study = fr9dof.load(str(examples / "hopper.json"))
-    speeds = np.linspace(10, 110, 150)
+    speeds = np.linspace(10, 110, 50)
+    state = {"count": 0, "during": None, "done": False}
     started = threading.Event()
 
     def work():
         started.set()
+        before = state["count"]
         fr9dof.analyse(study, speeds=speeds)
+        state["during"] = state["count"] - before
+        state["done"] = True
 
-    worker = threading.Thread(target=work)
-    worker.start()
-    started.wait()
-    iterations = 0
-    while worker.is_alive():
-        iterations += 1
-    worker.join()
-    assert iterations > 1000, iterations
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(100.0)
+    try:
+        worker = threading.Thread(target=work)
+        worker.start()
+        started.wait()
+        while not state["done"]:
+            state["count"] += 1
+            time.sleep(0)  # lets the worker take the GIL back when its call returns
+        worker.join()
+    finally:
+        sys.setswitchinterval(old)
+    assert state["during"] > 0, state
