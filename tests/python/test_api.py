@@ -216,7 +216,7 @@ def test_gil_released_during_analyse(examples):
         started.wait()
         while not state["done"]:
             state["count"] += 1
-            time.sleep(0)  # lets the worker take the GIL back when its call returns
+            time.sleep(0.0005)  # releases the GIL for the worker when its call returns
         worker.join()
     finally:
         sys.setswitchinterval(old)
