@@ -90,7 +90,8 @@ void convert(const ConvertOptions& o) {
         const io::OutputSelection all;
         if (!cfg.analysis.check_stability || cfg.outputs.report != all.report ||
             cfg.outputs.csv != all.csv || cfg.outputs.plots != all.plots ||
-            cfg.outputs.results_json != all.results_json ||
+            cfg.outputs.results_json != all.results_json || cfg.outputs.rms != all.rms ||
+            cfg.outputs.transfer.has_value() ||
             cfg.analysis.band_cutoff_warning != AnalysisOptions{}.band_cutoff_warning)
             fmt::print(stderr,
                        "fr9dof: warning: {}: a deck has no place for \"outputs\", "

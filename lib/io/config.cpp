@@ -569,9 +569,10 @@ namespace {
 // The corrections' config keys come from the library's single table (D1..D9).
 const std::vector<fr9dof::CorrectionField>& correction_table() { return fr9dof::correction_fields(); }
 
-const char* const kOutputKeys[] = {"report", "csv", "plots", "results_json"};
+// "transfer" (unset = by the number of speeds) is read and written beside these.
+const char* const kOutputKeys[] = {"report", "csv", "rms", "plots", "results_json"};
 bool OutputSelection::*const kOutputMembers[] = {&OutputSelection::report, &OutputSelection::csv,
-                                                 &OutputSelection::plots,
+                                                 &OutputSelection::rms, &OutputSelection::plots,
                                                  &OutputSelection::results_json};
 
 const char* formulation_name(Formulation f) {
@@ -1098,12 +1099,15 @@ private:
     void read_outputs(const ojson& v, Study& cfg) {
         if (!expect_object(v, "/outputs", "an object of true/false per output")) return;
         std::vector<std::string> known(std::begin(kOutputKeys), std::end(kOutputKeys));
+        known.push_back("transfer");
         unknown_keys(v, "/outputs", known);
-        for (std::size_t i = 0; i < known.size(); ++i) {
+        for (std::size_t i = 0; i + 1 < known.size(); ++i) {
             if (!v.contains(known[i])) continue;
             if (auto b = boolean(v[known[i]], "/outputs/" + known[i]))
                 cfg.outputs.*kOutputMembers[i] = *b;
         }
+        if (v.contains("transfer"))
+            if (auto b = boolean(v["transfer"], "/outputs/transfer")) cfg.outputs.transfer = *b;
     }
 
     void mark_bad(const ParamNode& node) {
@@ -1474,8 +1478,11 @@ std::vector<std::string> preferred_order(const std::vector<std::string>& path) {
         return {"kind",   "fstart_hz", "points_per_decade", "fstop_hz", "from_hz", "to_hz",
                 "points", "f_hz"};
     if (path.size() == 1 && path[0] == "speeds") return {"from", "to", "step"};
-    if (path.size() == 1 && path[0] == "outputs")
-        return std::vector<std::string>(std::begin(kOutputKeys), std::end(kOutputKeys));
+    if (path.size() == 1 && path[0] == "outputs") {
+        std::vector<std::string> order(std::begin(kOutputKeys), std::end(kOutputKeys));
+        order.push_back("transfer");
+        return order;
+    }
     if (path.size() == 1 && path[0] == "corrections") {
         std::vector<std::string> order;
         for (const auto& c : correction_table()) order.emplace_back(c.name);
@@ -1636,6 +1643,7 @@ nlohmann::json to_json_config(const Study& config) {
         j["band_cutoff_warning"] = config.analysis.band_cutoff_warning;
     for (std::size_t i = 0; i < std::size(detail::kOutputKeys); ++i)
         j["outputs"][detail::kOutputKeys[i]] = config.outputs.*detail::kOutputMembers[i];
+    if (config.outputs.transfer) j["outputs"]["transfer"] = *config.outputs.transfer;
 
     // Speeds: a range when they are evenly spaced (3 or more), else a list.
     std::vector<double> speeds;

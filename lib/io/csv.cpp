@@ -1,13 +1,20 @@
 // CSV tables (RFC 4180: comma separated, CRLF line ends, a header record, fields quoted
 // when they hold a comma, a quote or a line break). Units are in the column names, in
-// the config's unit system; a non-finite number is an empty field.
+// the config's unit system; a non-finite number is an empty field. Columns are named
+// <quantity>_<statistic> [unit], prefixed by <input>/ when they hold one input's values in
+// a row of both (docs/cli.md, "Conventions").
 //
 //   <input>_v<speed>.csv : frequency_hz, <quantity>_psd [u^2/Hz] x 15, track_input_psd,
+//                          and when the run writes transfer tables
 //                          <quantity>_transfer_magnitude [u/input], _transfer_phase [deg] x 15
-//   rms.csv              : speed, input, stable, <quantity>_rms [u] x 15, track input rms
+//   rms.csv              : speed, input, stable (true/false, empty when not checked),
+//                          <quantity>_rms [u] x 15, alignment/track_input_rms,
+//                          crosslevel/track_input_rms
 #include <fmt/core.h>
 
+#include <charconv>
 #include <cmath>
+#include <iterator>
 
 #include "detail.hpp"
 
@@ -18,9 +25,13 @@ namespace {
 
 constexpr const char* kEol = "\r\n";
 
-std::string number(double v) {
-    if (!std::isfinite(v)) return "";
-    return fmt::format("{:.10g}", v);
+/// Appends a number field (10 significant digits), nothing for a non-finite value.
+void number(std::string& out, double v) {
+    if (!std::isfinite(v)) return;
+    if (v == 0) v = 0;  // no "-0"
+    char buf[32];
+    const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
+    out.append(buf, res.ptr);
 }
 
 void record(std::string& out, const std::vector<std::string>& fields) {
@@ -47,6 +58,11 @@ std::string csv_field(std::string_view text) {
 }  // namespace detail
 
 std::string render_input_csv(const Study& config, const SpeedResult& r, TrackInput input) {
+    return render_input_csv(config, r, input, true);
+}
+
+std::string render_input_csv(const Study& config, const SpeedResult& r, TrackInput input,
+                             bool transfer) {
     const UnitSystem s = config.unit_system;
     const InputResponse& resp = input == TrackInput::alignment ? r.alignment : r.crosslevel;
     const auto& names = quantity_names();
@@ -54,34 +70,40 @@ std::string render_input_csv(const Study& config, const SpeedResult& r, TrackInp
     for (int q = 0; q < kQuantities; ++q)
         header.push_back(fmt::format("{}_psd [{}]", names[q], quantity_psd_unit(q, s)));
     header.push_back(fmt::format("track_input_psd [{}]", track_input_psd_unit(input, s)));
-    for (int q = 0; q < kQuantities; ++q) {
-        header.push_back(
-            fmt::format("{}_transfer_magnitude [{}]", names[q], transfer_unit(q, input, s)));
-        header.push_back(fmt::format("{}_transfer_phase [deg]", names[q]));
+    if (transfer) {
+        for (int q = 0; q < kQuantities; ++q) {
+            header.push_back(
+                fmt::format("{}_transfer_magnitude [{}]", names[q], transfer_unit(q, input, s)));
+            header.push_back(fmt::format("{}_transfer_phase [deg]", names[q]));
+        }
     }
     std::string out;
+    out.reserve(2048 + r.f_hz.size() * (transfer ? 47 : 17) * 18);
     record(out, header);
     double k_psd[kSpectra], k_tf[kQuantities];
     for (int c = 0; c < kSpectra; ++c) k_psd[c] = spectrum_from_si_multiplier(c, input, s);
     for (int q = 0; q < kQuantities; ++q) k_tf[q] = transfer_from_si_multiplier(q, input, s);
-    std::vector<std::string> row;
     for (std::size_t i = 0; i < r.f_hz.size(); ++i) {
         const auto ri = static_cast<Index>(i);
-        row.clear();
-        row.push_back(number(r.f_hz[i]));
-        for (int c = 0; c < kSpectra; ++c)
-            row.push_back(ri < resp.psd.rows() ? number(resp.psd(ri, c) * k_psd[c]) : "");
-        for (int q = 0; q < kQuantities; ++q) {
-            if (ri < resp.transfer.rows()) {
+        number(out, r.f_hz[i]);
+        for (int c = 0; c < kSpectra; ++c) {
+            out += ',';
+            if (ri < resp.psd.rows()) number(out, resp.psd(ri, c) * k_psd[c]);
+        }
+        if (transfer) {
+            for (int q = 0; q < kQuantities; ++q) {
+                out += ',';
+                if (ri >= resp.transfer.rows()) {
+                    out += ',';
+                    continue;
+                }
                 const auto t = resp.transfer(ri, q);
-                row.push_back(number(std::abs(t) * k_tf[q]));
-                row.push_back(number(std::arg(t) * 180.0 / 3.14159265358979323846));
-            } else {
-                row.push_back("");
-                row.push_back("");
+                number(out, std::abs(t) * k_tf[q]);
+                out += ',';
+                number(out, std::arg(t) * 180.0 / 3.14159265358979323846);
             }
         }
-        record(out, row);
+        out += kEol;
     }
     return out;
 }
@@ -96,27 +118,30 @@ std::string render_rms_csv(const Study& config, const std::vector<SpeedResult>& 
         header.push_back(fmt::format("{}_rms [{}]", names[q], quantity_unit(q, s)));
     // The track input's unit differs between the inputs: one column each, filled in the
     // rows of that input.
-    header.push_back(
-        fmt::format("alignment_input_rms [{}]", track_input_unit(TrackInput::alignment, s)));
-    header.push_back(
-        fmt::format("crosslevel_input_rms [{}]", track_input_unit(TrackInput::crosslevel, s)));
+    header.push_back(fmt::format("alignment/track_input_rms [{}]",
+                                 track_input_unit(TrackInput::alignment, s)));
+    header.push_back(fmt::format("crosslevel/track_input_rms [{}]",
+                                 track_input_unit(TrackInput::crosslevel, s)));
     std::string out;
     record(out, header);
     for (const auto& r : results) {
         for (TrackInput input : {TrackInput::alignment, TrackInput::crosslevel}) {
             const InputResponse& resp = input == TrackInput::alignment ? r.alignment : r.crosslevel;
-            std::vector<std::string> row{number(speed_in_units(r.speed, s)),
-                                         std::string(input_name(input)),
-                                         !r.stability.checked ? std::string("unchecked")
-                                         : r.stability.stable ? std::string("yes")
-                                                              : std::string("no")};
-            for (int q = 0; q < kQuantities; ++q)
-                row.push_back(number(resp.rms[q] * rms_from_si_multiplier(q, input, s)));
-            const std::string track = number(resp.rms[kTrackInputColumn] *
-                                             rms_from_si_multiplier(kTrackInputColumn, input, s));
-            row.push_back(input == TrackInput::alignment ? track : "");
-            row.push_back(input == TrackInput::crosslevel ? track : "");
-            record(out, row);
+            number(out, speed_in_units(r.speed, s));
+            out += ',';
+            out += input_name(input);
+            out += !r.stability.checked ? "," : r.stability.stable ? ",true" : ",false";
+            for (int q = 0; q < kQuantities; ++q) {
+                out += ',';
+                number(out, resp.rms[q] * rms_from_si_multiplier(q, input, s));
+            }
+            const double track =
+                resp.rms[kTrackInputColumn] * rms_from_si_multiplier(kTrackInputColumn, input, s);
+            out += ',';
+            if (input == TrackInput::alignment) number(out, track);
+            out += ',';
+            if (input == TrackInput::crosslevel) number(out, track);
+            out += kEol;
         }
     }
     return out;

@@ -144,13 +144,21 @@ Matrix9 matrix_in_units(const Matrix9& m_si, UnitSystem system);
 /// The speed as used in file names: "40", "40.5".
 std::string speed_tag(double speed_in_config_units);
 
-/// results.json as a JSON value (results_json() dumps it).
-nlohmann::json results_to_json(const Study& config, const std::vector<SpeedResult>& results);
+/// results.json as text, written without a DOM. The non-finite numbers written as null are
+/// appended to `non_finite` ("speed 40 ft/s: 3 non-finite values at /runs/0/... written as
+/// null") when it is given.
+std::string write_results_json(const Study& config, const std::vector<SpeedResult>& results,
+                               std::vector<std::string>* non_finite);
+
+/// The part of results.json that render_plots reads (units, and per run the speed, flags,
+/// frequencies, RMS values, PSDs and, when the run has them, transfer magnitudes), as a
+/// JSON value: what `run` renders its plots from, without parsing its own file.
+nlohmann::json plot_data_json(const Study& config, const std::vector<SpeedResult>& results);
 
 /// One RFC 4180 field: quoted when it holds a comma, a quote, CR or LF.
 std::string csv_field(std::string_view text);
 
-/// Every SVG plot of a results.json value (as results_to_json makes it).
+/// Every SVG plot of a results.json value (or of plot_data_json()).
 /// @throws IoError (65) with a JSON pointer when a key the plots need is missing
 std::vector<OutputFile> render_plots(const nlohmann::json& results, const std::string& source);
 

@@ -12,7 +12,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
+#include <iterator>
 #include <string>
 
 #include "detail.hpp"
@@ -24,15 +26,30 @@ std::string fortran_e(double value, int digits) {
     if (std::isnan(value)) return "NaN";
     if (std::isinf(value)) return value > 0 ? "Inf" : "-Inf";
     if (value == 0.0) return "0.0";
-    digits = std::max(digits, 1);
-    const std::string sci = fmt::format("{:.{}e}", std::fabs(value), digits - 1);  // d.ddde+xx
-    const auto e = sci.find('e');
-    std::string mantissa;
+    digits = std::clamp(digits, 1, 30);
+    // d.ddde+xx -> 0.dddd E+xx+1, in fixed buffers (no allocation for the usual widths).
+    char sci[64];
+    const auto res = std::to_chars(sci, sci + sizeof sci, std::fabs(value),
+                                   std::chars_format::scientific, digits - 1);
+    const std::string_view t(sci, static_cast<std::size_t>(res.ptr - sci));
+    const auto e = t.find('e');
+    char out[80];
+    std::size_t k = 0;
+    if (value < 0) out[k++] = '-';
+    out[k++] = '0';
+    out[k++] = '.';
     for (std::size_t i = 0; i < e; ++i)
-        if (sci[i] != '.') mantissa += sci[i];
-    const int exponent = std::stoi(sci.substr(e + 1)) + 1;
-    return fmt::format("{}0.{}E{}{:02d}", value < 0 ? "-" : "", mantissa, exponent < 0 ? '-' : '+',
-                       std::abs(exponent));
+        if (t[i] != '.') out[k++] = t[i];
+    int exponent = 0;
+    const bool negative = t[e + 1] == '-';
+    for (std::size_t i = e + 2; i < t.size(); ++i) exponent = exponent * 10 + (t[i] - '0');
+    exponent = (negative ? -exponent : exponent) + 1;
+    out[k++] = 'E';
+    out[k++] = exponent < 0 ? '-' : '+';
+    exponent = std::abs(exponent);
+    if (exponent < 10) out[k++] = '0';
+    k = static_cast<std::size_t>(std::to_chars(out + k, out + sizeof out, exponent).ptr - out);
+    return std::string(out, k);
 }
 
 namespace detail {
@@ -81,7 +98,12 @@ std::string humanise(std::string_view name) {
 class Report {
 public:
     Report(const Study& config, const std::vector<SpeedResult>& results)
-        : c_(config), r_(results), s_(config.unit_system) {}
+        : c_(config), r_(results), s_(config.unit_system) {
+        // About 800 bytes per frequency and speed (4 tables), plus the matrices.
+        std::size_t points = 0;
+        for (const auto& r : results) points += r.f_hz.size();
+        out_.reserve(8192 + results.size() * 8192 + points * 820);
+    }
 
     std::string render() {
         header();
@@ -94,7 +116,7 @@ public:
 private:
     template <class... Args>
     void line(fmt::format_string<Args...> f, Args&&... args) {
-        out_ += fmt::format(f, std::forward<Args>(args)...);
+        fmt::format_to(std::back_inserter(out_), f, std::forward<Args>(args)...);
         out_ += '\n';
     }
     void blank(int n = 1) {
@@ -265,13 +287,13 @@ private:
             head += fmt::format(" {:>11}", fmt::format("PSD ({})", q + 1));
         line("{}", head);
         for (std::size_t i = 0; i < r.f_hz.size(); ++i) {
-            std::string row = fmt::format("  {:>10.5f}", r.f_hz[i]);
+            fmt::format_to(std::back_inserter(out_), "  {:>10.5f}", r.f_hz[i]);
             for (int q = 0; q < kDofs; ++q)
-                row +=
-                    fmt::format(" {:>11}", fortran_e(resp.psd(static_cast<Index>(i), q) *
-                                                         spectrum_from_si_multiplier(q, input, s_),
-                                                     4));
-            line("{}{}", row, row_flag(r, i));
+                fmt::format_to(std::back_inserter(out_), " {:>11}",
+                               fortran_e(resp.psd(static_cast<Index>(i), q) *
+                                             spectrum_from_si_multiplier(q, input, s_),
+                                         4));
+            line("{}", row_flag(r, i));
         }
         blank(2);
         line("       {}", align ? "RMS VALUES-ALIGNMENT INPUT" : "RMS VALUES-CROSS LEVEL INPUT");

@@ -6,7 +6,13 @@
 #include <fmt/core.h>
 
 #include <cmath>
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <iterator>
+#include <limits>
 #include <set>
+#include <utility>
 #include <stdexcept>
 
 #include "detail.hpp"
@@ -16,7 +22,7 @@ using namespace detail;  // this file implements both
 namespace detail {
 namespace {
 
-using nlohmann::json;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// A unit label for a dimension; angles (dimensionless here) are "rad".
 std::string base_unit(Dimension d, UnitSystem s) {
@@ -175,82 +181,220 @@ namespace detail {
 
 namespace {
 
-/// Builds JSON numbers, replacing non-finite values by null and recording where.
-class NumberSink {
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+/// A JSON text written straight into one string (no DOM, no repeated concatenation):
+/// objects one member per line, indented by 2; arrays of numbers on one line.
+/// Non-finite numbers are written as null and counted per array ("where").
+class JsonOut {
 public:
-    json number(double v, const std::string& where) {
-        if (std::isfinite(v)) return v;
-        note(where, 1);
-        return nullptr;
+    explicit JsonOut(std::string& out) : out_(out) {}
+
+    void begin_object(bool one_line = false) { open('{', one_line); }
+    void end_object() { close('}'); }
+    void begin_array(bool one_line = false) { open('[', one_line); }
+    void end_array() { close(']'); }
+    void key(std::string_view k) {
+        separator();
+        string_literal(k);
+        out_ += ": ";
+        after_key_ = true;
+    }
+    void value(std::string_view v) {
+        separator();
+        string_literal(v);
+    }
+    void value(const char* v) { value(std::string_view(v)); }
+    void value(bool v) {
+        separator();
+        out_ += v ? "true" : "false";
+    }
+    void null() {
+        separator();
+        out_ += "null";
+    }
+    void integer(long long v) {
+        separator();
+        fmt::format_to(std::back_inserter(out_), "{}", v);
+    }
+    /// A number (shortest text that round-trips), null when not finite.
+    void number(double v, std::string_view where) {
+        separator();
+        if (!raw_number(v)) note(where, 1);
+    }
+    /// An array of numbers on one line; f maps each element to the value written.
+    template <class Range, class F>
+    void numbers(const Range& values, std::string_view where, F f) {
+        separator();
+        out_ += '[';
+        int bad = 0;
+        bool first = true;
+        for (const auto& x : values) {
+            if (!first) out_ += ", ";
+            first = false;
+            if (!raw_number(f(x))) ++bad;
+        }
+        out_ += ']';
+        if (bad > 0) note(where, bad);
     }
     template <class Range>
-    json array(const Range& values, const std::string& where) {
-        json a = json::array();
-        int bad = 0;
-        for (double v : values) {
-            if (std::isfinite(v)) {
-                a.push_back(v);
-            } else {
-                a.push_back(nullptr);
-                ++bad;
-            }
-        }
-        if (bad > 0) note(where, bad);
-        return a;
+    void numbers(const Range& values, std::string_view where) {
+        numbers(values, where, [](double x) { return x; });
     }
-    /// The warnings found since the last take(), as results.json warning objects.
-    json take() {
-        json out = json::array();
-        for (const auto& [where, n] : found_)
-            out.push_back({{"code", "non_finite_output"},
-                           {"message", fmt::format("{} non-finite value{} at {} written as null", n,
-                                                   n == 1 ? "" : "s", where)},
-                           {"frequency_hz", nullptr}});
-        found_.clear();
-        return out;
-    }
+    /// Non-finite findings since the last take(): (where, count).
+    std::vector<std::pair<std::string, int>> take() { return std::exchange(found_, {}); }
 
 private:
-    void note(const std::string& where, int n) { found_.emplace_back(where, n); }
+    struct Level {
+        bool one_line;
+        bool empty;
+    };
+    void open(char c, bool one_line = false) {
+        separator();
+        out_ += c;
+        stack_.push_back({one_line || (!stack_.empty() && stack_.back().one_line), true});
+    }
+    void close(char c) {
+        const Level l = stack_.back();
+        stack_.pop_back();
+        if (!l.empty && !l.one_line) newline();
+        out_ += c;
+    }
+    void newline() {
+        out_ += '\n';
+        out_.append(2 * stack_.size(), ' ');
+    }
+    void separator() {
+        if (after_key_) {
+            after_key_ = false;
+            return;
+        }
+        if (stack_.empty()) return;
+        Level& l = stack_.back();
+        if (!l.empty) out_ += l.one_line ? ", " : ",";
+        if (!l.one_line) newline();
+        l.empty = false;
+    }
+    bool raw_number(double v) {
+        if (!std::isfinite(v)) {
+            out_ += "null";
+            return false;
+        }
+        if (v == 0) v = 0;  // no "-0"
+        char buf[32];
+        out_.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);  // shortest round trip
+        return true;
+    }
+    void string_literal(std::string_view t) {
+        out_ += '"';
+        for (const char ch : t) {
+            const auto u = static_cast<unsigned char>(ch);
+            if (ch == '"' || ch == '\\') {
+                out_ += '\\';
+                out_ += ch;
+            } else if (ch == '\n') {
+                out_ += "\\n";
+            } else if (ch == '\r') {
+                out_ += "\\r";
+            } else if (ch == '\t') {
+                out_ += "\\t";
+            } else if (u < 0x20) {
+                fmt::format_to(std::back_inserter(out_), "\\u{:04x}", u);
+            } else {
+                out_ += ch;
+            }
+        }
+        out_ += '"';
+    }
+    void note(std::string_view where, int n) { found_.emplace_back(std::string(where), n); }
+
+    std::string& out_;
+    std::vector<Level> stack_;
+    bool after_key_ = false;
     std::vector<std::pair<std::string, int>> found_;
 };
 
-json matrix_json(const Matrix9& m, NumberSink& sink, const std::string& where) {
-    json rows = json::array();
-    for (int i = 0; i < kDofs; ++i) {
-        std::vector<double> row(kDofs);
-        for (int j = 0; j < kDofs; ++j) row[j] = m(i, j);
-        rows.push_back(sink.array(row, fmt::format("{}/{}", where, i)));
-    }
-    return rows;
+std::string non_finite_message(const std::string& where, int n) {
+    return fmt::format("{} non-finite value{} at {} written as null", n, n == 1 ? "" : "s", where);
 }
 
-json matrix_units_json(MatrixKind kind, UnitSystem s) {
-    json rows = json::array();
-    for (int i = 0; i < kDofs; ++i) {
-        json row = json::array();
-        for (int j = 0; j < kDofs; ++j) row.push_back(matrix_unit(kind, i, j, s));
-        rows.push_back(row);
+void warning_object(JsonOut& o, std::string_view code, std::string_view message, double f_hz) {
+    o.begin_object();
+    o.key("code");
+    o.value(code);
+    o.key("message");
+    o.value(message);
+    o.key("frequency_hz");
+    if (std::isfinite(f_hz)) {
+        o.number(f_hz, "");
+    } else {
+        o.null();
     }
-    return rows;
+    o.end_object();
 }
 
-json input_units_json(TrackInput input, UnitSystem s) {
-    json psd = json::object(), rms = json::object(), transfer = json::object();
+void matrix_out(JsonOut& o, const Matrix9& m, const std::string& where) {
+    o.begin_array();
+    for (int i = 0; i < kDofs; ++i) {
+        std::array<double, kDofs> row{};
+        for (int j = 0; j < kDofs; ++j) row[static_cast<std::size_t>(j)] = m(i, j);
+        o.numbers(row, fmt::format("{}/{}", where, i));
+    }
+    o.end_array();
+}
+
+void matrix_units_out(JsonOut& o, MatrixKind kind, UnitSystem s) {
+    o.begin_array();
+    for (int i = 0; i < kDofs; ++i) {
+        o.begin_array(true);
+        for (int j = 0; j < kDofs; ++j) o.value(matrix_unit(kind, i, j, s));
+        o.end_array();
+    }
+    o.end_array();
+}
+
+void input_units_out(JsonOut& o, TrackInput input, UnitSystem s, bool transfer) {
     const auto& names = quantity_names();
+    o.begin_object();
+    o.key("rms");
+    o.begin_object();
     for (int q = 0; q < kQuantities; ++q) {
-        const std::string n(names[q]);
-        psd[n] = quantity_psd_unit(q, s);
-        rms[n] = quantity_unit(q, s);
-        transfer[n] = {{"magnitude", transfer_unit(q, input, s)}, {"phase_deg", "deg"}};
+        o.key(names[q]);
+        o.value(quantity_unit(q, s));
     }
-    psd["track_input"] = track_input_psd_unit(input, s);
-    rms["track_input"] = track_input_unit(input, s);
-    return {{"psd", psd}, {"rms", rms}, {"transfer", transfer}, {"cutoff_share", "-"}};
+    o.key("track_input");
+    o.value(track_input_unit(input, s));
+    o.end_object();
+    o.key("psd");
+    o.begin_object();
+    for (int q = 0; q < kQuantities; ++q) {
+        o.key(names[q]);
+        o.value(quantity_psd_unit(q, s));
+    }
+    o.key("track_input");
+    o.value(track_input_psd_unit(input, s));
+    o.end_object();
+    if (transfer) {
+        o.key("transfer");
+        o.begin_object();
+        for (int q = 0; q < kQuantities; ++q) {
+            o.key(names[q]);
+            o.begin_object(true);
+            o.key("magnitude");
+            o.value(transfer_unit(q, input, s));
+            o.key("phase_deg");
+            o.value("deg");
+            o.end_object();
+        }
+        o.end_object();
+    }
+    o.key("cutoff_share");
+    o.value("-");
+    o.end_object();
 }
 
-json input_json(const Study& config, const SpeedResult& r, const InputResponse& resp,
-                TrackInput input, NumberSink& sink, const std::string& where) {
+void input_out(JsonOut& o, const Study& config, const SpeedResult& r, const InputResponse& resp,
+               TrackInput input, const std::string& where, bool transfer) {
     const UnitSystem s = config.unit_system;
     const auto n = static_cast<Index>(r.f_hz.size());
     if (resp.psd.rows() != n || resp.transfer.rows() != n) {
@@ -259,162 +403,405 @@ json input_json(const Study& config, const SpeedResult& r, const InputResponse& 
                         resp.psd.rows(), resp.transfer.rows()));
     }
     const auto& names = quantity_names();
-    json psd = json::object(), rms = json::object(), transfer = json::object(),
-         cutoff = json::object();
-    std::vector<double> column(static_cast<std::size_t>(n));
+    auto name_of = [&](int c) {
+        return c == kTrackInputColumn ? std::string_view("track_input") : names[c];
+    };
+    std::vector<Index> rows(static_cast<std::size_t>(n));
+    for (Index i = 0; i < n; ++i) rows[static_cast<std::size_t>(i)] = i;
+    o.begin_object();
+    o.key("rms");
+    o.begin_object();
     for (int c = 0; c < kSpectra; ++c) {
-        const std::string name =
-            c == kTrackInputColumn ? std::string("track_input") : std::string(names[c]);
+        o.key(name_of(c));
+        o.number(resp.rms[c] * rms_from_si_multiplier(c, input, s),
+                 fmt::format("{}/rms/{}", where, name_of(c)));
+    }
+    o.end_object();
+    o.key("cutoff_share");
+    o.begin_object();
+    for (int c = 0; c < kSpectra; ++c) {
+        o.key(name_of(c));
+        o.number(resp.cutoff_share[c], fmt::format("{}/cutoff_share/{}", where, name_of(c)));
+    }
+    o.end_object();
+    o.key("band_hz");
+    o.begin_array(true);
+    if (r.f_hz.empty()) {
+        o.null();
+        o.null();
+    } else {
+        o.number(r.f_hz.front(), where + "/band_hz");
+        o.number(r.f_hz.back(), where + "/band_hz");
+    }
+    o.end_array();
+    o.key("psd");
+    o.begin_object();
+    for (int c = 0; c < kSpectra; ++c) {
         const double k = spectrum_from_si_multiplier(c, input, s);
-        for (Index i = 0; i < n; ++i) column[i] = resp.psd(i, c) * k;
-        psd[name] = sink.array(column, where + "/psd/" + name);
-        rms[name] =
-            sink.number(resp.rms[c] * rms_from_si_multiplier(c, input, s), where + "/rms/" + name);
-        cutoff[name] = sink.number(resp.cutoff_share[c], where + "/cutoff_share/" + name);
+        o.key(name_of(c));
+        o.numbers(rows, fmt::format("{}/psd/{}", where, name_of(c)),
+                  [&](Index i) { return resp.psd(i, c) * k; });
     }
-    std::vector<double> phase(static_cast<std::size_t>(n));
-    for (int q = 0; q < kQuantities; ++q) {
-        const std::string name(names[q]);
-        const double k = transfer_from_si_multiplier(q, input, s);
-        for (Index i = 0; i < n; ++i) {
-            const auto t = resp.transfer(i, q);
-            column[i] = std::abs(t) * k;
-            phase[i] = std::arg(t) * 180.0 / 3.14159265358979323846;
+    o.end_object();
+    if (transfer) {
+        o.key("transfer");
+        o.begin_object();
+        for (int q = 0; q < kQuantities; ++q) {
+            const double k = transfer_from_si_multiplier(q, input, s);
+            const std::string at = fmt::format("{}/transfer/{}", where, names[q]);
+            o.key(names[q]);
+            o.begin_object();
+            o.key("magnitude");
+            o.numbers(rows, at + "/magnitude",
+                      [&](Index i) { return std::abs(resp.transfer(i, q)) * k; });
+            o.key("phase_deg");
+            o.numbers(rows, at + "/phase_deg",
+                      [&](Index i) { return std::arg(resp.transfer(i, q)) * kDeg; });
+            o.end_object();
         }
-        transfer[name] = {
-            {"magnitude", sink.array(column, where + "/transfer/" + name + "/magnitude")},
-            {"phase_deg", sink.array(phase, where + "/transfer/" + name + "/phase_deg")}};
+        o.end_object();
     }
-    return {{"psd", psd},
-            {"rms", rms},
-            {"transfer", transfer},
-            {"cutoff_share", cutoff},
-            {"band_hz", json::array({r.f_hz.empty() ? json(nullptr) : json(r.f_hz.front()),
-                                     r.f_hz.empty() ? json(nullptr) : json(r.f_hz.back())})}};
+    o.end_object();
 }
 
-json corrections_json(const Corrections& c) {
-    json out = json::object();
-    for (const auto& cf : correction_fields()) out[std::string(cf.name)] = c.*cf.member;
-    return out;
+/// The parameters nested by their JSON pointers, members in the order of their first leaf
+/// in parameter_leaves() (car body, bolster, ..., creep, track); a node whose members are
+/// 0, 1, ... is an array (the axles).
+struct ParamNode {
+    std::string name;
+    const ParameterLeaf* leaf = nullptr;
+    std::vector<ParamNode> members;
+};
+
+const ParamNode& parameter_tree() {
+    static const ParamNode root = [] {
+        ParamNode r;
+        for (const auto& leaf : parameter_leaves()) {
+            std::vector<std::string> seg = leaf.segments;
+            if (leaf.track != nullptr && (seg.empty() || seg[0] != "track"))
+                seg.insert(seg.begin(), "track");
+            ParamNode* node = &r;
+            for (const auto& name : seg) {
+                auto it = std::find_if(node->members.begin(), node->members.end(),
+                                       [&](const ParamNode& m) { return m.name == name; });
+                if (it == node->members.end()) {
+                    node->members.push_back({name, nullptr, {}});
+                    it = std::prev(node->members.end());
+                }
+                node = &*it;
+            }
+            node->leaf = &leaf;
+        }
+        return r;
+    }();
+    return root;
 }
 
-json warning_json(const Warning& w) {
-    return {{"code", w.code},
-            {"message", w.message},
-            {"frequency_hz", std::isfinite(w.frequency_hz) ? json(w.frequency_hz) : json(nullptr)}};
+bool is_array_node(const ParamNode& n) {
+    for (std::size_t k = 0; k < n.members.size(); ++k)
+        if (n.members[k].name != std::to_string(k)) return false;
+    return !n.members.empty();
+}
+
+template <class F>
+void parameters_out(JsonOut& o, const ParamNode& node, F& leaf_value) {
+    if (node.leaf != nullptr) {
+        leaf_value(*node.leaf);
+        return;
+    }
+    const bool array = is_array_node(node);
+    if (array) {
+        o.begin_array();
+    } else {
+        o.begin_object();
+    }
+    for (const auto& m : node.members) {
+        if (!array) o.key(m.name);
+        parameters_out(o, m, leaf_value);
+    }
+    if (array) {
+        o.end_array();
+    } else {
+        o.end_object();
+    }
+}
+
+template <class F>
+void parameters_out(JsonOut& o, F leaf_value) {
+    parameters_out(o, parameter_tree(), leaf_value);
 }
 
 }  // namespace
 
-nlohmann::json results_to_json(const Study& config, const std::vector<SpeedResult>& results) {
-    using nlohmann::json;
+std::string write_results_json(const Study& config, const std::vector<SpeedResult>& results,
+                               std::vector<std::string>* non_finite) {
     const UnitSystem s = config.unit_system;
-    NumberSink sink;
+    const bool transfer = config.outputs.transfer_for(results.size());
+    std::size_t points = 0;
+    for (const auto& r : results) points += r.f_hz.size();
+    std::string text;
+    // About 20 bytes per number: PSDs (16 x 2), transfer (15 x 2 x 2) per frequency.
+    text.reserve(16384 + results.size() * 6000 + points * 20 * (32 + (transfer ? 60 : 0)));
+    JsonOut o(text);
+    auto report = [&](const std::string& prefix) {
+        std::vector<std::pair<std::string, int>> found = o.take();
+        if (non_finite != nullptr)
+            for (const auto& [where, n] : found)
+                non_finite->push_back(prefix + non_finite_message(where, n));
+        return found;
+    };
 
-    json j;
-    j["fr9dof_version"] = version_string();
-    j["transfer_kernel"] = transfer_kernel_version();
-    j["formulation"] = std::string(to_string(config.analysis.model.formulation));
-    j["corrections"] = corrections_json(config.analysis.model.corrections);
-    j["unit_system"] = std::string(to_string(s));
-    j["label"] = config.label;
-    j["source"] = config.source.string();
-    j["source_kind"] = config.source_kind;
-    if (!config.deck_axle_layout.empty()) j["deck_axle_layout"] = config.deck_axle_layout;
-    j["gravity"] =
-        sink.number(from_si(config.analysis.model.gravity, Dimension::acceleration, s), "/gravity");
-    j["grid"] = {{"kind", config.grid.kind},
-                 {"fstart_hz", config.grid.fstart_hz},
-                 {"fstop_hz", config.grid.fstop_hz},
-                 {"points_per_decade", config.grid.points_per_decade},
-                 {"points", config.f_hz.size()}};
-    j["options"] = {{"check_stability", config.analysis.check_stability},
-                    {"band_cutoff_warning", config.analysis.band_cutoff_warning},
-                    {"ill_conditioned_rcond", config.analysis.ill_conditioned_rcond}};
+    o.begin_object();
+    o.key("format_version");
+    o.integer(kResultsFormatVersion);
+    o.key("unit_system");
+    o.value(to_string(s));
+    o.key("formulation");
+    o.value(to_string(config.analysis.model.formulation));
+    o.key("corrections");
+    o.begin_object();
+    for (const auto& cf : correction_fields()) {
+        o.key(cf.name);
+        o.value(config.analysis.model.corrections.*cf.member);
+    }
+    o.end_object();
+    o.key("label");
+    o.value(config.label);
+    o.key("source");
+    o.value(config.source.string());
+    o.key("source_kind");
+    o.value(config.source_kind);
+    if (!config.deck_axle_layout.empty()) {
+        o.key("deck_axle_layout");
+        o.value(config.deck_axle_layout);
+    }
+    o.key("fr9dof_version");
+    o.value(version_string());
+    o.key("transfer_kernel");
+    o.value(transfer_kernel_version());
+    o.key("gravity");
+    o.number(from_si(config.analysis.model.gravity, Dimension::acceleration, s), "/gravity");
+    o.key("grid");
+    o.begin_object();
+    o.key("kind");
+    o.value(config.grid.kind);
+    o.key("fstart_hz");
+    o.number(config.grid.fstart_hz, "/grid/fstart_hz");
+    o.key("fstop_hz");
+    o.number(config.grid.fstop_hz, "/grid/fstop_hz");
+    o.key("points_per_decade");
+    o.integer(config.grid.points_per_decade);
+    o.key("points");
+    o.integer(static_cast<long long>(config.f_hz.size()));
+    o.end_object();
+    o.key("options");
+    o.begin_object();
+    o.key("check_stability");
+    o.value(config.analysis.check_stability);
+    o.key("band_cutoff_warning");
+    o.number(config.analysis.band_cutoff_warning, "/options/band_cutoff_warning");
+    o.key("ill_conditioned_rcond");
+    o.number(config.analysis.ill_conditioned_rcond, "/options/ill_conditioned_rcond");
+    o.end_object();
+    o.key("contents");
+    o.begin_object();
+    o.key("transfer");
+    o.value(transfer);
+    o.end_object();
 
-    json quantities = json::array();
-    for (const auto& n : quantity_names()) quantities.push_back(std::string(n));
-    quantities.push_back("track_input");
-    j["quantities"] = quantities;
+    o.key("quantities");
+    o.begin_array(true);
+    for (const auto& n : quantity_names()) o.value(n);
+    o.value("track_input");
+    o.end_array();
 
-    j["units"] = {{"speed", std::string(unit_label(Dimension::speed, s))},
-                  {"frequency", "Hz"},
-                  {"gravity", std::string(unit_label(Dimension::acceleration, s))},
-                  {"alignment", input_units_json(TrackInput::alignment, s)},
-                  {"crosslevel", input_units_json(TrackInput::crosslevel, s)},
-                  {"matrices",
-                   {{"M", matrix_units_json(MatrixKind::mass, s)},
-                    {"C", matrix_units_json(MatrixKind::damping, s)},
-                    {"K", matrix_units_json(MatrixKind::stiffness, s)}}}};
+    o.key("units");
+    o.begin_object();
+    o.key("speed");
+    o.value(unit_label(Dimension::speed, s));
+    o.key("frequency");
+    o.value("Hz");
+    o.key("gravity");
+    o.value(unit_label(Dimension::acceleration, s));
+    o.key("alignment");
+    input_units_out(o, TrackInput::alignment, s, transfer);
+    o.key("crosslevel");
+    input_units_out(o, TrackInput::crosslevel, s, transfer);
+    o.key("matrices");
+    o.begin_object();
+    o.key("M");
+    matrix_units_out(o, MatrixKind::mass, s);
+    o.key("C");
+    matrix_units_out(o, MatrixKind::damping, s);
+    o.key("K");
+    matrix_units_out(o, MatrixKind::stiffness, s);
+    o.end_object();
+    o.key("parameters");
+    parameters_out(o, [&](const ParameterLeaf& leaf) {
+        o.value(leaf.vehicle != nullptr && leaf.dimension == Dimension::dimensionless
+                    ? std::string_view("-")
+                    : unit_label(leaf.dimension, s));
+    });
+    o.end_object();
 
     // The parameters as run, in the config's units, nested by their JSON paths.
-    json params = json::object();
-    json param_units = json::object();
-    for (const auto& f : parameter_fields()) {
-        const auto ptr = json::json_pointer("/vehicle/" + std::string(f.path));
-        params[ptr] = sink.number(from_si(f.get(config.vehicle), f.dimension, s),
-                                  "/parameters" + ptr.to_string());
-        param_units[ptr] = f.dimension == Dimension::dimensionless
-                               ? std::string("-")
-                               : std::string(unit_label(f.dimension, s));
-    }
-    for (const auto& f : track_fields()) {
-        std::string path(f.path);
-        if (path.rfind("track/", 0) != 0) path = "track/" + path;
-        const auto ptr = json::json_pointer("/" + path);
-        params[ptr] = sink.number(from_si(f.get(config.track), f.dimension, s),
-                                  "/parameters" + ptr.to_string());
-        param_units[ptr] = std::string(unit_label(f.dimension, s));
-    }
-    j["parameters"] = params;
-    j["units"]["parameters"] = param_units;
+    o.key("parameters");
+    parameters_out(o, [&](const ParameterLeaf& leaf) {
+        o.number(from_si(leaf.get(config), leaf.dimension, s), "/parameters" + leaf.pointer);
+    });
 
-    json top_warnings = json::array();
-    for (const auto& w : config.warnings)
-        top_warnings.push_back({{"code", "config"}, {"message", w}, {"frequency_hz", nullptr}});
-    for (auto& w : sink.take()) top_warnings.push_back(w);
+    o.key("warnings");
+    o.begin_array();
+    for (const auto& w : config.warnings) warning_object(o, "config", w, kNaN);
+    for (const auto& [where, n] : report(""))
+        warning_object(o, "non_finite_output", non_finite_message(where, n), kNaN);
+    o.end_array();
 
     const auto tags = speed_tags(config, results);
-    json runs = json::array();
+    o.key("runs");
+    o.begin_array();
     for (std::size_t k = 0; k < results.size(); ++k) {
         const SpeedResult& r = results[k];
         const std::string where = fmt::format("/runs/{}", k);
+        const double speed = speed_in_units(r.speed, s);
+        o.begin_object();
+        o.key("speed");
+        o.number(speed, where + "/speed");
+        o.key("speed_tag");
+        o.value(tags[k]);
+        o.key("unit_system");
+        o.value(to_string(s));
+        o.key("formulation");
+        o.value(to_string(config.analysis.model.formulation));
+        o.key("stable");
+        if (r.stability.checked) {
+            o.value(r.stability.stable);
+        } else {
+            o.null();
+        }
+        o.key("stability");
+        o.begin_object();
+        o.key("checked");
+        o.value(r.stability.checked);
+        o.key("stable");
+        o.value(r.stability.stable);
+        o.key("max_real_part_per_s");
+        if (std::isfinite(r.stability.max_real_part)) {
+            o.number(r.stability.max_real_part, "");
+        } else {
+            o.null();
+        }
+        o.key("unstable_modes");
+        o.begin_array();
+        for (const auto& m : r.stability.unstable_modes) o.value(m);
+        o.end_array();
+        o.end_object();
+        o.key("alignment");
+        input_out(o, config, r, r.alignment, TrackInput::alignment, where + "/alignment", transfer);
+        o.key("crosslevel");
+        input_out(o, config, r, r.crosslevel, TrackInput::crosslevel, where + "/crosslevel",
+                  transfer);
+        o.key("frequencies_hz");
+        o.numbers(r.f_hz, where + "/frequencies_hz");
+        o.key("rcond");
+        o.numbers(r.rcond, where + "/rcond");
+        o.key("matrices");
+        o.begin_object();
+        o.key("M");
+        matrix_out(o, matrix_in_units(r.model.mass, s), where + "/matrices/M");
+        o.key("C");
+        matrix_out(o, matrix_in_units(r.model.damping, s), where + "/matrices/C");
+        o.key("K");
+        matrix_out(o, matrix_in_units(r.model.stiffness, s), where + "/matrices/K");
+        o.end_object();
+        // Last: the non-finite numbers of this run are known only once it is written.
+        o.key("warnings");
+        o.begin_array();
+        for (const auto& w : effective_warnings(r))
+            warning_object(o, w.code, w.message, w.frequency_hz);
+        const std::string speed_text =
+            fmt::format("speed {:g} {}: ", speed, unit_label(Dimension::speed, s));
+        for (const auto& [w, n] : report(speed_text))
+            warning_object(o, "non_finite_output", non_finite_message(w, n), kNaN);
+        o.end_array();
+        o.end_object();
+    }
+    o.end_array();
+    o.end_object();
+    text += '\n';
+    return text;
+}
+
+nlohmann::json plot_data_json(const Study& config, const std::vector<SpeedResult>& results) {
+    using nlohmann::json;
+    const UnitSystem s = config.unit_system;
+    const bool transfer = config.outputs.transfer_for(results.size());
+    const auto& names = quantity_names();
+    auto name_of = [&](int c) {
+        return c == kTrackInputColumn ? std::string("track_input") : std::string(names[c]);
+    };
+    json j;
+    j["format_version"] = kResultsFormatVersion;
+    j["unit_system"] = std::string(to_string(s));
+    j["formulation"] = std::string(to_string(config.analysis.model.formulation));
+    j["label"] = config.label;
+    j["units"]["speed"] = std::string(unit_label(Dimension::speed, s));
+    for (TrackInput input : {TrackInput::alignment, TrackInput::crosslevel}) {
+        json& u = j["units"][std::string(input_name(input))];
+        for (int c = 0; c < kSpectra; ++c) {
+            u["psd"][name_of(c)] = c == kTrackInputColumn ? track_input_psd_unit(input, s)
+                                                          : quantity_psd_unit(c, s);
+            u["rms"][name_of(c)] =
+                c == kTrackInputColumn ? track_input_unit(input, s) : quantity_unit(c, s);
+        }
+        if (transfer)
+            for (int q = 0; q < kQuantities; ++q)
+                u["transfer"][name_of(q)]["magnitude"] = transfer_unit(q, input, s);
+    }
+    auto numbers = [](std::vector<double> v) {
+        json a = json::array();
+        for (double x : v) a.push_back(std::isfinite(x) ? json(x) : json(nullptr));
+        return a;
+    };
+    json runs = json::array();
+    for (const SpeedResult& r : results) {
         json run;
-        run["speed"] = sink.number(speed_in_units(r.speed, s), where + "/speed");
-        run["speed_tag"] = tags[k];
+        run["speed"] = speed_in_units(r.speed, s);
+        run["unit_system"] = j["unit_system"];
+        run["formulation"] = j["formulation"];
         run["stable"] = r.stability.checked ? json(r.stability.stable) : json(nullptr);
-        run["stability"] = {{"checked", r.stability.checked},
-                            {"stable", r.stability.stable},
-                            {"max_real_part_per_s", std::isfinite(r.stability.max_real_part)
-                                                        ? json(r.stability.max_real_part)
-                                                        : json(nullptr)},
-                            {"unstable_modes", r.stability.unstable_modes}};
-        run["matrices"] = {
-            {"M", matrix_json(matrix_in_units(r.model.mass, s), sink, where + "/matrices/M")},
-            {"C", matrix_json(matrix_in_units(r.model.damping, s), sink, where + "/matrices/C")},
-            {"K", matrix_json(matrix_in_units(r.model.stiffness, s), sink, where + "/matrices/K")}};
-        run["frequencies_hz"] = sink.array(r.f_hz, where + "/frequencies_hz");
-        run["rcond"] = sink.array(r.rcond, where + "/rcond");
-        run["alignment"] =
-            input_json(config, r, r.alignment, TrackInput::alignment, sink, where + "/alignment");
-        run["crosslevel"] = input_json(config, r, r.crosslevel, TrackInput::crosslevel, sink,
-                                       where + "/crosslevel");
-        json warnings = json::array();
-        for (const auto& w : effective_warnings(r)) warnings.push_back(warning_json(w));
-        for (auto& w : sink.take()) warnings.push_back(w);
-        run["warnings"] = warnings;
+        run["frequencies_hz"] = numbers(r.f_hz);
+        const auto n = static_cast<Index>(r.f_hz.size());
+        for (TrackInput input : {TrackInput::alignment, TrackInput::crosslevel}) {
+            const InputResponse& resp = input == TrackInput::alignment ? r.alignment : r.crosslevel;
+            json& in = run[std::string(input_name(input))];
+            std::vector<double> column(static_cast<std::size_t>(n));
+            for (int c = 0; c < kSpectra; ++c) {
+                const double k = spectrum_from_si_multiplier(c, input, s);
+                for (Index i = 0; i < n && i < resp.psd.rows(); ++i)
+                    column[static_cast<std::size_t>(i)] = resp.psd(i, c) * k;
+                in["psd"][name_of(c)] = numbers(column);
+                const double v = resp.rms[c] * rms_from_si_multiplier(c, input, s);
+                in["rms"][name_of(c)] = std::isfinite(v) ? json(v) : json(nullptr);
+            }
+            if (!transfer) continue;
+            for (int q = 0; q < kQuantities; ++q) {
+                const double k = transfer_from_si_multiplier(q, input, s);
+                for (Index i = 0; i < n && i < resp.transfer.rows(); ++i)
+                    column[static_cast<std::size_t>(i)] = std::abs(resp.transfer(i, q)) * k;
+                in["transfer"][name_of(q)]["magnitude"] = numbers(column);
+            }
+        }
         runs.push_back(std::move(run));
     }
     j["runs"] = std::move(runs);
-    j["warnings"] = top_warnings;
     return j;
 }
 
 }  // namespace detail
 
 std::string results_json(const Study& study, const std::vector<SpeedResult>& results) {
-    return detail::results_to_json(study, results).dump(2) + "\n";
+    return detail::write_results_json(study, results, nullptr);
 }
 
 }  // namespace fr9dof::io

@@ -2,6 +2,7 @@
 // (render_plots_from_results): what `fr9dof run` and `fr9dof plot` write.
 #include <fmt/core.h>
 
+#include <future>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -21,31 +22,35 @@ RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>
     RunOutputs out;
     std::vector<OutputFile>& files = out.files;
     const auto tags = speed_tags(study, results);
-    if (study.outputs.report) files.push_back({"report.txt", render_report(study, results)});
+    const bool transfer = study.outputs.transfer_for(results.size());
+    // The report (the largest text of a many-speed run) is rendered on a second thread
+    // while the other files are: the files and their order do not depend on it.
+    std::future<std::string> report;
+    if (study.outputs.report)
+        report = std::async(results.size() > 1 ? std::launch::async : std::launch::deferred,
+                            [&] { return render_report(study, results); });
+    files.push_back({"report.txt", {}});
     if (study.outputs.csv) {
         for (std::size_t k = 0; k < results.size(); ++k) {
             for (TrackInput input : {TrackInput::alignment, TrackInput::crosslevel}) {
                 files.push_back({fmt::format("{}_v{}.csv", input_name(input), tags[k]),
-                                 render_input_csv(study, results[k], input)});
+                                 render_input_csv(study, results[k], input, transfer)});
             }
         }
-        files.push_back({"rms.csv", render_rms_csv(study, results)});
     }
-    if (study.outputs.results_json || study.outputs.plots) {
-        const nlohmann::json j = detail::results_to_json(study, results);
+    if (study.outputs.rms) files.push_back({"rms.csv", render_rms_csv(study, results)});
+    if (study.outputs.plots) {
+        for (auto& f : detail::render_plots(detail::plot_data_json(study, results), "results"))
+            files.push_back(std::move(f));
+    }
+    if (study.outputs.results_json) {
         // Non-finite numbers became null in results.json: say so, never silently.
-        for (const auto& run : j["runs"]) {
-            for (const auto& w : run["warnings"]) {
-                if (w.value("code", "") != "non_finite_output") continue;
-                out.warnings.push_back(fmt::format(
-                    "speed {:g} {}: {}", run["speed"].is_number() ? run["speed"].get<double>() : 0.0,
-                    unit_label(Dimension::speed, study.unit_system), w.value("message", "")));
-            }
-        }
-        if (study.outputs.plots) {
-            for (auto& f : detail::render_plots(j, "results")) files.push_back(std::move(f));
-        }
-        if (study.outputs.results_json) files.push_back({"results.json", j.dump(2) + "\n"});
+        files.push_back({"results.json", detail::write_results_json(study, results, &out.warnings)});
+    }
+    if (report.valid()) {
+        files.front().content = report.get();
+    } else {
+        files.erase(files.begin());
     }
     return out;
 }

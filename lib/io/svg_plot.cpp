@@ -500,6 +500,11 @@ std::vector<OutputFile> render_plots(const json& results, const std::string& sou
             }
             return panels;
         };
+        // Runs without transfer tables (a lean speed study) get no transfer plots.
+        const bool has_transfer = std::all_of(views.begin(), views.end(), [&](const RunView& v) {
+            return results.contains(json::json_pointer(fmt::format("{}/{}/transfer", v.prefix, input)));
+        });
+        if (!has_transfer || views.empty()) continue;
         files.push_back(
             {fmt::format("transfer_{}.svg", input),
              render_grid(fmt::format("Transfer function magnitudes of the 9 DOFs, {}", input_text),

@@ -17,6 +17,11 @@
 
 namespace fr9dof::io {
 
+/// @brief The "format_version" of results.json: 2 since keys are in a documented order, the
+/// unit system and formulation are given per run and transfer tables are optional
+/// (docs/cli.md). Files without it are version 1.
+inline constexpr int kResultsFormatVersion = 2;
+
 /// @brief One output file: name inside the output folder and content.
 struct OutputFile {
     std::string name;     ///< e.g. "report.txt", "alignment_v40.csv"
@@ -40,8 +45,13 @@ std::string results_json(const Study& study, const std::vector<SpeedResult>& res
 /// @brief report.txt, laid out like the FR9DOF listing.
 std::string render_report(const Study& study, const std::vector<SpeedResult>& results);
 
-/// @brief The per-speed, per-input CSV table (RFC 4180, CRLF line ends).
+/// @brief The per-speed, per-input CSV table (RFC 4180, CRLF line ends), with the transfer
+/// columns.
 std::string render_input_csv(const Study& study, const SpeedResult& result, TrackInput input);
+
+/// @brief The same, with the transfer magnitude and phase columns only when `transfer`.
+std::string render_input_csv(const Study& study, const SpeedResult& result, TrackInput input,
+                             bool transfer);
 
 /// @brief rms.csv: one row per speed and input.
 std::string render_rms_csv(const Study& study, const std::vector<SpeedResult>& results);

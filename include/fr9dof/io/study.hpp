@@ -42,12 +42,26 @@ struct GridSpec {
     std::size_t points = 0;       ///< log / linear kinds: number of points [-]
 };
 
+/// @brief Runs of more speeds than this get no per-frequency transfer tables unless asked
+/// (OutputSelection::transfer unset): the lean default of a speed study (docs/cli.md).
+inline constexpr std::size_t kTransferTablesMaxSpeeds = 3;
+
 /// @brief Which outputs a run writes.
 struct OutputSelection {
     bool report = true;        ///< report.txt
-    bool csv = true;           ///< per speed and input CSV tables, rms.csv
+    bool csv = true;           ///< per speed and input CSV tables (<input>_v<speed>.csv)
+    bool rms = true;           ///< rms.csv (one row per speed and input)
     bool plots = true;         ///< SVG plots
     bool results_json = true;  ///< results.json
+    /// Per-frequency transfer functions (magnitude, phase) in results.json, the per-speed
+    /// CSV tables and the transfer plots. Unset: only when the run has at most
+    /// kTransferTablesMaxSpeeds speeds.
+    std::optional<bool> transfer;
+
+    /// @brief Whether a run of `speeds` speeds writes the transfer tables.
+    bool transfer_for(std::size_t speeds) const {
+        return transfer.value_or(speeds <= kTransferTablesMaxSpeeds);
+    }
 };
 
 /// @brief The "sweep" object of a config, typed, in SI and validated on load.
