@@ -88,11 +88,11 @@ void integrate(InputResponse& r, const std::vector<double>& f, const ColumnSums&
     // One warning per input naming every column whose band misses most of the variance.
     std::string names;
     double worst = 0;
-    for (int q = 0; q < kSpectra; ++q)
+    // The responses only: the track input's 1/Omega^2 spectrum is band-limited by
+    // definition, and saying so at every run tells nothing.
+    for (int q = 0; q < kQuantities; ++q)
         if (r.cutoff_share[q] > opt.band_cutoff_warning) {
-            names += (names.empty() ? "" : ", ") + (q == kTrackInputColumn
-                                                        ? std::string("track_input")
-                                                        : std::string(quantity_names()[q]));
+            names += (names.empty() ? "" : ", ") + std::string(quantity_names()[q]);
             worst = std::max(worst, r.cutoff_share[q]);
         }
     if (!names.empty())

@@ -39,6 +39,11 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 std::vector<double> command_line_speeds(const std::vector<double>& speeds, UnitSystem system,
                                         std::size_t frequencies = 0);
 
+/// -q/--quiet: no warnings, notes or progress (errors still print). -v/--verbose: also the
+/// timing and the kernel version. Set by main.cpp once the command line is parsed.
+bool quiet();
+bool verbose();
+
 /// Prints each of the input's warnings as "fr9dof: warning: ..." on stderr.
 void print_input_warnings(const io::Study& study);
 

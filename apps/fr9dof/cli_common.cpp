@@ -30,6 +30,7 @@ std::vector<double> command_line_speeds(const std::vector<double>& speeds, UnitS
 }
 
 void print_input_warnings(const io::Study& study) {
+    if (quiet()) return;
     for (const auto& w : study.warnings) fmt::print(stderr, "fr9dof: warning: {}\n", w);
 }
 

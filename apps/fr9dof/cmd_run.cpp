@@ -1,5 +1,5 @@
 // `fr9dof run CONFIG [-o OUTDIR] [--formulation fr9dof|corrected] [--speed V ...]
-//                    [--no-stability-check] [--force]`
+//                    [--outputs LIST] [--no-stability-check] [--force]`
 // The files are the I/O library's (io::render_run_outputs); this side writes them.
 //
 // Order of work, so that a failure leaves nothing behind: read and check the config,
@@ -9,7 +9,12 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <iterator>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -29,7 +34,95 @@ struct RunOptions {
     std::vector<double> speeds;  // [config units]
     bool no_stability_check = false;
     bool force = false;
+    std::vector<std::string> outputs;  // --outputs LIST
 };
+
+const char* const kOutputNames[] = {"report", "csv", "rms", "plots", "results_json", "transfer"};
+
+/// --outputs LIST: exactly the outputs named ("all", "none", or names of kOutputNames);
+/// "transfer" asks for the per-frequency transfer tables at any number of speeds.
+io::OutputSelection outputs_from_list(const std::vector<std::string>& list) {
+    io::OutputSelection sel;
+    sel.report = sel.csv = sel.rms = sel.plots = sel.results_json = false;
+    sel.transfer = false;
+    for (const auto& name : list) {
+        if (name == "all") {
+            sel.report = sel.csv = sel.rms = sel.plots = sel.results_json = true;
+            sel.transfer = true;
+        } else if (name == "none") {
+        } else if (name == "report") {
+            sel.report = true;
+        } else if (name == "csv") {
+            sel.csv = true;
+        } else if (name == "rms") {
+            sel.rms = true;
+        } else if (name == "plots") {
+            sel.plots = true;
+        } else if (name == "results_json") {
+            sel.results_json = true;
+        } else if (name == "transfer") {
+            sel.transfer = true;
+        } else {
+            throw CliError(usage, "--outputs",
+                           fmt::format("unknown output '{}': the outputs are {}, all, none", name,
+                                       fmt::join(kOutputNames, ", ")));
+        }
+    }
+    return sel;
+}
+
+/// The run's warnings, once per kind (code and input) with the speeds they apply to:
+/// "fr9dof: warning: speeds 20, 40 ft/s: alignment: up to ... (at 20 ft/s; each speed's in
+/// report.txt and results.json)".
+void print_run_warnings(const std::vector<SpeedResult>& results, UnitSystem s) {
+    struct Group {
+        std::string key, first_message;
+        bool same = true;
+        std::vector<double> speeds;  // [config units]
+    };
+    std::vector<Group> groups;
+    std::vector<double> unstable;
+    for (const auto& r : results) {
+        for (const auto& w : io::effective_warnings(r)) {
+            // One group per code, and per input for the input's warnings ("alignment: ...").
+            const std::string head = w.message.substr(0, w.message.find(':'));
+            const std::string key =
+                w.code + "|" + (head == "alignment" || head == "crosslevel" ? head : "");
+            auto g = std::find_if(groups.begin(), groups.end(),
+                                  [&](const Group& x) { return x.key == key; });
+            if (g == groups.end()) {
+                groups.push_back({key, w.message, true, {}});
+                g = std::prev(groups.end());
+            } else if (g->first_message != w.message) {
+                g->same = false;
+            }
+            g->speeds.push_back(io::speed_in_units(r.speed, s));
+        }
+        if (r.stability.checked && !r.stability.stable)
+            unstable.push_back(io::speed_in_units(r.speed, s));
+    }
+    const std::string_view unit = unit_label(Dimension::speed, s);
+    for (const auto& g : groups) {
+        const bool one = g.speeds.size() == 1;
+        std::string where = fmt::format("speed{} {:g} {}", one ? "" : "s",
+                                        fmt::join(g.speeds, ", "), unit);
+        if (one || g.same) {
+            fmt::print(stderr, "fr9dof: warning: {}: {}\n", where, g.first_message);
+        } else {
+            fmt::print(stderr,
+                       "fr9dof: warning: {}: {} (at {:g} {}; the text at each speed is in "
+                       "report.txt and results.json)\n",
+                       where, g.first_message, g.speeds.front(), unit);
+        }
+    }
+    if (!unstable.empty())
+        fmt::print(stderr,
+                   "fr9dof: note: speed{} {:g} {}: the car is unstable; the forced response is "
+                   "written anyway, flagged \"stable\": false in results.json and marked in "
+                   "report.txt, rms.csv and the plots (it is not a stationary response); "
+                   "--no-stability-check skips the check\n",
+                   unstable.size() == 1 ? "" : "s", fmt::join(unstable, ", "), unit);
+}
 
 std::string speed_text(double v_si, UnitSystem s) {
     return fmt::format("{:g} {}", io::speed_in_units(v_si, s), unit_label(Dimension::speed, s));
@@ -44,6 +137,7 @@ void run(const RunOptions& o) {
     config.analysis.model = io::model_options_with_override(config, o.formulation);
     if (!o.speeds.empty()) config.speeds = command_line_speeds(o.speeds, s, config.f_hz.size());
     if (o.no_stability_check) config.analysis.check_stability = false;
+    if (!o.outputs.empty()) config.outputs = outputs_from_list(o.outputs);
     if (config.speeds.empty()) throw CliError(data_error, o.config, "no speed to compute");
 
     // 3. The output folder, checked before the (possibly long) computation.
@@ -57,9 +151,10 @@ void run(const RunOptions& o) {
     print_input_warnings(config);
 
     // 4. The computation, with a progress line on a terminal when the run is long.
+    const auto started_at = std::chrono::steady_clock::now();
     std::vector<SpeedResult> results;
     const std::size_t n = config.speeds.size();
-    const bool progress = n > 3 && ::isatty(STDERR_FILENO) == 1;
+    const bool progress = n > 3 && !quiet() && ::isatty(STDERR_FILENO) == 1;
     if (progress) {
         results.reserve(n);
         for (std::size_t i = 0; i < n; ++i) {
@@ -76,28 +171,31 @@ void run(const RunOptions& o) {
     }
 
     // 5. What the user must see, then the files.
-    for (const auto& r : results) {
-        for (const auto& w : io::effective_warnings(r)) {
-            fmt::print(stderr, "fr9dof: warning: speed {}: {}\n", speed_text(r.speed, s),
-                       w.message);
-        }
-        if (r.stability.checked && !r.stability.stable) {
-            fmt::print(stderr,
-                       "fr9dof: note: speed {}: the car is unstable at this speed; its forced "
-                       "response is written anyway, flagged \"stable\": false in results.json "
-                       "and marked in report.txt, rms.csv and the plots (it is not a stationary "
-                       "response); --no-stability-check skips the check\n",
-                       speed_text(r.speed, s));
-        }
-    }
+    if (!quiet()) print_run_warnings(results, s);
+    const auto rendered_at = std::chrono::steady_clock::now();
     const io::RunOutputs outputs = io::render_run_outputs(config, results);
-    for (const auto& w : outputs.warnings) fmt::print(stderr, "fr9dof: warning: {}\n", w);
+    if (!quiet())
+        for (const auto& w : outputs.warnings) fmt::print(stderr, "fr9dof: warning: {}\n", w);
     std::vector<std::string> names;
     for (const auto& f : outputs.files) names.push_back(f.name);
     detail::refuse_overwriting_input(outdir, names, config.source);
+    const auto writing_at = std::chrono::steady_clock::now();
     detail::write_output_set(outdir, outputs.files);
-    fmt::print(stderr, "fr9dof: results of {} speed{} in {}\n", results.size(),
-               results.size() == 1 ? "" : "s", outdir.string());
+    const auto done_at = std::chrono::steady_clock::now();
+    if (!quiet())
+        fmt::print(stderr, "fr9dof: results of {} speed{} in {}\n", results.size(),
+                   results.size() == 1 ? "" : "s", outdir.string());
+    if (verbose()) {
+        auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+        std::size_t bytes = 0;
+        for (const auto& f : outputs.files) bytes += f.content.size();
+        fmt::print(stderr,
+                   "fr9dof: timing: analysis {:.1f} ms ({} speeds x {} frequencies, transfer "
+                   "kernel {}), rendering {:.1f} ms, writing {} files ({:.1f} MB) {:.1f} ms\n",
+                   ms(started_at, rendered_at), results.size(), config.f_hz.size(),
+                   transfer_kernel_version(), ms(rendered_at, writing_at), outputs.files.size(),
+                   static_cast<double>(bytes) / 1e6, ms(writing_at, done_at));
+    }
 }
 
 }  // namespace
@@ -118,6 +216,12 @@ void register_run_command(CLI::App& app) {
                     "speed in the config's unit system (ft/s for US, m/s for SI); repeat it or "
                     "give a comma-separated list for several; replaces the config's speeds")
         ->allow_extra_args(false)
+        ->delimiter(',');
+    cmd->add_option("--outputs", o->outputs,
+                    "write exactly these outputs (comma-separated): report, csv (per-speed "
+                    "tables), rms (rms.csv), plots, results_json, transfer (per-frequency "
+                    "transfer tables, by default only for runs of at most 3 speeds), all, none; "
+                    "replaces the config's \"outputs\"")
         ->delimiter(',');
     cmd->add_flag("--no-stability-check", o->no_stability_check,
                   "do not compute the eigenvalues at each speed (no unstable-speed flag)");

@@ -4,9 +4,13 @@
 // case (summary.csv); sweep.json describes the columns and their units. The I/O library
 // reads the sweep and renders every line; this file streams them into files.
 #include <fmt/core.h>
+#include <sched.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
+#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -31,6 +35,18 @@ struct SweepArgs {
     std::string shard = "1/1";
     fs::path outdir;
 };
+
+/// The CPUs this process may run on (its affinity mask: taskset, cgroups' cpusets), at
+/// least 1: what --threads 0 means.
+unsigned usable_cpus() {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (::sched_getaffinity(0, sizeof set, &set) == 0) {
+        const int n = CPU_COUNT(&set);
+        if (n > 0) return static_cast<unsigned>(n);
+    }
+    return std::max(1u, std::thread::hardware_concurrency());
+}
 
 /// K/N -> (K-1, N); 1 <= K <= N.
 std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
@@ -114,7 +130,7 @@ void run_sweep_command(const SweepArgs& args) {
                        "cannot create folder: " + ec.message());
 
     SweepOptions options;
-    options.threads = args.threads;
+    options.threads = args.threads != 0 ? args.threads : usable_cpus();
     options.shard_index = shard_index;
     options.shard_count = shard_count;
 
@@ -123,9 +139,27 @@ void run_sweep_command(const SweepArgs& args) {
     summary_csv.stream() << io::sweep_csv_header(config, def);
 
     const auto t0 = std::chrono::steady_clock::now();
+    // Progress on a terminal: cases done of this shard's, at most 5 updates a second.
+    const bool progress = !quiet() && ::isatty(STDERR_FILENO) == 1;
+    std::size_t total_cases = def.speeds.size();
+    for (const auto& a : def.axes) total_cases *= a.values.size();
+    const std::size_t to_run =
+        total_cases / shard_count + (shard_index < total_cases % shard_count ? 1 : 0);
+    std::size_t done = 0;
+    auto last_progress = t0 - std::chrono::seconds(1);
     const SweepSummary summary =
         run_sweep(config.vehicle, config.track, config.f_hz, config.analysis, def, options,
                   [&](const SweepCaseResult& r) {
+                      if (progress) {
+                          ++done;
+                          const auto now = std::chrono::steady_clock::now();
+                          if (now - last_progress > std::chrono::milliseconds(200) ||
+                              done == to_run) {
+                              last_progress = now;
+                              fmt::print(stderr, "\rsweep: case {}/{}\x1b[K", done, to_run);
+                              std::fflush(stderr);
+                          }
+                      }
                       cases.stream() << io::sweep_case_line(config, def, r);
                       summary_csv.stream() << io::sweep_csv_row(config, def, r);
                       cases.check();
@@ -133,6 +167,7 @@ void run_sweep_command(const SweepArgs& args) {
                   });
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (progress) fmt::print(stderr, "\r\x1b[K");
 
     cases.close();
     summary_csv.close();
@@ -158,10 +193,13 @@ void register_sweep_command(CLI::App& app) {
         "cores; writes cases.jsonl, summary.csv and sweep.json");
     sub->add_option("config", args->config, "JSON config with a \"sweep\" object (docs/batch.md)")
         ->required();
-    sub->add_option("--threads", args->threads, "worker threads (default 0: all cores)");
+    sub->add_option("--threads", args->threads,
+                    "worker threads (default 0: the CPUs this process may use, its affinity)");
     sub->add_option("--shard", args->shard,
                     "K/N: run only the cases with index % N == K-1 (batch jobs; default 1/1)");
-    sub->add_option("-o,--outdir", args->outdir, "output folder (default CONFIGNAME-sweep)");
+    sub->add_option("-o,--output,--outdir", args->outdir,
+                    "output folder, as for run (default CONFIGNAME-sweep; --outdir is the older "
+                    "name)");
     sub->callback([args] { run_sweep_command(*args); });
 }
 

@@ -1,16 +1,117 @@
 // fr9dof command-line tool: wiring only. Each subcommand lives in its cmd_*.cpp.
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <string_view>
+#include <vector>
 #include <cstdio>
 #include <exception>
 #include <fmt/core.h>
+#include <fmt/format.h>
 
 #include "cli.hpp"
+
+namespace fr9dof::cli {
+
+namespace {
+int g_verbosity = 1;
+}
+bool quiet() { return g_verbosity <= 0; }
+bool verbose() { return g_verbosity >= 2; }
+
+}  // namespace fr9dof::cli
 
 namespace {
 
 int report_cli_error(const fr9dof::cli::CliError& e) {
     fmt::print(stderr, "fr9dof: {}\n", e.located());
     return e.code();
+}
+
+/// Edit distance (insertions, deletions, substitutions, transpositions of neighbours).
+std::size_t distance(std::string_view a, std::string_view b) {
+    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i)
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1,
+                                d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+        }
+    return d[a.size()][b.size()];
+}
+
+/// " (did you mean 'run'?)" for the closest of `names` (at most a third of the letters
+/// wrong, or a prefix), or "".
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& names) {
+    std::string best;
+    std::size_t best_d = std::string::npos;
+    for (const auto& n : names) {
+        std::size_t d = distance(word, n);
+        if (n.size() > word.size() && n.compare(0, word.size(), word) == 0) d = std::min<std::size_t>(d, 1);
+        if (d < best_d) {
+            best_d = d;
+            best = n;
+        }
+    }
+    if (best.empty() || best_d > std::max<std::size_t>(1, word.size() / 3)) return "";
+    return fmt::format(" (did you mean '{}'?)", best);
+}
+
+/// The long option names of a (sub)command, "--name".
+std::vector<std::string> long_options(const CLI::App& app) {
+    std::vector<std::string> out;
+    for (const CLI::Option* o : app.get_options())
+        for (const auto& n : o->get_lnames()) out.push_back("--" + n);
+    return out;
+}
+
+/// A usage error in the one-line form of data errors: "fr9dof: [SUBCOMMAND: ]what;
+/// see fr9dof [SUBCOMMAND] --help", naming an unknown subcommand or option and the
+/// closest known one. Returns 64 (EX_USAGE).
+int report_usage_error(CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
+    std::vector<std::string> commands;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+        commands.push_back(sub->get_name());
+    // The subcommand named on the command line (the first word that is not an option).
+    CLI::App* sub = nullptr;
+    for (int i = 1; i < argc && sub == nullptr; ++i) {
+        const std::string a = argv[i];
+        if (a.empty() || a[0] == '-') continue;
+        for (CLI::App* s : app.get_subcommands([](CLI::App*) { return true; }))
+            if (s->get_name() == a) sub = s;
+        if (sub == nullptr) {
+            fmt::print(stderr, "fr9dof: unknown subcommand '{}'{}; subcommands: {}; see fr9dof --help\n",
+                       a, did_you_mean(a, commands), fmt::join(commands, ", "));
+            return fr9dof::cli::ExitCode::usage;
+        }
+    }
+    if (sub == nullptr) {
+        fmt::print(stderr, "fr9dof: a subcommand is required ({}); see fr9dof --help\n",
+                   fmt::join(commands, ", "));
+        return fr9dof::cli::ExitCode::usage;
+    }
+    // An option the subcommand does not know.
+    std::vector<std::string> known = long_options(*sub);
+    for (const auto& g : long_options(app)) known.push_back(g);
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        if (a == "--") break;
+        if (a.rfind("--", 0) != 0) continue;
+        a = a.substr(0, a.find('='));
+        if (std::find(known.begin(), known.end(), a) == known.end()) {
+            fmt::print(stderr, "fr9dof: {}: unknown option '{}'{}; see fr9dof {} --help\n",
+                       sub->get_name(), a, did_you_mean(a, known), sub->get_name());
+            return fr9dof::cli::ExitCode::usage;
+        }
+    }
+    std::string what = e.what();
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    while (!what.empty() && what.back() == ' ') what.pop_back();
+    fmt::print(stderr, "fr9dof: {}: {}; see fr9dof {} --help\n", sub->get_name(), what,
+               sub->get_name());
+    return fr9dof::cli::ExitCode::usage;
 }
 
 }  // namespace
@@ -25,6 +126,13 @@ int main(int argc, char** argv) {
                                      fr9dof::io::dependency_versions(),
                                      fr9dof::transfer_kernel_version()));
     app.require_subcommand(1);
+    bool quiet_flag = false, verbose_flag = false;
+    app.add_flag("-q,--quiet", quiet_flag, "print no warnings or notes (errors still print)");
+    app.add_flag("-v,--verbose", verbose_flag, "also print the timing and the kernel version");
+    app.fallthrough();  // -q and -v also after the subcommand
+    app.parse_complete_callback([&] {
+        fr9dof::cli::g_verbosity = quiet_flag ? 0 : verbose_flag ? 2 : 1;
+    });
     register_run_command(app);
     register_validate_command(app);
     register_convert_command(app);
@@ -36,8 +144,8 @@ int main(int argc, char** argv) {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         // --help and --version exit 0; real usage errors exit 64 (EX_USAGE).
-        const int rc = app.exit(e);
-        return rc == 0 ? 0 : ExitCode::usage;
+        if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+        return report_usage_error(app, e, argc, argv);
     } catch (const CliErrors& e) {
         for (const auto& err : e.errors()) report_cli_error(err);
         return ExitCode::data_error;

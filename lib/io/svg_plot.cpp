@@ -63,13 +63,14 @@ constexpr int kMaxYDecades = 8;
 
 const char* const kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
                                 "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
-const char* const kDashes[] = {"", "8,4", "2,3", "10,3,2,3"};
 
 struct Series {
     std::string label;
     std::vector<double> x, y;
     std::string color;
-    std::string dash;  // stroke-dasharray, "" = solid
+    std::string dash;  // stroke-dasharray, "" = solid (dashed: an unstable speed, only)
+    std::vector<bool> marked;  // points drawn with a ring (unstable speeds of an RMS plot)
+    std::string key;           // the speed alone, for a colour-scale legend ("40")
 };
 
 struct Panel {
@@ -77,7 +78,27 @@ struct Panel {
     std::string x_label;
     std::string y_label;
     std::vector<Series> series;
+    bool linear_x = false;  // x axis linear (speed), else log (frequency)
+    std::string speed_unit;  // for a colour-scale legend
 };
+
+/// Runs of more speeds than this get a colour scale (dark blue to yellow, by speed order)
+/// and a colour-bar legend with a few labelled speeds instead of one entry per speed.
+constexpr std::size_t kMaxLegendEntries = 10;
+
+/// The colour of speed k of n on a perceptually ordered scale (viridis, 5 stops).
+std::string scale_colour(std::size_t k, std::size_t n) {
+    static const double stops[][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98},
+                                      {253, 231, 37}};
+    const double t = n <= 1 ? 0.0 : 0.92 * static_cast<double>(k) / static_cast<double>(n - 1);
+    const double u = t * 4;
+    const int i = std::min(3, static_cast<int>(u));
+    const double f = u - i;
+    int c[3];
+    for (int j = 0; j < 3; ++j)
+        c[j] = static_cast<int>(std::lround(stops[i][j] + f * (stops[i + 1][j] - stops[i][j])));
+    return fmt::format("#{:02x}{:02x}{:02x}", c[0], c[1], c[2]);
+}
 
 
 /// "ft^2/Hz" -> "ft²/Hz" for display.
@@ -129,6 +150,18 @@ struct Range {
 
 Range x_range(const Panel& p) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    if (p.linear_x) {
+        for (const auto& s : p.series)
+            for (double x : s.x)
+                if (std::isfinite(x)) {
+                    lo = std::min(lo, x);
+                    hi = std::max(hi, x);
+                }
+        if (!std::isfinite(lo)) return {0, 1};
+        if (hi - lo < 1e-9 * std::max(1.0, std::fabs(hi))) return {lo - 1, hi + 1};
+        const double pad = 0.03 * (hi - lo);
+        return {lo - pad, hi + pad};
+    }
     for (const auto& s : p.series)
         for (double x : s.x)
             if (std::isfinite(x) && x > 0) {
@@ -186,7 +219,20 @@ std::string render_panel(const Panel& p, double x0, double y0, double w, double 
     // Grid and ticks. Minor lines at 2..9 x 10^n where a decade is wide enough.
     const double x_decade_px = pw / (xr.hi - xr.lo), y_decade_px = ph / (yr.hi - yr.lo);
     std::string grid_minor, grid_major, ticks, labels;
-    for (int e = static_cast<int>(std::floor(xr.lo)); e <= static_cast<int>(std::ceil(xr.hi));
+    if (p.linear_x) {
+        // Ticks at 1, 2 or 5 x 10^n, about 6 over the axis.
+        const double raw = (xr.hi - xr.lo) / 6;
+        const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+        const double step = raw / mag < 1.5 ? mag : raw / mag < 3.5 ? 2 * mag : raw / mag < 7.5 ? 5 * mag : 10 * mag;
+        for (double v = std::ceil(xr.lo / step) * step; v <= xr.hi + 1e-9 * step; v += step) {
+            const double X = px(v);
+            grid_major += fmt::format("M{:.1f} {:.1f}V{:.1f}", X, top, bottom);
+            ticks += fmt::format("M{:.1f} {:.1f}v{:.1f}", X, bottom, 0.5 * font);
+            labels += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:g}</text>\n",
+                                  X, bottom + 1.6 * font, std::fabs(v) < 1e-9 * step ? 0.0 : v);
+        }
+    }
+    for (int e = static_cast<int>(std::floor(xr.lo)); !p.linear_x && e <= static_cast<int>(std::ceil(xr.hi));
          ++e) {
         for (int m = 1; m <= 9; ++m) {
             const double lx = e + std::log10(static_cast<double>(m));
@@ -243,18 +289,24 @@ std::string render_panel(const Panel& p, double x0, double y0, double w, double 
         "<g clip-path=\"url(#clip{:.0f}_{:.0f})\" fill=\"none\" "
         "stroke-width=\"{:.2f}\" stroke-linejoin=\"round\">\n",
         x0, y0, std::max(1.2, font / 8));
+    std::string rings;  // drawn over every line
     for (const auto& s : p.series) {
         std::string d;
         bool pen_down = false;
         for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
             const double x = s.x[i], y = s.y[i];
-            if (!std::isfinite(x) || x <= 0 || std::isnan(y)) {
+            if (!std::isfinite(x) || (x <= 0 && !p.linear_x) || std::isnan(y)) {
                 pen_down = false;  // break the line at a missing value
                 continue;
             }
             double ly = (y > 0 && std::isfinite(y)) ? std::log10(y) : (y > 0 ? yr.hi : yr.lo);
             ly = std::clamp(ly, yr.lo, yr.hi + 0.02);  // clipped to the bottom edge
-            d += fmt::format("{}{:.2f} {:.2f}", pen_down ? "L" : "M", px(std::log10(x)), py(ly));
+            const double X = px(p.linear_x ? x : std::log10(x)), Y = py(ly);
+            fmt::format_to(std::back_inserter(d), "{}{:.2f} {:.2f}", pen_down ? "L" : "M", X, Y);
+            if (i < s.marked.size() && s.marked[i])
+                fmt::format_to(std::back_inserter(rings),
+                               "<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.1f}\" stroke=\"{}\"/>\n", X,
+                               Y, 0.45 * font, s.color);
             pen_down = true;
         }
         if (d.empty()) continue;
@@ -262,6 +314,7 @@ std::string render_panel(const Panel& p, double x0, double y0, double w, double 
             "<path d=\"{}\" stroke=\"{}\"{}/>\n", d, s.color,
             s.dash.empty() ? std::string() : fmt::format(" stroke-dasharray=\"{}\"", s.dash));
     }
+    o += rings;
     o += "</g>\n";
     if (!any) {
         o += fmt::format(
@@ -284,6 +337,42 @@ std::string render_panel(const Panel& p, double x0, double y0, double w, double 
         "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\" "
         "transform=\"rotate(-90 {:.1f} {:.1f})\">{}</text>\n",
         ylx, yly, ylx, yly, xml_escape(p.y_label));
+    o += "</g>\n";
+    return o;
+}
+
+/// The legend of many speeds: a colour bar (one cell per speed, in order) with about five
+/// labelled speeds, and the dashed line of an unstable speed when there is one. Height
+/// kScaleLegendHeight.
+constexpr double kScaleLegendHeight = 70;
+std::string scale_legend(const std::vector<Series>& series, const std::string& unit, double x,
+                         double y, double width) {
+    std::string o = "<g font-size=\"12\">\n";
+    const std::size_t n = series.size();
+    fmt::format_to(std::back_inserter(o), "<text x=\"{:.1f}\" y=\"{:.1f}\">Speed [{}], {} speeds</text>\n",
+                   x, y, xml_escape(unit), n);
+    const double bar_y = y + 8, bar_h = 12, cell = width / static_cast<double>(std::max<std::size_t>(n, 1));
+    for (std::size_t k = 0; k < n; ++k)
+        fmt::format_to(std::back_inserter(o),
+                       "<rect x=\"{:.2f}\" y=\"{:.1f}\" width=\"{:.2f}\" height=\"{:.1f}\" fill=\"{}\"/>\n",
+                       x + cell * static_cast<double>(k), bar_y, cell + 0.3, bar_h, series[k].color);
+    const std::size_t labels = std::min<std::size_t>(n, 5);
+    for (std::size_t i = 0; i < labels; ++i) {
+        const std::size_t k = labels == 1 ? 0 : i * (n - 1) / (labels - 1);
+        const double cx = x + cell * (static_cast<double>(k) + 0.5);
+        fmt::format_to(std::back_inserter(o),
+                       "<path d=\"M{:.1f} {:.1f}v4\" stroke=\"#333\"/><text x=\"{:.1f}\" y=\"{:.1f}\" "
+                       "text-anchor=\"middle\">{}</text>\n",
+                       cx, bar_y + bar_h, cx, bar_y + bar_h + 15, xml_escape(series[k].key));
+    }
+    const bool unstable = std::any_of(series.begin(), series.end(),
+                                      [](const Series& s) { return !s.dash.empty(); });
+    if (unstable)
+        fmt::format_to(std::back_inserter(o),
+                       "<path d=\"M{:.1f} {:.1f}h26\" stroke=\"#555\" stroke-width=\"2.5\" "
+                       "stroke-dasharray=\"6,3\"/><text x=\"{:.1f}\" y=\"{:.1f}\">dashed: unstable "
+                       "speed</text>\n",
+                       x, bar_y + bar_h + 34, x + 32, bar_y + bar_h + 38);
     o += "</g>\n";
     return o;
 }
@@ -319,14 +408,21 @@ std::string svg_open(double w, double h) {
 std::string render_single(const Panel& p, const std::string& subtitle) {
     const double font = 15, w = 1040, legend_w = 230;
     // Tall enough for the legend of a run with many speeds.
-    const double h = std::max(640.0, 34 + 3.4 * font + 22.0 * static_cast<double>(p.series.size()));
+    const bool scale = p.series.size() > kMaxLegendEntries;
+    const double h =
+        scale ? 640.0
+              : std::max(640.0, 34 + 3.4 * font + 22.0 * static_cast<double>(p.series.size()));
     std::string o = svg_open(w, h);
     o += fmt::format(
         "<text x=\"{:.1f}\" y=\"24\" text-anchor=\"middle\" font-size=\"13\" "
         "fill=\"#444\">{}</text>\n",
         (w - legend_w) / 2, xml_escape(subtitle));
     o += render_panel(p, 0, 34, w - legend_w, h - 34, font);
-    o += legend(p.series, w - legend_w + 10, 34 + 3.4 * font, 13, 22);
+    if (scale) {
+        o += scale_legend(p.series, p.speed_unit, w - legend_w + 10, 34 + 3.4 * font, legend_w - 30);
+    } else {
+        o += legend(p.series, w - legend_w + 10, 34 + 3.4 * font, 13, 22);
+    }
     o += "</svg>\n";
     return o;
 }
@@ -341,8 +437,9 @@ std::string render_grid(const std::string& title, const std::string& subtitle,
     const double entry_w = 235;  // wide enough for "V = 100.5 ft/s (unstable)"
     const int legend_cols = std::max(
         1, std::min(static_cast<int>(series.size()), static_cast<int>((w - 20) / entry_w)));
+    const bool scale = series.size() > kMaxLegendEntries;
     const int legend_rows = (static_cast<int>(series.size()) + legend_cols - 1) / legend_cols;
-    const double head = 58 + 22.0 * legend_rows;
+    const double head = scale ? 58 + kScaleLegendHeight : 58 + 22.0 * legend_rows;
     const double h = head + ph * rows;
     std::string o = svg_open(w, h);
     o += fmt::format(
@@ -355,7 +452,9 @@ std::string render_grid(const std::string& title, const std::string& subtitle,
         w / 2, xml_escape(subtitle));
     // Legend in rows of legend_cols entries, centred.
     const double lx0 = (w - entry_w * legend_cols) / 2 + 10;
-    for (int i = 0; i < static_cast<int>(series.size()); ++i) {
+    if (scale)
+        o += scale_legend(series, panels.front().speed_unit, w / 2 - 200, 68, 400);
+    for (int i = 0; !scale && i < static_cast<int>(series.size()); ++i) {
         std::vector<Series> one{series[static_cast<std::size_t>(i)]};
         o += legend(one, lx0 + entry_w * (i % legend_cols), 68 + 22.0 * (i / legend_cols), 13, 22);
     }
@@ -391,6 +490,10 @@ public:
             throw IoError(data_error, source_ + ": " + pointer, "expected a number");
         return v.get<double>();
     }
+    /// A number, NaN for null (a non-finite value written as null).
+    double number_or_nan(const std::string& pointer) const {
+        return at(pointer).is_null() ? kNaN : number(pointer);
+    }
     /// An array of numbers; null entries become NaN.
     std::vector<double> numbers(const std::string& pointer) const {
         const json& v = at(pointer);
@@ -411,6 +514,8 @@ public:
         return out;
     }
 
+    const std::string& source() const { return source_; }
+
 private:
     const json& j_;
     std::string source_;
@@ -418,27 +523,55 @@ private:
 
 struct RunView {
     std::string legend;
+    std::string key;  // the speed alone
+    double speed = 0;
+    bool unstable = false;
     std::string color, dash;
     std::string prefix;  // "/runs/k"
     std::vector<double> f_hz;
 };
 
+/// The runs to draw. Each run's unit system and formulation (its own, or the file's for a
+/// results.json before format version 2) must be the same: a file merged from runs in US
+/// and SI units, or of both formulations, is refused, not drawn on wrong axes.
 std::vector<RunView> run_views(const Reader& rd, const json& results) {
     const json& runs = rd.at("/runs");
     if (!runs.is_array()) throw IoError(data_error, "/runs", "expected an array");
     const std::string speed_unit = rd.text("/units/speed", "");
+    const std::string file_units = rd.text("/unit_system", "");
+    const std::string file_formulation = rd.text("/formulation", "");
     std::vector<RunView> views;
+    std::string first_units, first_formulation;
     for (std::size_t k = 0; k < runs.size(); ++k) {
         RunView v;
         v.prefix = fmt::format("/runs/{}", k);
-        const double speed = rd.number(v.prefix + "/speed");
+        const std::string units = rd.text(v.prefix + "/unit_system", file_units);
+        const std::string formulation = rd.text(v.prefix + "/formulation", file_formulation);
+        if (k == 0) {
+            first_units = units;
+            first_formulation = formulation;
+        } else if (units != first_units) {
+            throw IoError(data_error, rd.source() + ": " + v.prefix + "/unit_system",
+                          fmt::format("unit system \"{}\" differs from \"{}\" of /runs/0: "
+                                      "plot does not mix unit systems in one figure (plot each "
+                                      "run's results.json on its own)",
+                                      units, first_units));
+        } else if (formulation != first_formulation) {
+            throw IoError(data_error, rd.source() + ": " + v.prefix + "/formulation",
+                          fmt::format("formulation \"{}\" differs from \"{}\" of /runs/0: "
+                                      "plot does not mix formulations in one figure",
+                                      formulation, first_formulation));
+        }
+        v.speed = rd.number(v.prefix + "/speed");
         const json& run = runs[k];
-        const bool unstable =
+        v.unstable =
             run.contains("stable") && run["stable"].is_boolean() && !run["stable"].get<bool>();
-        v.legend = fmt::format("V = {:g} {}{}", speed, speed_unit, unstable ? " (unstable)" : "");
-        v.color = kPalette[k % std::size(kPalette)];
-        v.dash = unstable ? std::string("6,3")
-                          : std::string(kDashes[(k / std::size(kPalette)) % std::size(kDashes)]);
+        v.key = fmt::format("{:g}", v.speed);
+        v.legend = fmt::format("V = {:g} {}{}", v.speed, speed_unit, v.unstable ? " (unstable)" : "");
+        // Stable speeds are solid, unstable ones dashed: no other line style is used.
+        v.color = runs.size() > kMaxLegendEntries ? scale_colour(k, runs.size())
+                                                  : std::string(kPalette[k % std::size(kPalette)]);
+        v.dash = v.unstable ? std::string("6,3") : std::string();
         v.f_hz = rd.numbers(v.prefix + "/frequencies_hz");
         views.push_back(std::move(v));
     }
@@ -456,6 +589,52 @@ std::vector<OutputFile> render_plots(const json& results, const std::string& sou
         fmt::format("{}{}formulation {}, {} units", label, label.empty() ? "" : "  |  ",
                     rd.text("/formulation", "?"), rd.text("/unit_system", "?"));
     std::vector<OutputFile> files;
+    const std::string speed_unit = rd.text("/units/speed", "");
+
+    // RMS versus speed, each quantity, both inputs, unstable speeds ringed: what a speed
+    // study is read from. Only for runs of several speeds.
+    if (views.size() > 1) {
+        std::vector<double> speeds;
+        std::vector<bool> unstable;
+        for (const auto& v : views) {
+            speeds.push_back(v.speed);
+            unstable.push_back(v.unstable);
+        }
+        std::vector<std::size_t> order(views.size());
+        for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t a, std::size_t b) { return speeds[a] < speeds[b]; });
+        std::vector<Panel> panels;
+        const auto& names = quantity_names();
+        for (int qi = 0; qi < kQuantities; ++qi) {
+            const std::string q(names[qi]);
+            Panel p;
+            p.linear_x = true;
+            p.title = quantity_title(q);
+            p.x_label = fmt::format("Speed [{}]", speed_unit);
+            p.y_label = fmt::format(
+                "RMS [{}]", pretty_unit(rd.text(fmt::format("/units/alignment/rms/{}", q), "?")));
+            for (const char* input : {"alignment", "crosslevel"}) {
+                Series sr;
+                sr.label = std::string(input) + " input";
+                sr.color = std::string(input) == "alignment" ? "#1f77b4" : "#d62728";
+                for (std::size_t k : order) {
+                    sr.x.push_back(speeds[k]);
+                    sr.y.push_back(
+                        rd.number_or_nan(fmt::format("{}/{}/rms/{}", views[k].prefix, input, q)));
+                    sr.marked.push_back(unstable[k]);
+                }
+                p.series.push_back(std::move(sr));
+            }
+            panels.push_back(std::move(p));
+        }
+        std::string note = std::any_of(unstable.begin(), unstable.end(), [](bool u) { return u; })
+                               ? "  |  ringed: unstable speed (not a stationary response)"
+                               : "";
+        files.push_back({"rms_vs_speed.svg",
+                         render_grid("RMS response versus speed, alignment and crosslevel inputs",
+                                     subtitle + note, panels, 3)});
+    }
 
     const char* const psd_quantities[] = {"front_truck_lateral",  "front_truck_warp",
                                           "car_body_lateral",     "car_body_roll",
@@ -465,6 +644,7 @@ std::vector<OutputFile> render_plots(const json& results, const std::string& sou
             std::string(input) == "alignment" ? "alignment input" : "crosslevel input";
         for (const char* q : psd_quantities) {
             Panel p;
+            p.speed_unit = speed_unit;
             p.title = fmt::format("{} PSD, {}", quantity_title(q), input_text);
             p.x_label = "Frequency [Hz]";
             p.y_label = fmt::format(
@@ -472,7 +652,7 @@ std::vector<OutputFile> render_plots(const json& results, const std::string& sou
             for (const auto& v : views) {
                 p.series.push_back({v.legend, v.f_hz,
                                     rd.numbers(fmt::format("{}/{}/psd/{}", v.prefix, input, q)),
-                                    v.color, v.dash});
+                                    v.color, v.dash, {}, v.key});
             }
             files.push_back({fmt::format("psd_{}_{}.svg", input, q), render_single(p, subtitle)});
         }
@@ -484,6 +664,7 @@ std::vector<OutputFile> render_plots(const json& results, const std::string& sou
             for (int qi = first; qi < last; ++qi) {
                 const std::string q(names[qi]);
                 Panel p;
+                p.speed_unit = speed_unit;
                 p.title = quantity_title(q);
                 p.x_label = "Frequency [Hz]";
                 p.y_label = fmt::format(
@@ -494,7 +675,7 @@ std::vector<OutputFile> render_plots(const json& results, const std::string& sou
                     p.series.push_back(
                         {v.legend, v.f_hz,
                          rd.numbers(fmt::format("{}/{}/transfer/{}/magnitude", v.prefix, input, q)),
-                         v.color, v.dash});
+                         v.color, v.dash, {}, v.key});
                 }
                 panels.push_back(std::move(p));
             }

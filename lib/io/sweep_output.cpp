@@ -20,6 +20,15 @@ using detail::csv_field;
 /// Name of the RMS column kTrackInputColumn in outputs.
 constexpr const char* kTrackInputName = "track_input";
 
+/// The unit label of an RMS column, as results.json and rms.csv write it ("rad" for angles).
+std::string rms_unit(TrackInput input, int column, UnitSystem us) {
+    return column == kTrackInputColumn ? detail::track_input_unit(input, us)
+                                       : detail::quantity_unit(column, us);
+}
+
+/// The speed as the grid defines it (12 significant digits, no conversion noise).
+double speed_out(double v_si, UnitSystem us) { return speed_in_units(v_si, us); }
+
 /// The unit of a quantity's RMS in the output unit system.
 Dimension rms_dimension(TrackInput input, int column) {
     if (column == kTrackInputColumn)
@@ -64,7 +73,7 @@ namespace {
 ojson case_line(const SweepCaseResult& r, const SweepDefinition& def, UnitSystem us) {
     ojson j;
     j["case"] = r.index;
-    j["speed"] = from_si(r.speed, Dimension::speed, us);
+    j["speed"] = speed_out(r.speed, us);
     ojson params = ojson::object();
     for (std::size_t k = 0; k < def.axes.size(); ++k)
         params[def.axes[k].name] = axis_value_out(def.axes[k], r.axis_values[k], us);
@@ -101,14 +110,14 @@ std::string csv_header(const SweepDefinition& def, UnitSystem us) {
     h += ",stable,max_real_part [1/s]";
     for (const auto input : {TrackInput::alignment, TrackInput::crosslevel})
         for (int c = 0; c < kSpectra; ++c)
-            h += fmt::format(",{}/{} [{}]",
+            h += fmt::format(",{}/{}_rms [{}]",
                              input == TrackInput::alignment ? "alignment" : "crosslevel",
-                             column_name(c), unit_label(rms_dimension(input, c), us));
-    return h + ",warnings,error\n";
+                             column_name(c), rms_unit(input, c, us));
+    return h + ",warnings,error\r\n";
 }
 
 std::string csv_row(const SweepCaseResult& r, const SweepDefinition& def, UnitSystem us) {
-    std::string row = fmt::format("{},{}", r.index, num(from_si(r.speed, Dimension::speed, us)));
+    std::string row = fmt::format("{},{}", r.index, num(speed_out(r.speed, us)));
     for (std::size_t k = 0; k < def.axes.size(); ++k)
         row += "," + num(axis_value_out(def.axes[k], r.axis_values[k], us));
     row += r.stability.checked ? (r.stability.stable ? ",true," : ",false,") : ",,";
@@ -123,25 +132,26 @@ std::string csv_row(const SweepCaseResult& r, const SweepDefinition& def, UnitSy
     std::string warn;
     for (const auto& [code, n] : codes)
         warn += fmt::format("{}{}:{}", warn.empty() ? "" : ";", code, n);
-    return row + "," + csv_field(warn) + "," + csv_field(r.error) + "\n";
+    return row + "," + csv_field(warn) + "," + csv_field(r.error) + "\r\n";
 }
 
 ojson describe(const Study& config, const SweepDefinition& def, const SweepSummary& summary,
                std::size_t shard_index, std::size_t shard_count) {
     const UnitSystem us = config.unit_system;
     ojson j;
+    j["format_version"] = kSweepFormatVersion;
+    j["unit_system"] = std::string(to_string(us));
+    j["formulation"] = std::string(to_string(config.analysis.model.formulation));
     j["fr9dof_version"] = version_string();
     j["transfer_kernel"] = transfer_kernel_version();
     j["config"] = config.source.string();
     j["label"] = config.label;
-    j["unit_system"] = std::string(to_string(us));
-    j["formulation"] = std::string(to_string(config.analysis.model.formulation));
     j["check_stability"] = config.analysis.check_stability;
     j["grid"] = {{"points", config.f_hz.size()},
                  {"fstart_hz", config.f_hz.empty() ? 0.0 : config.f_hz.front()},
                  {"fstop_hz", config.f_hz.empty() ? 0.0 : config.f_hz.back()}};
     ojson speeds = ojson::array();
-    for (double v : def.speeds) speeds.push_back(from_si(v, Dimension::speed, us));
+    for (double v : def.speeds) speeds.push_back(speed_out(v, us));
     j["speeds"] = std::move(speeds);
     ojson axes = ojson::array();
     for (const auto& a : def.axes) {
@@ -168,7 +178,7 @@ ojson describe(const Study& config, const SweepDefinition& def, const SweepSumma
     for (const auto input : {TrackInput::alignment, TrackInput::crosslevel}) {
         ojson col;
         for (int c = 0; c < kSpectra; ++c)
-            col[column_name(c)] = std::string(unit_label(rms_dimension(input, c), us));
+            col[column_name(c)] = rms_unit(input, c, us);
         units["rms"][input == TrackInput::alignment ? "alignment" : "crosslevel"] = std::move(col);
     }
     j["units"] = std::move(units);

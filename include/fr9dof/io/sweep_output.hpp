@@ -13,14 +13,19 @@
 
 namespace fr9dof::io {
 
+/// @brief The "format_version" of sweep.json: 2 since the RMS columns are named
+/// <input>/<quantity>_rms, angles are "rad", summary.csv ends its lines with CRLF and the
+/// speeds are rounded to 12 significant digits (docs/cli.md, "Conventions").
+inline constexpr int kSweepFormatVersion = 2;
+
 /// @brief One line of cases.jsonl for a case result (ends with "\n").
 std::string sweep_case_line(const Study& study, const SweepDefinition& sweep,
                             const SweepCaseResult& result);
 
-/// @brief The header row of summary.csv (ends with "\n").
+/// @brief The header row of summary.csv (RFC 4180: ends with "\r\n").
 std::string sweep_csv_header(const Study& study, const SweepDefinition& sweep);
 
-/// @brief The summary.csv row of a case result (ends with "\n").
+/// @brief The summary.csv row of a case result (ends with "\r\n").
 std::string sweep_csv_row(const Study& study, const SweepDefinition& sweep,
                           const SweepCaseResult& result);
 
