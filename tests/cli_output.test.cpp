@@ -398,6 +398,115 @@ TEST_CASE("plot re-renders the SVG plots from results.json", "[cli][output]") {
     }
 }
 
+TEST_CASE("the tool as users meet it: lean many-speed runs, --outputs, -q, usage errors",
+          "[cli][output][ux]") {
+    TempDir tmp;
+    const fs::path log = tmp / "log.txt";
+
+    SECTION("-q leaves stderr empty on the sample run; the band warning never names the input") {
+        REQUIRE(run_cli({"run", kSampleConfig.string(), "-o", (tmp / "s").string()}, log) == 0);
+        const std::string text = slurp(log);
+        CHECK(text.find("band values") != std::string::npos);
+        CHECK(text.find("track_input") == std::string::npos);
+        REQUIRE(run_cli({"-q", "run", kSampleConfig.string(), "-o", (tmp / "q").string()}, log) ==
+                0);
+        CHECK(slurp(log).empty());
+        // The single-speed sample keeps its transfer tables by default.
+        const json j = json::parse(slurp(tmp / "q" / "results.json"));
+        CHECK(j["format_version"] == 2);
+        CHECK(j["runs"][0]["unit_system"] == "US");
+        CHECK(j["runs"][0]["formulation"] == "fr9dof");
+        CHECK(j["runs"][0]["alignment"].contains("transfer"));
+        CHECK(fs::exists(tmp / "q" / "transfer_alignment.svg"));
+        CHECK_FALSE(fs::exists(tmp / "q" / "rms_vs_speed.svg"));  // one speed: no such plot
+    }
+
+    SECTION("more than 3 speeds: no transfer tables unless asked, one warning line per kind") {
+        REQUIRE(run_cli({"run", kSampleConfig.string(), "-o", (tmp / "m").string(), "--speed",
+                         "20,40,60,80,100,120"},
+                        log) == 0);
+        const std::string text = slurp(log);
+        std::size_t band_lines = 0;
+        for (std::size_t p = 0; (p = text.find("band values", p)) != std::string::npos; ++p)
+            ++band_lines;
+        CHECK(band_lines == 1);
+        CHECK(text.find("speeds 20, 40, 60, 80, 100, 120 ft/s: alignment:") != std::string::npos);
+        const json j = json::parse(slurp(tmp / "m" / "results.json"));
+        CHECK(j["contents"]["transfer"] == false);
+        CHECK_FALSE(j["runs"][0]["alignment"].contains("transfer"));
+        CHECK_FALSE(fs::exists(tmp / "m" / "transfer_alignment.svg"));
+        CHECK(fs::exists(tmp / "m" / "rms_vs_speed.svg"));
+        const std::string csv = slurp(tmp / "m" / "alignment_v40.csv");
+        CHECK(csv.find("transfer") == std::string::npos);
+        // Asked for: the same run with the transfer tables is larger.
+        REQUIRE(run_cli({"run", kSampleConfig.string(), "-o", (tmp / "t").string(), "--speed",
+                         "20,40,60,80,100,120", "--outputs", "results_json,transfer"},
+                        log) == 0);
+        CHECK(entries(tmp / "t") == std::set<std::string>{"results.json"});
+        const json t = json::parse(slurp(tmp / "t" / "results.json"));
+        CHECK(t["runs"][5]["crosslevel"]["transfer"]["car_body_roll"]["magnitude"].size() ==
+              t["runs"][5]["frequencies_hz"].size());
+        CHECK(fs::file_size(tmp / "t" / "results.json") > fs::file_size(tmp / "m" / "results.json"));
+    }
+
+    SECTION("--outputs rms writes rms.csv alone, CRLF, stable as true/false") {
+        REQUIRE(run_cli({"run", kSampleConfig.string(), "-o", (tmp / "r").string(), "--speed",
+                         "40,100", "--outputs", "rms"},
+                        log) == 0);
+        CHECK(entries(tmp / "r") == std::set<std::string>{"rms.csv"});
+        const std::string csv = slurp(tmp / "r" / "rms.csv");
+        CHECK(csv.find("\r\n40,alignment,true,") != std::string::npos);
+        CHECK(csv.find("\r\n100,alignment,false,") != std::string::npos);
+        CHECK(csv.find("crosslevel/track_input_rms [rad]") != std::string::npos);
+        CHECK(run_cli({"run", kSampleConfig.string(), "--outputs", "rms,pdf"}, log) == 64);
+        CHECK(slurp(log).find("unknown output 'pdf'") != std::string::npos);
+    }
+
+    SECTION("usage errors are one line and suggest the name meant") {
+        CHECK(run_cli({"runn", kSampleConfig.string()}, log) == 64);
+        CHECK(slurp(log) ==
+              "fr9dof: unknown subcommand 'runn' (did you mean 'run'?); subcommands: run, "
+              "validate, convert, plot, modes, critical-speed, sweep; see fr9dof --help\n");
+        CHECK(run_cli({"run", kSampleConfig.string(), "--outptus", "rms"}, log) == 64);
+        CHECK(slurp(log) == "fr9dof: run: unknown option '--outptus' (did you mean "
+                            "'--outputs'?); see fr9dof run --help\n");
+    }
+
+    SECTION("plot refuses runs of different unit systems in one file") {
+        REQUIRE(run_cli({"run", kSampleConfig.string(), "-o", (tmp / "p").string(), "--outputs",
+                         "results_json"},
+                        log) == 0);
+        json j = json::parse(slurp(tmp / "p" / "results.json"));
+        json other = j["runs"][0];
+        other["unit_system"] = "SI";
+        j["runs"].push_back(other);
+        std::ofstream(tmp / "merged.json") << j.dump();
+        CHECK(run_cli({"plot", (tmp / "merged.json").string(), "-o", (tmp / "pp").string()}, log) ==
+              65);
+        CHECK(slurp(log).find("merged.json: /runs/1/unit_system") != std::string::npos);
+    }
+}
+
+TEST_CASE("sweep files share run's conventions: CRLF, rad, <input>/<quantity>_rms, rounded speeds",
+          "[cli][output][ux]") {
+    TempDir tmp;
+    const fs::path cfg = fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper-sweep.json";
+    REQUIRE(run_cli({"sweep", cfg.string(), "--output", (tmp / "sw").string()}, tmp / "log") == 0);
+    const std::string csv = slurp(tmp / "sw" / "summary.csv");
+    std::size_t lf = 0, crlf = 0;
+    for (std::size_t i = 0; i < csv.size(); ++i)
+        if (csv[i] == '\n') (i > 0 && csv[i - 1] == '\r') ? ++crlf : ++lf;
+    CHECK(lf == 0);
+    CHECK(crlf == 1 + 21 * 4);  // header + 21 speeds x 4 creep scales
+    CHECK(csv.find("alignment/front_truck_yaw_rms [rad]") != std::string::npos);
+    CHECK(csv.find("crosslevel/track_input_rms [rad]") != std::string::npos);
+    const json j = json::parse(slurp(tmp / "sw" / "sweep.json"));
+    CHECK(j["format_version"] == 2);
+    CHECK(j["unit_system"] == "US");
+    CHECK(j["units"]["rms"]["alignment"]["car_body_roll"] == "rad");
+    CHECK(j["speeds"][7] == 55);  // 20 + 7 x 5, not 54.99999999999999
+}
+
 #else
 
 TEST_CASE("cli output tests need the CLI", "[cli][output]") {
