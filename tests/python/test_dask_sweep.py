@@ -79,7 +79,7 @@ def test_sweep_arrays_hold_the_cli_numbers(sweep_config, cli_summary):
     rows = list(csv.reader(io.StringIO(cli_summary.decode())))
     header, rows = rows[0], rows[1:]
     for k, quantity in enumerate(fr9dof.quantities):
-        col = header.index(next(h for h in header if h.startswith(f"alignment/{quantity} [")))
+        col = header.index(next(h for h in header if h.startswith(f"alignment/{quantity}_rms [")))
         factor = fr9dof.from_si_factors("alignment", study)[k]
         expected = np.array([float(row[col]) for row in rows])
         np.testing.assert_allclose(r.alignment_rms[:, k] * factor, expected, rtol=1e-12, atol=0)
