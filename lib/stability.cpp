@@ -600,6 +600,10 @@ std::string_view to_string(CriticalSpeedStatus status) noexcept {
     return "unknown";
 }
 
+namespace {
+constexpr double kCriticalSpeedRelativeFloor = 1e-9;  ///< bracket floor: 1e-9 x the speed
+}  // namespace
+
 CriticalSpeedResult critical_speed(const VehicleParams& params, const ModelOptions& options,
                                    double v_from, double v_to, double tolerance_m_per_s,
                                    int coarse_steps) {
@@ -690,8 +694,14 @@ CriticalSpeedResult critical_speed(const VehicleParams& params, const ModelOptio
         double lo = samples[first_unstable - 1].speed;
         double hi = samples[first_unstable].speed;
         Sample at_hi = samples[first_unstable];
-        while (hi - lo > tolerance_m_per_s) {
-            Sample mid = tracker.evaluate(0.5 * (lo + hi));
+        // A floor relative to the speed: a bracket cannot narrow below a few ulps, so a
+        // tolerance of 1e-14 m/s at 27 m/s would never end. 1e-9 * V is far below any
+        // speed the model can tell apart; the loop also ends when the midpoint is an end.
+        const double tol = std::max(tolerance_m_per_s, kCriticalSpeedRelativeFloor * hi);
+        while (hi - lo > tol) {
+            const double v_mid = 0.5 * (lo + hi);
+            if (!(v_mid > lo && v_mid < hi)) break;
+            Sample mid = tracker.evaluate(v_mid);
             if (any_unstable(mid.modes)) {
                 hi = mid.speed;
                 at_hi = std::move(mid);

@@ -1,16 +1,27 @@
-// Atomic output: every file is written to a temporary name in its own folder, flushed and
-// synced, then renamed over the final name (rename(2) is atomic within one file system).
-// A failure removes the temporaries, so no half-written file is ever left behind.
+// Output on disk: single files are written to a temporary name beside them and renamed over
+// the final name; output folders are written into a private temporary folder beside the
+// target and swapped in as one unit (output_dir.hpp, docs/reliability.md).
+//
+// Durability: no file is fsync'ed one by one (that was most of a run's wall time); after a
+// rename or a folder swap the parent folder is fsync'ed once, so the new name is on disk.
+// A process that is killed never leaves a half-written result under a final name; after a
+// power loss within the kernel's writeback delay (about 30 s) the newest files may be
+// incomplete (docs/cli.md, "Output folders and durability").
 #include <fcntl.h>
 #include <fmt/core.h>
+#include <pthread.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
-#include <chrono>
+#include <csignal>
+#include <cstdio>
 #include <cstring>
+#include <mutex>
 #include <system_error>
+#include <thread>
 
 #include "cli.hpp"
 #include "output_dir.hpp"
@@ -22,56 +33,99 @@ namespace {
 
 std::string errno_text(int err) { return std::strerror(err); }
 
-/// A temporary name beside `path`: ".<name>.tmp-<pid>-<counter>", unique within the process.
-fs::path temporary_name(const fs::path& path, int attempt) {
-    static std::atomic<unsigned> counter{0};
-    const auto ticks = static_cast<unsigned long long>(
-        std::chrono::steady_clock::now().time_since_epoch().count());
-    return path.parent_path() / fmt::format(".{}.tmp-{}-{}-{}", path.filename().string(),
-                                            static_cast<long>(::getpid()), counter.fetch_add(1),
-                                            (ticks + static_cast<unsigned>(attempt)) % 100000);
-}
-
-/// Writes content to a new temporary file beside `path`; returns its name.
-/// @throws CliError 73 when it cannot be created, 74 on a write error (temporary removed)
-fs::path write_temporary(const fs::path& path, const std::string& content) {
-    fs::path tmp;
-    int fd = -1;
-    for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-        tmp = temporary_name(path, attempt);
-        // 0666 & ~umask: the same permissions as an ordinary new file (mkstemp would give 0600).
-        fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd < 0 && errno != EEXIST) break;
-    }
-    if (fd < 0) {
-        throw CliError(cant_create, path.string(),
-                       fmt::format("cannot create file: {}", errno_text(errno)));
-    }
+/// Writes all of content to fd. @return 0 or the errno of the failure
+int write_all(int fd, const std::string& content) {
     const char* data = content.data();
     std::size_t left = content.size();
-    int err = 0;
     while (left > 0) {
         const ssize_t n = ::write(fd, data, left);
         if (n < 0) {
             if (errno == EINTR) continue;
-            err = errno;
-            break;
+            return errno;
         }
         data += n;
         left -= static_cast<std::size_t>(n);
     }
-    if (err == 0 && ::fsync(fd) != 0 && errno != EINVAL && errno != EROFS) err = errno;
+    return 0;
+}
+
+/// Creates `path` (which must not exist) holding content. @throws CliError 73/74
+void write_new_file(const fs::path& path, const std::string& content, const std::string& shown) {
+    // 0666 & ~umask: the same permissions as an ordinary new file (mkstemp would give 0600).
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0)
+        throw CliError(cant_create, shown, fmt::format("cannot create file: {}", errno_text(errno)));
+    int err = write_all(fd, content);
     if (::close(fd) != 0 && err == 0) err = errno;
     if (err != 0) {
         std::error_code ec;
-        fs::remove(tmp, ec);
-        throw CliError(io_error, path.string(), fmt::format("write error: {}", errno_text(err)));
+        fs::remove(path, ec);
+        throw CliError(io_error, shown, fmt::format("write error: {}", errno_text(err)));
     }
-    return tmp;
 }
 
-/// Renames tmp over path. @throws CliError 73 (temporary removed)
-void commit(const fs::path& tmp, const fs::path& path) {
+/// fsync of a folder, so that the renames in it are on disk (errors ignored: some file
+/// systems do not sync folders).
+void sync_folder(const fs::path& dir) {
+    const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) return;
+    (void)::fsync(fd);
+    ::close(fd);
+}
+
+struct Identity {
+    dev_t dev = 0;
+    ino_t ino = 0;
+};
+
+bool identity_of(const fs::path& p, Identity& id) {
+    struct stat st {};
+    if (::stat(p.c_str(), &st) != 0) return false;
+    id.dev = st.st_dev;
+    id.ino = st.st_ino;
+    return true;
+}
+
+/// The input among `inputs` that `p` is (same st_dev/st_ino), or nullptr.
+const fs::path* input_identical_to(const fs::path& p, const std::vector<fs::path>& inputs) {
+    Identity a;
+    if (!identity_of(p, a)) return nullptr;
+    for (const auto& in : inputs) {
+        Identity b;
+        if (!in.empty() && identity_of(in, b) && a.dev == b.dev && a.ino == b.ino) return &in;
+    }
+    return nullptr;
+}
+
+bool process_alive(long pid) {
+    if (pid <= 0) return false;
+    if (pid == static_cast<long>(::getpid())) return false;  // an earlier run with our pid
+    return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+}
+
+/// The pid in "<prefix><pid>[-...]", or -1.
+long pid_after(const std::string& name, const std::string& prefix) {
+    if (name.rfind(prefix, 0) != 0) return -1;
+    std::size_t i = prefix.size();
+    long pid = 0;
+    std::size_t digits = 0;
+    while (i < name.size() && name[i] >= '0' && name[i] <= '9' && digits < 10) {
+        pid = pid * 10 + (name[i] - '0');
+        ++i;
+        ++digits;
+    }
+    if (digits == 0 || (i < name.size() && name[i] != '-')) return -1;
+    return pid;
+}
+
+}  // namespace
+
+void write_file_atomically(const fs::path& path, const std::string& content) {
+    static std::atomic<unsigned> counter{0};
+    const fs::path tmp =
+        path.parent_path() / fmt::format(".{}.tmp-{}-{}", path.filename().string(),
+                                         static_cast<long>(::getpid()), counter.fetch_add(1));
+    write_new_file(tmp, content, path.string());
     std::error_code ec;
     fs::rename(tmp, path, ec);
     if (ec) {
@@ -80,73 +134,227 @@ void commit(const fs::path& tmp, const fs::path& path) {
         throw CliError(cant_create, path.string(),
                        fmt::format("cannot create file: {}", ec.message()));
     }
-}
-
-bool same_file(const fs::path& a, const fs::path& b) {
-    std::error_code ec;
-    if (!fs::exists(a, ec) || !fs::exists(b, ec)) {
-        // Not existing yet: compare the normalised absolute names.
-        const auto na = fs::weakly_canonical(fs::absolute(a, ec), ec);
-        const auto nb = fs::weakly_canonical(fs::absolute(b, ec), ec);
-        return !ec && na == nb;
-    }
-    const bool eq = fs::equivalent(a, b, ec);
-    return !ec && eq;
-}
-
-}  // namespace
-
-void write_file_atomically(const fs::path& path, const std::string& content) {
-    const fs::path tmp = write_temporary(path, content);
-    commit(tmp, path);
+    sync_folder(path.parent_path());
 }
 
 namespace detail {
 
-bool ensure_output_dir(const fs::path& outdir) {
+// ---------------------------------------------------------------------------------------
+// Output folders
+
+struct OutputFolder::State {
+    fs::path target;   // absolute, normalised
+    fs::path parent;   // its folder
+    std::string name;  // its file name
+    fs::path lock_path;
+    int lock_fd = -1;
+    fs::path staging;
+    bool staging_made = false;
+    std::vector<fs::path> created;  // parent folders this run created, outermost first
+    bool done = false;
+};
+
+namespace {
+
+// The folders being written, for the signal thread (guarded by g_mutex; a commit holds it
+// for the whole swap, so a signal never lands between the two renames).
+std::mutex g_mutex;
+std::vector<std::shared_ptr<OutputFolder::State>> g_active;
+
+/// Removes the temporaries, the lock and the folders this run created. Needs g_mutex.
+void discard(OutputFolder::State& s) {
+    if (s.done) return;
     std::error_code ec;
-    const auto st = fs::status(outdir, ec);
-    if (fs::exists(st)) {
-        if (!fs::is_directory(st)) {
-            throw CliError(cant_create, outdir.string(),
-                           "output folder exists and is not a folder");
-        }
-        return false;
+    if (s.staging_made) fs::remove_all(s.staging, ec);
+    if (s.lock_fd >= 0) {
+        ::unlink(s.lock_path.c_str());  // while holding the lock (see take_lock)
+        ::close(s.lock_fd);
+        s.lock_fd = -1;
     }
-    fs::create_directories(outdir, ec);
-    if (ec) {
-        throw CliError(cant_create, outdir.string(),
-                       fmt::format("cannot create output folder: {}", ec.message()));
-    }
-    return true;
+    for (auto it = s.created.rbegin(); it != s.created.rend(); ++it) fs::remove(*it, ec);
+    s.done = true;
 }
 
-void write_files_atomically(const fs::path& outdir, const std::vector<OutputFile>& files) {
-    std::vector<std::pair<fs::path, fs::path>> staged;  // temporary, final
-    staged.reserve(files.size());
-    try {
-        for (const auto& f : files) {
-            const fs::path final_path = outdir / f.name;
-            staged.emplace_back(write_temporary(final_path, f.content), final_path);
+void unregister(const std::shared_ptr<OutputFolder::State>& s) {
+    for (auto it = g_active.begin(); it != g_active.end(); ++it)
+        if (*it == s) {
+            g_active.erase(it);
+            return;
         }
-    } catch (...) {
-        std::error_code ec;
-        for (const auto& s : staged) fs::remove(s.first, ec);
-        throw;
+}
+
+/// SIGINT and SIGTERM are blocked in every thread and taken by one thread that removes the
+/// temporaries of every folder being written and exits 128 + signal (130, 143). Started by
+/// the first OutputFolder, before any worker thread exists (they inherit the mask).
+void install_signal_thread() {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        sigset_t set;
+        sigemptyset(&set);
+        sigaddset(&set, SIGINT);
+        sigaddset(&set, SIGTERM);
+        if (pthread_sigmask(SIG_BLOCK, &set, nullptr) != 0) return;
+        std::thread([set] {
+            int sig = 0;
+            while (sigwait(&set, &sig) != 0) {
+            }
+            std::lock_guard<std::mutex> lock(g_mutex);
+            for (auto& s : g_active) {
+                discard(*s);
+                fmt::print(stderr,
+                           "fr9dof: {}: interrupted ({}): the temporary files are removed, the "
+                           "output folder is left as it was\n",
+                           s->target.string(), sig == SIGINT ? "SIGINT" : "SIGTERM");
+            }
+            if (g_active.empty())
+                fmt::print(stderr, "fr9dof: interrupted ({})\n", sig == SIGINT ? "SIGINT" : "SIGTERM");
+            std::fflush(stderr);
+            ::_exit(128 + sig);
+        }).detach();
+    });
+}
+
+/// Creates the missing folders above `dir` and dir itself; records what it created.
+void create_folders(const fs::path& dir, std::vector<fs::path>& created, const std::string& shown) {
+    std::vector<fs::path> missing;
+    fs::path p = dir;
+    for (;;) {
+        struct stat st {};
+        if (::stat(p.c_str(), &st) == 0) {
+            if (!S_ISDIR(st.st_mode))
+                throw CliError(cant_create, shown,
+                               fmt::format("cannot create output folder: {} is not a folder",
+                                           p.string()));
+            break;
+        }
+        if (errno != ENOENT)
+            throw CliError(cant_create, shown,
+                           fmt::format("cannot create output folder: {}: {}", p.string(),
+                                       errno_text(errno)));
+        struct stat lst {};
+        if (::lstat(p.c_str(), &lst) == 0 && S_ISLNK(lst.st_mode))
+            throw CliError(cant_create, shown,
+                           fmt::format("cannot create output folder: {} is a symbolic link to "
+                                       "nothing",
+                                       p.string()));
+        missing.push_back(p);
+        if (!p.has_parent_path() || p.parent_path() == p) break;
+        p = p.parent_path();
     }
-    // Every content is on disk: now rename. A rename can only fail on an odd file system
-    // state (a folder of the same name, permissions changed meanwhile); then the
-    // remaining temporaries are removed and the files already renamed are complete.
-    for (std::size_t i = 0; i < staged.size(); ++i) {
-        try {
-            commit(staged[i].first, staged[i].second);
-        } catch (...) {
-            std::error_code ec;
-            for (std::size_t k = i + 1; k < staged.size(); ++k) fs::remove(staged[k].first, ec);
-            throw;
-        }
+    for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+        if (::mkdir(it->c_str(), 0777) != 0 && errno != EEXIST)
+            throw CliError(cant_create, shown,
+                           fmt::format("cannot create output folder: {}: {}", it->string(),
+                                       errno_text(errno)));
+        created.push_back(*it);
     }
 }
+
+/// flock on the lock file beside the target; refused at once when another process holds it.
+void take_lock(OutputFolder::State& s, const std::string& shown) {
+    for (int attempt = 0; attempt < 20; ++attempt) {
+        const int fd = ::open(s.lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+        if (fd < 0)
+            throw CliError(cant_create, shown,
+                           fmt::format("cannot create the lock file {}: {}", s.lock_path.string(),
+                                       errno_text(errno)));
+        if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+            const int err = errno;
+            char buf[32] = {};
+            const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
+            ::close(fd);
+            if (err == EWOULDBLOCK) {
+                std::string holder = n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : "";
+                while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' '))
+                    holder.pop_back();
+                throw CliError(
+                    cant_create, shown,
+                    fmt::format("another fr9dof{} is writing this output folder (lock {}); "
+                                "wait for it to finish or choose another -o",
+                                holder.empty() ? "" : " (process " + holder + ")",
+                                s.lock_path.string()));
+            }
+            throw CliError(cant_create, shown,
+                           fmt::format("cannot lock {}: {}", s.lock_path.string(),
+                                       errno_text(err)));
+        }
+        // The holder removes the lock file before it unlocks: make sure ours is still the
+        // file under that name, or a third process could lock a new one meanwhile.
+        struct stat a {}, b {};
+        if (::fstat(fd, &a) == 0 && ::stat(s.lock_path.c_str(), &b) == 0 && a.st_dev == b.st_dev &&
+            a.st_ino == b.st_ino) {
+            const std::string pid = std::to_string(static_cast<long>(::getpid())) + "\n";
+            if (::ftruncate(fd, 0) == 0) (void)::pwrite(fd, pid.data(), pid.size(), 0);
+            s.lock_fd = fd;
+            return;
+        }
+        ::close(fd);
+    }
+    throw CliError(cant_create, shown, fmt::format("cannot lock {}", s.lock_path.string()));
+}
+
+/// Removes the temporaries of killed runs for this target; an old folder whose swap was
+/// interrupted between the two renames is put back when the target is missing.
+void remove_stale(const OutputFolder::State& s) {
+    const std::string tmp_prefix = "." + s.name + ".fr9dof-tmp-";
+    const std::string old_prefix = "." + s.name + ".fr9dof-old-";
+    std::error_code ec;
+    std::vector<fs::path> stale_tmp, stale_old;
+    for (const auto& e : fs::directory_iterator(s.parent, ec)) {
+        const std::string n = e.path().filename().string();
+        if (const long pid = pid_after(n, tmp_prefix); pid >= 0 && !process_alive(pid))
+            stale_tmp.push_back(e.path());
+        else if (const long opid = pid_after(n, old_prefix); opid >= 0 && !process_alive(opid))
+            stale_old.push_back(e.path());
+    }
+    for (const auto& p : stale_tmp) fs::remove_all(p, ec);
+    for (const auto& p : stale_old) {
+        std::error_code e2;
+        if (!fs::exists(fs::symlink_status(s.target, e2))) {
+            fs::rename(p, s.target, e2);
+            if (!e2) {
+                fmt::print(stderr,
+                           "fr9dof: warning: {}: put back the earlier output folder that an "
+                           "interrupted run had moved aside ({})\n",
+                           s.target.string(), p.filename().string());
+                continue;
+            }
+        }
+        fs::remove_all(p, e2);
+    }
+}
+
+/// Carries `from` (an entry of the old folder) into the new folder: a hard link for a file
+/// (no copy of the bytes), a copy for a folder, the link itself for a symbolic link.
+void carry_over(const fs::path& from, const fs::path& to) {
+    std::error_code ec;
+    const auto st = fs::symlink_status(from, ec);
+    if (fs::is_symlink(st)) {
+        fs::copy_symlink(from, to, ec);
+    } else if (fs::is_regular_file(st)) {
+        if (::link(from.c_str(), to.c_str()) != 0) {
+            ec.clear();
+            fs::copy_file(from, to, ec);
+        }
+    } else if (fs::is_directory(st)) {
+        fs::copy(from, to, fs::copy_options::recursive | fs::copy_options::copy_symlinks, ec);
+    } else {
+        ec = std::make_error_code(std::errc::not_supported);
+    }
+    if (ec)
+        throw CliError(cant_create, from.string(),
+                       fmt::format("cannot keep it in the new output folder: {}", ec.message()));
+}
+
+bool is_fr9dof_temporary(const std::string& name) {
+    // Left-overs of earlier versions (".NAME.tmp-PID-...", "NAME.tmp") and of this one.
+    if (name.size() > 1 && name[0] == '.' &&
+        (name.find(".tmp-") != std::string::npos || name.find(".fr9dof-") != std::string::npos))
+        return true;
+    return name == "cases.jsonl.tmp" || name == "summary.csv.tmp";
+}
+
+}  // namespace
 
 bool is_output_file_name(const std::string& name) {
     auto ends_with = [&](std::string_view suffix) {
@@ -155,68 +363,191 @@ bool is_output_file_name(const std::string& name) {
     };
     auto starts_with = [&](std::string_view prefix) { return name.rfind(prefix, 0) == 0; };
     if (name == "report.txt" || name == "results.json" || name == "rms.csv") return true;
+    if (name == "cases.jsonl" || name == "summary.csv" || name == "sweep.json") return true;
     if (ends_with(".svg")) return true;
     if (ends_with(".csv") && (starts_with("alignment_v") || starts_with("crosslevel_v")))
         return true;
-    // Left-over temporaries of an interrupted run (killed between write and rename).
-    if (starts_with(".") && name.find(".tmp-") != std::string::npos) return true;
-    return false;
+    return is_fr9dof_temporary(name);
 }
 
-void refuse_overwriting_input(const fs::path& outdir, const std::vector<std::string>& names,
-                              const fs::path& input) {
-    if (input.empty()) return;
-    if (same_file(outdir, input)) {
-        throw CliError(cant_create, outdir.string(),
-                       "output folder is the input file; choose another -o");
-    }
-    for (const auto& n : names) {
-        if (same_file(outdir / n, input)) {
-            throw CliError(cant_create, (outdir / n).string(),
-                           "refusing to overwrite the input file; choose another -o");
-        }
-    }
+void refuse_output_is_input(const fs::path& output, const std::vector<fs::path>& inputs) {
+    if (const fs::path* in = input_identical_to(output, inputs))
+        throw CliError(cant_create, output.string(),
+                       fmt::format("is the input {}; refusing to overwrite an input, choose "
+                                   "another output name",
+                                   in->string()));
 }
 
-void precheck_output_dir(const fs::path& outdir, const fs::path& input, bool force) {
-    refuse_overwriting_input(outdir, {}, input);
-    // The input lies in OUTDIR under a name an output would take (e.g. results.json).
-    if (!input.empty() && is_output_file_name(input.filename().string())) {
-        refuse_overwriting_input(outdir, {input.filename().string()}, input);
-    }
+OutputFolder::OutputFolder(fs::path target, std::vector<fs::path> inputs, bool force, Keep keep)
+    : state_(std::make_shared<State>()),
+      target_(std::move(target)),
+      inputs_(std::move(inputs)),
+      force_(force),
+      keep_(keep) {
+    const std::string shown = target_.string();
+    State& s = *state_;
     std::error_code ec;
-    const auto st = fs::status(outdir, ec);
-    if (!fs::exists(st)) return;
-    if (!fs::is_directory(st)) {
-        throw CliError(cant_create, outdir.string(), "output folder exists and is not a folder");
+    fs::path abs = fs::absolute(target_, ec).lexically_normal();
+    if (abs.filename().empty()) abs = abs.parent_path();
+    // A symbolic link to a folder: the folder is the target (the link stays).
+    const auto lst = fs::symlink_status(abs, ec);
+    if (fs::is_symlink(lst)) {
+        const auto st = fs::status(abs, ec);
+        if (!fs::exists(st))
+            throw CliError(cant_create, shown,
+                           "output folder is a symbolic link to nothing; remove it or choose "
+                           "another -o");
+        if (!fs::is_directory(st))
+            throw CliError(cant_create, shown, "output folder exists and is not a folder");
+        abs = fs::canonical(abs, ec);
+    } else if (fs::exists(lst) && !fs::is_directory(lst)) {
+        throw CliError(cant_create, shown, "output folder exists and is not a folder");
     }
-    if (force) return;
-    for (const auto& entry : fs::directory_iterator(outdir, ec)) {
-        const std::string name = entry.path().filename().string();
-        if (!is_output_file_name(name)) {
-            throw CliError(cant_create, outdir.string(),
-                           fmt::format("output folder holds \"{}\", which fr9dof did not write; "
-                                       "use --force to write into it anyway",
-                                       name));
-        }
-    }
-    if (ec) {
-        throw CliError(cant_create, outdir.string(),
-                       fmt::format("cannot read output folder: {}", ec.message()));
-    }
-}
+    s.target = abs;
+    s.parent = abs.parent_path();
+    s.name = abs.filename().string();
+    s.lock_path = s.parent / ("." + s.name + ".fr9dof-lock");
 
-void write_output_set(const fs::path& outdir, const std::vector<OutputFile>& files) {
-    const bool created = ensure_output_dir(outdir);
+    install_signal_thread();
+    std::lock_guard<std::mutex> guard(g_mutex);
     try {
-        write_files_atomically(outdir, files);
-    } catch (...) {
-        if (created) {
-            std::error_code ec;
-            fs::remove(outdir, ec);  // only removes it when empty
+        create_folders(s.parent, s.created, shown);
+        take_lock(s, shown);
+        remove_stale(s);
+        const auto st = fs::status(s.target, ec);
+        if (fs::exists(st)) {
+            if (!fs::is_directory(st))
+                throw CliError(cant_create, shown, "output folder exists and is not a folder");
+            for (const auto& e : fs::directory_iterator(s.target, ec)) {
+                const std::string n = e.path().filename().string();
+                const bool ours = is_output_file_name(n);
+                if (!ours && !force)
+                    throw CliError(cant_create, shown,
+                                   fmt::format("output folder holds \"{}\", which fr9dof did not "
+                                               "write; use --force to write into it anyway (it "
+                                               "is kept)",
+                                               n));
+                if (ours && keep == Keep::foreign)
+                    if (const fs::path* in = input_identical_to(e.path(), inputs_))
+                        throw CliError(cant_create, (target_ / n).string(),
+                                       fmt::format("is the input {}: the new outputs would "
+                                                   "replace it; choose another -o",
+                                                   in->string()));
+            }
+            if (ec)
+                throw CliError(cant_create, shown,
+                               fmt::format("cannot read output folder: {}", ec.message()));
+            if (::access(s.target.c_str(), W_OK | X_OK) != 0)
+                throw CliError(cant_create, shown,
+                               fmt::format("cannot write output folder: {}", errno_text(errno)));
         }
+        if (::access(s.parent.c_str(), W_OK | X_OK) != 0)
+            throw CliError(cant_create, shown,
+                           fmt::format("cannot write into {}: {}", s.parent.string(),
+                                       errno_text(errno)));
+    } catch (...) {
+        discard(s);
         throw;
     }
+    g_active.push_back(state_);
+}
+
+OutputFolder::~OutputFolder() {
+    std::lock_guard<std::mutex> guard(g_mutex);
+    discard(*state_);
+    unregister(state_);
+}
+
+const fs::path& OutputFolder::staging() {
+    State& s = *state_;
+    if (!s.staging_made) {
+        static std::atomic<unsigned> counter{0};
+        std::lock_guard<std::mutex> guard(g_mutex);
+        for (int attempt = 0; attempt < 100 && !s.staging_made; ++attempt) {
+            s.staging = s.parent / fmt::format(".{}.fr9dof-tmp-{}-{}", s.name,
+                                               static_cast<long>(::getpid()),
+                                               counter.fetch_add(1));
+            if (::mkdir(s.staging.c_str(), 0777) == 0) {
+                s.staging_made = true;
+            } else if (errno != EEXIST) {
+                throw CliError(cant_create, target_.string(),
+                               fmt::format("cannot create the temporary folder {}: {}",
+                                           s.staging.string(), errno_text(errno)));
+            }
+        }
+        if (!s.staging_made)
+            throw CliError(cant_create, target_.string(), "cannot create a temporary folder");
+    }
+    return s.staging;
+}
+
+void OutputFolder::refuse_replacing_inputs(const std::vector<std::string>& names) const {
+    for (const auto& n : names)
+        if (const fs::path* in = input_identical_to(state_->target / n, inputs_))
+            throw CliError(cant_create, (target_ / n).string(),
+                           fmt::format("is the input {}: the new outputs would replace it; "
+                                       "choose another -o",
+                                       in->string()));
+}
+
+void OutputFolder::write(const std::vector<OutputFile>& files) {
+    const fs::path& dir = staging();
+    std::vector<std::string> names;
+    for (const auto& f : files) names.push_back(f.name);
+    refuse_replacing_inputs(names);
+    for (const auto& f : files) write_new_file(dir / f.name, f.content, (target_ / f.name).string());
+}
+
+void OutputFolder::commit() {
+    State& s = *state_;
+    const fs::path& dir = staging();
+    std::lock_guard<std::mutex> guard(g_mutex);
+    const std::string shown = target_.string();
+    std::error_code ec;
+    const bool had_target = fs::is_directory(s.target, ec);
+    if (had_target) {
+        // What the new set keeps of the old folder, by hard link or copy (the old folder
+        // stays complete until the swap).
+        for (const auto& e : fs::directory_iterator(s.target, ec)) {
+            const std::string n = e.path().filename().string();
+            if (fs::exists(fs::symlink_status(dir / n))) continue;  // replaced
+            const bool ours = is_output_file_name(n);
+            if (is_fr9dof_temporary(n)) continue;
+            if (keep_ == Keep::foreign && ours) continue;  // an earlier output: dropped
+            carry_over(e.path(), dir / n);
+        }
+        if (ec)
+            throw CliError(cant_create, shown,
+                           fmt::format("cannot read output folder: {}", ec.message()));
+        const fs::path old =
+            s.parent / fmt::format(".{}.fr9dof-old-{}", s.name, static_cast<long>(::getpid()));
+        fs::remove_all(old, ec);
+        if (::rename(s.target.c_str(), old.c_str()) != 0)
+            throw CliError(cant_create, shown,
+                           fmt::format("cannot move the earlier output folder aside: {}",
+                                       errno_text(errno)));
+        if (::rename(dir.c_str(), s.target.c_str()) != 0) {
+            const int err = errno;
+            (void)::rename(old.c_str(), s.target.c_str());
+            throw CliError(cant_create, shown,
+                           fmt::format("cannot move the new output folder in: {}", errno_text(err)));
+        }
+        s.staging_made = false;
+        fs::remove_all(old, ec);
+        if (ec)
+            fmt::print(stderr, "fr9dof: warning: cannot remove the earlier output folder {}: {}\n",
+                       old.string(), ec.message());
+    } else {
+        if (::rename(dir.c_str(), s.target.c_str()) != 0)
+            throw CliError(cant_create, shown,
+                           fmt::format("cannot move the new output folder in: {}",
+                                       errno_text(errno)));
+        s.staging_made = false;
+    }
+    sync_folder(s.parent);
+    s.created.clear();  // they hold the result now
+    discard(s);         // the lock
+    unregister(state_);
 }
 
 }  // namespace detail

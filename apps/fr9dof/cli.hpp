@@ -39,6 +39,10 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 std::vector<double> command_line_speeds(const std::vector<double>& speeds, UnitSystem system,
                                         std::size_t frequencies = 0);
 
+/// "" when text is a plain decimal number (sign, digits, point, exponent), else a message:
+/// the check of CLI11 validators on number options (no "0x10", no empty list item).
+std::string check_number_text(const std::string& text);
+
 /// Prints each of the input's warnings as "fr9dof: warning: ..." on stderr.
 void print_input_warnings(const io::Study& study);
 

@@ -24,9 +24,37 @@ std::vector<double> command_line_speeds(const std::vector<double>& speeds, UnitS
             throw CliError(usage, "--speed",
                            fmt::format("speed {:g} {} must be > 0", v,
                                        unit_label(Dimension::speed, system)));
-        out.push_back(to_si(v, Dimension::speed, system));
+        const double si = to_si(v, Dimension::speed, system);
+        if (auto m = io::check_speed_range(si, system); !m.empty())
+            throw CliError(usage, "--speed", m);
+        out.push_back(si);
     }
     return out;
+}
+
+std::string check_number_text(const std::string& text) {
+    // A plain decimal number: digits, one point, an exponent; no hex, inf, nan or blank.
+    std::size_t i = 0;
+    const std::size_t n = text.size();
+    auto digit = [&](std::size_t k) { return k < n && text[k] >= '0' && text[k] <= '9'; };
+    if (i < n && (text[i] == '+' || text[i] == '-')) ++i;
+    std::size_t digits = 0;
+    while (digit(i)) ++i, ++digits;
+    if (i < n && text[i] == '.') {
+        ++i;
+        while (digit(i)) ++i, ++digits;
+    }
+    if (digits > 0 && i < n && (text[i] == 'e' || text[i] == 'E')) {
+        std::size_t k = i + 1;
+        if (k < n && (text[k] == '+' || text[k] == '-')) ++k;
+        if (digit(k)) {
+            while (digit(k)) ++k;
+            i = k;
+        }
+    }
+    if (digits == 0 || i != n)
+        return fmt::format("\"{}\" is not a decimal number (expected e.g. 40, 12.5 or 1e2)", text);
+    return "";
 }
 
 void print_input_warnings(const io::Study& study) {

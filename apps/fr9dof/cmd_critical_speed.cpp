@@ -21,8 +21,10 @@
 
 #include "cli.hpp"
 #include "fr9dof/stability.hpp"
+#include "output_dir.hpp"
 
 namespace fr9dof::cli {
+namespace fs = std::filesystem;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -259,6 +261,24 @@ void run_critical_speed(const CriticalOptions& o) {
         throw CliError(usage, "--tol", fmt::format("tolerance {:g} {} must be > 0", o.tol, unit));
     if (o.steps < 1 || o.steps > 100000)
         throw CliError(usage, "--steps", fmt::format("{} must be in 1 .. 100000", o.steps));
+    // The plausible speed range bounds the coarse scan's step (at most 1000 m/s / steps)
+    // and keeps the eigenvalue problem within the model's validity.
+    if (auto m = io::check_speed_range(to_si(o.from, Dimension::speed, units), units); !m.empty())
+        throw CliError(usage, "--from", m);
+    if (auto m = io::check_speed_range(to_si(o.to, Dimension::speed, units), units); !m.empty())
+        throw CliError(usage, "--to", m);
+    if (!o.plot.empty()) {
+        // Before the computation: never over an input, and into a folder that exists.
+        detail::refuse_output_is_input(o.plot, {fs::path(o.config), config.source});
+        std::error_code ec;
+        const fs::path dir = fs::path(o.plot).parent_path();
+        if (!dir.empty() && !fs::is_directory(dir, ec))
+            throw CliError(cant_create, o.plot,
+                           fmt::format("cannot create file: the folder {} does not exist",
+                                       dir.string()));
+        if (fs::is_directory(o.plot, ec))
+            throw CliError(cant_create, o.plot, "is a folder; --plot needs a file name");
+    }
     print_input_warnings(config);
 
     const CriticalSpeedResult r = critical_speed(
@@ -331,11 +351,14 @@ void register_critical_speed_command(CLI::App& app) {
     cmd->add_option("--from", o->from,
                     "lowest speed of the range, in the config's unit system (ft/s for US, m/s "
                     "for SI)")
-        ->required();
+        ->required()
+        ->check(CLI::Validator(check_number_text, "NUMBER"));
     cmd->add_option("--to", o->to, "highest speed of the range, in the config's unit system")
-        ->required();
+        ->required()
+        ->check(CLI::Validator(check_number_text, "NUMBER"));
     cmd->add_option("--tol", o->tol,
-                    "width of the final bracket, in the config's unit system (default 0.01)");
+                    "width of the final bracket, in the config's unit system (default 0.01)")
+        ->check(CLI::Validator(check_number_text, "NUMBER"));
     cmd->add_option("--steps", o->steps,
                     "number of coarse speed steps (default 100); a step is halved up to 6 "
                     "times where the mode tracking needs it");

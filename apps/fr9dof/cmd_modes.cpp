@@ -112,7 +112,8 @@ void register_modes_command(CLI::App& app) {
                     "speed in the config's unit system (ft/s for US, m/s for SI); repeat it or "
                     "give a comma-separated list; replaces the config's speeds")
         ->allow_extra_args(false)
-        ->delimiter(',');
+        ->delimiter(',')
+        ->check(CLI::Validator(check_number_text, "SPEED"));
     cmd->add_option("--formulation", o->formulation,
                     "override the config's formulation (resets the corrections to its defaults)")
         ->check(CLI::IsMember({"fr9dof", "corrected"}));

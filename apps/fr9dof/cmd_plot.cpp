@@ -21,13 +21,13 @@ struct PlotOptions {
 
 void plot(const PlotOptions& o) {
     const fs::path file(o.results);
-    const auto files = io::render_plots_from_results(io::read_input_file(file, io::kMaxResultsBytes), file.string());
     fs::path outdir = o.outdir.empty() ? file.parent_path() : fs::path(o.outdir);
     if (outdir.empty()) outdir = ".";
-    std::vector<std::string> names;
-    for (const auto& f : files) names.push_back(f.name);
-    detail::refuse_overwriting_input(outdir, names, file);
-    detail::write_output_set(outdir, files);
+    // Checked and locked before reading: the plots replace only the SVG files of the folder.
+    detail::OutputFolder folder(outdir, {file}, true, detail::Keep::all);
+    const auto files = io::render_plots_from_results(io::read_input_file(file, io::kMaxResultsBytes), file.string());
+    folder.write(files);
+    folder.commit();
     fmt::print(stderr, "fr9dof: wrote {} plots to {}\n", files.size(), outdir.string());
 }
 

@@ -3,9 +3,9 @@
 // The files are the I/O library's (io::render_run_outputs); this side writes them.
 //
 // Order of work, so that a failure leaves nothing behind: read and check the config,
-// apply the overrides, check OUTDIR (not a file, not the input, no foreign files unless
-// --force), compute every speed, render every file in memory, and only then create
-// OUTDIR and write the files as one atomic set (atomic_file.cpp).
+// apply the overrides, check and lock OUTDIR (not a file, not the input, no foreign files
+// unless --force), compute every speed, render every file in memory, write them into a
+// private temporary folder and swap it in as one unit (atomic_file.cpp, output_dir.hpp).
 #include <fmt/core.h>
 #include <unistd.h>
 
@@ -49,9 +49,9 @@ void run(const RunOptions& o) {
     // 3. The output folder, checked before the (possibly long) computation.
     const fs::path outdir =
         o.outdir.empty() ? fs::path("out") / fs::path(o.config).stem() : fs::path(o.outdir);
-    detail::precheck_output_dir(outdir, config.source.empty() ? fs::path(o.config) : config.source,
-                                o.force);
     if (config.source.empty()) config.source = o.config;
+    detail::OutputFolder folder(outdir, {fs::path(o.config), config.source}, o.force,
+                                detail::Keep::foreign);
 
     // The input side's warnings carry their location already ("FILE: /pointer: ...").
     print_input_warnings(config);
@@ -94,8 +94,9 @@ void run(const RunOptions& o) {
     for (const auto& w : outputs.warnings) fmt::print(stderr, "fr9dof: warning: {}\n", w);
     std::vector<std::string> names;
     for (const auto& f : outputs.files) names.push_back(f.name);
-    detail::refuse_overwriting_input(outdir, names, config.source);
-    detail::write_output_set(outdir, outputs.files);
+    folder.refuse_replacing_inputs(names);
+    folder.write(outputs.files);
+    folder.commit();
     fmt::print(stderr, "fr9dof: results of {} speed{} in {}\n", results.size(),
                results.size() == 1 ? "" : "s", outdir.string());
 }
@@ -118,7 +119,8 @@ void register_run_command(CLI::App& app) {
                     "speed in the config's unit system (ft/s for US, m/s for SI); repeat it or "
                     "give a comma-separated list for several; replaces the config's speeds")
         ->allow_extra_args(false)
-        ->delimiter(',');
+        ->delimiter(',')
+        ->check(CLI::Validator(check_number_text, "SPEED"));
     cmd->add_flag("--no-stability-check", o->no_stability_check,
                   "do not compute the eigenvalues at each speed (no unstable-speed flag)");
     cmd->add_flag("--force", o->force,

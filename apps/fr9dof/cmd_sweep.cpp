@@ -19,6 +19,7 @@
 
 #include "cli.hpp"
 #include "fr9dof/sweep.hpp"
+#include "output_dir.hpp"
 
 namespace fr9dof::cli {
 namespace {
@@ -30,6 +31,7 @@ struct SweepArgs {
     unsigned threads = 0;
     std::string shard = "1/1";
     fs::path outdir;
+    bool force = false;
 };
 
 /// K/N -> (K-1, N); 1 <= K <= N.
@@ -55,44 +57,33 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
     return {k - 1, n};
 }
 
-/// A streamed output file: written as NAME.tmp, renamed to NAME by commit().
+/// A streamed output file inside the private temporary folder (output_dir.hpp): it gets
+/// its final name when the folder is swapped in, so a failed or interrupted sweep leaves
+/// neither its rows nor a temporary under OUTDIR.
 class StreamedFile {
 public:
-    explicit StreamedFile(fs::path path) : path_(std::move(path)), tmp_(path_.string() + ".tmp") {
-        out_.open(tmp_, std::ios::binary | std::ios::trunc);
-        if (!out_) throw CliError(ExitCode::cant_create, tmp_.string(), "cannot create file");
+    StreamedFile(const fs::path& dir, const std::string& name, fs::path shown)
+        : path_(dir / name), shown_(std::move(shown)) {
+        out_.open(path_, std::ios::binary | std::ios::trunc);
+        if (!out_) throw CliError(ExitCode::cant_create, shown_.string(), "cannot create file");
     }
     StreamedFile(const StreamedFile&) = delete;
     StreamedFile& operator=(const StreamedFile&) = delete;
-    ~StreamedFile() {
-        if (!committed_) {
-            out_.close();
-            std::error_code ec;
-            fs::remove(tmp_, ec);
-        }
-    }
     std::ofstream& stream() { return out_; }
     void check() {
-        if (!out_) throw CliError(ExitCode::io_error, tmp_.string(), "write error");
+        if (!out_) throw CliError(ExitCode::io_error, shown_.string(), "write error");
     }
     void close() {
         out_.flush();
         check();
         out_.close();
-        if (out_.fail()) throw CliError(ExitCode::io_error, tmp_.string(), "write error on close");
-    }
-    void commit() {
-        std::error_code ec;
-        fs::rename(tmp_, path_, ec);
-        if (ec)
-            throw CliError(ExitCode::cant_create, path_.string(), "cannot rename: " + ec.message());
-        committed_ = true;
+        if (out_.fail())
+            throw CliError(ExitCode::io_error, shown_.string(), "write error on close");
     }
 
 private:
-    fs::path path_, tmp_;
+    fs::path path_, shown_;
     std::ofstream out_;
-    bool committed_ = false;
 };
 
 void run_sweep_command(const SweepArgs& args) {
@@ -107,19 +98,19 @@ void run_sweep_command(const SweepArgs& args) {
 
     fs::path outdir = args.outdir;
     if (outdir.empty()) outdir = fs::path(config.source.stem().string() + "-sweep");
-    std::error_code ec;
-    fs::create_directories(outdir, ec);
-    if (ec)
-        throw CliError(ExitCode::cant_create, outdir.string(),
-                       "cannot create folder: " + ec.message());
+    // Checked and locked before the computation; the sweep follows run's folder rules.
+    detail::OutputFolder folder(outdir, {args.config, config.source}, args.force,
+                                detail::Keep::foreign);
+    folder.refuse_replacing_inputs({"cases.jsonl", "summary.csv", "sweep.json"});
 
     SweepOptions options;
     options.threads = args.threads;
     options.shard_index = shard_index;
     options.shard_count = shard_count;
 
-    StreamedFile cases(outdir / "cases.jsonl");
-    StreamedFile summary_csv(outdir / "summary.csv");
+    const fs::path& staging = folder.staging();
+    StreamedFile cases(staging, "cases.jsonl", outdir / "cases.jsonl");
+    StreamedFile summary_csv(staging, "summary.csv", outdir / "summary.csv");
     summary_csv.stream() << io::sweep_csv_header(config, def);
 
     const auto t0 = std::chrono::steady_clock::now();
@@ -136,10 +127,9 @@ void run_sweep_command(const SweepArgs& args) {
 
     cases.close();
     summary_csv.close();
-    cases.commit();
-    summary_csv.commit();
-    write_file_atomically(outdir / "sweep.json", io::sweep_description_json(
-                                                     config, def, summary, shard_index, shard_count));
+    folder.write({{"sweep.json", io::sweep_description_json(config, def, summary, shard_index,
+                                                            shard_count)}});
+    folder.commit();
 
     fmt::print(
         "sweep: {} of {} cases (shard {}/{}), {} frequencies, {} threads, {:.2f} s, "
@@ -162,6 +152,9 @@ void register_sweep_command(CLI::App& app) {
     sub->add_option("--shard", args->shard,
                     "K/N: run only the cases with index % N == K-1 (batch jobs; default 1/1)");
     sub->add_option("-o,--outdir", args->outdir, "output folder (default CONFIGNAME-sweep)");
+    sub->add_flag("--force", args->force,
+                  "write into an existing OUTDIR even when it holds files fr9dof did not write "
+                  "(they are kept; the input is never overwritten)");
     sub->callback([args] { run_sweep_command(*args); });
 }
 

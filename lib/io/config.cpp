@@ -3,7 +3,10 @@
 //
 // The parameter keys of a config are not listed here: they are the `path`s of the library's
 // parameter_fields() and track_fields(), read at run time (docs/config.md).
+#include <fcntl.h>
 #include <fmt/core.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -58,26 +61,49 @@ bool is_continuation_byte(unsigned char c) { return (c & 0xC0) == 0x80; }
 
 std::string read_input_file(const fs::path& file, std::size_t max_bytes) {
     const std::string name = file.string();
-    std::error_code ec;
-    if (fs::is_directory(file, ec)) throw IoError(no_input, name, "is a folder, not a file");
-    errno = 0;
-    std::ifstream in(file, std::ios::binary);
-    if (!in) {
-        const int e = errno != 0 ? errno : ENOENT;
+    // Opened without blocking (a FIFO with no writer would block open(2)), then refused
+    // unless it is a regular file: a FIFO or a device (/dev/zero) has no end to read to.
+    const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
+        const int e = errno;
+        if (e == EISDIR) throw IoError(no_input, name, "is a folder, not a file");
         throw IoError(no_input, name, "cannot open: " + detail::lower_first(std::strerror(e)));
     }
-    std::string text;
-    char buffer[65536];
-    while (in) {
-        in.read(buffer, sizeof buffer);
-        const auto got = static_cast<std::size_t>(in.gcount());
-        if (text.size() + got > max_bytes)
-            throw IoError(data_error, name,
-                          fmt::format("file is larger than the limit of {} MiB", max_bytes >> 20));
-        text.append(buffer, got);
-    }
-    if (in.bad())
+    struct FdCloser {
+        int fd;
+        ~FdCloser() { ::close(fd); }
+    } closer{fd};
+    struct stat st {};
+    if (::fstat(fd, &st) != 0)
         throw IoError(no_input, name, "cannot read: " + detail::lower_first(std::strerror(errno)));
+    if (S_ISDIR(st.st_mode)) throw IoError(no_input, name, "is a folder, not a file");
+    if (!S_ISREG(st.st_mode)) {
+        const char* kind = S_ISFIFO(st.st_mode)                          ? "a FIFO (named pipe)"
+                           : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "a device"
+                           : S_ISSOCK(st.st_mode)                        ? "a socket"
+                                                                         : "not a regular file";
+        throw IoError(no_input, name,
+                      fmt::format("is {}; fr9dof reads only regular files", kind));
+    }
+    auto too_large = [&] {
+        return IoError(data_error, name,
+                       fmt::format("file is larger than the limit of {} MiB", max_bytes >> 20));
+    };
+    if (static_cast<unsigned long long>(st.st_size) > max_bytes) throw too_large();
+    std::string text;
+    text.reserve(static_cast<std::size_t>(st.st_size));
+    char buffer[65536];
+    for (;;) {
+        const ssize_t got = ::read(fd, buffer, sizeof buffer);
+        if (got < 0) {
+            if (errno == EINTR || errno == EAGAIN) continue;
+            throw IoError(no_input, name,
+                          "cannot read: " + detail::lower_first(std::strerror(errno)));
+        }
+        if (got == 0) break;
+        if (text.size() + static_cast<std::size_t>(got) > max_bytes) throw too_large();
+        text.append(buffer, static_cast<std::size_t>(got));
+    }
     return text;
 }
 
@@ -505,9 +531,27 @@ std::vector<ItemIssue> build_fr9dof_grid(double fstart, double ppd, double fstop
 
 std::string check_evaluation_count(std::size_t speeds, std::size_t frequencies) {
     const double total = static_cast<double>(speeds) * static_cast<double>(frequencies);
-    if (total <= static_cast<double>(kMaxEvaluations)) return "";
-    return fmt::format("{} speeds x {} frequencies = {} evaluations, more than the limit of {}",
-                       speeds, frequencies, format_number(total), kMaxEvaluations);
+    if (total > static_cast<double>(kMaxEvaluations))
+        return fmt::format("{} speeds x {} frequencies = {} evaluations, more than the limit of {}",
+                           speeds, frequencies, format_number(total), kMaxEvaluations);
+    const double bytes = total * kRunBytesPerPoint;
+    if (bytes > kMaxRunBytes)
+        return fmt::format("{} speeds x {} frequencies need about {:.1f} GB of memory and output "
+                           "({:.1f} kB per speed and frequency), more than the limit of {:.0f} GiB; "
+                           "ask for fewer speeds or frequencies",
+                           speeds, frequencies, bytes / 1e9, kRunBytesPerPoint / 1e3,
+                           kMaxRunBytes / (1024.0 * 1024 * 1024));
+    return "";
+}
+
+std::string check_speed_range(double v, UnitSystem system) {
+    if (v >= kMinSpeed && v <= kMaxSpeed) return "";
+    const auto unit = unit_label(Dimension::speed, system);
+    return fmt::format("speed {} {} is outside the plausible range {:g} .. {:g} {} ({:g} .. {:g} "
+                       "m/s)",
+                       format_number(speed_in_units(v, system)), unit,
+                       speed_in_units(kMinSpeed, system), speed_in_units(kMaxSpeed, system), unit,
+                       kMinSpeed, kMaxSpeed);
 }
 
 namespace detail {
@@ -1229,6 +1273,11 @@ private:
                     ok = false;
                     continue;
                 }
+                if (auto m = check_speed_range(to_si(*x, Dimension::speed, us), us); !m.empty()) {
+                    error(p, fmt::format("value {}: {}", v[i].dump(), m));
+                    ok = false;
+                    continue;
+                }
                 speeds.push_back(*x);
             }
             if (!ok) return;
@@ -1253,6 +1302,13 @@ private:
             if (!ok) return;
             for (const auto& issue : expand_speed_range(values[0], values[1], values[2], speeds))
                 error("/speeds/" + issue.item, issue.message);
+            if (speeds.empty()) return;
+            for (int k = 0; k < 2; ++k)
+                if (auto m = check_speed_range(to_si(values[k], Dimension::speed, us), us);
+                    !m.empty()) {
+                    error(std::string("/speeds/") + (k == 0 ? "from" : "to"), m);
+                    speeds.clear();
+                }
             if (speeds.empty()) return;
         } else {
             error("/speeds", fmt::format("expected a list of speeds [{}] or {{\"from\", \"to\", "

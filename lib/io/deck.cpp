@@ -823,6 +823,16 @@ private:
                 error_at(iv->line, iv->column,
                          fmt::format("{}: {} {}", card_title(cards[0]), sym, issue.message));
             }
+            if (!speeds.empty())
+                for (const ItemValue* iv : {ivo, ivf})
+                    if (auto m = check_speed_range(to_si(iv->value, Dimension::speed, UnitSystem::US),
+                                                   UnitSystem::US);
+                        !m.empty()) {
+                        error_at(iv->line, iv->column,
+                                 fmt::format("{}: {} {}", card_title(cards[0]),
+                                             iv == ivo ? "IVO" : "IVF", m));
+                        speeds.clear();
+                    }
             for (const double s : speeds)
                 cfg.speeds.push_back(to_si(s, Dimension::speed, UnitSystem::US));
         }

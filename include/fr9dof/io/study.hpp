@@ -30,6 +30,12 @@ inline constexpr std::size_t kMaxResultsBytes = std::size_t{1} << 30;  ///< 1 Gi
 inline constexpr std::size_t kMaxSpeeds = 10'000;                ///< speeds of one study
 inline constexpr std::size_t kMaxGridPoints = 100'000;           ///< frequencies of one grid
 inline constexpr std::size_t kMaxEvaluations = 2'000'000;        ///< speeds x frequencies
+inline constexpr double kMinSpeed = 0.01;     ///< [m/s] plausible speeds: 0.01 m/s (0.0328 ft/s) ..
+inline constexpr double kMaxSpeed = 1000.0;   ///< [m/s] .. 1000 m/s (3281 ft/s), every command
+/// Memory and output of one run per speed x frequency point (measured: 20 speeds x 100,000
+/// frequencies took 16.9 GB), and the limit a run's estimate must stay within.
+inline constexpr double kRunBytesPerPoint = 8.5e3;
+inline constexpr double kMaxRunBytes = 4.0 * 1024 * 1024 * 1024;  ///< 4 GiB
 inline constexpr std::size_t kMaxLabelLength = 80;               ///< FR9DOF's 20A4 label card
 /// @}
 
@@ -109,9 +115,14 @@ const ParameterLeaf* find_parameter(std::string_view pointer_or_path);
 /// formulation). An empty name keeps the study's options.
 ModelOptions model_options_with_override(const Study& study, const std::string& formulation);
 
-/// @brief The limit on speeds x frequencies (kMaxEvaluations) as a message, or "" when
-/// `speeds` speeds on a grid of `frequencies` points are within it.
+/// @brief The limits on speeds x frequencies (kMaxEvaluations, and the memory estimate
+/// kRunBytesPerPoint against kMaxRunBytes) as a message, or "" when `speeds` speeds on a
+/// grid of `frequencies` points are within them.
 std::string check_evaluation_count(std::size_t speeds, std::size_t frequencies);
+
+/// @brief The plausible speed range (kMinSpeed .. kMaxSpeed) as a message naming the value
+/// and the range in the study's units, or "" when `speed_m_per_s` lies within it.
+std::string check_speed_range(double speed_m_per_s, UnitSystem system);
 
 /// @brief The speed [m/s] in the study's unit system, rounded to 12 significant digits (no
 /// conversion noise): 12.192 m/s -> 40 ft/s.
