@@ -43,6 +43,11 @@ std::vector<double> command_line_speeds(const std::vector<double>& speeds, UnitS
 /// the check of CLI11 validators on number options (no "0x10", no empty list item).
 std::string check_number_text(const std::string& text);
 
+/// The numbers of a repeatable, comma-separated option ("40,60" "80"): each item a plain
+/// decimal number (check_number_text). @throws CliError 64 naming the option and the item
+std::vector<double> parse_number_list(const std::string& option,
+                                      const std::vector<std::string>& texts);
+
 /// Prints each of the input's warnings as "fr9dof: warning: ..." on stderr.
 void print_input_warnings(const io::Study& study);
 

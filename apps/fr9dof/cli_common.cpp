@@ -1,7 +1,9 @@
 // Command-line values shared by run, modes and critical-speed (cli.hpp).
 #include <fmt/core.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 
 #include "cli.hpp"
@@ -54,7 +56,33 @@ std::string check_number_text(const std::string& text) {
     }
     if (digits == 0 || i != n)
         return fmt::format("\"{}\" is not a decimal number (expected e.g. 40, 12.5 or 1e2)", text);
+    errno = 0;
+    const double v = std::strtod(text.c_str(), nullptr);
+    if (errno == ERANGE || !std::isfinite(v))
+        return fmt::format("\"{}\" is {} for a double", text,
+                           std::abs(v) < 1 ? "too close to 0" : "too large");
     return "";
+}
+
+std::vector<double> parse_number_list(const std::string& option,
+                                      const std::vector<std::string>& texts) {
+    std::vector<double> out;
+    for (const auto& text : texts) {
+        std::size_t start = 0;
+        for (;;) {
+            const std::size_t comma = text.find(',', start);
+            const std::string item =
+                text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+            if (item.empty())
+                throw CliError(usage, option,
+                               fmt::format("\"{}\" has an empty item (expected e.g. 40,60)", text));
+            if (auto m = check_number_text(item); !m.empty()) throw CliError(usage, option, m);
+            out.push_back(std::strtod(item.c_str(), nullptr));
+            if (comma == std::string::npos) break;
+            start = comma + 1;
+        }
+    }
+    return out;
 }
 
 void print_input_warnings(const io::Study& study) {

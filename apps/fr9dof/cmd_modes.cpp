@@ -103,24 +103,26 @@ void run_modes(const ModesOptions& o) {
 
 void register_modes_command(CLI::App& app) {
     auto o = std::make_shared<ModesOptions>();
+    auto speed_texts = std::make_shared<std::vector<std::string>>();
     CLI::App* cmd = app.add_subcommand(
         "modes",
         "Eigenvalues and modes of the car at each speed: natural and damped frequency, damping\n"
         "ratio, stability and a description of each mode (docs/stability.md)");
     cmd->add_option("CONFIG", o->config, "JSON config (.json) or FR9DOF card deck")->required();
-    cmd->add_option("--speed", o->speeds,
+    cmd->add_option("--speed", *speed_texts,
                     "speed in the config's unit system (ft/s for US, m/s for SI); repeat it or "
                     "give a comma-separated list; replaces the config's speeds")
-        ->allow_extra_args(false)
-        ->delimiter(',')
-        ->check(CLI::Validator(check_number_text, "SPEED"));
+        ->allow_extra_args(false);
     cmd->add_option("--formulation", o->formulation,
                     "override the config's formulation (resets the corrections to its defaults)")
         ->check(CLI::IsMember({"fr9dof", "corrected"}));
     cmd->add_flag("--json", o->json, "print one JSON object instead of the table");
     cmd->add_flag("--shapes", o->shapes,
                   "print the dominant components of each mode shape under its row");
-    cmd->callback([o] { run_modes(*o); });
+    cmd->callback([o, speed_texts] {
+        o->speeds = parse_number_list("--speed", *speed_texts);  // "40,,60", "0x10": 64
+        run_modes(*o);
+    });
 }
 
 }  // namespace fr9dof::cli

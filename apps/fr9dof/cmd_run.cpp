@@ -105,6 +105,7 @@ void run(const RunOptions& o) {
 
 void register_run_command(CLI::App& app) {
     auto o = std::make_shared<RunOptions>();
+    auto speed_texts = std::make_shared<std::vector<std::string>>();
     CLI::App* cmd = app.add_subcommand(
         "run",
         "Compute the forced response at every speed of a config or deck and write report.txt,\n"
@@ -115,18 +116,19 @@ void register_run_command(CLI::App& app) {
     cmd->add_option("--formulation", o->formulation,
                     "override the config's formulation (resets the corrections to its defaults)")
         ->check(CLI::IsMember({"fr9dof", "corrected"}));
-    cmd->add_option("--speed", o->speeds,
+    cmd->add_option("--speed", *speed_texts,
                     "speed in the config's unit system (ft/s for US, m/s for SI); repeat it or "
                     "give a comma-separated list for several; replaces the config's speeds")
-        ->allow_extra_args(false)
-        ->delimiter(',')
-        ->check(CLI::Validator(check_number_text, "SPEED"));
+        ->allow_extra_args(false);
     cmd->add_flag("--no-stability-check", o->no_stability_check,
                   "do not compute the eigenvalues at each speed (no unstable-speed flag)");
     cmd->add_flag("--force", o->force,
                   "write into an existing OUTDIR even when it holds files fr9dof did not write "
                   "(the input is never overwritten)");
-    cmd->callback([o] { run(*o); });
+    cmd->callback([o, speed_texts] {
+        o->speeds = parse_number_list("--speed", *speed_texts);  // "40,,60", "0x10": 64
+        run(*o);
+    });
 }
 
 }  // namespace fr9dof::cli

@@ -4,8 +4,10 @@
 // case (summary.csv); sweep.json describes the columns and their units. The I/O library
 // reads the sweep and renders every line; this file streams them into files.
 #include <fmt/core.h>
+#include <sched.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +17,7 @@
 #include <optional>
 #include <string>
 #include <system_error>
+#include <thread>
 #include <vector>
 
 #include "cli.hpp"
@@ -104,7 +107,18 @@ void run_sweep_command(const SweepArgs& args) {
     folder.refuse_replacing_inputs({"cases.jsonl", "summary.csv", "sweep.json"});
 
     SweepOptions options;
-    options.threads = args.threads;
+    // Threads: at most the CPUs this process may use (sched_getaffinity; 0 means all of them).
+    unsigned cpus = std::max(1u, std::thread::hardware_concurrency());
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (::sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0)
+        cpus = static_cast<unsigned>(CPU_COUNT(&set));
+    options.threads = args.threads == 0 ? cpus : args.threads;
+    if (args.threads > cpus) {
+        fmt::print(stderr, "fr9dof: warning: --threads {}: capped at the {} CPU{} this process may use\n",
+                   args.threads, cpus, cpus == 1 ? "" : "s");
+        options.threads = cpus;
+    }
     options.shard_index = shard_index;
     options.shard_count = shard_count;
 
@@ -148,7 +162,7 @@ void register_sweep_command(CLI::App& app) {
         "cores; writes cases.jsonl, summary.csv and sweep.json");
     sub->add_option("config", args->config, "JSON config with a \"sweep\" object (docs/batch.md)")
         ->required();
-    sub->add_option("--threads", args->threads, "worker threads (default 0: all cores)");
+    sub->add_option("--threads", args->threads, "worker threads (default 0: the CPUs this process may use; more are capped at that)");
     sub->add_option("--shard", args->shard,
                     "K/N: run only the cases with index % N == K-1 (batch jobs; default 1/1)");
     sub->add_option("-o,--outdir", args->outdir, "output folder (default CONFIGNAME-sweep)");

@@ -236,6 +236,22 @@ std::vector<IoError> sweep_errors(const Study& study, const std::string& name) {
     if (!study.sweep) return out;
     const UnitSystem us = study.unit_system;
     const SweepDefinition& def = study.sweep->definition;
+    // The case count, from the axis sizes alone (the variants are not enumerated): beyond
+    // kMaxSweepCases the sweep is refused before any variant is checked.
+    {
+        std::string sizes = fmt::format("{} speeds", def.speeds.size());
+        double product = static_cast<double>(std::max<std::size_t>(def.speeds.size(), 1));
+        for (const auto& a : def.axes) {
+            sizes += fmt::format(" x {} ({} values)", a.name, a.values.size());
+            product *= static_cast<double>(a.values.size());
+        }
+        if (product > static_cast<double>(kMaxSweepCases)) {
+            out.emplace_back(data_error, name + ": /sweep",
+                             fmt::format("{} = {} cases, more than the limit of {}", sizes,
+                                         format_number(product), kMaxSweepCases));
+            return out;
+        }
+    }
     // The library names a variant "axis=value[, axis=value...]: field" with SI values; say it
     // in the config's units, as the user wrote the sweep.
     auto in_units = [&](const std::string& label) {

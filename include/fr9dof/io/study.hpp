@@ -36,6 +36,7 @@ inline constexpr double kMaxSpeed = 1000.0;   ///< [m/s] .. 1000 m/s (3281 ft/s)
 /// frequencies took 16.9 GB), and the limit a run's estimate must stay within.
 inline constexpr double kRunBytesPerPoint = 8.5e3;
 inline constexpr double kMaxRunBytes = 4.0 * 1024 * 1024 * 1024;  ///< 4 GiB
+inline constexpr std::size_t kMaxSweepCases = 10'000'000;  ///< speeds x variants of one sweep
 inline constexpr std::size_t kMaxLabelLength = 80;               ///< FR9DOF's 20A4 label card
 /// @}
 
