@@ -498,6 +498,7 @@ const std::vector<BadInput> kBadInputTable = {
     {"product_of_inertia.json", 65, {"product_of_inertia.json: /car_body/product_of_inertia: value 100000 must satisfy XIC23^2 < XIC2 * XIC3"}},
     {"negative_track.json", 65, {"negative_track.json: /track/alignment_constant: value -1.104e-07 must be >= 0"}},
     // --- JSON: speeds
+    {"implausible_speed.json", 65, {"implausible_speed.json: /speeds/1: speed 1e+300 ft/s is outside the plausible range 0.0328084 .. 3280.84 ft/s (0.01 .. 1000 m/s)"}},
     {"zero_speed.json", 65, {"zero_speed.json: /speeds/0: value 0 must be > 0"}},
     {"negative_speed_range.json", 65, {"negative_speed_range.json: /speeds/from: value -10 must be > 0"}},
     {"zero_speed_step.json", 65, {"zero_speed_step.json: /speeds/step: value 0 must not be 0: the speed range would never end"}},
@@ -558,6 +559,7 @@ const std::vector<BadInput> kBadInputTable = {
     {"deck_zero_mass.deck", 65, {"deck_zero_mass.deck:6:1: card 6 (XMB, XIB2, XIB3): XMB value 0 must be > 0"}},
     {"deck_zero_gauge_radius.deck", 65, {"deck_zero_gauge_radius.deck:9:14: card 9 (TL, D, RO, A): A value 0 must be > 0",
                                          "deck_zero_gauge_radius.deck:9:12: card 9 (TL, D, RO, A): RO value 0 must be > 0"}},
+    {"deck_implausible_speed.deck", 65, {"deck_implausible_speed.deck:1:4: card 1 (IVO, IVF, IDV): IVF speed 1000000 ft/s is outside the plausible range 0.0328084 .. 3280.84 ft/s (0.01 .. 1000 m/s)"}},
     {"deck_zero_speed.deck", 65, {"deck_zero_speed.deck:1:1: card 1 (IVO, IVF, IDV): IVO value 0 must be > 0"}},
     {"deck_zero_speed_step.deck", 65, {"deck_zero_speed_step.deck:1:7: card 1 (IVO, IVF, IDV): IDV value 0 must not be 0: the speed range would never end"}},
     {"deck_never_ending_speeds.deck", 65, {"deck_never_ending_speeds.deck:1:7: card 1 (IVO, IVF, IDV): IDV value -10 must be > 0 for a range from 40 up to 80"}},

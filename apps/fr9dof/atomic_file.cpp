@@ -14,6 +14,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -151,6 +152,7 @@ struct OutputFolder::State {
     fs::path staging;
     bool staging_made = false;
     std::vector<fs::path> created;  // parent folders this run created, outermost first
+    bool in_place = false;  // the target is, or holds, the current folder: not renamed
     bool done = false;
 };
 
@@ -405,6 +407,15 @@ OutputFolder::OutputFolder(fs::path target, std::vector<fs::path> inputs, bool f
     }
     s.target = abs;
     s.parent = abs.parent_path();
+    {
+        // A target that is (or holds) the current folder is not renamed away under the
+        // user's shell: its files are renamed into it one by one instead (commit()).
+        std::error_code e1;
+        const fs::path cwd = fs::canonical(fs::current_path(e1), e1);
+        const fs::path t = fs::weakly_canonical(abs, e1);
+        const fs::path rel = cwd.lexically_relative(t);
+        s.in_place = !e1 && !rel.empty() && *rel.begin() != "..";
+    }
     s.name = abs.filename().string();
     s.lock_path = s.parent / ("." + s.name + ".fr9dof-lock");
 
@@ -505,7 +516,30 @@ void OutputFolder::commit() {
     const std::string shown = target_.string();
     std::error_code ec;
     const bool had_target = fs::is_directory(s.target, ec);
-    if (had_target) {
+    if (had_target && s.in_place) {
+        // Each file renamed over its final name (each rename atomic, the set not: only a
+        // SIGKILL or a crash in this loop can leave a mix); then the earlier outputs that
+        // the new set does not hold are removed (run, sweep).
+        std::vector<std::string> fresh;
+        for (const auto& e : fs::directory_iterator(dir, ec)) fresh.push_back(e.path().filename().string());
+        for (const auto& n : fresh)
+            if (::rename((dir / n).c_str(), (s.target / n).c_str()) != 0)
+                throw CliError(cant_create, (target_ / n).string(),
+                               fmt::format("cannot create file: {}", errno_text(errno)));
+        if (keep_ == Keep::foreign) {
+            std::vector<fs::path> stale;
+            for (const auto& e : fs::directory_iterator(s.target, ec)) {
+                const std::string n = e.path().filename().string();
+                if (is_output_file_name(n) && !is_fr9dof_temporary(n) &&
+                    std::find(fresh.begin(), fresh.end(), n) == fresh.end())
+                    stale.push_back(e.path());
+            }
+            for (const auto& p : stale) fs::remove_all(p, ec);
+        }
+        fs::remove_all(dir, ec);
+        s.staging_made = false;
+        sync_folder(s.target);
+    } else if (had_target) {
         // What the new set keeps of the old folder, by hard link or copy (the old folder
         // stays complete until the swap).
         for (const auto& e : fs::directory_iterator(s.target, ec)) {

@@ -1274,7 +1274,7 @@ private:
                     continue;
                 }
                 if (auto m = check_speed_range(to_si(*x, Dimension::speed, us), us); !m.empty()) {
-                    error(p, fmt::format("value {}: {}", v[i].dump(), m));
+                    error(p, m);
                     ok = false;
                     continue;
                 }
