@@ -349,6 +349,49 @@ TEST_CASE("validate means run: speeds and memory checked before computing", "[cl
         INFO(log);
         CHECK(contains(log, "20 speeds x 100000 frequencies need about 17.0 GB"));
     }
+    SECTION("a sweep of 2 x 10^7 x 10^7 cases: 65 from the axis sizes, in validate and sweep") {
+        cfg["sweep"] = {{"speeds", {40, 60}},
+                        {"parameters",
+                         {{"car_body/mass", {{"scale", {{"from", 0.5}, {"to", 2}, {"count", 10000000}}}}},
+                          {"front_suspension/lateral_stiffness",
+                           {{"scale", {{"from", 0.5}, {"to", 2}, {"count", 10000000}}}}}}}};
+        std::ofstream(tmp / "s.json") << cfg.dump(2);
+        for (const char* command : {"validate", "sweep"}) {
+            INFO(command);
+            CHECK(run_cli({command, (tmp / "s.json").string()}, tmp / "v.log") == 65);
+            const std::string log = slurp(tmp / "v.log");
+            INFO(log);
+            CHECK(contains(log, "s.json: /sweep: 2 speeds x car_body/mass (10000000 values) x "
+                                "front_suspension/lateral_stiffness (10000000 values) = "));
+            CHECK(contains(log, "cases, more than the limit of 10000000"));
+            CHECK_FALSE(contains(log, "nan"));
+        }
+    }
+    SECTION("sweep --threads beyond the CPUs: capped, with a warning") {
+        cfg["sweep"] = {{"speeds", {40, 60}}};
+        std::ofstream(tmp / "s.json") << cfg.dump(2);
+        CHECK(run_cli({"sweep", (tmp / "s.json").string(), "--threads", "100000", "-o",
+                       (tmp / "sw").string()},
+                      tmp / "t.log") == 0);
+        const std::string log = slurp(tmp / "t.log");
+        INFO(log);
+        CHECK(contains(log, "--threads 100000: capped at the "));
+        CHECK_FALSE(contains(log, " 100000 threads"));
+    }
+    SECTION("docs and behaviour agree: a list grid needs 2 points, a label at most 80 characters") {
+        cfg["frequency_grid"] = {{"kind", "list"}, {"f_hz", {1.0}}};
+        cfg["label"] = std::string(81, 'x');
+        std::ofstream(tmp / "c.json") << cfg.dump(2);
+        CHECK(run_cli({"validate", (tmp / "c.json").string()}, tmp / "v.log") == 65);
+        const std::string log = slurp(tmp / "v.log");
+        INFO(log);
+        CHECK(contains(log, "c.json: /frequency_grid/f_hz: 1 frequency: a grid needs at least 2"));
+        CHECK(contains(log, "c.json: /label: the label has 81 characters, more than the limit of 80"));
+        cfg["frequency_grid"] = {{"kind", "list"}, {"f_hz", {1.0, 2.0}}};
+        cfg["label"] = std::string(80, 'x');
+        std::ofstream(tmp / "c.json") << cfg.dump(2);
+        CHECK(run_cli({"validate", (tmp / "c.json").string()}, tmp / "v.log") == 0);
+    }
     SECTION("option values: 64") {
         for (const char* s : {"1e-320", "40,,60", "0x10", "1e300", "inf"}) {
             INFO(s);

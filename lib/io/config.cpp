@@ -1050,6 +1050,13 @@ private:
                                 [](unsigned char c) { return c < 0x20 || c == 0x7F; }))
                     error("/label",
                           "the label must be one line of text without control characters");
+                else if (const auto chars = static_cast<std::size_t>(std::count_if(
+                             s->begin(), s->end(),
+                             [](char c) { return !detail::is_continuation_byte(static_cast<unsigned char>(c)); }));
+                         chars > kMaxLabelLength)
+                    error("/label", fmt::format("the label has {} characters, more than the limit "
+                                                "of {} (FR9DOF's card 4)",
+                                                chars, kMaxLabelLength));
                 else {
                     // Blanks at both ends are not part of a label (as on FR9DOF's card 4).
                     const auto first = s->find_first_not_of(' ');
@@ -1439,6 +1446,11 @@ private:
         }
         if (list.empty()) {
             error(ptr, "the frequency grid is empty");
+            return;
+        }
+        if (list.size() == 1) {
+            error(ptr, "1 frequency: a grid needs at least 2 (the rms values integrate the PSDs "
+                       "over the grid)");
             return;
         }
         if (list.size() > kMaxGridPoints) {
