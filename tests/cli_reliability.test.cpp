@@ -379,7 +379,7 @@ TEST_CASE("validate means run: speeds and memory checked before computing", "[cl
         CHECK_FALSE(contains(log, " 100000 threads"));
     }
     SECTION("docs and behaviour agree: a list grid needs 2 points, a label at most 80 characters") {
-        cfg["frequency_grid"] = {{"kind", "list"}, {"f_hz", {1.0}}};
+        cfg["frequency_grid"] = {{"kind", "list"}, {"f_hz", nlohmann::json::array({1.0})}};
         cfg["label"] = std::string(81, 'x');
         std::ofstream(tmp / "c.json") << cfg.dump(2);
         CHECK(run_cli({"validate", (tmp / "c.json").string()}, tmp / "v.log") == 65);
@@ -391,6 +391,16 @@ TEST_CASE("validate means run: speeds and memory checked before computing", "[cl
         cfg["label"] = std::string(80, 'x');
         std::ofstream(tmp / "c.json") << cfg.dump(2);
         CHECK(run_cli({"validate", (tmp / "c.json").string()}, tmp / "v.log") == 0);
+    }
+    SECTION("a Fortran real with a long exponent (1E0000001) reads as in Fortran") {
+        // examples/hopper.deck card 1: 40 40 1 -> 4E0000001 4.0D+0000001 1: the same speeds.
+        std::string deck = slurp(fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.deck");
+        deck.replace(0, deck.find('/'), "4E0000001 4.0D+0000001 1 ");
+        std::ofstream(tmp / "long_exponent.deck") << deck;
+        CHECK(run_cli({"validate", (tmp / "long_exponent.deck").string()}, tmp / "v.log") == 0);
+        deck.replace(0, deck.find('/'), "4E00000001234567 40 1 ");
+        std::ofstream(tmp / "huge_exponent.deck") << deck;
+        CHECK(run_cli({"validate", (tmp / "huge_exponent.deck").string()}, tmp / "v.log") == 65);
     }
     SECTION("option values: 64") {
         for (const char* s : {"1e-320", "40,,60", "0x10", "1e300", "inf"}) {

@@ -238,12 +238,18 @@ bool is_fortran_real(std::string_view s, std::string& normalized) {
             return false;
         }
         if (i < s.size() && (s[i] == '+' || s[i] == '-')) exponent += s[i++];
-        std::size_t exp_digits = 0;
+        // Leading zeros of the exponent do not count (Fortran reads 1E0000001 as 10).
+        std::size_t exp_digits = 0, significant = 0;
         while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) {
-            exponent += s[i++];
+            if (s[i] != '0' || significant > 0) {
+                exponent += s[i];
+                ++significant;
+            }
+            ++i;
             ++exp_digits;
         }
-        if (exp_digits == 0 || exp_digits > 6) return false;
+        if (exp_digits == 0 || significant > 6) return false;
+        if (significant == 0) exponent += '0';
     }
     if (i != s.size()) return false;
     normalized = exponent.empty() ? mantissa : mantissa + "e" + exponent;
