@@ -145,6 +145,7 @@ namespace detail {
 
 struct OutputFolder::State {
     fs::path target;   // absolute, normalised
+    std::string shown; // as the user wrote it
     fs::path parent;   // its folder
     std::string name;  // its file name
     fs::path lock_path;
@@ -206,7 +207,7 @@ void install_signal_thread() {
                 fmt::print(stderr,
                            "fr9dof: {}: interrupted ({}): the temporary files are removed, the "
                            "output folder is left as it was\n",
-                           s->target.string(), sig == SIGINT ? "SIGINT" : "SIGTERM");
+                           s->shown, sig == SIGINT ? "SIGINT" : "SIGTERM");
             }
             if (g_active.empty())
                 fmt::print(stderr, "fr9dof: interrupted ({})\n", sig == SIGINT ? "SIGINT" : "SIGTERM");
@@ -406,6 +407,7 @@ OutputFolder::OutputFolder(fs::path target, std::vector<fs::path> inputs, bool f
         throw CliError(cant_create, shown, "output folder exists and is not a folder");
     }
     s.target = abs;
+    s.shown = shown;
     s.parent = abs.parent_path();
     {
         // A target that is (or holds) the current folder is not renamed away under the
