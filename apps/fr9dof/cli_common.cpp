@@ -1,7 +1,9 @@
 // Command-line values shared by run, modes and critical-speed (cli.hpp).
 #include <fmt/core.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 
 #include "cli.hpp"
@@ -24,7 +26,61 @@ std::vector<double> command_line_speeds(const std::vector<double>& speeds, UnitS
             throw CliError(usage, "--speed",
                            fmt::format("speed {:g} {} must be > 0", v,
                                        unit_label(Dimension::speed, system)));
-        out.push_back(to_si(v, Dimension::speed, system));
+        const double si = to_si(v, Dimension::speed, system);
+        if (auto m = io::check_speed_range(si, system); !m.empty())
+            throw CliError(usage, "--speed", m);
+        out.push_back(si);
+    }
+    return out;
+}
+
+std::string check_number_text(const std::string& text) {
+    // A plain decimal number: digits, one point, an exponent; no hex, inf, nan or blank.
+    std::size_t i = 0;
+    const std::size_t n = text.size();
+    auto digit = [&](std::size_t k) { return k < n && text[k] >= '0' && text[k] <= '9'; };
+    if (i < n && (text[i] == '+' || text[i] == '-')) ++i;
+    std::size_t digits = 0;
+    while (digit(i)) ++i, ++digits;
+    if (i < n && text[i] == '.') {
+        ++i;
+        while (digit(i)) ++i, ++digits;
+    }
+    if (digits > 0 && i < n && (text[i] == 'e' || text[i] == 'E')) {
+        std::size_t k = i + 1;
+        if (k < n && (text[k] == '+' || text[k] == '-')) ++k;
+        if (digit(k)) {
+            while (digit(k)) ++k;
+            i = k;
+        }
+    }
+    if (digits == 0 || i != n)
+        return fmt::format("\"{}\" is not a decimal number (expected e.g. 40, 12.5 or 1e2)", text);
+    errno = 0;
+    const double v = std::strtod(text.c_str(), nullptr);
+    if (errno == ERANGE || !std::isfinite(v))
+        return fmt::format("\"{}\" is {} for a double", text,
+                           std::abs(v) < 1 ? "too close to 0" : "too large");
+    return "";
+}
+
+std::vector<double> parse_number_list(const std::string& option,
+                                      const std::vector<std::string>& texts) {
+    std::vector<double> out;
+    for (const auto& text : texts) {
+        std::size_t start = 0;
+        for (;;) {
+            const std::size_t comma = text.find(',', start);
+            const std::string item =
+                text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+            if (item.empty())
+                throw CliError(usage, option,
+                               fmt::format("\"{}\" has an empty item (expected e.g. 40,60)", text));
+            if (auto m = check_number_text(item); !m.empty()) throw CliError(usage, option, m);
+            out.push_back(std::strtod(item.c_str(), nullptr));
+            if (comma == std::string::npos) break;
+            start = comma + 1;
+        }
     }
     return out;
 }

@@ -3,9 +3,9 @@
 // The files are the I/O library's (io::render_run_outputs); this side writes them.
 //
 // Order of work, so that a failure leaves nothing behind: read and check the config,
-// apply the overrides, check OUTDIR (not a file, not the input, no foreign files unless
-// --force), compute every speed, render every file in memory, and only then create
-// OUTDIR and write the files as one atomic set (atomic_file.cpp).
+// apply the overrides, check and lock OUTDIR (not a file, not the input, no foreign files
+// unless --force), compute every speed, render every file in memory, write them into a
+// private temporary folder and swap it in as one unit (atomic_file.cpp, output_dir.hpp).
 #include <fmt/core.h>
 #include <unistd.h>
 
@@ -143,9 +143,9 @@ void run(const RunOptions& o) {
     // 3. The output folder, checked before the (possibly long) computation.
     const fs::path outdir =
         o.outdir.empty() ? fs::path("out") / fs::path(o.config).stem() : fs::path(o.outdir);
-    detail::precheck_output_dir(outdir, config.source.empty() ? fs::path(o.config) : config.source,
-                                o.force);
     if (config.source.empty()) config.source = o.config;
+    detail::OutputFolder folder(outdir, {fs::path(o.config), config.source}, o.force,
+                                detail::Keep::foreign);
 
     // The input side's warnings carry their location already ("FILE: /pointer: ...").
     print_input_warnings(config);
@@ -178,9 +178,10 @@ void run(const RunOptions& o) {
         for (const auto& w : outputs.warnings) fmt::print(stderr, "fr9dof: warning: {}\n", w);
     std::vector<std::string> names;
     for (const auto& f : outputs.files) names.push_back(f.name);
-    detail::refuse_overwriting_input(outdir, names, config.source);
+    folder.refuse_replacing_inputs(names);
     const auto writing_at = std::chrono::steady_clock::now();
-    detail::write_output_set(outdir, outputs.files);
+    folder.write(outputs.files);
+    folder.commit();
     const auto done_at = std::chrono::steady_clock::now();
     if (!quiet())
         fmt::print(stderr, "fr9dof: results of {} speed{} in {}\n", results.size(),
@@ -202,6 +203,7 @@ void run(const RunOptions& o) {
 
 void register_run_command(CLI::App& app) {
     auto o = std::make_shared<RunOptions>();
+    auto speed_texts = std::make_shared<std::vector<std::string>>();
     CLI::App* cmd = app.add_subcommand(
         "run",
         "Compute the forced response at every speed of a config or deck and write report.txt,\n"
@@ -212,11 +214,10 @@ void register_run_command(CLI::App& app) {
     cmd->add_option("--formulation", o->formulation,
                     "override the config's formulation (resets the corrections to its defaults)")
         ->check(CLI::IsMember({"fr9dof", "corrected"}));
-    cmd->add_option("--speed", o->speeds,
+    cmd->add_option("--speed", *speed_texts,
                     "speed in the config's unit system (ft/s for US, m/s for SI); repeat it or "
                     "give a comma-separated list for several; replaces the config's speeds")
-        ->allow_extra_args(false)
-        ->delimiter(',');
+        ->allow_extra_args(false);
     cmd->add_option("--outputs", o->outputs,
                     "write exactly these outputs (comma-separated): report, csv (per-speed "
                     "tables), rms (rms.csv), plots, results_json, transfer (per-frequency "
@@ -228,7 +229,10 @@ void register_run_command(CLI::App& app) {
     cmd->add_flag("--force", o->force,
                   "write into an existing OUTDIR even when it holds files fr9dof did not write "
                   "(the input is never overwritten)");
-    cmd->callback([o] { run(*o); });
+    cmd->callback([o, speed_texts] {
+        o->speeds = parse_number_list("--speed", *speed_texts);  // "40,,60", "0x10": 64
+        run(*o);
+    });
 }
 
 }  // namespace fr9dof::cli

@@ -238,12 +238,18 @@ bool is_fortran_real(std::string_view s, std::string& normalized) {
             return false;
         }
         if (i < s.size() && (s[i] == '+' || s[i] == '-')) exponent += s[i++];
-        std::size_t exp_digits = 0;
+        // Leading zeros of the exponent do not count (Fortran reads 1E0000001 as 10).
+        std::size_t exp_digits = 0, significant = 0;
         while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) {
-            exponent += s[i++];
+            if (s[i] != '0' || significant > 0) {
+                exponent += s[i];
+                ++significant;
+            }
+            ++i;
             ++exp_digits;
         }
-        if (exp_digits == 0 || exp_digits > 6) return false;
+        if (exp_digits == 0 || significant > 6) return false;
+        if (significant == 0) exponent += '0';
     }
     if (i != s.size()) return false;
     normalized = exponent.empty() ? mantissa : mantissa + "e" + exponent;
@@ -823,6 +829,16 @@ private:
                 error_at(iv->line, iv->column,
                          fmt::format("{}: {} {}", card_title(cards[0]), sym, issue.message));
             }
+            if (!speeds.empty())
+                for (const ItemValue* iv : {ivo, ivf})
+                    if (auto m = check_speed_range(to_si(iv->value, Dimension::speed, UnitSystem::US),
+                                                   UnitSystem::US);
+                        !m.empty()) {
+                        error_at(iv->line, iv->column,
+                                 fmt::format("{}: {} {}", card_title(cards[0]),
+                                             iv == ivo ? "IVO" : "IVF", m));
+                        speeds.clear();
+                    }
             for (const double s : speeds)
                 cfg.speeds.push_back(to_si(s, Dimension::speed, UnitSystem::US));
         }
