@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "support/approx.hpp"
+#include "support/temp_dir.hpp"
 #include "support/csv.hpp"
 
 namespace fs = std::filesystem;
@@ -31,25 +32,8 @@ namespace {
 const fs::path kSampleConfig = fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.json";
 
 /// A fresh folder under the system's temporary folder, removed at scope exit.
-class TempDir {
-public:
-    TempDir() {
-        std::random_device rd;
-        const auto tag = std::to_string(::getpid()) + "-" + std::to_string(rd() % 1000000);
-        path_ = fs::temp_directory_path() / ("fr9dof_cli_output_" + tag);
-        fs::create_directories(path_);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    const fs::path& path() const { return path_; }
-    fs::path operator/(const std::string& name) const { return path_ / name; }
-
-private:
-    fs::path path_;
+struct TempDir : fr9dof::test::TempDir {
+    TempDir() : fr9dof::test::TempDir("fr9dof_cli_output") {}
 };
 
 std::string quote(const std::string& s) {

@@ -11,6 +11,8 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+
+#include "support/temp_dir.hpp"
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -31,25 +33,9 @@ namespace {
 
 const fs::path kSample = fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.json";
 
-class TempDir {
-public:
-    TempDir() {
-        std::random_device rd;
-        path_ = fs::temp_directory_path() /
-                ("fr9dof_rel_" + std::to_string(::getpid()) + "-" + std::to_string(rd() % 1000000));
-        fs::create_directories(path_);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    fs::path operator/(const std::string& name) const { return path_ / name; }
-    const fs::path& path() const { return path_; }
-
-private:
-    fs::path path_;
+/// A fresh folder under the system's temporary folder, removed at scope exit.
+struct TempDir : fr9dof::test::TempDir {
+    TempDir() : fr9dof::test::TempDir("fr9dof_rel") {}
 };
 
 std::string slurp(const fs::path& p) {
