@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -31,6 +32,10 @@ inline constexpr std::size_t kMaxJsonArrayElements = 1'000'000;  ///< elements o
 /// The leaf a library ParameterProblem::field names ("front_suspension.lateral_stiffness",
 /// "wheel_rail.axles[0].conicity", a JSON path or an FR9DOF symbol), or nullptr.
 const ParameterLeaf* find_leaf_for_problem(std::string_view field);
+
+/// The dimension of a parameter_fields() or track_fields() path ("car_body/mass",
+/// "track/alignment_constant"), or nothing for an unknown path.
+std::optional<Dimension> parameter_dimension(std::string_view path);
 
 /// Sets every parameter to NaN (so that problems() reports what was never set).
 void set_all_parameters_nan(Study& c);

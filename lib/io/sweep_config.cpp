@@ -140,14 +140,6 @@ private:
         return out;
     }
 
-    std::optional<Dimension> dimension_of(const std::string& path) const {
-        for (const auto& f : parameter_fields())
-            if (f.path == path) return f.dimension;
-        for (const auto& f : track_fields())
-            if (f.path == path) return f.dimension;
-        return std::nullopt;
-    }
-
     SweepAxis axis(const std::string& name, const nlohmann::json& spec,
                    const std::string& ptr) const {
         if (!spec.is_object()) fail(ptr, "must be an object with \"scale\" or \"values\"");
@@ -182,7 +174,7 @@ private:
         }
         std::optional<Dimension> dim;
         for (std::size_t i = 0; i < a.paths.size(); ++i) {
-            const auto d = dimension_of(a.paths[i]);
+            const auto d = parameter_dimension(a.paths[i]);
             const std::string where =
                 spec.contains("paths") ? fmt::format("{}/paths/{}", ptr, i) : ptr;
             if (!d)
@@ -212,11 +204,7 @@ private:
 
 
 std::optional<Dimension> axis_dimension(const SweepAxis& axis) {
-    for (const auto& f : parameter_fields())
-        if (f.path == axis.paths.front()) return f.dimension;
-    for (const auto& f : track_fields())
-        if (f.path == axis.paths.front()) return f.dimension;
-    return std::nullopt;
+    return parameter_dimension(axis.paths.front());
 }
 
 /// True for the axis creep_scale_axis() makes (its name and its four paths).
@@ -226,6 +214,14 @@ bool is_creep_scale_axis(const SweepAxis& axis) {
 }
 
 }  // namespace
+
+std::optional<Dimension> parameter_dimension(std::string_view path) {
+    for (const auto& f : parameter_fields())
+        if (f.path == path) return f.dimension;
+    for (const auto& f : track_fields())
+        if (f.path == path) return f.dimension;
+    return std::nullopt;
+}
 
 SweepSpec read_sweep(const nlohmann::json& sweep, const Study& study, const std::string& name) {
     return SweepReader(study, name).read(sweep);

@@ -43,20 +43,14 @@ std::string column_name(int column) {
 
 double axis_value_out(const SweepAxis& axis, double v, UnitSystem us) {
     if (axis.kind == AxisKind::scale) return v;
-    for (const auto& f : parameter_fields())
-        if (f.path == axis.paths.front()) return from_si(v, f.dimension, us);
-    for (const auto& f : track_fields())
-        if (f.path == axis.paths.front()) return from_si(v, f.dimension, us);
-    return v;
+    const auto dim = detail::parameter_dimension(axis.paths.front());
+    return dim ? from_si(v, *dim, us) : v;
 }
 
 std::string axis_unit(const SweepAxis& axis, UnitSystem us) {
     if (axis.kind == AxisKind::scale) return "-";
-    for (const auto& f : parameter_fields())
-        if (f.path == axis.paths.front()) return std::string(unit_label(f.dimension, us));
-    for (const auto& f : track_fields())
-        if (f.path == axis.paths.front()) return std::string(unit_label(f.dimension, us));
-    return "";
+    const auto dim = detail::parameter_dimension(axis.paths.front());
+    return dim ? std::string(unit_label(*dim, us)) : std::string();
 }
 
 /// Shortest round-trip text of a double; "nan", "inf" as such (CSV).
