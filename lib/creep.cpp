@@ -70,7 +70,7 @@ KalkerCoefficients lerp(const KalkerCoefficients& p, const KalkerCoefficients& q
 
 void check_load_and_factor(std::vector<ParameterProblem>& out, double load, double factor) {
     if (!(std::isfinite(load) && load > 0))
-        out.push_back({"wheel_load", load, "must be a finite load > 0 [N]"});
+        out.push_back({"wheel_load", load, "must be a finite load > 0"});
     if (!(std::isfinite(factor) && factor > 0 && factor <= 1.5))
         out.push_back({"factor", factor,
                        "must be in (0, 1.5]: a share of the theory's values (the manual "
@@ -135,7 +135,7 @@ std::vector<ParameterProblem> contact_problems(const WheelRailContact& c) {
 ContactEllipse hertz_contact(const WheelRailContact& c, double normal_load) {
     std::vector<ParameterProblem> problems = contact_problems(c);
     if (!(std::isfinite(normal_load) && normal_load > 0))
-        problems.push_back({"wheel_load", normal_load, "must be a finite load > 0 [N]"});
+        problems.push_back({"wheel_load", normal_load, "must be a finite load > 0"});
     throw_if(problems);
 
     ContactEllipse h{};
@@ -233,6 +233,54 @@ KalkerCreep kalker_creep(const WheelRailContact& c, double wheel_load, double fa
     k.creep.lateral_spin = factor * G * std::pow(ab, 1.5) * k.kalker.c23;  // f12
     k.creep.spin = factor * G * ab * ab * k.kalker.c33;                 // f22
     return k;
+}
+
+double creep_form_wheel_load(const CreepForm& form, const VehicleParams& car) noexcept {
+    return form.static_wheel_load ? static_wheel_load(car, form.gravity) : form.wheel_load;
+}
+
+CreepCoefficients derive_creep(const CreepForm& form, const VehicleParams& car) {
+    const double P = creep_form_wheel_load(form, car);
+    try {
+        if (form.theory == CreepForm::Theory::manual) return manual_creep_coefficients(P, form.factor);
+        WheelRailContact c = form.contact;
+        c.wheel_rolling_radius = car.wheel_radius;
+        return kalker_creep(c, P, form.factor).creep;
+    } catch (const InvalidParameter& e) {
+        // Name the inputs as a sweep axis names them.
+        std::vector<ParameterProblem> named;
+        for (ParameterProblem p : e.problems()) {
+            p.field = p.field == "wheel_rolling_radius" ? std::string("wheelset/rolling_radius")
+                                                        : "creep/" + p.field;
+            named.push_back(std::move(p));
+        }
+        throw InvalidParameter(std::move(named));
+    }
+}
+
+const std::vector<CreepFormField>& creep_form_fields() {
+    using D = Dimension;
+    static const std::vector<CreepFormField> fields = {
+        {"creep/wheel_load", "load on one wheel P", D::force, false,
+         [](CreepForm& f) -> double& { return f.wheel_load; }},
+        {"creep/factor", "share of the theory's values", D::dimensionless, false,
+         [](CreepForm& f) -> double& { return f.factor; }},
+        {"creep/rail_crown_radius", "transverse radius of the rail head", D::length, true,
+         [](CreepForm& f) -> double& { return f.contact.rail_crown_radius; }},
+        {"creep/wheel_profile_radius", "transverse radius of the wheel tread", D::length, true,
+         [](CreepForm& f) -> double& { return f.contact.wheel_profile_radius; }},
+        {"creep/youngs_modulus", "Young's modulus of wheel and rail", D::pressure, true,
+         [](CreepForm& f) -> double& { return f.contact.youngs_modulus; }},
+        {"creep/poisson_ratio", "Poisson's ratio of wheel and rail", D::dimensionless, true,
+         [](CreepForm& f) -> double& { return f.contact.poisson_ratio; }},
+    };
+    return fields;
+}
+
+const CreepFormField* find_creep_form_field(std::string_view path) noexcept {
+    for (const auto& f : creep_form_fields())
+        if (f.path == path) return &f;
+    return nullptr;
 }
 
 }  // namespace fr9dof

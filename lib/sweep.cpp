@@ -29,17 +29,29 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// Cap on the problems sweep_problems() lists (a bad axis over a big sweep repeats itself).
 constexpr std::size_t kMaxProblems = 200;
 
-/// Where an axis path points: a vehicle field or a track field.
+/// Where an axis path points: a vehicle field, a track field or an input of the creep form.
 struct FieldAccess {
     double& (*vehicle)(VehicleParams&) = nullptr;
     double& (*track)(TrackPsdParams&) = nullptr;
+    double& (*form)(CreepForm&) = nullptr;
+    bool creep_coefficient = false;  ///< a vehicle field that is one of F11, F12, F22, F33
+    bool kalker_only = false;        ///< a creep form input of the "kalker" form only
 };
+
+bool is_creep_coefficient(double& (*ref)(VehicleParams&)) {
+    VehicleParams probe{};
+    const double* address = &ref(probe);
+    return address == &probe.creep.lateral || address == &probe.creep.lateral_spin ||
+           address == &probe.creep.spin || address == &probe.creep.longitudinal;
+}
 
 std::optional<FieldAccess> find_field(const std::string& path) {
     for (const auto& f : parameter_fields())
-        if (f.path == path) return FieldAccess{f.ref, nullptr};
+        if (f.path == path) return FieldAccess{f.ref, nullptr, nullptr, is_creep_coefficient(f.ref)};
     for (const auto& f : track_fields())
         if (f.path == path) return FieldAccess{nullptr, f.ref};
+    if (const CreepFormField* c = find_creep_form_field(path))
+        return FieldAccess{nullptr, nullptr, c->ref, false, c->kalker_only};
     return std::nullopt;
 }
 
@@ -61,15 +73,55 @@ std::vector<ResolvedAxis> resolve(const SweepDefinition& sweep) {
     return out;
 }
 
-void apply(const ResolvedAxis& r, double v, VehicleParams& car, TrackPsdParams& track) {
+/// The stages of a case (sweep.hpp): the car and track, the creep form's inputs, the
+/// coefficients the form derived.
+enum class Stage { car, form, coefficients };
+
+void apply(const ResolvedAxis& r, double v, Stage stage, bool derived, VehicleParams& car,
+           TrackPsdParams& track, CreepForm* form) {
     for (const auto& field : r.fields) {
         FR9DOF_CHECK(field.has_value(), "sweep axis '" + r.axis->name + "': unknown path");
-        double& target = field->vehicle ? field->vehicle(car) : field->track(track);
+        double* target = nullptr;
+        if (field->form != nullptr) {
+            if (stage != Stage::form || form == nullptr) continue;
+            target = &field->form(*form);
+        } else if (derived && field->creep_coefficient) {
+            if (stage != Stage::coefficients) continue;
+            target = &field->vehicle(car);
+        } else {
+            if (stage != Stage::car) continue;
+            target = field->vehicle ? &field->vehicle(car) : &field->track(track);
+        }
         if (r.axis->kind == AxisKind::scale)
-            target *= v;
+            *target *= v;
         else
-            target = v;
+            *target = v;
     }
+}
+
+/// The car and track of the variant with value indices `idx`, in the order of sweep.hpp's
+/// file comment. @throws InvalidParameter when the case's creep form inputs are bad
+void build_variant(const VehicleParams& base_vehicle, const TrackPsdParams& base_track,
+                   const std::vector<ResolvedAxis>& axes, const SweepDefinition& sweep,
+                   const std::vector<std::size_t>& idx, VehicleParams& car,
+                   TrackPsdParams& track) {
+    car = base_vehicle;
+    track = base_track;
+    const bool derived = sweep.creep.has_value();
+    for (std::size_t k = 0; k < axes.size(); ++k)
+        apply(axes[k], sweep.axes[k].values[idx[k]], Stage::car, derived, car, track, nullptr);
+    if (!derived) return;
+    CreepForm form = *sweep.creep;
+    if (form.static_wheel_load) {  // the case's car's, before the axes on the form's inputs
+        form.wheel_load = static_wheel_load(car, form.gravity);
+        form.static_wheel_load = false;
+    }
+    for (std::size_t k = 0; k < axes.size(); ++k)
+        apply(axes[k], sweep.axes[k].values[idx[k]], Stage::form, derived, car, track, &form);
+    car.creep = derive_creep(form, car);
+    for (std::size_t k = 0; k < axes.size(); ++k)
+        apply(axes[k], sweep.axes[k].values[idx[k]], Stage::coefficients, derived, car, track,
+              nullptr);
 }
 
 /// Number of variants (product of the axes' sizes), or nullopt on overflow.
@@ -125,14 +177,12 @@ SweepCaseResult compute_case(const VehicleParams& base_vehicle, const TrackPsdPa
     const std::size_t n_speeds = sweep.speeds.size();
     r.speed = sweep.speeds[index % n_speeds];
     r.value_index = variant_indices(sweep, index / n_speeds);
-    VehicleParams car = base_vehicle;
-    TrackPsdParams track = base_track;
-    for (std::size_t k = 0; k < axes.size(); ++k) {
-        const double v = sweep.axes[k].values[r.value_index[k]];
-        r.axis_values.push_back(v);
-        apply(axes[k], v, car, track);
-    }
+    for (std::size_t k = 0; k < axes.size(); ++k)
+        r.axis_values.push_back(sweep.axes[k].values[r.value_index[k]]);
+    VehicleParams car;
+    TrackPsdParams track;
     try {
+        build_variant(base_vehicle, base_track, axes, sweep, r.value_index, car, track);
         analyse_speed(car, track, r.speed, f_hz, analysis, s);
         r.alignment_rms = s.alignment.rms;
         r.crosslevel_rms = s.crosslevel.rms;
@@ -215,13 +265,9 @@ SweepCase sweep_case(const VehicleParams& base_vehicle, const TrackPsdParams& ba
     c.index = index;
     c.speed = sweep.speeds[index % sweep.speeds.size()];
     c.value_index = variant_indices(sweep, index / sweep.speeds.size());
-    c.vehicle = base_vehicle;
-    c.track = base_track;
-    for (std::size_t k = 0; k < axes.size(); ++k) {
-        const double v = sweep.axes[k].values[c.value_index[k]];
-        c.axis_values.push_back(v);
-        apply(axes[k], v, c.vehicle, c.track);
-    }
+    for (std::size_t k = 0; k < axes.size(); ++k)
+        c.axis_values.push_back(sweep.axes[k].values[c.value_index[k]]);
+    build_variant(base_vehicle, base_track, axes, sweep, c.value_index, c.vehicle, c.track);
     return c;
 }
 
@@ -245,10 +291,30 @@ std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
             axes_ok = false;
         }
         for (std::size_t i = 0; i < axis.paths.size(); ++i) {
-            if (!axes[k].fields[i]) {
+            const auto& field = axes[k].fields[i];
+            if (!field) {
                 problems.push_back(
                     {name + ": " + axis.paths[i], kNaN,
-                     "is not a parameter path (parameter_fields(), track_fields())"});
+                     "is not a parameter path (parameter_fields(), track_fields(), "
+                     "creep_form_fields())"});
+                axes_ok = false;
+            } else if (field->form != nullptr && !sweep.creep) {
+                problems.push_back(
+                    {name + ": " + axis.paths[i], kNaN,
+                     "is an input of a creep form, but F11..F33 are given as numbers (no "
+                     "SweepDefinition::creep): derive them from a form to vary its inputs"});
+                axes_ok = false;
+            } else if (field->form != nullptr && field->kalker_only &&
+                       sweep.creep->theory != CreepForm::Theory::kalker) {
+                problems.push_back({name + ": " + axis.paths[i], kNaN,
+                                    "is an input of the Kalker creep form only, and the form is "
+                                    "the manual's eqs. 9-12"});
+                axes_ok = false;
+            } else if (field->creep_coefficient && sweep.creep && axis.kind == AxisKind::value) {
+                problems.push_back(
+                    {name + ": " + axis.paths[i], kNaN,
+                     "is derived by the creep form: a value would contradict it (vary the "
+                     "form's inputs, or scale the derived coefficients)"});
                 axes_ok = false;
             }
         }
@@ -273,15 +339,22 @@ std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
 
     for (std::size_t v = 0; v < *variants && problems.size() < kMaxProblems; ++v) {
         const auto idx = variant_indices(sweep, v);
-        VehicleParams car = base_vehicle;
-        TrackPsdParams track = base_track;
         std::string label;
-        for (std::size_t k = 0; k < axes.size(); ++k) {
-            const double value = sweep.axes[k].values[idx[k]];
-            apply(axes[k], value, car, track);
-            label += (label.empty() ? "" : ", ") + sweep.axes[k].name + "=" + detail::number_text(value);
+        for (std::size_t k = 0; k < axes.size(); ++k)
+            label += (label.empty() ? "" : ", ") + sweep.axes[k].name + "=" +
+                     detail::number_text(sweep.axes[k].values[idx[k]]);
+        VehicleParams car;
+        TrackPsdParams track;
+        std::vector<ParameterProblem> found;
+        try {
+            build_variant(base_vehicle, base_track, axes, sweep, idx, car, track);
+            found = car.problems();
+        } catch (const InvalidParameter& e) {
+            // The creep form's inputs of the variant; `car` and `track` are the variant's
+            // but for F11..F33, so a bad mass behind a bad static wheel load is named too.
+            found = car.problems();
+            found.insert(found.end(), e.problems().begin(), e.problems().end());
         }
-        auto found = car.problems();
         const auto track_found = track.problems();
         found.insert(found.end(), track_found.begin(), track_found.end());
         for (auto& p : found) {

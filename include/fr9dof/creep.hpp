@@ -8,7 +8,10 @@
 #pragma once
 
 #include <limits>
+#include <string_view>
+#include <vector>
 
+#include "fr9dof/units.hpp"
 #include "fr9dof/vehicle.hpp"
 
 namespace fr9dof {
@@ -91,5 +94,53 @@ KalkerCoefficients kalker_coefficients(double a_over_b, double poisson_ratio);
 /// @param[in] factor share of Kalker's values [-], in (0, 1.5]
 /// @throws InvalidParameter on a bad contact, load, factor or an ellipse outside the table
 KalkerCreep kalker_creep(const WheelRailContact& c, double wheel_load, double factor = 1.0);
+
+/// @brief A creep form: how F11..F33 follow from the car and the contact (the config's
+/// `"creep": {"from": "manual" | "kalker", ...}`), so that they can be derived again for a
+/// changed car or changed inputs (each case of a sweep, sweep.hpp).
+struct CreepForm {
+    enum class Theory {
+        manual,  ///< the manual's eqs. (9)-(12)
+        kalker   ///< Kalker's linear theory on the Hertz ellipse
+    };
+    Theory theory = Theory::manual;
+    /// P is the car's static wheel load, static_wheel_load(car, gravity), of the car the form
+    /// is applied to; false: P = wheel_load.
+    bool static_wheel_load = true;
+    double wheel_load = 0;  ///< P, load on one wheel [N], when !static_wheel_load
+    double factor = 1;      ///< share of the theory's values [-], in (0, 1.5]
+    double gravity = 0;     ///< g for a static wheel load [m/s^2] (ModelOptions::gravity)
+    /// Kalker only: the wheel and rail; wheel_rolling_radius is ignored (the car's
+    /// VehicleParams::wheel_radius is used).
+    WheelRailContact contact{};
+};
+
+/// @brief The load on one wheel the form uses for `car` [N].
+double creep_form_wheel_load(const CreepForm& form, const VehicleParams& car) noexcept;
+
+/// @brief F11..F33 of the form for `car`: its static wheel load (when the form says so) and,
+/// for Kalker, its rolling radius. The same arithmetic as manual_creep_coefficients() and
+/// kalker_creep().
+/// @throws InvalidParameter on a bad input, the fields named as creep_form_fields() paths
+///         ("creep/wheel_load", "creep/poisson_ratio", ...; "wheelset/rolling_radius",
+///         "creep/aspect_ratio" for an ellipse outside Kalker's table)
+CreepCoefficients derive_creep(const CreepForm& form, const VehicleParams& car);
+
+/// @brief One scalar input of a creep form, by the path a sweep axis names it with.
+struct CreepFormField {
+    std::string_view path;         ///< e.g. "creep/wheel_load"
+    std::string_view description;  ///< e.g. "load on one wheel P"
+    Dimension dimension;           ///< unit of the value
+    bool kalker_only;              ///< an input of the "kalker" form only
+    double& (*ref)(CreepForm&);    ///< access to the field
+};
+
+/// @brief The inputs of the creep forms a sweep may vary: creep/wheel_load, creep/factor,
+/// creep/rail_crown_radius, creep/wheel_profile_radius, creep/youngs_modulus,
+/// creep/poisson_ratio (the rolling radius is the car's wheelset/rolling_radius).
+const std::vector<CreepFormField>& creep_form_fields();
+
+/// @brief The creep form field of `path`, or nullptr.
+const CreepFormField* find_creep_form_field(std::string_view path) noexcept;
 
 }  // namespace fr9dof

@@ -8,6 +8,16 @@
 /// creep coefficients F11, F12, F22 and F33 together, the sensitivity check the manual
 /// recommends for every configuration (30 % to 100 % of Kalker's values).
 ///
+/// Creep forms: with SweepDefinition::creep set, every case derives F11..F33 again
+/// (derive_creep(), creep.hpp) from the case's car (its static wheel load, its rolling
+/// radius) and the case's form inputs, which axes name by the paths of creep_form_fields()
+/// ("creep/wheel_load", "creep/factor", ...; values in SI, the field's unit). In a case:
+/// the axes on the car and track apply first, then a static wheel load is taken from the
+/// case's car, then the axes on the form's inputs apply, then the coefficients are derived,
+/// then scale axes on the coefficients (creep_scale) multiply the derived values. A value
+/// axis on a coefficient (creep/f11 ...) contradicts the form and is a problem, as is an
+/// axis on a form input without a form (or on a Kalker input of a "manual" form).
+///
 /// Case numbering (row major, the first axis slowest, the speed fastest):
 ///   index = ((i_0 n_1 + i_1) n_2 + ... + i_{m-1}) n_speeds + i_speed,
 /// i_k the value index on axis k (n_k values), i_speed the index in `speeds`.
@@ -27,10 +37,12 @@
 #include <array>
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "fr9dof/analysis.hpp"
+#include "fr9dof/creep.hpp"
 #include "fr9dof/track_psd.hpp"
 #include "fr9dof/vehicle.hpp"
 
@@ -47,7 +59,8 @@ struct SweepAxis {
     /// Name used in outputs, e.g. "creep_scale" or "front_suspension/lateral_stiffness".
     std::string name;
     /// The fields it changes, all by the same factor or set to the same value: paths of
-    /// parameter_fields() (vehicle) or track_fields() (e.g. "track/alignment_constant").
+    /// parameter_fields() (vehicle), track_fields() (e.g. "track/alignment_constant") or,
+    /// with SweepDefinition::creep, creep_form_fields() (e.g. "creep/wheel_load").
     std::vector<std::string> paths;
     AxisKind kind = AxisKind::scale;
     /// Scale factors [-] or values [SI unit of the fields]; at least one.
@@ -67,6 +80,9 @@ SweepAxis creep_scale_axis(std::vector<double> factors);
 struct SweepDefinition {
     std::vector<double> speeds;   ///< [m/s], each > 0; at least one
     std::vector<SweepAxis> axes;  ///< may be empty (a plain speed sweep)
+    /// The creep form the base car's F11..F33 came from, if any: each case derives them
+    /// again from its own car and form inputs (see the file comment).
+    std::optional<CreepForm> creep;
 };
 
 /// @brief Number of cases: speeds.size() times the product of the axes' sizes.
@@ -83,13 +99,17 @@ struct SweepCase {
     TrackPsdParams track{};                ///< base track with the case's changes [SI]
 };
 
-/// @brief Builds case `index` from the base parameters. Does not validate the result.
-/// @throws InvalidParameter when index >= case_count(sweep) or an axis path is unknown
+/// @brief Builds case `index` from the base parameters (with SweepDefinition::creep, its
+/// F11..F33 derived again). Does not validate the result.
+/// @throws InvalidParameter when index >= case_count(sweep), an axis path is unknown or the
+///         case's creep form inputs are bad
 SweepCase sweep_case(const VehicleParams& base_vehicle, const TrackPsdParams& base_track,
                      const SweepDefinition& sweep, std::size_t index);
 
 /// @brief Every problem of a sweep: no speeds, a speed <= 0 or not finite, an empty axis,
-/// an unknown path, a non-finite factor or value, and every rule that a parameter variant
+/// an unknown path, a non-finite factor or value, an axis on a creep form input without a
+/// form (or a Kalker input of a "manual" form), a value axis on a coefficient the form
+/// derives, a variant whose creep form inputs are bad, and every rule that a parameter variant
 /// breaks (VehicleParams::problems(), TrackPsdParams::problems()), the field named
 /// "<axis name>=<value>: <field>" so that the variant can be found. Each distinct variant
 /// is checked once (speeds do not change parameters).
