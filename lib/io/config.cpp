@@ -1763,6 +1763,9 @@ nlohmann::json to_json_config(const Study& config) {
     for (const auto& leaf : parameter_leaves())
         detail::put_at(j, leaf.segments,
                        json_number(clean_from_si(leaf.get(config), leaf.dimension, us)));
+    // A creep form that gives the study's F11..F33 is written as the form (a sweep may vary
+    // its inputs); otherwise the four numbers above.
+    if (auto form = creep_form_json(config)) j["creep"] = std::move(*form);
 
     if (config.sweep) j["sweep"] = sweep_to_json(*config.sweep, us);
     return j;

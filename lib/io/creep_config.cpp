@@ -258,6 +258,39 @@ void read_creep_form(const ojson& creep, const std::string& file, Study& study,
     CreepFormReader(creep, file, study, errors).read();
 }
 
+std::optional<nlohmann::json> creep_form_json(const Study& s) {
+    const auto form = creep_form(s);
+    if (!form) return std::nullopt;
+    try {
+        const CreepCoefficients c = derive_creep(*form, s.vehicle);
+        const CreepCoefficients& v = s.vehicle.creep;
+        if (!(c.lateral == v.lateral && c.lateral_spin == v.lateral_spin && c.spin == v.spin &&
+              c.longitudinal == v.longitudinal))
+            return std::nullopt;
+    } catch (const InvalidParameter&) {
+        return std::nullopt;
+    }
+    const UnitSystem us = s.unit_system;
+    const CreepSource& src = *s.creep_source;
+    nlohmann::json j = nlohmann::json::object();
+    j["from"] = src.from;
+    j["wheel_load"] = src.static_wheel_load
+                          ? nlohmann::json("static")
+                          : json_number(clean_from_si(src.wheel_load, Dimension::force, us));
+    j["factor"] = json_number(src.factor);
+    if (form->theory == CreepForm::Theory::kalker) {
+        const WheelRailContact& w = form->contact;
+        j["rail_crown_radius"] = json_number(clean_from_si(w.rail_crown_radius, Dimension::length, us));
+        j["wheel_profile_radius"] =
+            std::isinf(w.wheel_profile_radius)
+                ? nlohmann::json(nullptr)
+                : json_number(clean_from_si(w.wheel_profile_radius, Dimension::length, us));
+        j["youngs_modulus"] = json_number(clean_from_si(w.youngs_modulus, Dimension::pressure, us));
+        j["poisson_ratio"] = json_number(w.poisson_ratio);
+    }
+    return j;
+}
+
 }  // namespace fr9dof::io::detail
 
 namespace fr9dof::io {
@@ -285,6 +318,19 @@ std::string from_text(const Study& s) {
 }
 
 }  // namespace
+
+std::optional<CreepForm> creep_form(const Study& s) {
+    if (!s.creep_source) return std::nullopt;
+    const CreepSource& c = *s.creep_source;
+    CreepForm f;
+    f.theory = c.from == "kalker" ? CreepForm::Theory::kalker : CreepForm::Theory::manual;
+    f.static_wheel_load = c.static_wheel_load;
+    f.wheel_load = c.wheel_load;
+    f.factor = c.factor;
+    f.gravity = s.analysis.model.gravity;
+    if (c.contact) f.contact = *c.contact;
+    return f;
+}
 
 std::string creep_text(const Study& s) {
     const UnitSystem u = s.unit_system;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,5 +22,10 @@ bool is_creep_form(const nlohmann::ordered_json& creep);
 /// nothing and reports nothing: that parameter's own error is reported.
 void read_creep_form(const nlohmann::ordered_json& creep, const std::string& file, Study& study,
                      std::vector<IoError>& errors);
+
+/// The study's creep form as a config writes it (in the study's unit system), when the form
+/// gives the study's F11..F33 bit for bit (derive_creep on the study's car); nullopt when
+/// the study has no form or its coefficients were changed since (write the four numbers).
+std::optional<nlohmann::json> creep_form_json(const Study& study);
 
 }  // namespace fr9dof::io::detail

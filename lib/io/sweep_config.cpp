@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "detail.hpp"
+#include "fr9dof/creep.hpp"
 
 namespace fr9dof::io::detail {
 namespace {
@@ -38,6 +39,8 @@ public:
             def.speeds = config_.speeds;
         }
         if (def.speeds.empty()) fail("/sweep/speeds", "no speeds: give sweep.speeds or speeds");
+        // A creep form: each case derives F11..F33 again from its car and its form inputs.
+        def.creep = creep_form(config_);
 
         if (s.contains("parameters")) {
             const auto& p = s.at("parameters");
@@ -184,6 +187,7 @@ private:
             if (dim && *d != *dim)
                 fail(where, "all paths of one axis must have the same dimension");
             dim = d;
+            check_creep_path(a.paths[i], spec.contains("values"), where);
         }
         const bool has_scale = spec.contains("scale"), has_values = spec.contains("values");
         if (has_scale == has_values) fail(ptr, "needs exactly one of \"scale\" and \"values\"");
@@ -196,6 +200,31 @@ private:
                 a.values.push_back(to_si(v, *dim, config_.unit_system));
         }
         return a;
+    }
+
+    /// An axis on a creep form's input needs that form; an axis on F11..F33 that the form
+    /// derives may scale them (the case's derived values), not set them.
+    void check_creep_path(const std::string& path, bool values, const std::string& where) const {
+        const auto& src = config_.creep_source;
+        if (const CreepFormField* f = find_creep_form_field(path)) {
+            if (!src)
+                fail(where, fmt::format("\"{}\" is an input of a creep form, but the config's "
+                                        "\"creep\" gives the four numbers f11..f33: write "
+                                        "\"creep\": {{\"from\": \"manual\" | \"kalker\", ...}} "
+                                        "to vary it, or sweep creep/f11.. or creep_scale",
+                                        path));
+            if (f->kalker_only && src->from != "kalker")
+                fail(where, fmt::format("\"{}\" is an input of the \"kalker\" creep form only; "
+                                        "the config's creep form is \"{}\"",
+                                        path, src->from));
+            return;
+        }
+        if (src && values && path.rfind("creep/f", 0) == 0)
+            fail(where, fmt::format("\"{}\" is derived by the config's \"{}\" creep form: "
+                                    "\"values\" would contradict it; sweep the form's inputs "
+                                    "(creep/wheel_load, creep/factor, ...) or \"scale\" the "
+                                    "derived coefficients",
+                                    path, src->from));
     }
 
     const Study& config_;
@@ -220,6 +249,7 @@ std::optional<Dimension> parameter_dimension(std::string_view path) {
         if (f.path == path) return f.dimension;
     for (const auto& f : track_fields())
         if (f.path == path) return f.dimension;
+    if (const CreepFormField* f = find_creep_form_field(path)) return f->dimension;
     return std::nullopt;
 }
 
@@ -264,9 +294,10 @@ std::vector<IoError> sweep_errors(const Study& study, const std::string& name) {
                     if (a.name != item.substr(0, eq) || a.kind != AxisKind::value) continue;
                     if (const auto dim = axis_dimension(a)) {
                         const double si = std::strtod(item.c_str() + eq + 1, nullptr);
-                        shown = fmt::format("{}={} {}", a.name,
-                                            format_number(clean_from_si(si, *dim, us)),
-                                            unit_label(*dim, us));
+                        shown = fmt::format("{}={}", a.name,
+                                            format_number(clean_from_si(si, *dim, us)));
+                        if (*dim != Dimension::dimensionless)  // no "-" for a pure number
+                            shown += " " + std::string(unit_label(*dim, us));
                     }
                 }
             }
@@ -287,6 +318,12 @@ std::vector<IoError> sweep_errors(const Study& study, const std::string& name) {
             out.emplace_back(data_error, name + ": /sweep",
                              fmt::format("{}{}: value {} {}", variant, leaf->pointer.substr(1),
                                          value, p.rule));
+        } else if (const CreepFormField* f = find_creep_form_field(field)) {
+            value = format_number(clean_from_si(p.value, f->dimension, us));
+            if (f->dimension != Dimension::dimensionless)
+                value += " " + std::string(unit_label(f->dimension, us));
+            out.emplace_back(data_error, name + ": /sweep",
+                             fmt::format("{}{}: value {} {}", variant, field, value, p.rule));
         } else {
             out.emplace_back(data_error, name + ": /sweep",
                              fmt::format("{}{}: value {} {}", variant, field, value, p.rule));

@@ -27,6 +27,10 @@ struct CreepSource {
 
 struct Study;
 
+/// @brief The study's creep form as the library's CreepForm (with the study's gravity), the
+/// one a sweep derives each case's F11..F33 with; nullopt when F11..F33 are four numbers.
+std::optional<CreepForm> creep_form(const Study& study);
+
 /// @brief What `fr9dof creep CONFIG` prints: where the study's F11..F33 came from, the wheel
 /// load, the contact ellipse (semi-axes, aspect ratio, G, Kalker's C's) for the "kalker"
 /// form, the four coefficients in the study's units, and the manual's eqs. (9)-(12) at the
