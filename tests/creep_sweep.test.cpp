@@ -312,3 +312,36 @@ TEST_CASE("fr9dof sweep over creep/wheel_load names the axis with its unit", "[c
     CHECK_FALSE(fs::exists(dir / "bad_out"));
 }
 #endif
+
+TEST_CASE("write_config keeps the creep form, so a sweep over its inputs converts and reloads",
+          "[creep][sweep][config]") {
+    const io::Study us = load(config_with(
+        kKalkerUs, {{"parameters", {{{"path", "creep/wheel_load"}, {"values", {6000, 9000}}}}}}));
+    io::Study si_copy = us;
+    si_copy.unit_system = UnitSystem::SI;
+    const auto text = io::write_config(si_copy);
+    const auto j = nlohmann::json::parse(text);
+    CHECK(j["creep"]["from"] == "kalker");
+    CHECK(j["creep"]["wheel_load"] == "static");
+    CHECK(j["creep"]["wheel_profile_radius"].is_null());
+    CHECK(within_rel(j["creep"]["rail_crown_radius"].get<double>(), 10 * 0.0254, 1e-15, 0));
+    CHECK(within_rel(j["sweep"]["parameters"][0]["values"][1].get<double>(), 9000 * kLbf, 1e-15, 0));
+    const io::Study si = io::parse_config(text, "si.json");
+    REQUIRE(si.creep_source);
+    CHECK(si.vehicle.creep.lateral == us.vehicle.creep.lateral);
+    CHECK(si.vehicle.creep.spin == us.vehicle.creep.spin);
+    // The SI copy runs the same cases.
+    const auto a = run_all(us, 1), b = run_all(si, 1);
+    REQUIRE(a.size() == b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        INFO("case " << i);
+        CHECK(within_rel(b[i].alignment_rms[0], a[i].alignment_rms[0], 1e-12, 0));
+        CHECK(within_rel(b[i].crosslevel_rms[3], a[i].crosslevel_rms[3], 1e-12, 0));
+    }
+    // Coefficients changed since the form derived them: the four numbers are written.
+    io::Study changed = load(config_with(kKalkerUs, nullptr));
+    changed.vehicle.creep.lateral *= 0.9;
+    const auto k = nlohmann::json::parse(io::write_config(changed));
+    CHECK_FALSE(k["creep"].contains("from"));
+    CHECK(within_rel(k["creep"]["f11"].get<double>() * kLbf, changed.vehicle.creep.lateral, 1e-15, 0));
+}
