@@ -6,6 +6,7 @@
 // as published (a/b = 1, nu = 0.25: 4.12, 3.67, 1.47, 1.19; C11 = C22 at nu = 0).
 #include <sys/wait.h>
 
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
@@ -180,6 +181,23 @@ TEST_CASE("Kalker for the manual's wheel and rail reproduces eqs. 9-12", "[creep
         CHECK(within_rel(k.creep.longitudinal, m.longitudinal, 5e-3, 0));
         CHECK(within_rel(k.contact.a / k.contact.b, 1.3958, 1e-4, 0));
     }
+    // Tighter: Hertz makes ab ~ P^(2/3) and a/b independent of P, so the four ratios to eqs.
+    // 9-12 are the same at every load (to rounding), and they are the values written in
+    // docs/model.md section 10 (4 digits).
+    auto ratios = [](double P_lb) {
+        const auto k = fr9dof::kalker_creep(manual_contact(), P_lb * kLbf).creep;
+        const auto m = fr9dof::manual_creep_coefficients(P_lb * kLbf);
+        return std::array<double, 4>{k.lateral / m.lateral, k.lateral_spin / m.lateral_spin,
+                                     k.spin / m.spin, k.longitudinal / m.longitudinal};
+    };
+    const auto r0 = ratios(5000);
+    const std::array<double, 4> documented = {0.9985, 0.9980, 0.9960, 0.9984};
+    for (std::size_t i = 0; i < 4; ++i) CHECK(within_rel(r0[i], documented[i], 0, 5.01e-5));
+    for (double P_lb : {1000.0, 6345.8, 17000.0, 40000.0, 60000.0}) {
+        INFO("P = " << P_lb << " lb");
+        const auto r = ratios(P_lb);
+        for (std::size_t i = 0; i < 4; ++i) CHECK(within_rel(r[i], r0[i], 1e-9, 0));
+    }
     // nu = 0.3 is not what the manual used: F22 10 % and F11 4 % below eqs. 9-12.
     const auto k3 = fr9dof::kalker_creep(manual_contact(0.3), 20000 * kLbf);
     const auto m = fr9dof::manual_creep_coefficients(20000 * kLbf);
@@ -267,22 +285,26 @@ TEST_CASE("config: bad creep forms get located errors", "[creep][config]") {
 
 TEST_CASE("a run with the creep form equals a run with the derived numbers typed in",
           "[creep][config]") {
-    nlohmann::json form = kKalkerUs;
-    form["factor"] = 0.6;
-    const auto a = hopper_with(form);
-    // The numbers as `fr9dof creep --json` gives them, typed into the four-number form.
-    const auto j = nlohmann::json::parse(fr9dof::io::creep_json(a));
-    CHECK(j["from"] == "kalker");
-    const auto b = hopper_with({{"f11", j["f11"]}, {"f12", j["f12"]}, {"f22", j["f22"]}, {"f33", j["f33"]}});
-    CHECK_FALSE(b.creep_source);
-    const auto grid = a.f_hz;
-    const double v = a.speeds.front();
-    const auto ra = fr9dof::analyse_speed(a.vehicle, a.track, v, grid, a.analysis);
-    const auto rb = fr9dof::analyse_speed(b.vehicle, b.track, v, grid, b.analysis);
-    for (std::size_t i = 0; i < ra.alignment.rms.size(); ++i) {
-        INFO("column " << i);
-        CHECK(within_rel(rb.alignment.rms[i], ra.alignment.rms[i], 1e-12, 0));
-        CHECK(within_rel(rb.crosslevel.rms[i], ra.crosslevel.rms[i], 1e-12, 0));
+    nlohmann::json kalker = kKalkerUs;
+    kalker["factor"] = 0.6;
+    const nlohmann::json manual = {{"from", "manual"}, {"wheel_load", 7000}, {"factor", 0.45}};
+    for (const auto& form : {kalker, manual}) {
+        INFO("form " << form.dump());
+        const auto a = hopper_with(form);
+        // The numbers as `fr9dof creep --json` gives them, typed into the four-number form.
+        const auto j = nlohmann::json::parse(fr9dof::io::creep_json(a));
+        CHECK(j["from"] == form["from"]);
+        const auto b = hopper_with({{"f11", j["f11"]}, {"f12", j["f12"]}, {"f22", j["f22"]}, {"f33", j["f33"]}});
+        CHECK_FALSE(b.creep_source);
+        const auto grid = a.f_hz;
+        const double v = a.speeds.front();
+        const auto ra = fr9dof::analyse_speed(a.vehicle, a.track, v, grid, a.analysis);
+        const auto rb = fr9dof::analyse_speed(b.vehicle, b.track, v, grid, b.analysis);
+        for (std::size_t i = 0; i < ra.alignment.rms.size(); ++i) {
+            INFO("column " << i);
+            CHECK(within_rel(rb.alignment.rms[i], ra.alignment.rms[i], 1e-12, 0));
+            CHECK(within_rel(rb.crosslevel.rms[i], ra.crosslevel.rms[i], 1e-12, 0));
+        }
     }
 }
 
