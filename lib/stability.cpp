@@ -602,11 +602,68 @@ std::string_view to_string(CriticalSpeedStatus status) noexcept {
 
 namespace {
 constexpr double kCriticalSpeedRelativeFloor = 1e-9;  ///< bracket floor: 1e-9 x the speed
+
+/// The least damping ratio of a sample's modes [-] (NaN ratios, of a zero eigenvalue, are
+/// left out: any_unstable() already counts Re s >= 0).
+double least_damping(const std::vector<Mode>& ms) {
+    double z = std::numeric_limits<double>::infinity();
+    for (const Mode& m : ms)
+        if (!std::isnan(m.damping_ratio)) z = std::min(z, m.damping_ratio);
+    return z;
+}
+
+/// The coarse scan and its refinement (docs/stability.md section 5).
+class Scan {
+public:
+    Scan(Tracker& tracker, const CriticalSpeedProgress& progress, double v_from, double v_to)
+        : tracker_(tracker), progress_(progress), v_from_(v_from), v_to_(v_to) {}
+
+    /// Advances the tracker to `next`, first halving [last sample, next] in log speed
+    /// while both ends are stable and the least damping ratio at its ends could reach zero
+    /// inside it: zeta(a) + zeta(b) < kScanDampingSlope * ln(b / a).
+    void to(Sample next, int depth = 0) {
+        const Sample& prev = tracker_.samples().back();
+        if (!unstable_seen_ && depth < kMaxScanRefinement && refinements_ < budget_ &&
+            !any_unstable(prev.modes) && !any_unstable(next.modes)) {
+            const double h = std::log(next.speed / prev.speed);
+            const double z = least_damping(prev.modes) + least_damping(next.modes);
+            const double v_mid = std::sqrt(prev.speed * next.speed);
+            if (z < kScanDampingSlope * h && v_mid > prev.speed && v_mid < next.speed) {
+                ++refinements_;
+                Sample mid = tracker_.evaluate(v_mid);
+                to(std::move(mid), depth + 1);
+                to(std::move(next), depth + 1);
+                return;
+            }
+        }
+        if (any_unstable(next.modes)) unstable_seen_ = true;
+        const double v = next.speed;
+        tracker_.advance(std::move(next));
+        if (progress_) progress_(v, v_from_, v_to_, tracker_.evaluations());
+    }
+
+    void set_budget(int budget) { budget_ = budget; }
+
+private:
+    Tracker& tracker_;
+    const CriticalSpeedProgress& progress_;
+    double v_from_, v_to_;
+    bool unstable_seen_ = false;
+    int refinements_ = 0;
+    int budget_ = 0;
+};
 }  // namespace
+
+int critical_speed_scan_steps(double v_from, double v_to, int coarse_steps) {
+    if (!(v_from > 0.0 && v_to > v_from && std::isfinite(v_to))) return coarse_steps;
+    const double decades = std::log10(v_to / v_from);
+    const double by_decade = std::ceil(kScanStepsPerDecade * decades - 1e-9);
+    return std::max(coarse_steps, static_cast<int>(std::min(by_decade, 1e6)));
+}
 
 CriticalSpeedResult critical_speed(const VehicleParams& params, const ModelOptions& options,
                                    double v_from, double v_to, double tolerance_m_per_s,
-                                   int coarse_steps) {
+                                   int coarse_steps, const CriticalSpeedProgress& progress) {
     std::vector<ParameterProblem> problems;
     if (!(std::isfinite(v_from) && v_from > 0.0))
         problems.push_back({"critical_speed.v_from", v_from, "must be finite and > 0 [m/s]"});
@@ -618,14 +675,26 @@ CriticalSpeedResult critical_speed(const VehicleParams& params, const ModelOptio
     if (coarse_steps < 1 || coarse_steps > 100000)
         problems.push_back({"critical_speed.coarse_steps", static_cast<double>(coarse_steps),
                             "must be in 1 .. 100000"});
+    if (problems.empty() && v_to / v_from > kMaxCriticalSpeedRangeRatio)
+        problems.push_back({"critical_speed.v_to", v_to,
+                            "must be at most " + detail::number_text(kMaxCriticalSpeedRangeRatio) +
+                                " x v_from " + detail::number_text(v_from) +
+                                " [m/s] (the scan's range ratio)"});
     if (!problems.empty()) throw InvalidParameter(std::move(problems));
     params.validate();
 
+    // Equal steps in log speed: at least coarse_steps, at least kScanStepsPerDecade per
+    // decade, so a step is never more than 2.3 % of its speed.
+    const int steps = critical_speed_scan_steps(v_from, v_to, coarse_steps);
+    const double log_ratio = std::log(v_to / v_from);
     Tracker tracker(params, options);
+    Scan scan(tracker, progress, v_from, v_to);
+    scan.set_budget(kScanRefinementBudgetPerStep * steps);
     tracker.start(tracker.evaluate(v_from));
-    for (int k = 1; k <= coarse_steps; ++k) {
-        const double v = k == coarse_steps ? v_to : v_from + (v_to - v_from) * k / coarse_steps;
-        tracker.advance(tracker.evaluate(v));
+    if (progress) progress(v_from, v_from, v_to, tracker.evaluations());
+    for (int k = 1; k <= steps; ++k) {
+        const double v = k == steps ? v_to : v_from * std::exp(log_ratio * k / steps);
+        scan.to(tracker.evaluate(v));
     }
 
     CriticalSpeedResult result;

@@ -686,3 +686,119 @@ TEST_CASE("cli: modes at 40 ft/s", "[stability][cli]") {
 }
 
 #endif  // FR9DOF_CLI_PATH
+
+namespace {
+
+/// The sample car with a soft, lightly damped suspension, stiff warp and centerplate
+/// damping and a conicity of 0.256: its least damped mode dips below zero damping in a
+/// narrow window near 13 m/s (about 0.14 m/s wide, 1.1 % of the speed) and is stable
+/// again up to about 25 m/s, where it hunts. Found by a random search over parameter
+/// scales (the window is real in the model: the dense scan of the test shows it).
+VehicleParams narrow_window_car() {
+    VehicleParams p = sample_hopper_car();
+    for (Suspension* s : {&p.front, &p.rear}) {
+        s->lateral_damping *= 0.0781569 * 1.018;
+        s->lateral_stiffness *= 0.61537;
+        s->warp_stiffness *= 3.56805;
+        s->centerplate_damping *= 11.1112;
+        s->centerplate_stiffness = 1e5 * 0.177862;  // [N m/rad]
+        s->warp_damping *= 28.0254;
+    }
+    for (AxleContact& a : p.axles) a.conicity *= std::sqrt(26.1294);
+    return p;
+}
+
+double least_damping_ratio(const VehicleParams& p, const ModelOptions& o, double v) {
+    double z = std::numeric_limits<double>::infinity();
+    for (const Mode& m : modes(build_model(p, v, o))) z = std::min(z, m.damping_ratio);
+    return z;
+}
+
+}  // namespace
+
+TEST_CASE("stability: the log-speed scan finds an unstable window narrower than a scan step",
+          "[stability]") {
+    const VehicleParams car = narrow_window_car();
+    const ModelOptions options = options_of(Formulation::fr9dof);
+    // Independent reference: a dense linear scan (0.005 m/s) of the least damping ratio
+    // over 10 .. 30 m/s, then bisection of each sign change to 1e-6 m/s.
+    std::vector<double> edges;
+    double prev_v = 10.0, prev_z = least_damping_ratio(car, options, prev_v);
+    for (int k = 1; k <= 4000; ++k) {
+        const double v = 10.0 + 0.005 * k;
+        const double z = least_damping_ratio(car, options, v);
+        if ((z > 0.0) != (prev_z > 0.0)) {
+            double lo = prev_v, hi = v;
+            const bool lo_stable = prev_z > 0.0;
+            while (hi - lo > 1e-6) {
+                const double mid = 0.5 * (lo + hi);
+                ((least_damping_ratio(car, options, mid) > 0.0) == lo_stable ? lo : hi) = mid;
+            }
+            edges.push_back(0.5 * (lo + hi));
+        }
+        prev_v = v;
+        prev_z = z;
+    }
+    REQUIRE(edges.size() >= 3);  // unstable window [edges[0], edges[1]], hunting from edges[2]
+    const double window = edges[1] - edges[0];
+    INFO("window " << edges[0] << " .. " << edges[1] << " m/s, hunting from " << edges[2]);
+    CHECK(window < 0.2);
+    CHECK(edges[2] > 1.5 * edges[1]);  // stable again well above the window
+
+    // A range 1 .. 300 m/s (v_from nudged) whose scan grids have no speed in the window:
+    // neither the old scan (100 equal linear steps, 2.99 m/s) nor the plain log grid
+    // (248 steps of 2.3 %, wider than the 1.1 % window): only the refinement (S5) finds it.
+    auto grid_misses = [&](double from, int steps, bool log) {
+        for (int k = 0; k <= steps; ++k) {
+            const double v = log ? from * std::exp(std::log(300.0 / from) * k / steps)
+                                 : from + (300.0 - from) * k / steps;
+            if (v >= edges[0] && v <= edges[1]) return false;
+        }
+        return true;
+    };
+    double from = 1.0;
+    while (from < 1.5 && !(grid_misses(from, 100, false) &&
+                           grid_misses(from, critical_speed_scan_steps(from, 300.0, 100), true)))
+        from += 0.01;
+    INFO("from " << from << " m/s");
+    REQUIRE(from < 1.5);
+    CHECK(window < (300.0 - from) / 100);
+
+    int calls = 0;
+    double last_speed = 0.0;
+    const CriticalSpeedResult r = critical_speed(
+        car, options, from, 300.0, 1e-4, 100, [&](double v, double lo, double hi, int n) {
+            ++calls;
+            CHECK(v >= last_speed);
+            CHECK(lo == from);
+            CHECK(hi == 300.0);
+            CHECK(n >= calls);
+            last_speed = v;
+        });
+    REQUIRE(r.status == CriticalSpeedStatus::found);
+    REQUIRE(r.critical_speed.has_value());
+    INFO("critical speed " << *r.critical_speed << " m/s, " << r.evaluations << " evaluations");
+    CHECK(within_rel(*r.critical_speed, edges[0], 1e-5, 0.0));
+    CHECK(r.bracket_high - r.bracket_low <= 1e-4);
+    CHECK(r.mode->damping_ratio <= 0.0);
+    CHECK(calls >= critical_speed_scan_steps(from, 300.0, 100));
+    CHECK(last_speed == 300.0);
+    // 248 log steps over 1 .. 300 m/s (100 per decade), refined near 13 m/s only.
+    CHECK(critical_speed_scan_steps(1.0, 300.0, 100) == 248);
+    CHECK(r.evaluations < 1500);
+}
+
+TEST_CASE("stability: the critical speed scan is bounded", "[stability]") {
+    const VehicleParams car = sample_hopper_car();
+    const ModelOptions options = options_of(Formulation::fr9dof);
+    CHECK(critical_speed_scan_steps(10.0, 20.0, 100) == 100);
+    CHECK(critical_speed_scan_steps(0.01, 1000.0, 100) == 500);
+    CHECK(critical_speed_scan_steps(0.01, 1000.0, 1000) == 1000);
+    // More than 5 decades: refused, never a coarse answer.
+    CHECK_THROWS_AS(critical_speed(car, options, 0.01, 1001.0, 0.01, 10), InvalidParameter);
+    // The widest range finds the sample car's critical speed (26.75 m/s = 87.77 ft/s).
+    const CriticalSpeedResult wide = critical_speed(car, options, 0.01, 1000.0, 1e-3, 100);
+    REQUIRE(wide.critical_speed.has_value());
+    CHECK(within_rel(*wide.critical_speed, *sample_critical(Formulation::fr9dof).critical_speed,
+                     1e-4, 0.0));
+}

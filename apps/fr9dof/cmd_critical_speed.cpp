@@ -8,7 +8,10 @@
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -281,9 +284,25 @@ void run_critical_speed(const CriticalOptions& o) {
     }
     print_input_warnings(config);
 
+    // Progress on a terminal (as sweep): the scan speed, at most 5 updates a second.
+    const bool show_progress = !quiet() && ::isatty(STDERR_FILENO) == 1;
+    auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+    CriticalSpeedProgress progress;
+    if (show_progress) {
+        progress = [&](double v, double, double, int evaluations) {
+            const auto now = std::chrono::steady_clock::now();
+            if (now - last < std::chrono::milliseconds(200)) return;
+            last = now;
+            fmt::print(stderr, "\rcritical-speed: scan at {:.6g} of {:g} .. {:g} {}, {} eigenvalue problems\x1b[K",
+                       in_units(v, units), o.from, o.to, unit, evaluations);
+            std::fflush(stderr);
+        };
+    }
     const CriticalSpeedResult r = critical_speed(
         config.vehicle, options, to_si(o.from, Dimension::speed, units),
-        to_si(o.to, Dimension::speed, units), to_si(o.tol, Dimension::speed, units), o.steps);
+        to_si(o.to, Dimension::speed, units), to_si(o.tol, Dimension::speed, units), o.steps,
+        progress);
+    if (show_progress) fmt::print(stderr, "\r\x1b[K");
 
     const std::string formulation(to_string(options.formulation));
     if (!o.plot.empty()) {
@@ -360,8 +379,9 @@ void register_critical_speed_command(CLI::App& app) {
                     "width of the final bracket, in the config's unit system (default 0.01)")
         ->check(CLI::Validator(check_number_text, "NUMBER"));
     cmd->add_option("--steps", o->steps,
-                    "number of coarse speed steps (default 100); a step is halved up to 6 "
-                    "times where the mode tracking needs it");
+                    "least number of coarse speed steps, equal in log speed (default 100; at "
+                    "least 100 per decade); a step is halved where the damping approaches zero "
+                    "or the mode tracking needs it");
     cmd->add_option("--formulation", o->formulation,
                     "override the config's formulation (resets the corrections to its defaults)")
         ->check(CLI::IsMember({"fr9dof", "corrected"}));

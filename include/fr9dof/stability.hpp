@@ -27,6 +27,7 @@
 #pragma once
 
 #include <complex>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -175,23 +176,52 @@ struct CriticalSpeedResult {
     double min_tracking_mac = 1;  ///< worst MAC of a step accepted by the tracker [-]
 };
 
+/// Coarse scan of critical_speed(): at least this many steps per decade of speed, equal in
+/// log speed (a step is at most 10^(1/100) - 1 = 2.3 % of its speed) [1/decade].
+inline constexpr int kScanStepsPerDecade = 100;
+/// A scan step [a, b] between two stable speeds is halved (in log speed) while
+/// zeta(a) + zeta(b) < kScanDampingSlope * ln(b/a), zeta the least damping ratio of the
+/// modes: a damping ratio that changes by at most this much per unit of ln V cannot reach
+/// zero inside such a step [-].
+inline constexpr double kScanDampingSlope = 1.0;
+/// At most this many halvings of one scan step (1/1024 of it) [-].
+inline constexpr int kMaxScanRefinement = 10;
+/// At most this many refinement evaluations per scan step, over the whole scan [-].
+inline constexpr int kScanRefinementBudgetPerStep = 20;
+/// v_to / v_from of critical_speed() is at most this (5 decades: 0.01 .. 1000 m/s) [-].
+inline constexpr double kMaxCriticalSpeedRangeRatio = 1e5;
+
+/// @brief Progress of critical_speed(): called after each scan speed [m/s] with the range
+/// [m/s] and the eigenvalue problems solved so far.
+using CriticalSpeedProgress =
+    std::function<void(double speed, double v_from, double v_to, int evaluations)>;
+
+/// @brief Number of coarse scan steps critical_speed() takes: max(coarse_steps,
+/// ceil(kScanStepsPerDecade * log10(v_to / v_from))).
+int critical_speed_scan_steps(double v_from, double v_to, int coarse_steps);
+
 /// @brief Critical speed of a car in [v_from, v_to].
 ///
-/// Marches coarse_steps equal steps from v_from to v_to, halving a step (up to 6 times)
-/// where a tracked mode's MAC between neighbours falls below 0.9; assigns modes between
-/// neighbouring speeds by an optimal assignment (Hungarian) on the cost
+/// Scans critical_speed_scan_steps() steps equal in log speed from v_from to v_to. A step
+/// between two stable speeds whose least damping ratios could reach zero inside it
+/// (zeta(a) + zeta(b) < kScanDampingSlope * ln(b/a)) is halved in log speed, up to
+/// kMaxScanRefinement times, so that a narrow unstable window between two stable scan
+/// speeds is found where the damping approaches zero. A step is also halved (up to 6
+/// times) where a tracked mode's MAC between neighbours falls below 0.9; modes are assigned
+/// between neighbouring speeds by an optimal assignment (Hungarian) on the cost
 /// 1 - MAC + 0.1 |s1 - s2| / (|s1| + |s2|). The first step where a stable speed is
 /// followed by an unstable one is bisected on max Re(s) until it is no wider than
-/// tolerance_m_per_s.
+/// tolerance_m_per_s (at least 1e-9 x the speed).
 /// @param[in] params  vehicle [SI]; validated
 /// @param[in] options formulation, corrections, gravity
-/// @param[in] v_from, v_to  speed range [m/s], 0 < v_from < v_to
+/// @param[in] v_from, v_to  speed range [m/s], 0 < v_from < v_to <= 1e5 v_from
 /// @param[in] tolerance_m_per_s  final bracket width [m/s], > 0
-/// @param[in] coarse_steps  number of coarse steps, 1 .. 100000
+/// @param[in] coarse_steps  least number of coarse steps, 1 .. 100000
+/// @param[in] progress  called after each scan speed (may be empty)
 /// @throws InvalidParameter on bad arguments, SingularSystem if M is singular
 CriticalSpeedResult critical_speed(const VehicleParams& params, const ModelOptions& options,
                                    double v_from, double v_to, double tolerance_m_per_s,
-                                   int coarse_steps);
+                                   int coarse_steps, const CriticalSpeedProgress& progress = {});
 
 /// @brief "found", "none_in_range" or "unstable_at_start".
 std::string_view to_string(CriticalSpeedStatus status) noexcept;
