@@ -573,6 +573,15 @@ const std::vector<BadInput> kBadInputTable = {
     {"deck_bad_directive_value.deck", 65, {"deck_bad_directive_value.deck:26:3: directive FR9DOF-FORMULATION needs FR9DOF or CORRECTED, got 'FR9DOG' (did you mean 'FR9DOF'?)"}},
     {"deck_blank_label.deck", 65, {"deck_blank_label.deck:5:1: card 5 (XMW, XIW1, XIW2): 'EXAMPLE' is not a number (XMW: mass of the wheelset [slug]); the label card, line 4, is blank: FR9DOF takes the line after card 3 as the label"}},
     {"no_such_deck.deck", 66, {"no_such_deck.deck: cannot open: no such file or directory"}},
+    // --- messages quote the value as written, in the config's units (issue 11 item 13)
+    {"overflow_conversion.json", 65, {"overflow_conversion.json: /car_body/mass: value 1e308 slug overflows the conversion to SI units (kg): the result is not a finite number"}},
+    {"underflow_number.json", 65, {"underflow_number.json: /car_body/mass: value 1e-400 must be > 0"}},
+    {"deck_cr_only_zero_mass.deck", 65, {"deck_cr_only_zero_mass.deck:6:1: card 6 (XMB, XIB2, XIB3): XMB value 0 must be > 0"}},
+    {"sweep_negative_speed.json", 65, {"sweep_negative_speed.json: /sweep/speeds/1: value -40 ft/s must be > 0"}},
+    {"sweep_implausible_speed.json", 65, {"sweep_implausible_speed.json: /sweep/speeds/1: speed 5000 ft/s is outside the plausible range 0.0328084 .. 3280.84 ft/s (0.01 .. 1000 m/s)"}},
+    {"sweep_overflow_value.json", 65, {"sweep_overflow_value.json: /sweep/parameters/car_body~1mass/values/1: value 1e+308 slug overflows the conversion to SI units (kg): the result is not a finite number"}},
+    {"sweep_too_many_cases.json", 65, {"sweep_too_many_cases.json: /sweep: 2 speeds x car_body/mass (10000000 values) = 20000000 cases, more than the limit of 10000000"}},
+    {"sweep_too_many_cases_float_count.json", 65, {"sweep_too_many_cases_float_count.json: /sweep: 1 speeds x car_body/mass (10000000 values) x car_body/yaw_inertia (2 values) = 20000000 cases, more than the limit of 10000000"}},
 };
 // clang-format on
 

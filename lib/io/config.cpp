@@ -695,7 +695,11 @@ public:
     bool boolean(bool v) { return put(ojson(v)); }
     bool number_integer(ojson::number_integer_t v) { return put(ojson(v)); }
     bool number_unsigned(ojson::number_unsigned_t v) { return put(ojson(v)); }
-    bool number_float(ojson::number_float_t v, const ojson::string_t&) { return put(ojson(v)); }
+    bool number_float(ojson::number_float_t v, const ojson::string_t& text) {
+        // The text as written, where the double does not print back the same (1e-400 reads
+        // as 0, 1e308 prints as 1e+308): messages quote the value as the user wrote it.
+        return put(ojson(v), text.size() <= 64 && ojson(v).dump() != text ? &text : nullptr);
+    }
     bool string(ojson::string_t& v) { return put(ojson(std::move(v))); }
     bool binary(ojson::binary_t& v) { return put(ojson(std::move(v))); }
     bool start_object(std::size_t) { return open(true); }
@@ -772,7 +776,7 @@ private:
         return &elements.back();
     }
 
-    bool put(ojson v) {
+    bool put(ojson v, const std::string* written = nullptr) {
         if (discard_depth_ > 0) return true;
         if (!frames_.empty() && !frames_.back().is_object &&
             frames_.back().value->size() >= kMaxJsonArrayElements)
@@ -781,8 +785,19 @@ private:
         std::string pointer;
         ojson* s = slot(pointer);
         if (s != nullptr) *s = std::move(v);
+        if (s != nullptr && written != nullptr && written_.size() < kMaxWritten)
+            written_.emplace(pointer, *written);
         return true;
     }
+
+public:
+    /// JSON pointer -> the number's text as written, for the numbers whose double prints
+    /// differently (at most kMaxWritten of them).
+    const std::map<std::string, std::string>& written() const { return written_; }
+
+private:
+    static constexpr std::size_t kMaxWritten = 100000;
+    std::map<std::string, std::string> written_;
 
     bool open(bool object) {
         if (++depth_ > kMaxJsonDepth)
@@ -884,6 +899,7 @@ public:
             report_parse_failure(builder.failure());
             throw IoErrors(std::move(errors_));
         }
+        as_written_ = builder.written();
         read_root(root, cfg);
         if (!errors_.empty()) throw IoErrors(std::move(errors_));
         if (root.contains("sweep")) {
@@ -1201,8 +1217,17 @@ private:
                 bad_.insert(l.pointer);
                 return;
             }
-            l.set(cfg, to_si(*x, l.dimension, us));
-            written_[l.pointer] = v.dump();
+            const double si = to_si(*x, l.dimension, us);
+            if (!std::isfinite(si)) {  // e.g. 1e308 slug: finite as written, not in kg
+                error(ptr, fmt::format("value {} {} overflows the conversion to SI units ({}): "
+                                       "the result is not a finite number",
+                                       as_written(v, ptr), unit_label(l.dimension, us),
+                                       unit_label(l.dimension, UnitSystem::SI)));
+                bad_.insert(l.pointer);
+                return;
+            }
+            l.set(cfg, si);
+            written_[l.pointer] = as_written(v, ptr);
             return;
         }
         if (node.is_array) {
@@ -1287,7 +1312,7 @@ private:
                     continue;
                 }
                 if (!(*x > 0)) {
-                    error(p, fmt::format("value {} must be > 0", v[i].dump()));
+                    error(p, fmt::format("value {} must be > 0", as_written(v[i], p)));
                     ok = false;
                     continue;
                 }
@@ -1409,17 +1434,18 @@ private:
             bool good = true;
             if (!(f0 > 0)) {
                 error("/frequency_grid/from_hz",
-                      fmt::format("value {} must be > 0", v["from_hz"].dump()));
+                      fmt::format("value {} must be > 0", as_written(v["from_hz"], "/frequency_grid/from_hz")));
                 good = false;
             }
             if (f0 > 0 && !(f1 > f0)) {
                 error("/frequency_grid/to_hz", fmt::format("value {} must be > from_hz ({})",
-                                                           v["to_hz"].dump(), v["from_hz"].dump()));
+                                                           as_written(v["to_hz"], "/frequency_grid/to_hz"),
+                                                           as_written(v["from_hz"], "/frequency_grid/from_hz")));
                 good = false;
             }
             if (!(n >= 2) || n != std::floor(n)) {
                 error("/frequency_grid/points",
-                      fmt::format("value {} must be a whole number >= 2", v["points"].dump()));
+                      fmt::format("value {} must be a whole number >= 2", as_written(v["points"], "/frequency_grid/points")));
                 good = false;
             } else if (n > static_cast<double>(kMaxGridPoints)) {
                 error("/frequency_grid/points",
@@ -1479,12 +1505,12 @@ private:
                 continue;
             }
             if (!(*x > 0)) {
-                error(p, fmt::format("value {} must be > 0", list[i].dump()));
+                error(p, fmt::format("value {} must be > 0", as_written(list[i], p)));
                 ok = false;
             } else if (!f.empty() && !(*x > f.back())) {
                 error(p, fmt::format("value {} must be > the previous frequency {}: the list must "
                                      "increase",
-                                     list[i].dump(), format_number(f.back())));
+                                     as_written(list[i], p), format_number(f.back())));
                 ok = false;
             }
             f.push_back(*x);
@@ -1508,6 +1534,13 @@ private:
     std::vector<IoError> errors_;
     std::set<std::string> bad_;                   // leaves already reported
     std::map<std::string, std::string> written_;  // leaf pointer -> value as written
+    std::map<std::string, std::string> as_written_;  // pointer -> number text, where it differs
+
+    /// A number as the user wrote it (1e-400, not the 0.0 it reads as).
+    std::string as_written(const ojson& v, const std::string& ptr) const {
+        if (const auto it = as_written_.find(ptr); it != as_written_.end()) return it->second;
+        return v.dump();
+    }
     const ojson* creep_form_ = nullptr;           // the "creep" form, read after the car
 };
 

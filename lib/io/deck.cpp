@@ -361,7 +361,16 @@ std::string to_upper(std::string s) {
 
 class DeckReader {
 public:
-    DeckReader(std::string_view text, std::string name) : text_(text), name_(std::move(name)) {}
+    DeckReader(std::string_view text, std::string name) : text_(text), name_(std::move(name)) {
+        // Classic Mac OS line ends (CR only, no LF anywhere): each CR ends a line. The copy
+        // has the same bytes otherwise, so lines and columns of messages stay right.
+        if (text_.find('\n') == std::string_view::npos &&
+            text_.find('\r') != std::string_view::npos) {
+            cr_only_text_.assign(text_.begin(), text_.end());
+            std::replace(cr_only_text_.begin(), cr_only_text_.end(), '\r', '\n');
+            text_ = cr_only_text_;
+        }
+    }
 
     Study read() {
         Study cfg;
@@ -908,6 +917,7 @@ private:
         }
     }
 
+    std::string cr_only_text_;  // the text with CR line ends made LF (see the constructor)
     std::string_view text_;
     std::string name_;
     std::vector<Line> lines_;

@@ -3,6 +3,8 @@
 // any unit system (sweep_to_json). A config that loads has a sweep that runs.
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <optional>
 #include <string>
@@ -28,12 +30,28 @@ public:
                      "unknown key (expected \"speeds\", \"parameters\", \"creep_scale\")");
         }
 
+        refuse_too_many_cases(s);
+
         SweepSpec spec;
         SweepDefinition& def = spec.definition;
         spec.speeds_given = s.contains("speeds");
         if (s.contains("speeds")) {
-            for (double v : number_list(s.at("speeds"), "/sweep/speeds"))
-                def.speeds.push_back(to_si(v, Dimension::speed, config_.unit_system));
+            // Checked here, in the config's units and at the value's pointer (the library
+            // would say it in m/s at "/sweep").
+            const auto& speeds = s.at("speeds");
+            const std::vector<double> listed = number_list(speeds, "/sweep/speeds");
+            const std::string unit(unit_label(Dimension::speed, config_.unit_system));
+            for (std::size_t i = 0; i < listed.size(); ++i) {
+                const std::string where =
+                    speeds.is_array() ? fmt::format("/sweep/speeds/{}", i) : "/sweep/speeds";
+                const double v = listed[i];
+                if (!(v > 0.0))
+                    fail(where, fmt::format("value {} {} must be > 0", format_number(v), unit));
+                const double si = to_si(v, Dimension::speed, config_.unit_system);
+                if (const std::string m = check_speed_range(si, config_.unit_system); !m.empty())
+                    fail(where, m);
+                def.speeds.push_back(si);
+            }
         } else {
             def.speeds = config_.speeds;
         }
@@ -75,6 +93,69 @@ public:
     }
 
 private:
+    /// The number of values a list or range gives, from its form alone (nothing expanded);
+    /// 1 for a malformed one (number_list() reports it).
+    static double list_size(const nlohmann::json& j) {
+        if (j.is_array()) return static_cast<double>(std::max<std::size_t>(j.size(), 1));
+        if (!j.is_object()) return 1.0;
+        if (j.contains("count") && j.at("count").is_number()) {
+            const double n = j.at("count").get<double>();
+            return n >= 1.0 ? std::floor(n) : 1.0;
+        }
+        if (j.contains("step") && j.contains("from") && j.contains("to") &&
+            j.at("step").is_number() && j.at("from").is_number() && j.at("to").is_number()) {
+            const double n = (j.at("to").get<double>() - j.at("from").get<double>()) /
+                             j.at("step").get<double>();
+            // expand_speed_range() refuses more than kMaxSpeeds values.
+            return n >= 0.0 && std::isfinite(n)
+                       ? std::min(std::floor(n) + 1.0, static_cast<double>(kMaxSpeeds))
+                       : 1.0;
+        }
+        return 1.0;
+    }
+
+    /// The case limit from the sizes of the lists alone, before any is expanded (a range of
+    /// 10^7 values would take 80 MB per axis and seconds to check).
+    void refuse_too_many_cases(const nlohmann::json& s) const {
+        const double speeds = s.contains("speeds")
+                                  ? list_size(s.at("speeds"))
+                                  : static_cast<double>(std::max<std::size_t>(config_.speeds.size(), 1));
+        std::string sizes = fmt::format("{} speeds", format_number(speeds));
+        double product = speeds;
+        auto add = [&](const std::string& name, const nlohmann::json* list) {
+            if (list == nullptr) return;
+            const double n = list_size(*list);
+            sizes += fmt::format(" x {} ({} values)", name, format_number(n));
+            product *= n;
+        };
+        auto values_of = [](const nlohmann::json& spec) -> const nlohmann::json* {
+            if (!spec.is_object()) return nullptr;
+            if (spec.contains("scale")) return &spec.at("scale");
+            if (spec.contains("values")) return &spec.at("values");
+            return nullptr;
+        };
+        if (s.contains("parameters")) {
+            const auto& p = s.at("parameters");
+            if (p.is_object()) {
+                for (const auto& [name, spec] : p.items()) add(name, values_of(spec));
+            } else if (p.is_array()) {
+                for (const auto& spec : p) {
+                    std::string name = "axis";
+                    if (spec.is_object() && spec.contains("name") && spec.at("name").is_string())
+                        name = spec.at("name").get<std::string>();
+                    else if (spec.is_object() && spec.contains("path") &&
+                             spec.at("path").is_string())
+                        name = spec.at("path").get<std::string>();
+                    add(name, values_of(spec));
+                }
+            }
+        }
+        if (s.contains("creep_scale")) add("creep_scale", &s.at("creep_scale"));
+        if (product > static_cast<double>(kMaxSweepCases))
+            fail("/sweep", fmt::format("{} = {} cases, more than the limit of {}", sizes,
+                                       format_number(product), kMaxSweepCases));
+    }
+
     [[noreturn]] void fail(const std::string& pointer, const std::string& message) const {
         throw IoError(data_error, fmt::format("{}: {}", name_, pointer), message);
     }
@@ -124,11 +205,15 @@ private:
                     expand_speed_range(a, b, j.at("step").get<double>(), out);
                 if (!issues.empty()) fail(ptr + "/" + issues.front().item, issues.front().message);
             } else {
+                // A whole number, also when written 1e3 (a JSON float).
                 const auto& count = j.at("count");
-                if (!count.is_number_integer() || count.get<long long>() < 1 ||
-                    count.get<long long>() > 10'000'000)
-                    fail(ptr + "/count", "must be an integer from 1 to 10000000");
-                const auto n = static_cast<std::size_t>(count.get<long long>());
+                const double c = count.is_number() ? count.get<double>() : 0.0;
+                if (!(c >= 1.0 && c <= double(kMaxSweepCases) && c == std::floor(c)))
+                    fail(ptr + "/count",
+                         fmt::format("value {} must be a whole number from 1 to {}",
+                                     count.is_number() ? format_number(c) : count.dump(),
+                                     kMaxSweepCases));
+                const auto n = static_cast<std::size_t>(c);
                 for (std::size_t i = 0; i < n; ++i)
                     out.push_back(n == 1 ? a : a + (b - a) * double(i) / double(n - 1));
             }
@@ -192,8 +277,19 @@ private:
             a.values = number_list(spec.at("scale"), ptr + "/scale");
         } else {
             a.kind = AxisKind::value;
-            for (double v : number_list(spec.at("values"), ptr + "/values"))
-                a.values.push_back(to_si(v, *dim, config_.unit_system));
+            const std::vector<double> listed = number_list(spec.at("values"), ptr + "/values");
+            for (std::size_t i = 0; i < listed.size(); ++i) {
+                const double si = to_si(listed[i], *dim, config_.unit_system);
+                if (std::isfinite(listed[i]) && !std::isfinite(si))
+                    fail(spec.at("values").is_array() ? fmt::format("{}/values/{}", ptr, i)
+                                                      : ptr + "/values",
+                         fmt::format("value {} {} overflows the conversion to SI units ({}): "
+                                     "the result is not a finite number",
+                                     format_number(listed[i]),
+                                     unit_label(*dim, config_.unit_system),
+                                     unit_label(*dim, UnitSystem::SI)));
+                a.values.push_back(si);
+            }
         }
         return a;
     }
