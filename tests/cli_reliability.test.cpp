@@ -149,6 +149,41 @@ TEST_CASE("an earlier run's folder survives a signal byte for byte; 130/143, no 
     }
 }
 
+TEST_CASE("a signal in the middle of the folder swap undoes it: the earlier folder byte for byte",
+          "[cli][reliability]") {
+    // The test hook FR9DOF_TEST_SWAP_PAUSE_MS (apps/fr9dof/atomic_file.cpp) pauses the swap
+    // between its two renames: the earlier folder moved aside, the new one not yet in.
+    TempDir tmp;
+    const fs::path out = tmp / "out";
+    REQUIRE(run_cli({"run", kSample.string(), "-o", out.string(), "--speed", "40,60"},
+                    tmp / "first.log") == 0);
+    const auto before = snapshot(out);
+    REQUIRE(before.count("alignment_v60.csv") == 1);
+    for (const int sig : {SIGINT, SIGTERM}) {
+        INFO("signal " << sig);
+        ::setenv("FR9DOF_TEST_SWAP_PAUSE_MS", "2000", 1);
+        const pid_t pid = spawn({"run", kSample.string(), "-o", out.string()}, tmp / "sig.log");
+        ::unsetenv("FR9DOF_TEST_SWAP_PAUSE_MS");
+        REQUIRE(wait_for(tmp / (".out.fr9dof-old-" + std::to_string(pid))));
+        CHECK_FALSE(fs::exists(out));  // in the middle of the swap
+        ::kill(pid, sig);
+        CHECK(wait_exit(pid) == 128 + sig);
+        const std::string log = slurp(tmp / "sig.log");
+        INFO(log);
+        CHECK(contains(log, "interrupted"));
+        CHECK_FALSE(contains(log, "results of"));
+        CHECK(snapshot(out) == before);
+        // No temporary, no old folder, no lock left.
+        CHECK(names(tmp.path()) == std::vector<std::string>{"first.log", "out", "sig.log"});
+    }
+    // Without a signal the paused swap completes: the new set (one speed) replaces the old.
+    ::setenv("FR9DOF_TEST_SWAP_PAUSE_MS", "200", 1);
+    CHECK(run_cli({"run", kSample.string(), "-o", out.string()}, tmp / "ok.log") == 0);
+    ::unsetenv("FR9DOF_TEST_SWAP_PAUSE_MS");
+    CHECK_FALSE(fs::exists(out / "alignment_v60.csv"));
+    CHECK(fs::exists(out / "alignment_v40.csv"));
+}
+
 TEST_CASE("a second writer of one output folder is refused at once (73)", "[cli][reliability]") {
     TempDir tmp;
     const fs::path out = tmp / "out";
@@ -279,6 +314,29 @@ TEST_CASE("the commands that hung return within seconds", "[cli][reliability]") 
         INFO(log);
         // docs/stability.md: the sample car is unstable from 87.77 ft/s.
         CHECK(contains(log, "critical speed: 87.7"));
+    }
+    SECTION("a sweep over the case limit is refused from the counts, before any list is built") {
+        // 2 speeds x "count": 10000000 (and 1e7 written as a float): 65 and the sizes; the
+        // 10 s guard is only against a hang (the values are never expanded).
+        const fs::path data = fs::path(FR9DOF_SOURCE_DIR) / "tests" / "data" / "bad_inputs";
+        for (const char* f : {"sweep_too_many_cases.json", "sweep_too_many_cases_float_count.json"}) {
+            INFO(f);
+            for (const std::string cmd : {"validate", "sweep"}) {
+                std::vector<std::string> args = {cmd, (data / f).string()};
+                if (cmd == "sweep") args.insert(args.end(), {"-o", (tmp / "sw").string()});
+                CHECK(wait_exit(spawn(args, tmp / "sw.log"), std::chrono::seconds(10)) == 65);
+                CHECK(contains(slurp(tmp / "sw.log"),
+                               "= 20000000 cases, more than the limit of 10000000"));
+                CHECK_FALSE(fs::exists(tmp / "sw"));
+            }
+        }
+    }
+    SECTION("a deck with CR-only line ends reads as the LF one") {
+        std::string deck = slurp(fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.deck");
+        std::replace(deck.begin(), deck.end(), '\n', '\r');
+        std::ofstream(tmp / "cr.deck", std::ios::binary) << deck;
+        CHECK(run_cli({"validate", (tmp / "cr.deck").string()}, tmp / "cr.log") == 0);
+        CHECK(contains(slurp(tmp / "cr.log"), "cr.deck: ok (1 speeds, 146 frequencies"));
     }
     SECTION("critical-speed ranges beyond the plausible speeds: 64, never 'none in range'") {
         for (const char* to : {"1e10", "1e30", "1e60"}) {

@@ -17,8 +17,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <system_error>
@@ -163,6 +165,21 @@ namespace {
 // for the whole swap, so a signal never lands between the two renames).
 std::mutex g_mutex;
 std::vector<std::shared_ptr<OutputFolder::State>> g_active;
+/// The signal taken by the signal thread (0: none), set before it waits for g_mutex, so a
+/// swap that holds the mutex sees it and undoes itself (commit()).
+std::atomic<int> g_signal{0};
+/// The folders swapped in before a signal arrived (the signal thread says so).
+std::vector<std::string> g_completed;
+
+/// Test hook (docs/reliability.md): FR9DOF_TEST_SWAP_PAUSE_MS=N pauses a swap for N ms
+/// between moving the earlier folder aside and moving the new one in, so that a test can
+/// signal the process in the middle of the swap. Unset (or 0) in normal use.
+int swap_pause_ms() {
+    const char* v = std::getenv("FR9DOF_TEST_SWAP_PAUSE_MS");
+    if (v == nullptr) return 0;
+    const int ms = std::atoi(v);
+    return ms > 0 && ms <= 60000 ? ms : 0;
+}
 
 /// Removes the temporaries, the lock and the folders this run created. Needs g_mutex.
 void discard(OutputFolder::State& s) {
@@ -201,7 +218,13 @@ void install_signal_thread() {
             int sig = 0;
             while (sigwait(&set, &sig) != 0) {
             }
+            g_signal.store(sig);
             std::lock_guard<std::mutex> lock(g_mutex);
+            for (const auto& shown : g_completed)
+                fmt::print(stderr,
+                           "fr9dof: {}: interrupted ({}) after this output folder was complete: "
+                           "it holds the new outputs\n",
+                           shown, sig == SIGINT ? "SIGINT" : "SIGTERM");
             for (auto& s : g_active) {
                 discard(*s);
                 fmt::print(stderr,
@@ -209,7 +232,7 @@ void install_signal_thread() {
                            "output folder is left as it was\n",
                            s->shown, sig == SIGINT ? "SIGINT" : "SIGTERM");
             }
-            if (g_active.empty())
+            if (g_active.empty() && g_completed.empty())
                 fmt::print(stderr, "fr9dof: interrupted ({})\n", sig == SIGINT ? "SIGINT" : "SIGTERM");
             std::fflush(stderr);
             ::_exit(128 + sig);
@@ -514,8 +537,14 @@ void OutputFolder::write(const std::vector<OutputFile>& files) {
 void OutputFolder::commit() {
     State& s = *state_;
     const fs::path& dir = staging();
-    std::lock_guard<std::mutex> guard(g_mutex);
+    std::unique_lock<std::mutex> guard(g_mutex);
     const std::string shown = target_.string();
+    // Undone because of a signal: let the signal thread clean up and exit 130/143; this
+    // thread never returns to print results.
+    auto hand_over_to_signal_thread = [&guard] {
+        guard.unlock();
+        for (;;) std::this_thread::sleep_for(std::chrono::hours(1));
+    };
     std::error_code ec;
     const bool had_target = fs::is_directory(s.target, ec);
     if (had_target && s.in_place) {
@@ -562,11 +591,22 @@ void OutputFolder::commit() {
             throw CliError(cant_create, shown,
                            fmt::format("cannot move the earlier output folder aside: {}",
                                        errno_text(errno)));
+        if (const int ms = swap_pause_ms(); ms > 0)
+            std::this_thread::sleep_for(std::chrono::milliseconds(ms));
         if (::rename(dir.c_str(), s.target.c_str()) != 0) {
             const int err = errno;
             (void)::rename(old.c_str(), s.target.c_str());
             throw CliError(cant_create, shown,
                            fmt::format("cannot move the new output folder in: {}", errno_text(err)));
+        }
+        if (g_signal.load() != 0) {
+            // A signal arrived during the swap (the signal thread waits for g_mutex): undo
+            // it, so that 130/143 always means "the earlier folder as it was". The signal
+            // thread then removes the staging folder and the lock.
+            if (::rename(s.target.c_str(), dir.c_str()) == 0 &&
+                ::rename(old.c_str(), s.target.c_str()) == 0)
+                hand_over_to_signal_thread();
+            // Cannot undo (should not happen): keep the new, complete set.
         }
         s.staging_made = false;
         fs::remove_all(old, ec);
@@ -578,12 +618,15 @@ void OutputFolder::commit() {
             throw CliError(cant_create, shown,
                            fmt::format("cannot move the new output folder in: {}",
                                        errno_text(errno)));
+        if (g_signal.load() != 0 && ::rename(s.target.c_str(), dir.c_str()) == 0)
+            hand_over_to_signal_thread();  // as before the command: no folder
         s.staging_made = false;
     }
     sync_folder(s.parent);
     s.created.clear();  // they hold the result now
     discard(s);         // the lock
     unregister(state_);
+    g_completed.push_back(shown);
 }
 
 }  // namespace detail
