@@ -470,4 +470,60 @@ TEST_CASE("validate means run: speeds and memory checked before computing", "[cl
     }
 }
 
+TEST_CASE("a run of more than 3 speeds writes lean outputs unless asked (docs/cli.md)",
+          "[cli][outputs]") {
+    TempDir tmp;
+    auto count = [](const std::string& text, const std::string& part) {
+        std::size_t n = 0;
+        for (auto i = text.find(part); i != std::string::npos; i = text.find(part, i + 1)) ++n;
+        return n;
+    };
+    auto csv_files = [](const fs::path& dir) {
+        std::size_t n = 0;
+        for (const auto& name : names(dir))
+            n += name.rfind("alignment_v", 0) == 0 || name.rfind("crosslevel_v", 0) == 0;
+        return n;
+    };
+    auto tables = [](const fs::path& dir) {
+        return nlohmann::json::parse(slurp(dir / "results.json"))
+            .at("contents")
+            .at("tables")
+            .get<bool>();
+    };
+    // 4 speeds: no per-speed CSV, the report keeps the matrices and RMS values per speed and
+    // notes each of the 4 PSD tables it leaves out.
+    const fs::path lean = tmp / "lean";
+    REQUIRE(run_cli({"run", kSample.string(), "--speed", "20,40,60,80", "-o", lean.string()},
+                    tmp / "lean.log") == 0);
+    const std::string report = slurp(lean / "report.txt");
+    CHECK(csv_files(lean) == 0);
+    CHECK(count(report, "the table is left out for a run of 4 speeds") == 16);
+    CHECK(count(report, "K-MATRIX") == 4);
+    CHECK(count(report, "RMS (1) =") == 8);
+    CHECK(count(report, "PSD (1)") == 0);
+    CHECK_FALSE(tables(lean));
+    CHECK(fs::exists(lean / "rms.csv"));
+    // Asked on the command line: csv gives the per-speed tables and the report's tables.
+    const fs::path asked = tmp / "asked";
+    REQUIRE(run_cli({"run", kSample.string(), "--speed", "20,40,60,80", "--outputs",
+                     "report,csv,results_json", "-o", asked.string()},
+                    tmp / "asked.log") == 0);
+    CHECK(csv_files(asked) == 8);
+    CHECK(count(slurp(asked / "report.txt"), "PSD (1)") == 8);
+    CHECK(tables(asked));
+    const fs::path report_only = tmp / "report_only";
+    REQUIRE(run_cli({"run", kSample.string(), "--speed", "20,40,60,80", "--outputs",
+                     "report,tables,results_json", "-o", report_only.string()},
+                    tmp / "r.log") == 0);
+    CHECK(csv_files(report_only) == 0);
+    CHECK(count(slurp(report_only / "report.txt"), "PSD (1)") == 8);
+    // 3 speeds: every output, as the sample run.
+    const fs::path three = tmp / "three";
+    REQUIRE(run_cli({"run", kSample.string(), "--speed", "20,40,60", "-o", three.string()},
+                    tmp / "three.log") == 0);
+    CHECK(csv_files(three) == 6);
+    CHECK(count(slurp(three / "report.txt"), "PSD (1)") == 6);
+    CHECK(tables(three));
+}
+
 #endif  // FR9DOF_CLI_PATH

@@ -37,7 +37,8 @@ struct RunOptions {
     std::vector<std::string> outputs;  // --outputs LIST
 };
 
-const char* const kOutputNames[] = {"report", "csv", "rms", "plots", "results_json", "transfer"};
+const char* const kOutputNames[] = {"report", "csv",      "rms",   "plots",
+                                    "results_json", "transfer", "tables"};
 
 /// --outputs LIST: exactly the outputs named ("all", "none", or names of kOutputNames);
 /// "transfer" asks for the per-frequency transfer tables at any number of speeds.
@@ -49,11 +50,15 @@ io::OutputSelection outputs_from_list(const std::vector<std::string>& list) {
         if (name == "all") {
             sel.report = sel.csv = sel.rms = sel.plots = sel.results_json = true;
             sel.transfer = true;
+            sel.tables = true;
         } else if (name == "none") {
         } else if (name == "report") {
             sel.report = true;
         } else if (name == "csv") {
             sel.csv = true;
+            sel.tables = true;  // asked for per-speed tables: at any number of speeds
+        } else if (name == "tables") {
+            sel.tables = true;
         } else if (name == "rms") {
             sel.rms = true;
         } else if (name == "plots") {
@@ -221,8 +226,9 @@ void register_run_command(CLI::App& app) {
     cmd->add_option("--outputs", o->outputs,
                     "write exactly these outputs (comma-separated): report, csv (per-speed "
                     "tables), rms (rms.csv), plots, results_json, transfer (per-frequency "
-                    "transfer tables, by default only for runs of at most 3 speeds), all, none; "
-                    "replaces the config's \"outputs\"")
+                    "transfer tables), tables (the report's PSD tables; by default both only "
+                    "for runs of at most 3 speeds), all, none; replaces the config's "
+                    "\"outputs\"")
         ->delimiter(',');
     cmd->add_flag("--no-stability-check", o->no_stability_check,
                   "do not compute the eigenvalues at each speed (no unstable-speed flag)");

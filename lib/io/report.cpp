@@ -98,11 +98,14 @@ std::string humanise(std::string_view name) {
 class Report {
 public:
     Report(const Study& config, const std::vector<SpeedResult>& results)
-        : c_(config), r_(results), s_(config.unit_system) {
+        : c_(config),
+          r_(results),
+          s_(config.unit_system),
+          tables_(config.outputs.tables_for(results.size())) {
         // About 800 bytes per frequency and speed (4 tables), plus the matrices.
         std::size_t points = 0;
         for (const auto& r : results) points += r.f_hz.size();
-        out_.reserve(8192 + results.size() * 8192 + points * 820);
+        out_.reserve(8192 + results.size() * 8192 + (tables_ ? points * 820 : 0));
     }
 
     std::string render() {
@@ -277,16 +280,20 @@ private:
              align ? "*****PSD VALUES FOR ALIGNMENT INPUTS*****"
                    : "**** PSD VALUES FOR CROSS LEVEL INPUT ****");
         blank();
-        std::vector<std::pair<std::string, std::string>> cols{{"FREQUENCY", "Hz"}};
-        for (int q = 0; q < kDofs; ++q)
-            cols.emplace_back(fmt::format("PSD({})", q + 1), quantity_psd_unit(q, s_));
-        line("{}", units_line(cols));
-        blank();
-        std::string head = fmt::format("  {:>10}", "FREQUENCY");
-        for (int q = 0; q < kDofs; ++q)
-            head += fmt::format(" {:>11}", fmt::format("PSD ({})", q + 1));
-        line("{}", head);
-        for (std::size_t i = 0; i < r.f_hz.size(); ++i) {
+        if (tables_) {
+            std::vector<std::pair<std::string, std::string>> cols{{"FREQUENCY", "Hz"}};
+            for (int q = 0; q < kDofs; ++q)
+                cols.emplace_back(fmt::format("PSD({})", q + 1), quantity_psd_unit(q, s_));
+            line("{}", units_line(cols));
+            blank();
+            std::string head = fmt::format("  {:>10}", "FREQUENCY");
+            for (int q = 0; q < kDofs; ++q)
+                head += fmt::format(" {:>11}", fmt::format("PSD ({})", q + 1));
+            line("{}", head);
+        } else {
+            lean_note(r);
+        }
+        for (std::size_t i = 0; tables_ && i < r.f_hz.size(); ++i) {
             fmt::format_to(std::back_inserter(out_), "  {:>10.5f}", r.f_hz[i]);
             for (int q = 0; q < kDofs; ++q)
                 fmt::format_to(std::back_inserter(out_), " {:>11}",
@@ -319,19 +326,23 @@ private:
         line("{:45}{}", "",
              align ? "PSD VALUES FOR ALIGNMENT INPUT" : "PSD VALUES FOR CROSS LEVEL INPUT");
         blank();
-        std::vector<std::pair<std::string, std::string>> cols{{"FREQUENCY", "Hz"}};
-        for (int a = 0; a < kAxles; ++a)
-            cols.emplace_back(fmt::format("AXLE {}", a + 1),
-                              quantity_psd_unit(kAxleForce0 + a, s_));
-        cols.emplace_back("LATERAL POSITION", quantity_psd_unit(kCenterplatePosition, s_));
-        cols.emplace_back("LATERAL MAGNITUDE", quantity_psd_unit(kCenterplateForce, s_));
-        line("{}", units_line(cols));
-        blank();
-        line("  {:>14}   {:<47}   {}", "FREQUENCY (HZ)", "LATERAL CONTACT FORCES",
-             "CENTERPLATE FORCE");
-        line("  {:>14}   {:>11} {:>11} {:>11} {:>11}   {:>18} {:>18}", "", "AXLE 1", "AXLE 2",
-             "AXLE 3", "AXLE 4", "LATERAL POSITION", "LATERAL MAGNITUDE");
-        for (std::size_t i = 0; i < r.f_hz.size(); ++i) {
+        if (tables_) {
+            std::vector<std::pair<std::string, std::string>> cols{{"FREQUENCY", "Hz"}};
+            for (int a = 0; a < kAxles; ++a)
+                cols.emplace_back(fmt::format("AXLE {}", a + 1),
+                                  quantity_psd_unit(kAxleForce0 + a, s_));
+            cols.emplace_back("LATERAL POSITION", quantity_psd_unit(kCenterplatePosition, s_));
+            cols.emplace_back("LATERAL MAGNITUDE", quantity_psd_unit(kCenterplateForce, s_));
+            line("{}", units_line(cols));
+            blank();
+            line("  {:>14}   {:<47}   {}", "FREQUENCY (HZ)", "LATERAL CONTACT FORCES",
+                 "CENTERPLATE FORCE");
+            line("  {:>14}   {:>11} {:>11} {:>11} {:>11}   {:>18} {:>18}", "", "AXLE 1",
+                 "AXLE 2", "AXLE 3", "AXLE 4", "LATERAL POSITION", "LATERAL MAGNITUDE");
+        } else {
+            lean_note(r);
+        }
+        for (std::size_t i = 0; tables_ && i < r.f_hz.size(); ++i) {
             const auto row_i = static_cast<Index>(i);
             auto cell = [&](int q) {
                 return fortran_e(resp.psd(row_i, q) * spectrum_from_si_multiplier(q, input, s_), 4);
@@ -358,6 +369,16 @@ private:
         blank();
         line("      LATERAL FORCE AT THE CENTERPLATE ={:>10} {}", rms(kCenterplateForce),
              quantity_unit(kCenterplateForce, s_));
+    }
+
+    /// In place of a PSD table (a run of many speeds, docs/cli.md "Lean outputs").
+    void lean_note(const SpeedResult& r) {
+        std::size_t flagged = 0;
+        for (std::size_t i = 0; i < r.f_hz.size(); ++i) flagged += row_flag(r, i).empty() ? 0 : 1;
+        line("  ({} frequencies: the table is left out for a run of {} speeds; it is in "
+             "results.json, and --outputs report,tables prints it{})",
+             r.f_hz.size(), r_.size(),
+             flagged ? fmt::format("; {} singular or ill-conditioned frequencies", flagged) : "");
     }
 
     void speed_warnings(const SpeedResult& r) {
@@ -396,6 +417,7 @@ private:
     const Study& c_;
     const std::vector<SpeedResult>& r_;
     UnitSystem s_;
+    bool tables_ = true;  // the per-frequency PSD tables (OutputSelection::tables_for)
     std::string out_;
 };
 

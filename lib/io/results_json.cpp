@@ -607,6 +607,8 @@ std::string write_results_json(const Study& config, const std::vector<SpeedResul
     o.begin_object();
     o.key("transfer");
     o.value(transfer);
+    o.key("tables");  // the report's PSD tables and the per-speed CSV tables
+    o.value(config.outputs.tables_for(results.size()));
     o.end_object();
 
     o.key("quantities");

@@ -30,7 +30,7 @@ RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>
         report = std::async(results.size() > 1 ? std::launch::async : std::launch::deferred,
                             [&] { return render_report(study, results); });
     files.push_back({"report.txt", {}});
-    if (study.outputs.csv) {
+    if (study.outputs.csv && study.outputs.tables_for(results.size())) {
         for (std::size_t k = 0; k < results.size(); ++k) {
             for (TrackInput input : {TrackInput::alignment, TrackInput::crosslevel}) {
                 files.push_back({fmt::format("{}_v{}.csv", input_name(input), tags[k]),

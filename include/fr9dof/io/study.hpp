@@ -65,10 +65,19 @@ struct OutputSelection {
     /// CSV tables and the transfer plots. Unset: only when the run has at most
     /// kTransferTablesMaxSpeeds speeds.
     std::optional<bool> transfer;
+    /// Per-frequency PSD tables: the report's PSD tables and the per-speed CSV tables
+    /// (with `csv`). Unset: as `transfer` when that is set, else only when the run has at
+    /// most kTransferTablesMaxSpeeds speeds (the report then prints the matrices and RMS
+    /// values per speed, the PSDs are in results.json).
+    std::optional<bool> tables;
 
     /// @brief Whether a run of `speeds` speeds writes the transfer tables.
     bool transfer_for(std::size_t speeds) const {
         return transfer.value_or(speeds <= kTransferTablesMaxSpeeds);
+    }
+    /// @brief Whether a run of `speeds` speeds writes the per-frequency PSD tables.
+    bool tables_for(std::size_t speeds) const {
+        return tables.value_or(transfer.value_or(speeds <= kTransferTablesMaxSpeeds));
     }
 };
 
