@@ -149,6 +149,41 @@ TEST_CASE("an earlier run's folder survives a signal byte for byte; 130/143, no 
     }
 }
 
+TEST_CASE("a signal in the middle of the folder swap undoes it: the earlier folder byte for byte",
+          "[cli][reliability]") {
+    // The test hook FR9DOF_TEST_SWAP_PAUSE_MS (apps/fr9dof/atomic_file.cpp) pauses the swap
+    // between its two renames: the earlier folder moved aside, the new one not yet in.
+    TempDir tmp;
+    const fs::path out = tmp / "out";
+    REQUIRE(run_cli({"run", kSample.string(), "-o", out.string(), "--speed", "40,60"},
+                    tmp / "first.log") == 0);
+    const auto before = snapshot(out);
+    REQUIRE(before.count("alignment_v60.csv") == 1);
+    for (const int sig : {SIGINT, SIGTERM}) {
+        INFO("signal " << sig);
+        ::setenv("FR9DOF_TEST_SWAP_PAUSE_MS", "2000", 1);
+        const pid_t pid = spawn({"run", kSample.string(), "-o", out.string()}, tmp / "sig.log");
+        ::unsetenv("FR9DOF_TEST_SWAP_PAUSE_MS");
+        REQUIRE(wait_for(tmp / (".out.fr9dof-old-" + std::to_string(pid))));
+        CHECK_FALSE(fs::exists(out));  // in the middle of the swap
+        ::kill(pid, sig);
+        CHECK(wait_exit(pid) == 128 + sig);
+        const std::string log = slurp(tmp / "sig.log");
+        INFO(log);
+        CHECK(contains(log, "interrupted"));
+        CHECK_FALSE(contains(log, "results of"));
+        CHECK(snapshot(out) == before);
+        // No temporary, no old folder, no lock left.
+        CHECK(names(tmp.path()) == std::vector<std::string>{"first.log", "out", "sig.log"});
+    }
+    // Without a signal the paused swap completes: the new set (one speed) replaces the old.
+    ::setenv("FR9DOF_TEST_SWAP_PAUSE_MS", "200", 1);
+    CHECK(run_cli({"run", kSample.string(), "-o", out.string()}, tmp / "ok.log") == 0);
+    ::unsetenv("FR9DOF_TEST_SWAP_PAUSE_MS");
+    CHECK_FALSE(fs::exists(out / "alignment_v60.csv"));
+    CHECK(fs::exists(out / "alignment_v40.csv"));
+}
+
 TEST_CASE("a second writer of one output folder is refused at once (73)", "[cli][reliability]") {
     TempDir tmp;
     const fs::path out = tmp / "out";
@@ -280,6 +315,29 @@ TEST_CASE("the commands that hung return within seconds", "[cli][reliability]") 
         // docs/stability.md: the sample car is unstable from 87.77 ft/s.
         CHECK(contains(log, "critical speed: 87.7"));
     }
+    SECTION("a sweep over the case limit is refused from the counts, before any list is built") {
+        // 2 speeds x "count": 10000000 (and 1e7 written as a float): 65 and the sizes; the
+        // 10 s guard is only against a hang (the values are never expanded).
+        const fs::path data = fs::path(FR9DOF_SOURCE_DIR) / "tests" / "data" / "bad_inputs";
+        for (const char* f : {"sweep_too_many_cases.json", "sweep_too_many_cases_float_count.json"}) {
+            INFO(f);
+            for (const std::string cmd : {"validate", "sweep"}) {
+                std::vector<std::string> args = {cmd, (data / f).string()};
+                if (cmd == "sweep") args.insert(args.end(), {"-o", (tmp / "sw").string()});
+                CHECK(wait_exit(spawn(args, tmp / "sw.log"), std::chrono::seconds(10)) == 65);
+                CHECK(contains(slurp(tmp / "sw.log"),
+                               "= 20000000 cases, more than the limit of 10000000"));
+                CHECK_FALSE(fs::exists(tmp / "sw"));
+            }
+        }
+    }
+    SECTION("a deck with CR-only line ends reads as the LF one") {
+        std::string deck = slurp(fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.deck");
+        std::replace(deck.begin(), deck.end(), '\n', '\r');
+        std::ofstream(tmp / "cr.deck", std::ios::binary) << deck;
+        CHECK(run_cli({"validate", (tmp / "cr.deck").string()}, tmp / "cr.log") == 0);
+        CHECK(contains(slurp(tmp / "cr.log"), "cr.deck: ok (1 speeds, 146 frequencies"));
+    }
     SECTION("critical-speed ranges beyond the plausible speeds: 64, never 'none in range'") {
         for (const char* to : {"1e10", "1e30", "1e60"}) {
             INFO(to);
@@ -410,6 +468,62 @@ TEST_CASE("validate means run: speeds and memory checked before computing", "[cl
                       tmp / "r.log") == 64);
         CHECK_FALSE(fs::exists(tmp / "a"));
     }
+}
+
+TEST_CASE("a run of more than 3 speeds writes lean outputs unless asked (docs/cli.md)",
+          "[cli][outputs]") {
+    TempDir tmp;
+    auto count = [](const std::string& text, const std::string& part) {
+        std::size_t n = 0;
+        for (auto i = text.find(part); i != std::string::npos; i = text.find(part, i + 1)) ++n;
+        return n;
+    };
+    auto csv_files = [](const fs::path& dir) {
+        std::size_t n = 0;
+        for (const auto& name : names(dir))
+            n += name.rfind("alignment_v", 0) == 0 || name.rfind("crosslevel_v", 0) == 0;
+        return n;
+    };
+    auto tables = [](const fs::path& dir) {
+        return nlohmann::json::parse(slurp(dir / "results.json"))
+            .at("contents")
+            .at("tables")
+            .get<bool>();
+    };
+    // 4 speeds: no per-speed CSV, the report keeps the matrices and RMS values per speed and
+    // notes each of the 4 PSD tables it leaves out.
+    const fs::path lean = tmp / "lean";
+    REQUIRE(run_cli({"run", kSample.string(), "--speed", "20,40,60,80", "-o", lean.string()},
+                    tmp / "lean.log") == 0);
+    const std::string report = slurp(lean / "report.txt");
+    CHECK(csv_files(lean) == 0);
+    CHECK(count(report, "the table is left out for a run of 4 speeds") == 16);
+    CHECK(count(report, "K-MATRIX") == 4);
+    CHECK(count(report, "RMS (1) =") == 8);
+    CHECK(count(report, "PSD (1)") == 0);
+    CHECK_FALSE(tables(lean));
+    CHECK(fs::exists(lean / "rms.csv"));
+    // Asked on the command line: csv gives the per-speed tables and the report's tables.
+    const fs::path asked = tmp / "asked";
+    REQUIRE(run_cli({"run", kSample.string(), "--speed", "20,40,60,80", "--outputs",
+                     "report,csv,results_json", "-o", asked.string()},
+                    tmp / "asked.log") == 0);
+    CHECK(csv_files(asked) == 8);
+    CHECK(count(slurp(asked / "report.txt"), "PSD (1)") == 8);
+    CHECK(tables(asked));
+    const fs::path report_only = tmp / "report_only";
+    REQUIRE(run_cli({"run", kSample.string(), "--speed", "20,40,60,80", "--outputs",
+                     "report,tables,results_json", "-o", report_only.string()},
+                    tmp / "r.log") == 0);
+    CHECK(csv_files(report_only) == 0);
+    CHECK(count(slurp(report_only / "report.txt"), "PSD (1)") == 8);
+    // 3 speeds: every output, as the sample run.
+    const fs::path three = tmp / "three";
+    REQUIRE(run_cli({"run", kSample.string(), "--speed", "20,40,60", "-o", three.string()},
+                    tmp / "three.log") == 0);
+    CHECK(csv_files(three) == 6);
+    CHECK(count(slurp(three / "report.txt"), "PSD (1)") == 6);
+    CHECK(tables(three));
 }
 
 #endif  // FR9DOF_CLI_PATH
