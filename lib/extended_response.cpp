@@ -3,6 +3,7 @@
 #include "fr9dof/extended_response.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "fr9dof/creep.hpp"
@@ -15,6 +16,12 @@ namespace fr9dof {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string g4(double v) {
+    char b[48];
+    std::snprintf(b, sizeof b, "%.4g", v);
+    return b;
+}
 
 inline double abs2(std::complex<double> z) { return z.real() * z.real() + z.imag() * z.imag(); }
 
@@ -109,6 +116,7 @@ ExtendedResponses extended_responses(const SpeedResult& r, const ExtendedOptions
     ExtendedResponses x;
     x.speed = r.speed;
     x.frequencies = n;
+    x.f_hz = r.f_hz;
     x.coherence = opt.coherence;
     x.peak_duration_s = opt.peak_distance > 0 ? opt.peak_distance / r.speed : opt.peak_duration_s;
     x.static_wheel_load = static_axle_load(m.params, g) / 2;
@@ -210,7 +218,7 @@ ExtendedResponses extended_responses(const SpeedResult& r, const ExtendedOptions
         x.warnings.push_back({"few_crossings",
                               detail::number_text(few_crossings) +
                                   " columns cross zero fewer than e times over " +
-                                  detail::number_text(x.peak_duration_s) +
+                                  g4(x.peak_duration_s) +
                                   " s: their expected maximum is the rms (peak factor 1)",
                               kNaN});
 
@@ -232,8 +240,7 @@ ExtendedResponses extended_responses(const SpeedResult& r, const ExtendedOptions
     }
     if (cut && !r.f_hz.empty())
         x.warnings.push_back({"ride_band_cut",
-                              "the grid " + detail::number_text(r.f_hz.front()) + "-" +
-                                  detail::number_text(r.f_hz.back()) +
+                              "the grid " + g4(r.f_hz.front()) + "-" + g4(r.f_hz.back()) +
                                   " Hz does not cover the ride-index bands (Sperling 0.5-30 Hz, "
                                   "ISO 2631-1 0.5-80 Hz): Wz and a_w are over the covered part",
                               kNaN});

@@ -367,6 +367,7 @@ bool is_output_file_name(const std::string& name) {
     auto starts_with = [&](std::string_view prefix) { return name.rfind(prefix, 0) == 0; };
     if (name == "report.txt" || name == "results.json" || name == "rms.csv") return true;
     if (name == "cases.jsonl" || name == "summary.csv" || name == "sweep.json") return true;
+    if (name == "ride.json" || name == "ride.csv" || name == "extended_rms.csv") return true;
     if (ends_with(".svg")) return true;
     if (ends_with(".csv") && (starts_with("alignment_v") || starts_with("crosslevel_v")))
         return true;

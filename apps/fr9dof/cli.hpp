@@ -66,5 +66,6 @@ void register_modes_command(CLI::App& app);
 void register_critical_speed_command(CLI::App& app);
 void register_sweep_command(CLI::App& app);
 void register_creep_command(CLI::App& app);
+void register_ride_command(CLI::App& app);
 
 }  // namespace fr9dof::cli

@@ -141,6 +141,7 @@ int main(int argc, char** argv) {
     register_critical_speed_command(app);
     register_sweep_command(app);
     register_creep_command(app);
+    register_ride_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -94,6 +94,7 @@ struct ExtendedResponses {
     double speed = 0;                         ///< [m/s]
     std::vector<ExtendedQuantity> quantities; ///< the 15 of quantity_names() first, then the new
     std::size_t frequencies = 0;              ///< n, the grid of the SpeedResult
+    std::vector<double> f_hz;                 ///< that grid [Hz]
     std::array<ExtendedInputResult, kExtendedInputs> inputs;  ///< by ExtendedInput
     std::vector<BodyPointRide> body_points;
     double coherence = 0;              ///< gamma used [-]

@@ -1019,7 +1019,7 @@ private:
         std::vector<std::string> known = {
             "$schema",         "unit_system", "label",          "formulation", "corrections",
             "stability_check", "speeds",      "frequency_grid", "outputs",     "sweep",
-            "band_cutoff_warning"};
+            "band_cutoff_warning", "ride"};
         for (const auto& name : tree.names()) known.push_back(name);
         unknown_keys(root, "", known);
 
@@ -1099,6 +1099,7 @@ private:
             }
 
         if (root.contains("outputs")) read_outputs(root["outputs"], cfg);
+        if (root.contains("ride") && units_known) read_ride(root["ride"], cfg, us);
 
         if (root.contains("sweep") && !root["sweep"].is_object())
             error("/sweep",
@@ -1147,6 +1148,90 @@ private:
             if (auto b = boolean(v[name], "/corrections/" + name))
                 cfg.analysis.model.corrections.*c.member = *b;
         }
+    }
+
+    // "ride": body points [length], coherence [-], peak_duration_s [s] or peak_distance
+    // [length] (docs/config.md).
+    void read_ride(const ojson& v, Study& cfg, UnitSystem us) {
+        if (!expect_object(v, "/ride", "an object (body_points, coherence, peak_duration_s or "
+                                        "peak_distance)"))
+            return;
+        unknown_keys(v, "/ride", {"body_points", "coherence", "peak_duration_s", "peak_distance"});
+        ExtendedOptions o;
+        const std::string lu(unit_label(Dimension::length, us));
+        if (v.contains("coherence"))
+            if (auto x = number(v["coherence"], "/ride/coherence", "-")) {
+                if (*x >= -1 && *x <= 1)
+                    o.coherence = *x;
+                else
+                    error("/ride/coherence",
+                          fmt::format("value {} must be in [-1, 1] (the coherence gamma of "
+                                      "alignment and crosslevel; 0: independent)",
+                                      format_number(*x)));
+            }
+        if (v.contains("peak_duration_s") && v.contains("peak_distance"))
+            error("/ride/peak_distance", "give peak_duration_s or peak_distance, not both");
+        if (v.contains("peak_duration_s"))
+            if (auto x = number(v["peak_duration_s"], "/ride/peak_duration_s", "s")) {
+                if (*x > 0)
+                    o.peak_duration_s = *x;
+                else
+                    error("/ride/peak_duration_s",
+                          fmt::format("value {} must be > 0 [s]", format_number(*x)));
+            }
+        if (v.contains("peak_distance"))
+            if (auto x = number(v["peak_distance"], "/ride/peak_distance", lu)) {
+                if (*x > 0)
+                    o.peak_distance = to_si(*x, Dimension::length, us);
+                else
+                    error("/ride/peak_distance",
+                          fmt::format("value {} must be > 0 [{}]", format_number(*x), lu));
+            }
+        if (v.contains("body_points")) {
+            const ojson& a = v["body_points"];
+            if (!a.is_array() || a.empty()) {
+                error("/ride/body_points",
+                      fmt::format("expected a non-empty list of {{\"name\", \"distance_ahead\", "
+                                  "\"height_above_cg\"}} [{}], got {}",
+                                  lu, describe_json(a)));
+            } else {
+                for (std::size_t i = 0; i < a.size(); ++i) {
+                    const std::string ptr = fmt::format("/ride/body_points/{}", i);
+                    if (!expect_object(a[i], ptr, "an object {name, distance_ahead, height_above_cg}"))
+                        continue;
+                    unknown_keys(a[i], ptr, {"name", "distance_ahead", "height_above_cg"});
+                    BodyPoint b;
+                    bool ok = true;
+                    for (const char* key : {"name", "distance_ahead", "height_above_cg"})
+                        if (!a[i].contains(key)) {
+                            error(ptr + "/" + key, "missing");
+                            ok = false;
+                        }
+                    if (!ok) continue;
+                    if (auto n = string(a[i]["name"], ptr + "/name")) {
+                        const bool word = !n->empty() && n->size() <= 40 &&
+                                          std::all_of(n->begin(), n->end(), [](unsigned char c) {
+                                              return std::isalnum(c) != 0 || c == '_';
+                                          });
+                        if (!word)
+                            error(ptr + "/name",
+                                  fmt::format("'{}' must be 1-40 letters, digits or '_' (it "
+                                              "names file columns)",
+                                              printable(*n)));
+                        for (const BodyPoint& other : o.body_points)
+                            if (other.name == *n)
+                                error(ptr + "/name", fmt::format("'{}' is given twice", printable(*n)));
+                        b.name = *n;
+                    }
+                    if (auto x = number(a[i]["distance_ahead"], ptr + "/distance_ahead", lu))
+                        b.distance_ahead = to_si(*x, Dimension::length, us);
+                    if (auto x = number(a[i]["height_above_cg"], ptr + "/height_above_cg", lu))
+                        b.height_above_cg = to_si(*x, Dimension::length, us);
+                    o.body_points.push_back(b);
+                }
+            }
+        }
+        cfg.ride = o;
     }
 
     void read_outputs(const ojson& v, Study& cfg) {
@@ -1547,8 +1632,14 @@ std::vector<std::string> preferred_order(const std::vector<std::string>& path) {
                                           "band_cutoff_warning", "outputs",
                                           "speeds",          "frequency_grid"};
         for (const auto& n : parameter_tree().names()) order.push_back(n);
+        order.push_back("ride");
         order.push_back("sweep");
         return order;
+    }
+    if (path.size() == 1 && path[0] == "ride")
+        return {"body_points", "coherence", "peak_duration_s", "peak_distance"};
+    if (path.size() == 3 && path[0] == "ride" && path[1] == "body_points") {
+        return {"name", "distance_ahead", "height_above_cg"};
     }
     if (path.size() == 1 && path[0] == "frequency_grid")
         return {"kind",   "fstart_hz", "points_per_decade", "fstop_hz", "from_hz", "to_hz",
@@ -1764,6 +1855,24 @@ nlohmann::json to_json_config(const Study& config) {
         detail::put_at(j, leaf.segments,
                        json_number(clean_from_si(leaf.get(config), leaf.dimension, us)));
 
+    if (config.ride) {
+        const ExtendedOptions& o = *config.ride;
+        nlohmann::json r = nlohmann::json::object();
+        if (!o.body_points.empty()) {
+            r["body_points"] = nlohmann::json::array();
+            for (const BodyPoint& b : o.body_points)
+                r["body_points"].push_back(
+                    {{"name", b.name},
+                     {"distance_ahead", json_number(clean_from_si(b.distance_ahead, Dimension::length, us))},
+                     {"height_above_cg", json_number(clean_from_si(b.height_above_cg, Dimension::length, us))}});
+        }
+        r["coherence"] = json_number(o.coherence);
+        if (o.peak_distance > 0)
+            r["peak_distance"] = json_number(clean_from_si(o.peak_distance, Dimension::length, us));
+        else
+            r["peak_duration_s"] = json_number(o.peak_duration_s);
+        j["ride"] = r;
+    }
     if (config.sweep) j["sweep"] = sweep_to_json(*config.sweep, us);
     return j;
 }

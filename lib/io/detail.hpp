@@ -167,6 +167,18 @@ std::string csv_field(std::string_view text);
 /// @throws IoError (65) with a JSON pointer when a key the plots need is missing
 std::vector<OutputFile> render_plots(const nlohmann::json& results, const std::string& source);
 
+/// One curve of render_curves_svg.
+struct PlotCurve {
+    std::string label;
+    std::vector<double> x, y;
+};
+
+/// One log-log plot of curves (the body-point acceleration PSDs of io/ride.hpp) as SVG text;
+/// non-finite and non-positive points are left out.
+std::string render_curves_svg(const std::string& title, const std::string& subtitle,
+                              const std::string& x_label, const std::string& y_label,
+                              const std::vector<PlotCurve>& curves);
+
 /// Parses a JSON text, locating a syntax error as FILE:LINE:COL. @throws IoError 65
 nlohmann::json parse_json_text(std::string_view text, const std::string& name);
 

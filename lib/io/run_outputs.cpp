@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "detail.hpp"
+#include "fr9dof/io/ride.hpp"
 
 namespace fr9dof::io {
 
@@ -47,8 +48,15 @@ RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>
         // Non-finite numbers became null in results.json: say so, never silently.
         files.push_back({"results.json", detail::write_results_json(study, results, &out.warnings)});
     }
+    // The extended responses and ride indices, when the config asks for them ("ride").
+    std::vector<ExtendedResponses> extended;
+    if (study.ride) {
+        extended = compute_extended(study, results);
+        for (auto& f : render_ride_outputs(study, results, extended)) files.push_back(std::move(f));
+    }
     if (report.valid()) {
         files.front().content = report.get();
+        if (study.ride) files.front().content += "\n" + render_ride_text(study, extended);
     } else {
         files.erase(files.begin());
     }

@@ -9,6 +9,7 @@
 #include "fr9dof/io/error.hpp"
 #include "fr9dof/io/format.hpp"
 #include "fr9dof/io/results.hpp"
+#include "fr9dof/io/ride.hpp"
 #include "fr9dof/io/stability_output.hpp"
 #include "fr9dof/io/study.hpp"
 #include "fr9dof/io/sweep_output.hpp"

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "fr9dof/analysis.hpp"
+#include "fr9dof/extended_response.hpp"
 #include "fr9dof/frequency_grid.hpp"
 #include "fr9dof/io/creep.hpp"
 #include "fr9dof/sweep.hpp"
@@ -94,6 +95,9 @@ struct Study {
     AnalysisOptions analysis;          ///< formulation, corrections, gravity, guards
     OutputSelection outputs;           ///< what a run writes
     std::optional<SweepSpec> sweep;    ///< the config's "sweep" object, if any
+    /// The config's "ride" object, if any [SI]: body points, coherence, peak duration.
+    /// When set, `run` also writes the extended responses (io/ride.hpp).
+    std::optional<ExtendedOptions> ride;
     std::string deck_axle_layout;      ///< decks only: "per_axle" | "per_coefficient"
     std::optional<CreepSource> creep_source;  ///< the "creep" form, if F11..F33 were derived
     /// Located warnings of the input, e.g. "FILE: /car_body/mass: ... looks like SI but

@@ -1,0 +1,270 @@
+// The extended responses and ride indices as text, CSV, JSON and plots (io/ride.hpp).
+#include "fr9dof/io/ride.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "detail.hpp"
+#include "fr9dof/ride.hpp"
+
+namespace fr9dof::io {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+constexpr const char* kEol = "\r\n";
+constexpr ExtendedInput kInputs[] = {ExtendedInput::alignment, ExtendedInput::crosslevel,
+                                     ExtendedInput::combined};
+
+// A finite number, or null counted in `nulls`.
+json num(double v, std::size_t& nulls) {
+    if (std::isfinite(v)) return v;
+    ++nulls;
+    return nullptr;
+}
+
+std::string g6(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "nan"; }
+
+}  // namespace
+
+ExtendedOptions ride_options(const Study& study) {
+    return study.ride ? *study.ride : ExtendedOptions{};
+}
+
+std::vector<ExtendedResponses> compute_extended(const Study& study,
+                                                const std::vector<SpeedResult>& results) {
+    const ExtendedOptions o = ride_options(study);
+    std::vector<ExtendedResponses> out;
+    out.reserve(results.size());
+    for (const SpeedResult& r : results) out.push_back(extended_responses(r, o));
+    return out;
+}
+
+std::string ride_json(const Study& study, const std::vector<ExtendedResponses>& ext) {
+    const UnitSystem us = study.unit_system;
+    const std::string speed_unit(unit_label(Dimension::speed, us));
+    const std::string length_unit(unit_label(Dimension::length, us));
+    json j;
+    j["format"] = "fr9dof-ride";
+    j["format_version"] = 1;
+    j["unit_system"] = std::string(to_string(us));
+    j["label"] = study.label;
+    j["formulation"] = std::string(to_string(study.analysis.model.formulation));
+    const ExtendedOptions o = ride_options(study);
+    j["coherence"] = o.coherence;
+    j["units"] = {{"speed", speed_unit},
+                  {"distance_ahead", length_unit},
+                  {"height_above_cg", length_unit},
+                  {"f_hz", "Hz"},
+                  {"acceleration_psd", "(m/s^2)^2/Hz"},
+                  {"acceleration_rms", "m/s^2"},
+                  {"sperling_wz", "-"},
+                  {"iso2631_wd_rms", "m/s^2"},
+                  {"peak_duration_s", "s"},
+                  {"zero_upcrossing_rate_hz", "Hz"},
+                  {"lateral_to_vertical", "-"}};
+    j["acceleration"] =
+        "body-fixed lateral accelerometer: -w^2 y_P + g phi_C, positive to the left "
+        "(docs/model.md 13.4)";
+    json runs = json::array();
+    for (const ExtendedResponses& x : ext) {
+        std::size_t nulls = 0;
+        json run;
+        run["speed"] = speed_in_units(x.speed, us);
+        run["speed_m_per_s"] = x.speed;
+        run["peak_duration_s"] = x.peak_duration_s;
+        run["f_hz"] = x.f_hz;
+        json points = json::array();
+        for (const BodyPointRide& b : x.body_points) {
+            json p;
+            p["name"] = b.point.name;
+            p["distance_ahead"] = from_si(b.point.distance_ahead, Dimension::length, us);
+            p["height_above_cg"] = from_si(b.point.height_above_cg, Dimension::length, us);
+            for (ExtendedInput in : kInputs) {
+                const auto i = std::size_t(in);
+                json q;
+                json psd = json::array();
+                const double* g = x.psd(in, std::size_t(b.acceleration_column));
+                for (std::size_t k = 0; k < x.frequencies; ++k) psd.push_back(num(g[k], nulls));
+                q["acceleration_psd"] = std::move(psd);
+                q["acceleration_rms"] = num(b.acceleration_rms[i], nulls);
+                q["sperling_wz"] = num(b.sperling_wz[i].value, nulls);
+                q["sperling_band_complete"] = b.sperling_wz[i].band_complete;
+                q["sperling_ride_quality"] = std::string(sperling_ride_quality(b.sperling_wz[i].value));
+                q["sperling_comfort"] = std::string(sperling_comfort(b.sperling_wz[i].value));
+                q["iso2631_wd_rms"] = num(b.iso2631_wd_rms[i].value, nulls);
+                q["iso2631_band_complete"] = b.iso2631_wd_rms[i].band_complete;
+                q["iso2631_comfort"] = std::string(iso2631_comfort(b.iso2631_wd_rms[i].value));
+                p[to_string(in)] = std::move(q);
+            }
+            points.push_back(std::move(p));
+        }
+        run["points"] = std::move(points);
+        json quantities = json::array();
+        for (std::size_t c = 0; c < x.quantities.size(); ++c) {
+            const ExtendedQuantity& q = x.quantities[c];
+            const double s = extended_si_to(q, us);
+            json e;
+            e["name"] = q.name;
+            e["group"] = q.group;
+            e["unit"] = extended_unit(q, us);
+            for (ExtendedInput in : kInputs) {
+                const auto& r = x.inputs[std::size_t(in)];
+                e[to_string(in)] = {{"rms", num(r.rms[c] * s, nulls)},
+                                    {"zero_upcrossing_rate_hz", num(r.peaks[c].zero_upcrossing_rate_hz, nulls)},
+                                    {"expected_maximum", num(r.peaks[c].expected_maximum * s, nulls)}};
+            }
+            quantities.push_back(std::move(e));
+        }
+        run["quantities"] = std::move(quantities);
+        json lv;
+        for (ExtendedInput in : kInputs) {
+            json a = json::array();
+            for (double v : x.lateral_to_vertical[std::size_t(in)]) a.push_back(num(v, nulls));
+            lv[to_string(in)] = std::move(a);
+        }
+        run["lateral_to_vertical"] = std::move(lv);
+        json warnings = json::array();
+        for (const Warning& w : x.warnings) warnings.push_back({{"code", w.code}, {"message", w.message}});
+        if (nulls > 0)
+            warnings.push_back({{"code", "non_finite_output"},
+                                {"message", fmt::format("{} non-finite values written as null "
+                                                        "(singular frequencies or no variance)",
+                                                        nulls)}});
+        run["warnings"] = std::move(warnings);
+        runs.push_back(std::move(run));
+    }
+    j["runs"] = std::move(runs);
+    return j.dump() + "\n";
+}
+
+std::string render_ride_text(const Study& study, const std::vector<ExtendedResponses>& ext) {
+    const UnitSystem us = study.unit_system;
+    const std::string speed_unit(unit_label(Dimension::speed, us));
+    const std::string length_unit(unit_label(Dimension::length, us));
+    const ExtendedOptions o = ride_options(study);
+    std::string t = fmt::format(
+        "RIDE AT BODY POINTS: body-fixed lateral acceleration (with g phi_C), SI units;\n"
+        "Sperling Wz (lateral, 0.5-30 Hz), ISO 2631-1 Wd-weighted rms a_w (0.5-80 Hz);\n"
+        "combined = alignment and crosslevel with coherence {:g}\n",
+        o.coherence);
+    for (const ExtendedResponses& x : ext) {
+        t += fmt::format("\nspeed {:g} {}{}\n", speed_in_units(x.speed, us), speed_unit,
+                         us == UnitSystem::SI ? std::string() : fmt::format(" ({:.6g} m/s)", x.speed));
+        t += fmt::format("  {:<14} {:>9} {:>9}  {:<10} {:>12} {:>6} {:>12}  {}\n", "point",
+                         "p [" + length_unit + "]", "z [" + length_unit + "]", "input",
+                         "rms [m/s^2]", "Wz", "a_w [m/s^2]", "ride quality (Wz) / comfort (a_w)");
+        for (const BodyPointRide& b : x.body_points)
+            for (ExtendedInput in : kInputs) {
+                const auto i = std::size_t(in);
+                const RideIndex& wz = b.sperling_wz[i];
+                const RideIndex& aw = b.iso2631_wd_rms[i];
+                t += fmt::format("  {:<14} {:>9.4g} {:>9.4g}  {:<10} {:>12.4g} {:>6.3f}{} {:>11.4g}{}  {} / {}\n",
+                                 b.point.name, from_si(b.point.distance_ahead, Dimension::length, us),
+                                 from_si(b.point.height_above_cg, Dimension::length, us),
+                                 to_string(in), b.acceleration_rms[i], wz.value,
+                                 wz.band_complete ? " " : "*", aw.value, aw.band_complete ? " " : "*",
+                                 sperling_ride_quality(wz.value), iso2631_comfort(aw.value));
+            }
+        t += fmt::format("  L/V (expected max lateral wheel force over {:.4g} s / static wheel load {:.4g} {}):",
+                         x.peak_duration_s,
+                         from_si(x.static_wheel_load, Dimension::force, us),
+                         unit_label(Dimension::force, us));
+        for (ExtendedInput in : kInputs) {
+            t += fmt::format(" {}", to_string(in));
+            for (double v : x.lateral_to_vertical[std::size_t(in)]) t += " " + g6(v);
+            t += ";";
+        }
+        t += "\n";
+        for (const Warning& w : x.warnings) t += "  warning: " + w.message + "\n";
+    }
+    t += "\n  * the grid does not cover the index's band: the value is over the covered part\n"
+         "  Sperling ride quality: 1 very good, 2 good, 3 satisfactory, 4 acceptable for running,\n"
+         "    4.5 not acceptable for running, 5 dangerous\n"
+         "  ISO 2631-1 Annex C comfort (a_w): < 0.315 not uncomfortable, 0.315-0.63 a little,\n"
+         "    0.5-1 fairly, 0.8-1.6 uncomfortable, 1.25-2.5 very, > 2 m/s^2 extremely uncomfortable\n"
+         "  L/V is quasi-static: the model has no vertical dynamics (static wheel load)\n";
+    return t;
+}
+
+std::string render_ride_csv(const Study& study, const std::vector<ExtendedResponses>& ext) {
+    const UnitSystem us = study.unit_system;
+    const std::string lu(unit_label(Dimension::length, us));
+    std::string t = fmt::format(
+        "speed [{}],point,distance_ahead [{}],height_above_cg [{}],input,acceleration_rms "
+        "[m/s^2],sperling_wz [-],sperling_band_complete,iso2631_wd_rms [m/s^2],"
+        "iso2631_band_complete{}",
+        unit_label(Dimension::speed, us), lu, lu, kEol);
+    for (const ExtendedResponses& x : ext)
+        for (const BodyPointRide& b : x.body_points)
+            for (ExtendedInput in : kInputs) {
+                const auto i = std::size_t(in);
+                t += fmt::format("{:.10g},{},{:.10g},{:.10g},{},{},{},{},{},{}{}",
+                                 speed_in_units(x.speed, us), detail::csv_field(b.point.name),
+                                 from_si(b.point.distance_ahead, Dimension::length, us),
+                                 from_si(b.point.height_above_cg, Dimension::length, us),
+                                 to_string(in), g6(b.acceleration_rms[i]), g6(b.sperling_wz[i].value),
+                                 b.sperling_wz[i].band_complete ? "true" : "false",
+                                 g6(b.iso2631_wd_rms[i].value),
+                                 b.iso2631_wd_rms[i].band_complete ? "true" : "false", kEol);
+            }
+    return t;
+}
+
+std::string render_extended_rms_csv(const Study& study, const std::vector<ExtendedResponses>& ext) {
+    const UnitSystem us = study.unit_system;
+    std::string t = fmt::format(
+        "speed [{}],input,quantity,group,unit,rms,zero_upcrossing_rate [Hz],peak_factor [-],"
+        "expected_maximum,duration [s]{}",
+        unit_label(Dimension::speed, us), kEol);
+    for (const ExtendedResponses& x : ext)
+        for (ExtendedInput in : kInputs) {
+            const auto& r = x.inputs[std::size_t(in)];
+            for (std::size_t c = 0; c < x.quantities.size(); ++c) {
+                const ExtendedQuantity& q = x.quantities[c];
+                const double s = extended_si_to(q, us);
+                t += fmt::format("{:.10g},{},{},{},{},{},{},{},{},{}{}", speed_in_units(x.speed, us),
+                                 to_string(in), q.name, q.group, extended_unit(q, us),
+                                 g6(r.rms[c] * s), g6(r.peaks[c].zero_upcrossing_rate_hz),
+                                 g6(r.peaks[c].peak_factor), g6(r.peaks[c].expected_maximum * s),
+                                 g6(r.peaks[c].duration_s), kEol);
+            }
+        }
+    return t;
+}
+
+std::vector<OutputFile> render_ride_outputs(const Study& study, const std::vector<SpeedResult>& results,
+                                            const std::vector<ExtendedResponses>& ext) {
+    std::vector<OutputFile> files;
+    files.push_back({"ride.json", ride_json(study, ext)});
+    files.push_back({"ride.csv", render_ride_csv(study, ext)});
+    files.push_back({"extended_rms.csv", render_extended_rms_csv(study, ext)});
+    if (study.outputs.plots) {
+        const auto tags = speed_tags(study, results);
+        const UnitSystem us = study.unit_system;
+        for (std::size_t k = 0; k < ext.size() && k < results.size(); ++k) {
+            std::vector<detail::PlotCurve> curves;
+            for (const BodyPointRide& b : ext[k].body_points)
+                for (ExtendedInput in : kInputs) {
+                    const double* g = ext[k].psd(in, std::size_t(b.acceleration_column));
+                    curves.push_back({b.point.name + " " + to_string(in), ext[k].f_hz,
+                                      std::vector<double>(g, g + ext[k].frequencies)});
+                }
+            files.push_back(
+                {fmt::format("ride_psd_v{}.svg", tags[k]),
+                 detail::render_curves_svg(
+                     "Body-fixed lateral acceleration PSD at the body points",
+                     fmt::format("{}  |  speed {:g} {}, coherence {:g}", study.label,
+                                 speed_in_units(ext[k].speed, us), unit_label(Dimension::speed, us),
+                                 ext[k].coherence),
+                     "frequency [Hz]", "PSD [(m/s^2)^2/Hz]", curves)});
+        }
+    }
+    return files;
+}
+
+}  // namespace fr9dof::io
