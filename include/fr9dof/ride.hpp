@@ -1,6 +1,6 @@
 /// @file ride.hpp
 /// @brief Ride indices of a lateral acceleration PSD: Sperling's Wz and the ISO 2631-1
-/// Wd-weighted RMS acceleration (docs/model.md section 13.5).
+/// Wd-weighted RMS acceleration (docs/model.md section 13.4).
 ///
 /// Sperling (spectral form, as used by e.g. UIC 513's background and Garg & Dukkipati,
 /// "Dynamics of railway vehicle systems", 1984, sec. 11):

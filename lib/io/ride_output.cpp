@@ -69,7 +69,7 @@ std::string ride_json(const Study& study, const std::vector<ExtendedResponses>& 
                   {"lateral_to_vertical", "-"}};
     j["acceleration"] =
         "body-fixed lateral accelerometer: -w^2 y_P + g phi_C, positive to the left "
-        "(docs/model.md 13.4)";
+        "(docs/model.md 13.3)";
     json runs = json::array();
     for (const ExtendedResponses& x : ext) {
         std::size_t nulls = 0;

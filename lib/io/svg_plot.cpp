@@ -714,7 +714,6 @@ std::string render_curves_svg(const std::string& title, const std::string& subti
                 s.y.push_back(curves[i].y[k]);
             }
         s.color = kPalette[i % std::size(kPalette)];
-        s.dash = i / std::size(kPalette) % 2 ? "6,3" : "";
         p.series.push_back(std::move(s));
     }
     return render_single(p, subtitle);
