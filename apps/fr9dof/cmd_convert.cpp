@@ -102,6 +102,11 @@ void convert(const ConvertOptions& o) {
                        "fr9dof: warning: {}: a deck has no place for \"sweep\": it was "
                        "dropped\n",
                        name);
+        if (cfg.ride)
+            fmt::print(stderr,
+                       "fr9dof: warning: {}: a deck has no place for \"ride\": it was "
+                       "dropped\n",
+                       name);
     }
 
     // Read the output back: it must hold the very same study. In the input's unit system
