@@ -169,7 +169,10 @@ TEST_CASE("fr9dof run writes the ride outputs only when the config has a ride ob
     CHECK(fs::exists(dir.path() / "with" / "ride.csv"));
     CHECK(fs::exists(dir.path() / "with" / "extended_rms.csv"));
     CHECK(fs::exists(dir.path() / "with" / "ride_psd_v40.svg"));
-    CHECK(slurp(dir.path() / "with" / "report.txt").find("RIDE AT BODY POINTS") != std::string::npos);
+    const std::string report = slurp(dir.path() / "with" / "report.txt");
+    CHECK(report.find("RIDE AT BODY POINTS") != std::string::npos);
+    CHECK(report.find("EXTENDED RESPONSES") != std::string::npos);
+    CHECK(report.find("rear_warp_deflection") != std::string::npos);
     const std::string csv = slurp(dir.path() / "with" / "extended_rms.csv");
     CHECK(csv.find("front_vertical_left_deflection") != std::string::npos);
     CHECK(csv.find("\r\n") != std::string::npos);

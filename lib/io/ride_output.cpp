@@ -191,6 +191,29 @@ std::string render_ride_text(const Study& study, const std::vector<ExtendedRespo
     return t;
 }
 
+std::string render_extended_text(const Study& study, const std::vector<ExtendedResponses>& ext) {
+    const UnitSystem us = study.unit_system;
+    std::string t =
+        "EXTENDED RESPONSES: rms per input and the expected maximum over T (combined input),\n"
+        "per unit of the track spectra; all rows: extended_rms.csv\n";
+    for (const ExtendedResponses& x : ext) {
+        t += fmt::format("\nspeed {:g} {}, T = {:.4g} s\n", speed_in_units(x.speed, us),
+                         unit_label(Dimension::speed, us), x.peak_duration_s);
+        t += fmt::format("  {:<42} {:<9} {:>12} {:>12} {:>12} {:>12}\n", "quantity", "unit",
+                         "alignment", "crosslevel", "combined", "max combined");
+        for (std::size_t c = 0; c < x.quantities.size(); ++c) {
+            const ExtendedQuantity& q = x.quantities[c];
+            if (q.group == "fr9dof") continue;
+            const double s = extended_si_to(q, us);
+            t += fmt::format("  {:<42} {:<9} {:>12} {:>12} {:>12} {:>12}\n", q.name,
+                             extended_unit(q, us), g6(x.inputs[0].rms[c] * s),
+                             g6(x.inputs[1].rms[c] * s), g6(x.inputs[2].rms[c] * s),
+                             g6(x.inputs[2].peaks[c].expected_maximum * s));
+        }
+    }
+    return t;
+}
+
 std::string render_ride_csv(const Study& study, const std::vector<ExtendedResponses>& ext) {
     const UnitSystem us = study.unit_system;
     const std::string lu(unit_label(Dimension::length, us));

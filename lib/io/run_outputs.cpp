@@ -56,7 +56,9 @@ RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>
     }
     if (report.valid()) {
         files.front().content = report.get();
-        if (study.ride) files.front().content += "\n" + render_ride_text(study, extended);
+        if (study.ride)
+            files.front().content += "\n" + render_ride_text(study, extended) + "\n" +
+                                     render_extended_text(study, extended);
     } else {
         files.erase(files.begin());
     }

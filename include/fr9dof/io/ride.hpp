@@ -38,6 +38,11 @@ std::string ride_json(const Study& study, const std::vector<ExtendedResponses>& 
 /// point the acceleration rms, Wz and a_w of each input, then the scales.
 std::string render_ride_text(const Study& study, const std::vector<ExtendedResponses>& extended);
 
+/// @brief The report's table of the extended quantities (not the 15 FR9DOF ones): per speed
+/// and quantity its unit (config units), rms per input and the expected maximum over T of
+/// the combined input.
+std::string render_extended_text(const Study& study, const std::vector<ExtendedResponses>& extended);
+
 /// @brief ride.csv: one row per speed, body point and input (CRLF).
 std::string render_ride_csv(const Study& study, const std::vector<ExtendedResponses>& extended);
 
