@@ -195,7 +195,7 @@ std::string render_extended_text(const Study& study, const std::vector<ExtendedR
     const UnitSystem us = study.unit_system;
     std::string t =
         "EXTENDED RESPONSES: rms per input and the expected maximum over T (combined input),\n"
-        "per unit of the track spectra; all rows: extended_rms.csv\n";
+        "for the config's track spectra, in its units; every row: extended_rms.csv\n";
     for (const ExtendedResponses& x : ext) {
         t += fmt::format("\nspeed {:g} {}, T = {:.4g} s\n", speed_in_units(x.speed, us),
                          unit_label(Dimension::speed, us), x.peak_duration_s);
