@@ -10,6 +10,7 @@
 #include "fr9dof/integrator.hpp"
 #include "fr9dof/stability.hpp"
 #include "detail/eigen_view.hpp"
+#include "detail/text.hpp"
 
 namespace fr9dof {
 
@@ -28,7 +29,7 @@ std::string fmt_g(double v) {
 
 // The response quantities of both inputs at a frequency from its solve and the temporal
 // track PSDs there; false when Z(f) is singular.
-bool spectra_at(const ResponseEvaluator& response, const TrackPsdParams& track, double speed,
+bool spectra_at(const ResponseEvaluator& response, const TrackSpectra& track, double speed,
                 double cross_factor, const TransferPoint& tp, QuantityVector& qa,
                 QuantityVector& qc, double& sa, double& sc) {
     sa = alignment_temporal_psd(track, speed, tp.f_hz);
@@ -54,7 +55,7 @@ using ColumnSums = TrapezoidAccumulator<kSpectra>;
 // outside_band_ranges (two decades below and one decade above the band; not an
 // extrapolation): V_out of cutoff_share.
 void outside_variance(const TransferSolver& solver, const ResponseEvaluator& response,
-                      const TrackPsdParams& track, double speed, double cross_factor, double f1,
+                      const TrackSpectra& track, double speed, double cross_factor, double f1,
                       double fn, ColumnSums& out_a, ColumnSums& out_c) {
     for (const FrequencyRange& range : outside_band_ranges(f1, fn)) {
         out_a.start_range();  // the second range adds to the first
@@ -64,6 +65,9 @@ void outside_variance(const TransferSolver& solver, const ResponseEvaluator& res
              solver.solve(log_grid(range.from_hz, range.to_hz, range.points))) {
             double sa, sc;
             if (spectra_at(response, track, speed, cross_factor, tp, qa, qc, sa, sc)) {
+                // Outside a table with an `error` tail the spectrum is undefined: no variance.
+                if (std::isnan(sa)) sa = 0;
+                if (std::isnan(sc)) sc = 0;
                 out_a.add(tp.f_hz, psd_row(qa, sa));
                 out_c.add(tp.f_hz, psd_row(qc, sc));
             }
@@ -105,22 +109,46 @@ void integrate(InputResponse& r, const std::vector<double>& f, const ColumnSums&
                             std::numeric_limits<double>::quiet_NaN()});
 }
 
+// A table must define the spectrum over the band's spatial frequencies 2 pi f / V.
+void check_table_band(const std::optional<PsdTable>& table, const char* field, double speed,
+                      double f1, double fn) {
+    if (!table) return;
+    std::vector<ParameterProblem> problems;
+    for (double f : {f1, fn}) {
+        const double om = 2 * 3.14159265358979323846 * f / speed;
+        if (!table->defined_at(om))
+            problems.push_back(
+                {field, om,
+                 "spatial frequency 2 pi f / V = " + detail::number_text(om) + " rad/m (f = " +
+                     detail::number_text(f) + " Hz at V = " + detail::number_text(speed) +
+                     " m/s) is outside the table [" + detail::number_text(table->omega.front()) +
+                     ", " + detail::number_text(table->omega.back()) +
+                     "] rad/m and its tail rule there is error: widen the table or give a "
+                     "power-law tail"});
+    }
+    if (!problems.empty()) throw InvalidParameter(std::move(problems));
+}
+
 }  // namespace
 
-SpeedResult analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double speed,
+SpeedResult analyse_speed(const VehicleParams& car, const TrackSpectra& track, double speed,
                           const std::vector<double>& f, const AnalysisOptions& opt) {
     SpeedResult r;
     analyse_speed(car, track, speed, f, opt, r);
     return r;
 }
 
-void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double speed,
+void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double speed,
                    const std::vector<double>& f, const AnalysisOptions& opt, SpeedResult& r) {
     {
         auto problems = track.problems();
         if (!problems.empty()) throw InvalidParameter(std::move(problems));
     }
     validate_grid(f);
+    if (track.tabulated() && std::isfinite(speed) && speed > 0) {
+        check_table_band(track.alignment, "track/alignment_table", speed, f.front(), f.back());
+        check_table_band(track.crosslevel, "track/crosslevel_table", speed, f.front(), f.back());
+    }
     r.speed = speed;
     r.model = build_model(car, speed, opt.model);  // validates car and speed
     r.f_hz = f;  // storage of an earlier result is reused from here on
@@ -210,7 +238,7 @@ void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double
     }
 }
 
-std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackPsdParams& track,
+std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackSpectra& track,
                                         const std::vector<double>& speeds,
                                         const std::vector<double>& f, const AnalysisOptions& opt) {
     std::vector<SpeedResult> out;

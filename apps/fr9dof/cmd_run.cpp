@@ -20,6 +20,7 @@
 #include <memory>
 
 #include "cli.hpp"
+#include "fr9dof/io/track.hpp"
 #include "output_dir.hpp"
 
 namespace fr9dof::cli {
@@ -153,6 +154,7 @@ void run(const RunOptions& o) {
     // 4. The computation, with a progress line on a terminal when the run is long.
     const auto started_at = std::chrono::steady_clock::now();
     std::vector<SpeedResult> results;
+    const TrackSpectra spectra = io::track_spectra(config);  // eqs. 15-16 or the tables
     const std::size_t n = config.speeds.size();
     const bool progress = n > 3 && !quiet() && ::isatty(STDERR_FILENO) == 1;
     if (progress) {
@@ -161,12 +163,12 @@ void run(const RunOptions& o) {
             fmt::print(stderr, "\rspeed {}/{}: {}\x1b[K", i + 1, n,
                        speed_text(config.speeds[i], s));
             std::fflush(stderr);
-            results.push_back(analyse_speed(config.vehicle, config.track, config.speeds[i],
+            results.push_back(analyse_speed(config.vehicle, spectra, config.speeds[i],
                                             config.f_hz, config.analysis));
         }
         fmt::print(stderr, "\r\x1b[K");
     } else {
-        results = analyse_speeds(config.vehicle, config.track, config.speeds, config.f_hz,
+        results = analyse_speeds(config.vehicle, spectra, config.speeds, config.f_hz,
                                  config.analysis);
     }
 

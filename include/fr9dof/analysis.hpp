@@ -17,6 +17,7 @@
 #include "fr9dof/response.hpp"
 #include "fr9dof/stability.hpp"
 #include "fr9dof/track_psd.hpp"
+#include "fr9dof/track_table.hpp"
 #include "fr9dof/transfer.hpp"
 #include "fr9dof/vehicle.hpp"
 
@@ -69,22 +70,25 @@ struct AnalysisOptions {
 };
 
 /// @brief The forced response at one speed.
-/// @param[in] car vehicle [SI] @param[in] track spectra [SI] @param[in] speed [m/s] > 0
+/// @param[in] car vehicle [SI] @param[in] track spectra [SI]: eqs. (15)-(16) (a TrackPsdParams
+/// converts) or tables (track_table.hpp), which must cover the band's spatial frequencies
+/// 2 pi f / speed or have power-law tails; outside a table with an `error` tail the variance
+/// outside the band (cutoff_share) counts as zero @param[in] speed [m/s] > 0
 /// @param[in] f_hz grid [Hz] (validate_grid) @param[in] options see AnalysisOptions
 /// @throws InvalidParameter on bad inputs
-SpeedResult analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double speed,
+SpeedResult analyse_speed(const VehicleParams& car, const TrackSpectra& track, double speed,
                           const std::vector<double>& f_hz, const AnalysisOptions& options);
 
 /// @brief analyse_speed into `out`, reusing the storage of an earlier result (its tables,
 /// grid and vectors): the form for loops over many cases, which then allocate nothing
 /// large. Every field of `out` is overwritten. On an exception `out` is valid but its
 /// contents are unspecified.
-void analyse_speed(const VehicleParams& car, const TrackPsdParams& track, double speed,
+void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double speed,
                    const std::vector<double>& f_hz, const AnalysisOptions& options,
                    SpeedResult& out);
 
 /// @brief The forced response at each speed of a list (sequential; see sweep.hpp for parallel).
-std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackPsdParams& track,
+std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackSpectra& track,
                                         const std::vector<double>& speeds,
                                         const std::vector<double>& f_hz,
                                         const AnalysisOptions& options);

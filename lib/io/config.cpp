@@ -28,6 +28,7 @@
 
 #include "detail.hpp"
 #include "creep_config.hpp"
+#include "track_table.hpp"
 
 namespace fr9dof::io {
 using namespace detail;  // this file implements both
@@ -1124,6 +1125,11 @@ private:
         else
             read_grid(root["frequency_grid"], cfg);
 
+        check_table_coverage(cfg);
+        if (root.contains("sweep") && (cfg.alignment_table || cfg.crosslevel_table))
+            error("/sweep", "a sweep over a track given by tables is not supported: the sweep "
+                            "runs the constants of eqs. 15-16 (remove the tables or the sweep)");
+
         if (!cfg.speeds.empty() && !cfg.f_hz.empty())
             if (auto m = check_evaluation_count(cfg.speeds.size(), cfg.f_hz.size()); !m.empty())
                 error("", m);
@@ -1234,7 +1240,10 @@ private:
                 mark_bad(node);
                 return;
             }
-            unknown_keys(v, ptr, node.names());
+            std::vector<std::string> names = node.names();
+            if (ptr == "/track")  // tabulated spectra (lib/io/track_table.cpp)
+                for (const char* t : {"alignment_table", "crosslevel_table"}) names.emplace_back(t);
+            unknown_keys(v, ptr, names);
         }
         for (const auto& [name, child] : node.members) {
             const std::string p = ptr + "/" + escape_pointer_token(name);
@@ -1243,7 +1252,51 @@ private:
             else
                 read_params(v[name], child, p, cfg, us, false);
         }
+        if (ptr == "/track") read_track_tables(v, cfg);
     }
+
+    // "/track/alignment_table", "/track/crosslevel_table" (docs/config.md "Tabulated spectra").
+    void read_track_tables(const ojson& v, Study& cfg) {
+        const auto dir = fs::path(name_).parent_path();
+        auto err = [this](const std::string& p, const std::string& m) { error(p, m); };
+        auto loc = [this](const IoError& e) { errors_.push_back(e); };
+        if (v.contains("alignment_table"))
+            detail::read_track_table(v["alignment_table"], "/track/alignment_table",
+                                     TrackInput::alignment, dir, err, loc, cfg.alignment_table);
+        if (v.contains("crosslevel_table"))
+            detail::read_track_table(v["crosslevel_table"], "/track/crosslevel_table",
+                                     TrackInput::crosslevel, dir, err, loc, cfg.crosslevel_table);
+    }
+
+    // A table must define the spectrum over every speed's band 2 pi f / V (or have a
+    // power-law tail there): checked here so that a run fails before it writes anything.
+    void check_table_coverage(const Study& cfg) {
+        if (cfg.speeds.empty() || cfg.f_hz.empty()) return;
+        const auto [vmin, vmax] = std::minmax_element(cfg.speeds.begin(), cfg.speeds.end());
+        constexpr double kPi = 3.14159265358979323846;
+        const double om_lo = 2 * kPi * cfg.f_hz.front() / *vmax;
+        const double om_hi = 2 * kPi * cfg.f_hz.back() / *vmin;
+        for (auto [table, ptr] : {std::pair{&cfg.alignment_table, "/track/alignment_table"},
+                                  {&cfg.crosslevel_table, "/track/crosslevel_table"}}) {
+            if (!*table) continue;
+            const PsdTable& t = **table;
+            const double l = to_si(1.0, Dimension::length, cfg.unit_system);
+            for (auto [om, side] : {std::pair{om_lo, "below"}, {om_hi, "above"}})
+                if (!t.defined_at(om))
+                    error(ptr, fmt::format(
+                                   "the runs need the spectrum at {} rad/{} (2 pi f / V for the "
+                                   "grid's {} frequency and the {} speed) but the table covers "
+                                   "{} .. {} rad/{} and its \"{}\" rule is \"error\": widen the "
+                                   "table or give \"{}\": {{\"power_law_exponent\": p}}",
+                                   format_number(om * l), unit_system_length(cfg.unit_system),
+                                   side == std::string("below") ? "lowest" : "highest",
+                                   side == std::string("below") ? "highest" : "lowest",
+                                   format_number(t.omega.front() * l),
+                                   format_number(t.omega.back() * l),
+                                   unit_system_length(cfg.unit_system), side, side));
+        }
+    }
+    static const char* unit_system_length(UnitSystem s) { return s == UnitSystem::US ? "ft" : "m"; }
 
     void check_problems(Study& cfg, UnitSystem us) {
         std::vector<ParameterProblem> problems = cfg.vehicle.problems();
@@ -1764,6 +1817,12 @@ nlohmann::json to_json_config(const Study& config) {
         detail::put_at(j, leaf.segments,
                        json_number(clean_from_si(leaf.get(config), leaf.dimension, us)));
 
+    if (config.alignment_table)
+        j["track"]["alignment_table"] = nlohmann::json::parse(
+            track_table_to_json(*config.alignment_table, TrackInput::alignment, us).dump());
+    if (config.crosslevel_table)
+        j["track"]["crosslevel_table"] = nlohmann::json::parse(
+            track_table_to_json(*config.crosslevel_table, TrackInput::crosslevel, us).dump());
     if (config.sweep) j["sweep"] = sweep_to_json(*config.sweep, us);
     return j;
 }

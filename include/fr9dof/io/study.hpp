@@ -19,6 +19,7 @@
 #include "fr9dof/io/creep.hpp"
 #include "fr9dof/sweep.hpp"
 #include "fr9dof/track_psd.hpp"
+#include "fr9dof/track_table.hpp"
 #include "fr9dof/units.hpp"
 #include "fr9dof/vehicle.hpp"
 
@@ -88,6 +89,10 @@ struct Study {
     UnitSystem unit_system = UnitSystem::US;  ///< of the input; outputs use it too
     VehicleParams vehicle{};           ///< [SI]
     TrackPsdParams track{};            ///< [SI]
+    /// "/track/alignment_table": replaces eq. (15) in the analysis when set [SI]
+    /// (io::track_spectra(study) gives what analyse_speed takes; docs/config.md).
+    std::optional<PsdTable> alignment_table;
+    std::optional<PsdTable> crosslevel_table;  ///< "/track/crosslevel_table": replaces eq. (16)
     std::vector<double> speeds;        ///< [m/s]
     GridSpec grid;                     ///< as specified
     std::vector<double> f_hz;          ///< the grid [Hz]
