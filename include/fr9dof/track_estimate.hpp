@@ -1,0 +1,80 @@
+/// @file track_estimate.hpp
+/// @brief Track spectra from profiles and profiles from spectra (docs/model.md section 13):
+/// Welch's PSD estimate, the least-squares fit of eqs. (15)-(16) in log space, and the
+/// synthesis of a sampled profile by the spectral representation method.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "fr9dof/track_psd.hpp"
+#include "fr9dof/track_table.hpp"
+
+namespace fr9dof {
+
+/// @brief Welch's method: the record cut into segments of `segment_length` samples that
+/// overlap by `overlap` of a segment; each segment's least-squares line removed (linear
+/// detrending), a Hann window w_n = 0.5 - 0.5 cos(2 pi n / L) applied, its periodogram
+/// taken; the periodograms averaged.
+struct WelchOptions {
+    std::size_t segment_length = 0;  ///< L [samples], a power of 2 >= 16; 0: the largest power of 2 <= N / 8 (at least 16)
+    double overlap = 0.5;            ///< share of L, in [0, 1)
+};
+
+/// @brief A one-sided spatial PSD estimate.
+struct PsdEstimate {
+    std::vector<double> omega;  ///< Omega_k = 2 pi k / (L ds) [rad/m], k = 1 .. L/2 - 1
+    std::vector<double> psd;    ///< S(Omega_k) [unit^2/(rad/m)], one-sided
+    std::size_t segment_length = 0;  ///< L [samples]
+    std::size_t segments = 0;        ///< K
+    /// Relative standard error of each ordinate, sqrt(Var S / S^2) =
+    /// sqrt((1 + 2 sum_{m=1}^{K-1} (1 - m/K) rho(m)) / K), rho(m) the squared correlation of
+    /// the windows m segments apart (Welch 1967); equivalent degrees of freedom 2 / error^2.
+    double relative_error = 0;
+    /// Correlation of the ordinates of neighbouring frequencies (Hann: 4/9, then 1/36): the
+    /// factor sqrt(1 + 2 sum_j r_j) that inflates a fit's standard errors.
+    double neighbour_inflation = 1;
+};
+
+/// @brief Welch's estimate of a profile sampled at `step` [m].
+/// @param[in] y samples [m or rad] @param[in] step ds [m] > 0
+/// @throws InvalidParameter when the record is shorter than one segment or the options are bad
+PsdEstimate welch_psd(const std::vector<double>& y, double step, const WelchOptions& options);
+
+/// @brief A least-squares fit in log space of one equation.
+struct SpectrumFit {
+    double constant = 0;        ///< AX [m rad] or APHI [rad^3/m]
+    double rolloff = 0;         ///< OMGC (alignment) or OMGS (crosslevel) [rad/m]
+    double constant_rel_error = 0;  ///< standard error of ln(constant) (statistical, see fit_*)
+    double rolloff_rel_error = 0;   ///< standard error of ln(rolloff)
+    double rms_log_residual = 0;    ///< sqrt(mean (ln S_hat - ln S_fit)^2) [-] (the fit's error)
+    std::size_t points = 0;         ///< ordinates used
+};
+
+/// @brief Fits eq. (15) S = AX / (W^2 (1 + W^2 / OMGC^2)) to the ordinates in
+/// [omega_min, omega_max] by minimising sum (ln S_hat - ln S)^2 + the log-chi^2 bias
+/// (E ln S_hat = ln S + psi(nu/2) - ln(nu/2), nu = 2 / relative_error^2) removed.
+/// Standard errors: psi'(nu/2) (J^T J)^-1 times neighbour_inflation^2, J = d ln S / d(ln AX, ln OMGC).
+/// @throws InvalidParameter when fewer than 3 ordinates lie in the band
+SpectrumFit fit_alignment(const PsdEstimate& e, double omega_min, double omega_max);
+/// @brief Fits eq. (16) S = APHI OMGC^2 / ((W^2 + OMGC^2)(W^2 + OMGS^2)) with OMGC given
+/// (from the alignment fit) for APHI and OMGS, as fit_alignment.
+SpectrumFit fit_crosslevel(const PsdEstimate& e, double rolloff_frequency, double omega_min,
+                           double omega_max);
+
+/// @brief A sampled profile by the spectral representation method on the DFT grid:
+///   y(s_n) = sum_k sqrt(2 S(W_k) dW) cos(W_k s_n + phi_k),  s_n = n ds, n = 0 .. N-1,
+///   W_k = k dW, dW = 2 pi / (N ds), k with W_k in [omega_min, omega_max] and k < N/2,
+/// phases from std::mt19937_64(seed) as 2 pi (r >> 11) 2^-53 (the same on every platform).
+/// Periodic with period N ds, whose mean square is sum_k S(W_k) dW exactly. Evaluated by
+/// an FFT (N a power of 2).
+/// @param[in] spatial_psd one-sided S [unit^2/(rad/m)] @param[in] step ds [m] > 0
+/// @param[in] samples N, a power of 2 >= 16 @param[in] seed any
+/// @throws InvalidParameter on bad arguments or a band without a grid frequency
+std::vector<double> synthesize_sampled_profile(double (*spatial_psd)(const TrackSpectra&, double),
+                                               const TrackSpectra& spectra, double step,
+                                               std::size_t samples, double omega_min,
+                                               double omega_max, std::uint64_t seed);
+
+}  // namespace fr9dof
