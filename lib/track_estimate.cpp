@@ -213,10 +213,21 @@ SpectrumFit fit_alignment(const PsdEstimate& e, double omega_min, double omega_m
     return fit_one(e, omega_min, omega_max, &g_alignment, 0.0, "alignment fit");
 }
 
-SpectrumFit fit_crosslevel(const PsdEstimate& e, double oc, double omega_min, double omega_max) {
+SpectrumFit fit_crosslevel(const PsdEstimate& e, double oc, double omega_min, double omega_max,
+                           double oc_error) {
     if (!(std::isfinite(oc) && oc > 0))
         throw InvalidParameter({{"rolloff_frequency", oc, "must be > 0 [rad/m]"}});
-    return fit_one(e, omega_min, omega_max, &g_crosslevel, oc, "crosslevel fit");
+    SpectrumFit f = fit_one(e, omega_min, omega_max, &g_crosslevel, oc, "crosslevel fit");
+    if (oc_error > 0) {
+        const double h = 0.01;
+        const SpectrumFit up = fit_one(e, omega_min, omega_max, &g_crosslevel, oc * std::exp(h), "");
+        const SpectrumFit dn = fit_one(e, omega_min, omega_max, &g_crosslevel, oc * std::exp(-h), "");
+        const double dc = (std::log(up.constant) - std::log(dn.constant)) / (2 * h);
+        const double dr = (std::log(up.rolloff) - std::log(dn.rolloff)) / (2 * h);
+        f.constant_rel_error = std::hypot(f.constant_rel_error, dc * oc_error);
+        f.rolloff_rel_error = std::hypot(f.rolloff_rel_error, dr * oc_error);
+    }
+    return f;
 }
 
 std::vector<double> synthesize_sampled_profile(double (*spatial_psd)(const TrackSpectra&, double),

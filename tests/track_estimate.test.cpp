@@ -59,14 +59,14 @@ TEST_CASE("a profile synthesized from known constants gives them back within the
         CHECK(ea.segments == 127);
         CHECK(within_rel(ea.relative_error, 0.09115, 1e-3, 0.0));
         const SpectrumFit fa = fit_alignment(ea, 0.05, 5.0);
-        const SpectrumFit fc = fit_crosslevel(ec, fa.rolloff, 0.05, 5.0);
+        const SpectrumFit fc = fit_crosslevel(ec, fa.rolloff, 0.05, 5.0, fa.rolloff_rel_error);
         CHECK(std::abs(std::log(fa.constant / truth.alignment_constant)) <
               3 * fa.constant_rel_error);
         CHECK(std::abs(std::log(fa.rolloff / truth.rolloff_frequency)) < 3 * fa.rolloff_rel_error);
         CHECK(std::abs(std::log(fc.constant / truth.crosslevel_constant)) <
-              3 * fc.constant_rel_error + 3 * fa.rolloff_rel_error * 2);
+              3 * fc.constant_rel_error);
         CHECK(std::abs(std::log(fc.rolloff / truth.crosslevel_rolloff)) <
-              3 * fc.rolloff_rel_error + 3 * fa.rolloff_rel_error);
+              3 * fc.rolloff_rel_error);
         // The standard errors are those of this record: a few per cent.
         CHECK(fa.constant_rel_error < 0.05);
         CHECK(fa.rolloff_rel_error < 0.05);

@@ -116,6 +116,10 @@ int report_usage_error(CLI::App& app, const CLI::ParseError& e, int argc, char**
 
 }  // namespace
 
+namespace fr9dof::cli {
+void register_track_psd_command(CLI::App& app);  // cmd_track_psd.cpp
+}  // namespace fr9dof::cli
+
 int main(int argc, char** argv) {
     using namespace fr9dof::cli;
     CLI::App app{"fr9dof: linear forced lateral response of a rail freight car (9 DOF) to track\n"
@@ -141,6 +145,7 @@ int main(int argc, char** argv) {
     register_critical_speed_command(app);
     register_sweep_command(app);
     register_creep_command(app);
+    register_track_psd_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

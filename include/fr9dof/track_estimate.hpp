@@ -59,9 +59,12 @@ struct SpectrumFit {
 /// @throws InvalidParameter when fewer than 3 ordinates lie in the band
 SpectrumFit fit_alignment(const PsdEstimate& e, double omega_min, double omega_max);
 /// @brief Fits eq. (16) S = APHI OMGC^2 / ((W^2 + OMGC^2)(W^2 + OMGS^2)) with OMGC given
-/// (from the alignment fit) for APHI and OMGS, as fit_alignment.
+/// (from the alignment fit) for APHI and OMGS, as fit_alignment. The standard errors add
+/// the propagated error of OMGC, (d ln APHI / d ln OMGC) rolloff_rel_error (and so for
+/// OMGS; the derivatives by refitting at OMGC e^{+-0.01}), in quadrature.
+/// @param[in] rolloff_rel_error standard error of ln OMGC (0: OMGC exact)
 SpectrumFit fit_crosslevel(const PsdEstimate& e, double rolloff_frequency, double omega_min,
-                           double omega_max);
+                           double omega_max, double rolloff_rel_error = 0);
 
 /// @brief A sampled profile by the spectral representation method on the DFT grid:
 ///   y(s_n) = sum_k sqrt(2 S(W_k) dW) cos(W_k s_n + phi_k),  s_n = n ds, n = 0 .. N-1,

@@ -55,3 +55,21 @@ TrackProfileData read_profile_csv(const std::filesystem::path& file);
 std::string render_profile_csv(const TrackProfileData& profile, UnitSystem system);
 
 }  // namespace fr9dof::io
+
+namespace fr9dof::io {
+
+/// @brief One curve of a track plot: x [rad/m], y [SI], a label and a dash (SVG
+/// stroke-dasharray, "" solid).
+struct TrackCurve {
+    std::string label;
+    std::vector<double> x, y;
+    std::string color = "#1f77b4";
+    std::string dash;
+};
+
+/// @brief A log-log SVG of the alignment and crosslevel spatial PSDs (two panels), x in
+/// rad per length unit of `system`, y in the PSD unit of `system`.
+std::string render_track_psd_svg(const std::string& title, const std::vector<TrackCurve>& alignment,
+                                 const std::vector<TrackCurve>& crosslevel, UnitSystem system);
+
+}  // namespace fr9dof::io
