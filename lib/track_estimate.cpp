@@ -1,5 +1,5 @@
 // Welch's PSD estimate, the log-space fit of eqs. (15)-(16), profile synthesis by FFT
-// (include/fr9dof/track_estimate.hpp, docs/model.md section 13).
+// (include/fr9dof/track_estimate.hpp, docs/model.md section 14).
 #include "fr9dof/track_estimate.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Tabulated track spectra (include/fr9dof/track_table.hpp, docs/model.md section 12).
+// Tabulated track spectra (include/fr9dof/track_table.hpp, docs/model.md section 13).
 #include "fr9dof/track_table.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Tests of include/fr9dof/track_estimate.hpp (docs/model.md section 13): the synthesis's
+// Tests of include/fr9dof/track_estimate.hpp (docs/model.md section 14): the synthesis's
 // exact mean square, Welch's estimate of a known spectrum, and the fit of eqs. 15-16
 // giving back the constants a profile was synthesized from.
 #include "fr9dof/track_estimate.hpp"

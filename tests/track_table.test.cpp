@@ -1,5 +1,5 @@
 // Tests of tabulated track spectra (include/fr9dof/track_table.hpp, include/fr9dof/io/track.hpp,
-// docs/model.md section 12): interpolation, the analysis on a table against eqs. 15-16, unit
+// docs/model.md section 13): interpolation, the analysis on a table against eqs. 15-16, unit
 // conversion of configs, located errors of bad tables.
 #include "fr9dof/track_table.hpp"
 

@@ -85,6 +85,11 @@ void convert(const ConvertOptions& o) {
     if (format == "json") {
         text = io::write_config(cfg);
     } else {
+        if (cfg.alignment_table || cfg.crosslevel_table)
+            throw CliError(data_error, o.input,
+                           "a deck cannot hold the tabulated track spectra of "
+                           "/track/alignment_table or /track/crosslevel_table: convert to a "
+                           ".json config");
         cfg.unit_system = UnitSystem::US;
         text = io::write_deck(cfg);
         const io::OutputSelection all;

@@ -140,7 +140,7 @@ void run_estimate(const TrackPsdOptions& o) {
     const std::vector<io::TrackCurve> cc = {{"Welch estimate", ec.omega, ec.psd, "#1f77b4", ""},
                                             {"eq. 16 fit", ec.omega, sc_fit, "#d62728", "6 4"}};
     // The table from the 4th ordinate on: the linear detrend and the window's leakage bias
-    // the lowest bins of a segment (docs/model.md section 13).
+    // the lowest bins of a segment (docs/model.md section 14).
     const std::size_t first = std::min<std::size_t>(3, ea.omega.size() - 2);
     auto from = [first](const std::vector<double>& v) {
         return std::vector<double>(v.begin() + std::ptrdiff_t(first), v.end());

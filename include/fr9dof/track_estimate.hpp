@@ -1,5 +1,5 @@
 /// @file track_estimate.hpp
-/// @brief Track spectra from profiles and profiles from spectra (docs/model.md section 13):
+/// @brief Track spectra from profiles and profiles from spectra (docs/model.md section 14):
 /// Welch's PSD estimate, the least-squares fit of eqs. (15)-(16) in log space, and the
 /// synthesis of a sampled profile by the spectral representation method.
 #pragma once

@@ -1,5 +1,5 @@
 /// @file track_table.hpp
-/// @brief Tabulated track spectra (docs/model.md section 12) and TrackSpectra: what the
+/// @brief Tabulated track spectra (docs/model.md section 13) and TrackSpectra: what the
 /// analysis takes, either the constants of eqs. (15)-(16) or tables that replace them.
 ///
 /// A table holds a one-sided spatial PSD S(Omega) at strictly increasing spatial
