@@ -182,3 +182,79 @@ SimulationResult simulate(const VehicleModel& model, TrackInput input, const Tra
 }
 
 }  // namespace fr9dof
+
+namespace fr9dof {
+
+Table<double, kQuantities> response_histories(const VehicleModel& model, TrackInput input,
+                                              const TrackProfile& profile,
+                                              const SimulationResult& r, double derivative_step) {
+    constexpr int n = kDofs;
+    const Eigen::FullPivLU<Eigen::Matrix<double, n, n>> lu(detail::as_eigen(model.mass));
+    FR9DOF_CHECK(lu.isInvertible(), "the mass matrix is singular: no time history");
+    const Eigen::Matrix<double, n, n> m_inv = lu.inverse();
+    MatrixX f0, f1;
+    input_matrices(model, input, f0, f1);
+    const int m = int(f0.cols());
+    const MatrixX g = m_inv * f1;
+    FR9DOF_CHECK(std::isfinite(derivative_step) && derivative_step > 0,
+                 "derivative_step must be > 0 [m]");
+    const MatrixX a_x = -m_inv * detail::as_eigen(model.stiffness);
+    const MatrixX a_v = -m_inv * detail::as_eigen(model.damping);
+    const MatrixX a_u = m_inv * f0;
+
+    // Force coefficients (response.cpp's ResponseEvaluator, the complex-product form).
+    const VehicleParams& p = model.params;
+    const double V = model.speed, grav = model.options.gravity;
+    const double F11 = p.creep.lateral, F12 = p.creep.lateral_spin, R0 = p.wheel_radius,
+                 X = p.semi_gauge, L1 = p.semi_wheelbase;
+    const double WF =
+        (4 * p.wheelset_mass + 4 * p.sideframe_mass + p.car_body_mass + 2 * p.bolster_mass) / 4 * grav;
+    const double WN = WF / 2, T61 = F12 / R0, T60 = F12 / V;
+    double c[kAxles][6];
+    for (int ax = 0; ax < kAxles; ++ax) {
+        const double lev = (ax % 2 == 0) ? L1 : -L1;
+        const double G = p.axles[ax].roll_coefficient, Dl = p.axles[ax].contact_angle_coefficient;
+        const double bx = -F11 / V * (1 + R0 * G / X);
+        c[ax][0] = -((G + Dl) * WN - T61 * Dl) / X;
+        c[ax][1] = bx;
+        c[ax][2] = F11 + lev / X * (T61 * Dl - (G + Dl) * WN);
+        c[ax][3] = bx * lev - T60;
+        c[ax][4] = F11;
+        c[ax][5] = model.options.corrections.warp_rate_spin_force ? -T60 : 0.0;
+    }
+    const double wc = p.car_body_mass * grav, t65 = p.car_body_roll_inertia / wc, hcg = p.cg_height;
+
+    const double sign = model.options.corrections.delay_lags ? -1.0 : 1.0;
+    Table<double, kQuantities> out;
+    const Index rows = r.x.rows();
+    out.resize(rows, kQuantities);
+    Eigen::Matrix<double, n, 1> x, v;
+    VectorX u(m), ud(m);
+    const double dlt = derivative_step;
+    for (Index k = 0; k < rows; ++k) {
+        for (int i = 0; i < n; ++i) x(i) = r.x(k, i), v(i) = r.v(k, i);
+        const double t = r.t[std::size_t(k)];
+        for (int j = 0; j < m; ++j) {
+            const double sj =
+                V * t + sign * model.axle_delay_distance[std::size_t(axle_of_column(input, j))];
+            u(j) = profile(sj);
+            ud(j) = V * (profile(sj + dlt) - profile(sj - dlt)) / (2 * dlt);
+        }
+        for (int i = 0; i < n; ++i) out(k, i) = x(i);
+        for (int ax = 0; ax < kAxles; ++ax) {
+            const int b = ax < 2 ? 0 : 3;
+            out(k, kAxleForce0 + ax) = c[ax][0] * x(b) + c[ax][1] * v(b) + c[ax][2] * x(b + 1) +
+                                       c[ax][3] * v(b + 1) + c[ax][4] * x(b + 2) + c[ax][5] * v(b + 2);
+        }
+        double acc[3];
+        for (int i = 6; i < 9; ++i)
+            acc[i - 6] = a_x.row(i).dot(x) + a_v.row(i).dot(v) + a_u.row(i).dot(u) +
+                         g.row(i).dot(ud);
+        const double body = x(8) + acc[0] / grav;  // phi_C + y_C'' / g
+        out(k, kCenterplatePosition) = t65 * acc[2] - hcg * body;
+        out(k, kCenterplateForce) = wc * body;
+    }
+    return out;
+}
+
+}  // namespace fr9dof

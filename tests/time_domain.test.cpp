@@ -161,3 +161,47 @@ TEST_CASE("above the critical speed a time history is flagged unstable", "[time_
                              SimulationOptions{0.0, 1.0, 1}),
                     InvalidParameter);
 }
+
+TEST_CASE("a sinusoidal track: the axle forces and centerplate quantities of a time history are "
+          "the frequency domain's",
+          "[time_domain]") {
+    // The corrected formulation (FR9DOF's force product [D4] and static term [D5] have no
+    // time-domain meaning), both inputs, 0.5 and 2 Hz, 40 ft/s: response_histories against
+    // ResponseEvaluator at the same w after a 60 s transient, the hold's gain divided out;
+    // the DOFs to 1e-6 of their amplitude (the bound above); the accelerations from the
+    // equations of motion, u' by a central difference over +-1e-4 m of the cosine, whose
+    // error (W d)^2 / 6 is below 1e-9 here). The velocities x' = w + G u and accelerations
+    // hold the input itself, which the hold does not attenuate: dividing the whole by the
+    // hold's gain leaves (w h)^2 / 12 of those parts (1.1e-5 at 1000 steps a period,
+    // measured); at 8000 steps a period that part is 5e-8, but the forces and centerplate
+    // quantities still differ by up to 9.4e-6 of their amplitude (measured; the DOFs by
+    // 1e-9): a residual not yet explained (issue 15, open). Tolerance 2e-5.
+    const VehicleModel model = build_model(sample_hopper_car(), kSampleSpeed, ModelOptions{});
+    const TransferSolver solver(model);
+    const ResponseEvaluator response(model);
+    for (const TrackInput input : {TrackInput::alignment, TrackInput::crosslevel})
+        for (const double f : {0.5, 2.0}) {
+            const TransferPoint p = solver.solve(f);
+            const double w = p.omega, period = kTwoPi / w;
+            constexpr int kPerPeriod = 8000, kPeriods = 4;
+            SimulationOptions o;
+            o.time_step = period / kPerPeriod;
+            o.duration = (std::ceil(60.0 / period) + kPeriods) * period;
+            const TrackProfile y = [&](double s) { return std::cos(w * s / model.speed); };
+            const SimulationResult r = simulate(model, input, y, o);
+            const auto q = response_histories(model, input, y, r, 1e-4);
+            const QuantityVector h = response(
+                w, input == TrackInput::alignment ? p.alignment : p.crosslevel, input);
+            const Index n = Index(kPerPeriod) * kPeriods, start = q.rows() - n;
+            for (int k = 0; k < kQuantities; ++k) {
+                INFO((input == TrackInput::alignment ? "alignment" : "crosslevel")
+                     << ", f " << f << " Hz, " << quantity_names()[std::size_t(k)]);
+                std::complex<double> x = 0;
+                for (Index i = start; i < start + n; ++i)
+                    x += q(i, k) * std::complex<double>(std::cos(w * r.t[std::size_t(i)]),
+                                                        -std::sin(w * r.t[std::size_t(i)]));
+                x *= 2.0 / double(n) / foh_gain(w, o.time_step);
+                CHECK(within_rel(x, h(k), k < kDofs ? 1e-6 : 2e-5, 0.0));
+            }
+        }
+}

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -173,6 +174,35 @@ TEST_CASE("track-psd: bad profiles get located errors, exit 65, nothing written"
         CHECK(r.err.find((tmp / b.message).string()) != std::string::npos);
         CHECK_FALSE(fs::exists(tmp / "out"));
     }
+}
+
+TEST_CASE("simulate: a synthesized track writes time histories and rms, an unstable speed "
+          "nothing",
+          "[track_cli][cli]") {
+    fr9dof::test::TempDir tmp("fr9dof_track_simulate");
+    const std::string cfg = (kExamples / "hopper.json").string();
+    const auto r = cli({"simulate", cfg, "--speed", "40", "--duration", "60", "--seed", "3", "-o",
+                        (tmp / "sim").string()},
+                       tmp.path());
+    REQUIRE(r.code == 0);
+    const std::string hist = read_text(tmp / "sim" / "time_history.csv");
+    CHECK(hist.rfind("time [s],front_truck_lateral [ft],", 0) == 0);
+    CHECK(std::count(hist.begin(), hist.end(), '\n') == 30002);  // header + 30001 samples
+    const std::string rms = read_text(tmp / "sim" / "simulate_rms.csv");
+    CHECK(rms.rfind("quantity,rms,rms_standard_error,unit\r\n", 0) == 0);
+    // Seeded: the same seed, the same bytes.
+    REQUIRE(cli({"simulate", cfg, "--speed", "40", "--duration", "60", "--seed", "3", "-o",
+                 (tmp / "again").string()},
+                tmp.path())
+                .code == 0);
+    CHECK(read_text(tmp / "again" / "time_history.csv") == hist);
+    // Above the critical speed (about 91 ft/s): exit 65, nothing written.
+    const auto u = cli({"simulate", cfg, "--speed", "150", "--duration", "10", "-o",
+                        (tmp / "unstable").string()},
+                       tmp.path());
+    CHECK(u.code == 65);
+    CHECK(u.err.find("the car is unstable at 150 ft/s") != std::string::npos);
+    CHECK_FALSE(fs::exists(tmp / "unstable"));
 }
 
 #endif

@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "fr9dof/matrix.hpp"
+#include "fr9dof/response.hpp"
 #include "fr9dof/stability.hpp"
 #include "fr9dof/vehicle.hpp"
 
@@ -100,5 +101,27 @@ SpectralProfile synthesize_profile(const std::function<double(double)>& spatial_
 /// @brief sinc^2(w h / 2): the gain of the first-order hold at circular frequency w [rad/s]
 /// for the step h [s] (the time domain's only systematic error for a sinusoid).
 double foh_gain(double omega, double time_step) noexcept;
+
+}  // namespace fr9dof
+
+namespace fr9dof {
+
+/// @brief The 15 response quantities of response.hpp along a time history (rows = samples of
+/// `r`, columns in quantity_names() order), SI: the 9 DOFs; the axle lateral forces
+/// F_i = a_x y_w + b_x y_w' + a_t psi + b_t psi' + a_w phi_w + b_w phi_w' with the
+/// coefficients of response.cpp (docs/model.md section 5: b per unit w is the velocity's);
+/// the centerplate quantities from the car body's accelerations
+///   FR(1) = (I_roll / W_c) phi_C'' - h (phi_C + y_C'' / g),  FR(2) = W_c (phi_C + y_C'' / g),
+/// y_C'', phi_C'' = rows of x'' = M^-1 (F0 u + F1 u' - C x' - K x). The input rate u' (the
+/// car body rows of M^-1 F1 are not zero) is the central difference
+/// V (y(s + d) - y(s - d)) / (2 d) of the profile: used only for these two outputs, never in
+/// the integration. For a sampled (piecewise linear) profile give d = ds / 2 (the mean slope
+/// of the two segments at a sample); for a smooth profile a small d. Neither FR9DOF's static
+/// force term [D5] nor its non-complex force product [D4] has a time-domain meaning: the
+/// forces are the complex product's of the corrected formulation in both formulations.
+/// @param[in] derivative_step d [m] > 0
+Table<double, kQuantities> response_histories(const VehicleModel& model, TrackInput input,
+                                              const TrackProfile& profile,
+                                              const SimulationResult& r, double derivative_step);
 
 }  // namespace fr9dof
