@@ -152,6 +152,7 @@ std::string render_ride_text(const Study& study, const std::vector<ExtendedRespo
         "Sperling Wz (lateral, 0.5-30 Hz), ISO 2631-1 Wd-weighted rms a_w (0.5-80 Hz);\n"
         "combined = alignment and crosslevel with coherence {:g}\n",
         o.coherence);
+    std::string band_cut_message;
     for (const ExtendedResponses& x : ext) {
         t += fmt::format("\nspeed {:g} {}{}\n", speed_in_units(x.speed, us), speed_unit,
                          us == UnitSystem::SI ? std::string() : fmt::format(" ({:.6g} m/s)", x.speed));
@@ -175,14 +176,22 @@ std::string render_ride_text(const Study& study, const std::vector<ExtendedRespo
                          from_si(x.static_wheel_load, Dimension::force, us),
                          unit_label(Dimension::force, us));
         for (ExtendedInput in : kInputs) {
-            t += fmt::format(" {}", to_string(in));
-            for (double v : x.lateral_to_vertical[std::size_t(in)]) t += " " + g6(v);
-            t += ";";
+            t += fmt::format("\n    {:<10}", to_string(in));
+            int axle = 1;
+            for (double v : x.lateral_to_vertical[std::size_t(in)])
+                t += fmt::format("  axle {} {:.3f}", axle++, v);
         }
         t += "\n";
-        for (const Warning& w : x.warnings) t += "  warning: " + w.message + "\n";
+        // The band cut is the footnote of the starred values, the same at every speed; other
+        // warnings are printed where they apply.
+        for (const Warning& w : x.warnings)
+            if (w.code != "ride_band_cut") t += "  warning: " + w.message + "\n";
+        for (const Warning& w : x.warnings)
+            if (w.code == "ride_band_cut" && band_cut_message.empty()) band_cut_message = w.message;
     }
-    t += "\n  * the grid does not cover the index's band: the value is over the covered part\n"
+    t += "\n  * " + (band_cut_message.empty()
+                          ? std::string("the grid does not cover the index's band: the value is over the covered part")
+                          : band_cut_message) + "\n"
          "  Sperling ride quality: 1 very good, 2 good, 3 satisfactory, 4 acceptable for running,\n"
          "    4.5 not acceptable for running, 5 dangerous\n"
          "  ISO 2631-1 Annex C comfort (a_w): < 0.315 not uncomfortable, 0.315-0.63 a little,\n"
