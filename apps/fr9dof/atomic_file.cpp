@@ -394,7 +394,8 @@ bool is_output_file_name(const std::string& name) {
     if (ends_with(".svg")) return true;
     if (name == "track_psd.csv" || name == "fit.txt") return true;  // track-psd
     if (name == "time_history.csv" || name == "simulate_rms.csv") return true;  // simulate
-    if (ends_with(".csv") && (starts_with("alignment_v") || starts_with("crosslevel_v")))
+    if (ends_with(".csv") && (starts_with("alignment_v") || starts_with("crosslevel_v") ||
+                              starts_with("extended_psd_v")))
         return true;
     return is_fr9dof_temporary(name);
 }

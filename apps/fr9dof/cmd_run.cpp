@@ -39,7 +39,7 @@ struct RunOptions {
 };
 
 const char* const kOutputNames[] = {"report", "csv",      "rms",   "plots",
-                                    "results_json", "transfer", "tables"};
+                                    "results_json", "transfer", "tables", "extended"};
 
 /// --outputs LIST: exactly the outputs named ("all", "none", or names of kOutputNames);
 /// "transfer" asks for the per-frequency transfer tables at any number of speeds.
@@ -52,6 +52,7 @@ io::OutputSelection outputs_from_list(const std::vector<std::string>& list) {
             sel.report = sel.csv = sel.rms = sel.plots = sel.results_json = true;
             sel.transfer = true;
             sel.tables = true;
+            sel.extended = true;
         } else if (name == "none") {
         } else if (name == "report") {
             sel.report = true;
@@ -68,6 +69,8 @@ io::OutputSelection outputs_from_list(const std::vector<std::string>& list) {
             sel.results_json = true;
         } else if (name == "transfer") {
             sel.transfer = true;
+        } else if (name == "extended") {
+            sel.extended = true;  // the extended responses even without a "ride" object
         } else {
             throw CliError(usage, "--outputs",
                            fmt::format("unknown output '{}': the outputs are {}, all, none", name,
@@ -229,7 +232,10 @@ void register_run_command(CLI::App& app) {
                     "write exactly these outputs (comma-separated): report, csv (per-speed "
                     "tables), rms (rms.csv), plots, results_json, transfer (per-frequency "
                     "transfer tables), tables (the report's PSD tables; by default both only "
-                    "for runs of at most 3 speeds), all, none; replaces the config's "
+                    "for runs of at most 3 speeds), extended (velocities, accelerations, "
+                    "suspension deflections, body points in results.json and "
+                    "extended_psd_v<speed>.csv; on with a \"ride\" object), all, none; "
+                    "replaces the config's "
                     "\"outputs\"")
         ->delimiter(',');
     cmd->add_flag("--no-stability-check", o->no_stability_check,

@@ -22,7 +22,7 @@ namespace fr9dof::cli::detail {
 using io::OutputFile;
 
 /// True when `name` is a file name the output side writes (report.txt, results.json,
-/// rms.csv, <input>_v<tag>.csv, *.svg, ride.json, ride.csv, extended_rms.csv, the sweep's cases.jsonl, summary.csv, sweep.json):
+/// rms.csv, <input>_v<tag>.csv, extended_psd_v<tag>.csv, *.svg, ride.json, ride.csv, extended_rms.csv, the sweep's cases.jsonl, summary.csv, sweep.json):
 /// such files in OUTDIR are replaced without --force.
 bool is_output_file_name(const std::string& name);
 

@@ -152,8 +152,12 @@ std::string speed_tag(double speed_in_config_units);
 /// results.json as text, written without a DOM. The non-finite numbers written as null are
 /// appended to `non_finite` ("speed 40 ft/s: 3 non-finite values at /runs/0/... written as
 /// null") when it is given.
+/// With `extended` (one per result, io::compute_extended) each run also gets an "extended"
+/// object, "contents" and "units" an "extended" member (docs/cli.md); without it the text
+/// is that of a run without a "ride" object, byte for byte.
 std::string write_results_json(const Study& config, const std::vector<SpeedResult>& results,
-                               std::vector<std::string>* non_finite);
+                               std::vector<std::string>* non_finite,
+                               const std::vector<ExtendedResponses>* extended = nullptr);
 
 /// The part of results.json that render_plots reads (units, and per run the speed, flags,
 /// frequencies, RMS values, PSDs and, when the run has them, transfer magnitudes), as a

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <complex>
 #include <iterator>
 #include <limits>
 #include <set>
@@ -16,6 +17,7 @@
 #include <stdexcept>
 
 #include "detail.hpp"
+#include "fr9dof/io/ride.hpp"
 
 namespace fr9dof::io {
 using namespace detail;  // this file implements both
@@ -464,6 +466,222 @@ void input_out(JsonOut& o, const Study& config, const SpeedResult& r, const Inpu
     o.end_object();
 }
 
+/// The extended quantities' units (top-level "units"/"extended").
+void extended_units_out(JsonOut& o, const ExtendedResponses& x, UnitSystem s, bool tables,
+                        bool transfer) {
+    o.begin_object();
+    o.key("rms");
+    o.begin_object();
+    for (const auto& q : x.quantities) {
+        o.key(q.name);
+        o.value(extended_unit(q, s));
+    }
+    o.end_object();
+    o.key("expected_maximum");
+    o.value("unit of rms");
+    o.key("zero_upcrossing_rate_hz");
+    o.value("Hz");
+    o.key("peak_factor");
+    o.value("-");
+    o.key("duration");
+    o.value("s");
+    o.key("static_wheel_load");
+    o.value(unit_label(Dimension::force, s));
+    o.key("lateral_to_vertical");
+    o.value("-");
+    o.key("body_point_coordinates");
+    o.value(unit_label(Dimension::length, s));
+    o.key("acceleration_rms");
+    o.value("m/s^2");
+    o.key("sperling_wz");
+    o.value("-");
+    o.key("iso2631_wd_rms");
+    o.value("m/s^2");
+    if (tables) {
+        o.key("psd");
+        o.begin_object();
+        for (const auto& q : x.quantities) {
+            if (q.group == "fr9dof") continue;
+            o.key(q.name);
+            o.value(squared(extended_unit(q, s)) + "/Hz");
+        }
+        o.end_object();
+    }
+    if (transfer) {
+        for (TrackInput input : {TrackInput::alignment, TrackInput::crosslevel}) {
+            o.key(fmt::format("{}_transfer", input_name(input)));
+            o.begin_object();
+            for (const auto& q : x.quantities) {
+                if (q.group == "fr9dof") continue;
+                o.key(q.name);
+                o.begin_object(true);
+                o.key("magnitude");
+                o.value(extended_unit(q, s) + "/" + track_input_unit(input, s));
+                o.key("phase_deg");
+                o.value("deg");
+                o.end_object();
+            }
+            o.end_object();
+        }
+    }
+    o.end_object();
+}
+
+/// One run's "extended" object: options used, per input the statistics of every quantity
+/// (and the per-frequency PSDs, transfer functions of the new quantities when asked), the
+/// ride at each body point, the L/V indicators and the warnings of the extended results.
+void extended_out(JsonOut& o, const Study& config, const ExtendedResponses& x,
+                  const std::string& where, bool tables, bool transfer) {
+    const UnitSystem s = config.unit_system;
+    const std::size_t n = x.frequencies;
+    const std::size_t nq = x.quantities.size();
+    o.begin_object();
+    o.key("coherence");
+    o.number(x.coherence, where + "/coherence");
+    o.key("peak_duration_s");
+    o.number(x.peak_duration_s, where + "/peak_duration_s");
+    o.key("static_wheel_load");
+    o.number(x.static_wheel_load / si_factor(Dimension::force, s), where + "/static_wheel_load");
+    o.key("quantities");
+    o.begin_array(true);
+    for (const auto& q : x.quantities) o.value(q.name);
+    o.end_array();
+    o.key("groups");
+    o.begin_array(true);
+    for (const auto& q : x.quantities) o.value(q.group);
+    o.end_array();
+    for (int i = 0; i < kExtendedInputs; ++i) {
+        const auto input = static_cast<ExtendedInput>(i);
+        const ExtendedInputResult& in = x.inputs[std::size_t(i)];
+        const std::string at = fmt::format("{}/{}", where, to_string(input));
+        o.key(to_string(input));
+        o.begin_object();
+        auto per_quantity = [&](std::string_view key, auto value) {
+            o.key(key);
+            o.begin_object();
+            for (std::size_t q = 0; q < nq; ++q) {
+                o.key(x.quantities[q].name);
+                o.number(value(q), fmt::format("{}/{}/{}", at, key, x.quantities[q].name));
+            }
+            o.end_object();
+        };
+        per_quantity("rms", [&](std::size_t q) {
+            return in.rms[q] * extended_si_to(x.quantities[q], s);
+        });
+        per_quantity("zero_upcrossing_rate_hz",
+                     [&](std::size_t q) { return in.peaks[q].zero_upcrossing_rate_hz; });
+        per_quantity("peak_factor", [&](std::size_t q) { return in.peaks[q].peak_factor; });
+        per_quantity("expected_maximum", [&](std::size_t q) {
+            return in.peaks[q].expected_maximum * extended_si_to(x.quantities[q], s);
+        });
+        o.key("few_crossings");  // nu_0 T < e: peak factor 1 (docs/model.md section 13)
+        o.begin_array(true);
+        for (std::size_t q = 0; q < nq; ++q)
+            if (!in.peaks[q].valid) o.value(x.quantities[q].name);
+        o.end_array();
+        if (tables) {
+            o.key("psd");
+            o.begin_object();
+            for (std::size_t q = 0; q < nq; ++q) {
+                if (x.quantities[q].group == "fr9dof") continue;
+                const double k2 = extended_si_to(x.quantities[q], s);
+                const double k = k2 * k2;
+                const double* p = in.psd.data() + q * n;
+                o.key(x.quantities[q].name);
+                o.numbers(std::vector<double>(p, p + n),
+                          fmt::format("{}/psd/{}", at, x.quantities[q].name),
+                          [&](double v) { return v * k; });
+            }
+            o.end_object();
+        }
+        if (transfer && input != ExtendedInput::combined && in.transfer.size() == nq * n) {
+            const double k_in = si_factor(track_dimension(input == ExtendedInput::alignment
+                                                              ? TrackInput::alignment
+                                                              : TrackInput::crosslevel),
+                                          s);
+            o.key("transfer");
+            o.begin_object();
+            for (std::size_t q = 0; q < nq; ++q) {
+                if (x.quantities[q].group == "fr9dof") continue;
+                const double k = extended_si_to(x.quantities[q], s) * k_in;
+                const auto* t = in.transfer.data() + q * n;
+                const std::vector<std::complex<double>> col(t, t + n);
+                const std::string tat = fmt::format("{}/transfer/{}", at, x.quantities[q].name);
+                o.key(x.quantities[q].name);
+                o.begin_object();
+                o.key("magnitude");
+                o.numbers(col, tat + "/magnitude",
+                          [&](const std::complex<double>& v) { return std::abs(v) * k; });
+                o.key("phase_deg");
+                o.numbers(col, tat + "/phase_deg",
+                          [&](const std::complex<double>& v) { return std::arg(v) * kDeg; });
+                o.end_object();
+            }
+            o.end_object();
+        }
+        o.end_object();
+    }
+    o.key("body_points");
+    o.begin_array();
+    for (std::size_t b = 0; b < x.body_points.size(); ++b) {
+        const BodyPointRide& bp = x.body_points[b];
+        const std::string at = fmt::format("{}/body_points/{}", where, b);
+        o.begin_object();
+        o.key("name");
+        o.value(bp.point.name);
+        o.key("distance_ahead");
+        o.number(from_si(bp.point.distance_ahead, Dimension::length, s), at + "/distance_ahead");
+        o.key("height_above_cg");
+        o.number(from_si(bp.point.height_above_cg, Dimension::length, s),
+                 at + "/height_above_cg");
+        o.key("acceleration_quantity");
+        o.value(x.quantities[std::size_t(bp.acceleration_column)].name);
+        for (int i = 0; i < kExtendedInputs; ++i) {
+            const std::string iat = fmt::format("{}/{}", at, to_string(ExtendedInput(i)));
+            const RideIndex& wz = bp.sperling_wz[std::size_t(i)];
+            const RideIndex& wd = bp.iso2631_wd_rms[std::size_t(i)];
+            o.key(to_string(ExtendedInput(i)));
+            o.begin_object();
+            o.key("acceleration_rms");
+            o.number(bp.acceleration_rms[std::size_t(i)], iat + "/acceleration_rms");
+            o.key("sperling_wz");
+            o.number(wz.value, iat + "/sperling_wz");
+            o.key("sperling_band_hz");
+            o.begin_array(true);
+            o.number(wz.covered_from_hz, iat + "/sperling_band_hz");
+            o.number(wz.covered_to_hz, iat + "/sperling_band_hz");
+            o.end_array();
+            o.key("sperling_band_complete");
+            o.value(wz.band_complete);
+            o.key("iso2631_wd_rms");
+            o.number(wd.value, iat + "/iso2631_wd_rms");
+            o.key("iso2631_band_hz");
+            o.begin_array(true);
+            o.number(wd.covered_from_hz, iat + "/iso2631_band_hz");
+            o.number(wd.covered_to_hz, iat + "/iso2631_band_hz");
+            o.end_array();
+            o.key("iso2631_band_complete");
+            o.value(wd.band_complete);
+            o.end_object();
+        }
+        o.end_object();
+    }
+    o.end_array();
+    o.key("lateral_to_vertical");  // expected maximum axle force over T / W_N, per axle
+    o.begin_object();
+    for (int i = 0; i < kExtendedInputs; ++i) {
+        o.key(to_string(ExtendedInput(i)));
+        o.numbers(x.lateral_to_vertical[std::size_t(i)],
+                  fmt::format("{}/lateral_to_vertical/{}", where, to_string(ExtendedInput(i))));
+    }
+    o.end_object();
+    o.key("warnings");
+    o.begin_array();
+    for (const auto& w : x.warnings) warning_object(o, w.code, w.message, w.frequency_hz);
+    o.end_array();
+    o.end_object();
+}
+
 /// The parameters nested by their JSON pointers, members in the order of their first leaf
 /// in parameter_leaves() (car body, bolster, ..., creep, track); a node whose members are
 /// 0, 1, ... is an array (the axles).
@@ -534,9 +752,14 @@ void parameters_out(JsonOut& o, F leaf_value) {
 }  // namespace
 
 std::string write_results_json(const Study& config, const std::vector<SpeedResult>& results,
-                               std::vector<std::string>* non_finite) {
+                               std::vector<std::string>* non_finite,
+                               const std::vector<ExtendedResponses>* extended) {
     const UnitSystem s = config.unit_system;
     const bool transfer = config.outputs.transfer_for(results.size());
+    const bool tables = config.outputs.tables_for(results.size());
+    if (extended != nullptr && extended->size() != results.size())
+        throw std::logic_error(fmt::format("{} extended results for {} speeds",
+                                           extended->size(), results.size()));
     std::size_t points = 0;
     for (const auto& r : results) points += r.f_hz.size();
     std::string text;
@@ -608,7 +831,18 @@ std::string write_results_json(const Study& config, const std::vector<SpeedResul
     o.key("transfer");
     o.value(transfer);
     o.key("tables");  // the report's PSD tables and the per-speed CSV tables
-    o.value(config.outputs.tables_for(results.size()));
+    o.value(tables);
+    if (extended != nullptr) {
+        // The extended responses (a "ride" object or --outputs extended): statistics always,
+        // per-frequency PSDs with "tables", transfer functions with "transfer".
+        o.key("extended");
+        o.begin_object(true);
+        o.key("tables");
+        o.value(tables);
+        o.key("transfer");
+        o.value(transfer);
+        o.end_object();
+    }
     o.end_object();
 
     o.key("quantities");
@@ -644,6 +878,10 @@ std::string write_results_json(const Study& config, const std::vector<SpeedResul
                     ? std::string_view("-")
                     : unit_label(leaf.dimension, s));
     });
+    if (extended != nullptr && !extended->empty()) {
+        o.key("extended");
+        extended_units_out(o, extended->front(), s, tables, transfer);
+    }
     o.end_object();
 
     // The parameters as run, in the config's units, nested by their JSON paths.
@@ -716,6 +954,10 @@ std::string write_results_json(const Study& config, const std::vector<SpeedResul
         o.key("K");
         matrix_out(o, matrix_in_units(r.model.stiffness, s), where + "/matrices/K");
         o.end_object();
+        if (extended != nullptr) {
+            o.key("extended");
+            extended_out(o, config, (*extended)[k], where + "/extended", tables, transfer);
+        }
         // Last: the non-finite numbers of this run are known only once it is written.
         o.key("warnings");
         o.begin_array();
@@ -803,6 +1045,10 @@ nlohmann::json plot_data_json(const Study& config, const std::vector<SpeedResult
 }  // namespace detail
 
 std::string results_json(const Study& study, const std::vector<SpeedResult>& results) {
+    if (extended_outputs(study)) {
+        const std::vector<ExtendedResponses> extended = compute_extended(study, results);
+        return detail::write_results_json(study, results, nullptr, &extended);
+    }
     return detail::write_results_json(study, results, nullptr);
 }
 

@@ -3,7 +3,9 @@
 
 #include <fmt/core.h>
 
+#include <charconv>
 #include <cmath>
+#include <complex>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -257,6 +259,78 @@ std::string render_extended_rms_csv(const Study& study, const std::vector<Extend
                                  g6(r.peaks[c].duration_s), kEol);
             }
         }
+    return t;
+}
+
+std::string render_extended_psd_csv(const Study& study, const ExtendedResponses& x,
+                                    bool transfer) {
+    const UnitSystem us = study.unit_system;
+    const std::size_t n = x.frequencies;
+    std::vector<std::size_t> cols;  // the quantities beyond FR9DOF's 15 (those are in <input>_v)
+    for (std::size_t q = 0; q < x.quantities.size(); ++q)
+        if (x.quantities[q].group != "fr9dof") cols.push_back(q);
+    auto input_unit = [&](ExtendedInput in) {
+        return in == ExtendedInput::alignment ? std::string(unit_label(Dimension::length, us))
+                                              : std::string("rad");
+    };
+    auto squared = [](const std::string& u) {
+        return u.find_first_of(" /*") != std::string::npos ? "(" + u + ")^2" : u + "^2";
+    };
+    std::string t = "frequency_hz";
+    for (ExtendedInput in : kInputs)
+        for (std::size_t q : cols)
+            t += "," + detail::csv_field(fmt::format("{}/{}_psd [{}/Hz]", to_string(in),
+                                                     x.quantities[q].name,
+                                                     squared(extended_unit(x.quantities[q], us))));
+    if (transfer)
+        for (ExtendedInput in : {ExtendedInput::alignment, ExtendedInput::crosslevel})
+            for (std::size_t q : cols) {
+                t += "," + detail::csv_field(fmt::format(
+                               "{}/{}_transfer_magnitude [{}/{}]", to_string(in),
+                               x.quantities[q].name, extended_unit(x.quantities[q], us),
+                               input_unit(in)));
+                t += "," + detail::csv_field(fmt::format("{}/{}_transfer_phase [deg]",
+                                                         to_string(in), x.quantities[q].name));
+            }
+    t += kEol;
+    // 12 significant digits: the time-derivative identities (w^2, w^4 times the
+    // displacement PSDs) hold in the file to 1e-11.
+    auto number = [&t](double v) {
+        if (!std::isfinite(v)) return;
+        if (v == 0) v = 0;
+        char buf[32];
+        t.append(buf, std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 12).ptr);
+    };
+    t.reserve(t.size() + n * (cols.size() * (transfer ? 7 : 3)) * 19);
+    for (std::size_t k = 0; k < n; ++k) {
+        number(x.f_hz[k]);
+        for (ExtendedInput in : kInputs) {
+            const ExtendedInputResult& r = x.inputs[std::size_t(in)];
+            for (std::size_t q : cols) {
+                const double s = extended_si_to(x.quantities[q], us);
+                t += ',';
+                number(r.psd[q * n + k] * s * s);
+            }
+        }
+        if (transfer)
+            for (ExtendedInput in : {ExtendedInput::alignment, ExtendedInput::crosslevel}) {
+                const ExtendedInputResult& r = x.inputs[std::size_t(in)];
+                const double k_in =
+                    in == ExtendedInput::alignment ? si_factor(Dimension::length, us) : 1.0;
+                for (std::size_t q : cols) {
+                    t += ',';
+                    if (r.transfer.size() != x.quantities.size() * n) {
+                        t += ',';
+                        continue;
+                    }
+                    const std::complex<double> h = r.transfer[q * n + k];
+                    number(std::abs(h) * extended_si_to(x.quantities[q], us) * k_in);
+                    t += ',';
+                    number(std::arg(h) * 180.0 / 3.14159265358979323846);
+                }
+            }
+        t += kEol;
+    }
     return t;
 }
 

@@ -44,14 +44,22 @@ RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>
         for (auto& f : detail::render_plots(detail::plot_data_json(study, results), "results"))
             files.push_back(std::move(f));
     }
+    // The extended responses, when the config asks for them ("ride") or the outputs do.
+    std::vector<ExtendedResponses> extended;
+    if (extended_outputs(study)) extended = compute_extended(study, results);
+    if (extended_outputs(study) && study.outputs.csv && study.outputs.tables_for(results.size())) {
+        for (std::size_t k = 0; k < results.size(); ++k)
+            files.push_back({fmt::format("extended_psd_v{}.csv", tags[k]),
+                             render_extended_psd_csv(study, extended[k], transfer)});
+    }
     if (study.outputs.results_json) {
         // Non-finite numbers became null in results.json: say so, never silently.
-        files.push_back({"results.json", detail::write_results_json(study, results, &out.warnings)});
+        files.push_back({"results.json",
+                         detail::write_results_json(study, results, &out.warnings,
+                                                    extended_outputs(study) ? &extended : nullptr)});
     }
-    // The extended responses and ride indices, when the config asks for them ("ride").
-    std::vector<ExtendedResponses> extended;
+    // The ride files, when the config has a "ride" object.
     if (study.ride) {
-        extended = compute_extended(study, results);
         for (auto& f : render_ride_outputs(study, results, extended)) files.push_back(std::move(f));
     }
     if (report.valid()) {

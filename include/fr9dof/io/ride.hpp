@@ -19,6 +19,12 @@
 
 namespace fr9dof::io {
 
+/// @brief Whether a run of the study writes the extended responses: the config has a
+/// "ride" object or the outputs ask for them (OutputSelection::extended).
+inline bool extended_outputs(const Study& study) {
+    return study.ride.has_value() || study.outputs.extended;
+}
+
 /// @brief The study's ride options (defaults when the config has no "ride" object).
 ExtendedOptions ride_options(const Study& study);
 
@@ -50,6 +56,15 @@ std::string render_ride_csv(const Study& study, const std::vector<ExtendedRespon
 /// up-crossing rate, peak factor, expected maximum over T (CRLF).
 std::string render_extended_rms_csv(const Study& study,
                                     const std::vector<ExtendedResponses>& extended);
+
+/// @brief extended_psd_v<tag>.csv of one speed (CRLF): frequency_hz, then per input
+/// (alignment, crosslevel, combined) and extended quantity beyond FR9DOF's 15 (DOF
+/// velocities and accelerations, suspension deflections, body points)
+/// `<input>/<quantity>_psd [unit^2/Hz]` in the config's units; with `transfer` also
+/// `<input>/<quantity>_transfer_magnitude [unit/input unit]` and `_transfer_phase [deg]`
+/// of the alignment and crosslevel inputs.
+std::string render_extended_psd_csv(const Study& study, const ExtendedResponses& extended,
+                                    bool transfer);
 
 /// @brief The extended outputs of a run as files: ride.json, ride.csv, extended_rms.csv
 /// and one plot ride_psd_v<tag>.svg per speed (the body-point acceleration PSDs).
