@@ -33,6 +33,7 @@ struct SimulateOptions {
     double duration = 0;   // [s]
     double step = 2e-3;    // [s]
     double transient = -1;  // [s], < 0: duration / 5
+    std::size_t every = 1;  // write every n-th sample to time_history.csv
     std::uint64_t seed = 1;
     bool seed_given = false;
     std::string profile;
@@ -55,7 +56,11 @@ struct Sampled {
     }
 };
 
-std::string csv_unit(int q, UnitSystem s) { return std::string(unit_label(quantity_dimension(q), s)); }
+/// The unit of quantity q in the CSV headers: the dimensionless ones are the angles, in rad.
+std::string csv_unit(int q, UnitSystem s) {
+    const Dimension d = quantity_dimension(q);
+    return d == Dimension::dimensionless ? std::string("rad") : std::string(unit_label(d, s));
+}
 
 void run_simulate(const SimulateOptions& o) {
     const io::Study config = io::load_study(o.config);
@@ -136,18 +141,20 @@ void run_simulate(const SimulateOptions& o) {
     while (first < rows && ra.t[first] < t0) ++first;
     for (std::size_t k = 0; k < rows; ++k) {
         const double t = ra.t[k];
-        csv += io::format_number(t);
+        const bool written = k % o.every == 0;
+        if (written) csv += io::format_number(t);
         const std::size_t batch =
             k >= first ? std::min<std::size_t>(kBatches - 1, (k - first) * kBatches / (rows - first))
                        : 0;
         for (int q = 0; q < kQuantities; ++q) {
             const double v = qa(Index(k), q) + qc(Index(k), q);
-            csv += "," + io::format_number(from_si(v, quantity_dimension(q), s));
+            if (written) csv += "," + io::format_number(from_si(v, quantity_dimension(q), s));
             if (k >= first) sums[batch][std::size_t(q)] += v * v;
         }
         if (k >= first) ++counts[batch];
-        csv += "," + io::format_number(from_si(ya(V * t), Dimension::length, s)) + "," +
-               io::format_number(yc(V * t)) + "\r\n";
+        if (written)
+            csv += "," + io::format_number(from_si(ya(V * t), Dimension::length, s)) + "," +
+                   io::format_number(yc(V * t)) + "\r\n";
     }
     if (rows - first < std::size_t(10 * kBatches))
         throw CliError(usage, "", "--transient leaves fewer than 100 samples for the rms");
@@ -200,6 +207,9 @@ void register_simulate_command(CLI::App& app) {
     cmd->add_option("--duration", o->duration, "simulated time T [s]")->required();
     cmd->add_option("--step", o->step, "time step H [s] (0.002)");
     cmd->add_option("--transient", o->transient, "rms from this time on [s] (T/5)");
+    cmd->add_option("--every", o->every,
+                    "write every N-th sample to time_history.csv (1); the rms uses all")
+        ->check(CLI::Range(std::size_t(1), std::size_t(1000000000)));
     auto* seed = cmd->add_option("--seed", o->seed, "synthesize the track with this seed (1)");
     cmd->add_option("--profile", o->profile, "track profile CSV (docs/cli.md track-psd)");
     cmd->add_option("--formulation", o->formulation, "override the config's formulation")
