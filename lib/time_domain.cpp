@@ -154,6 +154,7 @@ SimulationResult simulate(const VehicleModel& model, TrackInput input, const Tra
     out.x.resize(Index(kept));
     out.v.resize(Index(kept));
     out.stability = stability_flag(model);
+    out.time_step = h;
 
     VectorX q = VectorX::Zero(2 * n), q_next(2 * n);
     VectorX u(m), u_next(m);
@@ -187,7 +188,7 @@ namespace fr9dof {
 
 Table<double, kQuantities> response_histories(const VehicleModel& model, TrackInput input,
                                               const TrackProfile& profile,
-                                              const SimulationResult& r, double derivative_step) {
+                                              const SimulationResult& r) {
     constexpr int n = kDofs;
     const Eigen::FullPivLU<Eigen::Matrix<double, n, n>> lu(detail::as_eigen(model.mass));
     FR9DOF_CHECK(lu.isInvertible(), "the mass matrix is singular: no time history");
@@ -196,8 +197,8 @@ Table<double, kQuantities> response_histories(const VehicleModel& model, TrackIn
     input_matrices(model, input, f0, f1);
     const int m = int(f0.cols());
     const MatrixX g = m_inv * f1;
-    FR9DOF_CHECK(std::isfinite(derivative_step) && derivative_step > 0,
-                 "derivative_step must be > 0 [m]");
+    const double h = r.time_step;
+    FR9DOF_CHECK(std::isfinite(h) && h > 0, "response_histories: the result has no time step");
     const MatrixX a_x = -m_inv * detail::as_eigen(model.stiffness);
     const MatrixX a_v = -m_inv * detail::as_eigen(model.damping);
     const MatrixX a_u = m_inv * f0;
@@ -230,7 +231,7 @@ Table<double, kQuantities> response_histories(const VehicleModel& model, TrackIn
     out.resize(rows, kQuantities);
     Eigen::Matrix<double, n, 1> x, v;
     VectorX u(m), ud(m);
-    const double dlt = derivative_step;
+    const double dlt = V * h;  // the hold's segments, in distance
     for (Index k = 0; k < rows; ++k) {
         for (int i = 0; i < n; ++i) x(i) = r.x(k, i), v(i) = r.v(k, i);
         const double t = r.t[std::size_t(k)];
@@ -238,7 +239,8 @@ Table<double, kQuantities> response_histories(const VehicleModel& model, TrackIn
             const double sj =
                 V * t + sign * model.axle_delay_distance[std::size_t(axle_of_column(input, j))];
             u(j) = profile(sj);
-            ud(j) = V * (profile(sj + dlt) - profile(sj - dlt)) / (2 * dlt);
+            // The mean slope of the hold's two segments at t_n: (u(t_n+1) - u(t_n-1)) / (2 h).
+            ud(j) = (profile(sj + dlt) - profile(sj - dlt)) / (2 * h);
         }
         for (int i = 0; i < n; ++i) out(k, i) = x(i);
         for (int ax = 0; ax < kAxles; ++ax) {

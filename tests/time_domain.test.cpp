@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
+#include <iostream>
 #include <vector>
 
 #include "fr9dof/fr9dof.hpp"
@@ -167,41 +168,53 @@ TEST_CASE("a sinusoidal track: the axle forces and centerplate quantities of a t
           "[time_domain]") {
     // The corrected formulation (FR9DOF's force product [D4] and static term [D5] have no
     // time-domain meaning), both inputs, 0.5 and 2 Hz, 40 ft/s: response_histories against
-    // ResponseEvaluator at the same w after a 60 s transient, the hold's gain divided out;
-    // the DOFs to 1e-6 of their amplitude (the bound above); the accelerations from the
-    // equations of motion, u' by a central difference over +-1e-4 m of the cosine, whose
-    // error (W d)^2 / 6 is below 1e-9 here). The velocities x' = w + G u and accelerations
-    // hold the input itself, which the hold does not attenuate: dividing the whole by the
-    // hold's gain leaves (w h)^2 / 12 of those parts (1.1e-5 at 1000 steps a period,
-    // measured); at 8000 steps a period that part is 5e-8, but the forces and centerplate
-    // quantities still differ by up to 9.4e-6 of their amplitude (measured; the DOFs by
-    // 1e-9): a residual not yet explained (issue 15, open). Tolerance 2e-5.
+    // ResponseEvaluator at the same w after a 60 s transient. The hold passes sinc^2(wh/2) of
+    // the sinusoid, but the velocities x' = w + G u and the accelerations also carry the
+    // hold's images (the sampled input itself, which the mass does not filter), and for the
+    // axle forces that direct part is about 200 times the force (the creep terms nearly
+    // cancel): dividing by the gain left (w h)^2 / 12 x 200 = 9.4e-6 at 8000 steps a period
+    // (the residual this test used to leave open). Both parts are (w h)^2 at leading order:
+    // two runs at h and h/2 and Richardson's (4 X(h/2) - X(h)) / 3 leave O((w h)^4): every
+    // quantity to 1e-6 of its own amplitude (measured: below 2e-8, DOFs 3e-9).
     const VehicleModel model = build_model(sample_hopper_car(), kSampleSpeed, ModelOptions{});
     const TransferSolver solver(model);
     const ResponseEvaluator response(model);
+    double worst_dof = 0, worst_other = 0;
     for (const TrackInput input : {TrackInput::alignment, TrackInput::crosslevel})
         for (const double f : {0.5, 2.0}) {
             const TransferPoint p = solver.solve(f);
             const double w = p.omega, period = kTwoPi / w;
-            constexpr int kPerPeriod = 8000, kPeriods = 4;
-            SimulationOptions o;
-            o.time_step = period / kPerPeriod;
-            o.duration = (std::ceil(60.0 / period) + kPeriods) * period;
-            const TrackProfile y = [&](double s) { return std::cos(w * s / model.speed); };
-            const SimulationResult r = simulate(model, input, y, o);
-            const auto q = response_histories(model, input, y, r, 1e-4);
+            constexpr int kPeriods = 4;
+            std::vector<std::complex<double>> x[2];
+            for (int pass = 0; pass < 2; ++pass) {
+                const int per_period = pass == 0 ? 2000 : 4000;
+                SimulationOptions o;
+                o.time_step = period / per_period;
+                o.duration = (std::ceil(60.0 / period) + kPeriods) * period;
+                const TrackProfile y = [&](double s) { return std::cos(w * s / model.speed); };
+                const SimulationResult r = simulate(model, input, y, o);
+                const auto q = response_histories(model, input, y, r);
+                const Index n = Index(per_period) * kPeriods, start = q.rows() - n;
+                for (int k = 0; k < kQuantities; ++k) {
+                    std::complex<double> sum = 0;
+                    for (Index i = start; i < start + n; ++i)
+                        sum += q(i, k) * std::complex<double>(std::cos(w * r.t[std::size_t(i)]),
+                                                              -std::sin(w * r.t[std::size_t(i)]));
+                    x[pass].push_back(sum * (2.0 / double(n)));
+                }
+            }
             const QuantityVector h = response(
                 w, input == TrackInput::alignment ? p.alignment : p.crosslevel, input);
-            const Index n = Index(kPerPeriod) * kPeriods, start = q.rows() - n;
             for (int k = 0; k < kQuantities; ++k) {
                 INFO((input == TrackInput::alignment ? "alignment" : "crosslevel")
                      << ", f " << f << " Hz, " << quantity_names()[std::size_t(k)]);
-                std::complex<double> x = 0;
-                for (Index i = start; i < start + n; ++i)
-                    x += q(i, k) * std::complex<double>(std::cos(w * r.t[std::size_t(i)]),
-                                                        -std::sin(w * r.t[std::size_t(i)]));
-                x *= 2.0 / double(n) / foh_gain(w, o.time_step);
-                CHECK(within_rel(x, h(k), k < kDofs ? 1e-6 : 2e-5, 0.0));
+                const std::complex<double> rich =
+                    (4.0 * x[1][std::size_t(k)] - x[0][std::size_t(k)]) / 3.0;
+                CHECK(within_rel(rich, h(k), 1e-6, 0.0));
+                const double e = std::abs(rich - h(k)) / std::abs(h(k));
+                (k < kDofs ? worst_dof : worst_other) = std::max(k < kDofs ? worst_dof : worst_other, e);
             }
         }
+    std::cout << "response_histories vs ResponseEvaluator (Richardson): DOFs " << worst_dof
+              << ", forces and centerplate " << worst_other << " of their own amplitude\n";
 }

@@ -123,8 +123,8 @@ void run_simulate(const SimulateOptions& o) {
     so.duration = o.duration;
     const SimulationResult ra = simulate(model, TrackInput::alignment, ya, so);
     const SimulationResult rc = simulate(model, TrackInput::crosslevel, yc, so);
-    const auto qa = response_histories(model, TrackInput::alignment, ya, ra, ds / 2);
-    const auto qc = response_histories(model, TrackInput::crosslevel, yc, rc, ds / 2);
+    const auto qa = response_histories(model, TrackInput::alignment, ya, ra);
+    const auto qc = response_histories(model, TrackInput::crosslevel, yc, rc);
 
     // time_history.csv and the rms after the transient, with batch-means errors.
     const double t0 = o.transient >= 0 ? o.transient : o.duration / 5;

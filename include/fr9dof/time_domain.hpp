@@ -54,6 +54,7 @@ struct SimulationResult {
     Table<double, kDofs> x;   ///< DOFs at t: rows = samples [m for lateral DOFs, rad for angles]
     Table<double, kDofs> v;   ///< DOF velocities at t [m/s, rad/s]
     StabilityFlag stability;  ///< eigenvalue check of the model: an unstable run is no result
+    double time_step = 0;     ///< h [s] of the integration (t may keep every n-th sample only)
 };
 
 /// @brief The track profile as the first wheelset meets it: y(s) at distance s [m] along the
@@ -113,15 +114,16 @@ namespace fr9dof {
 /// the centerplate quantities from the car body's accelerations
 ///   FR(1) = (I_roll / W_c) phi_C'' - h (phi_C + y_C'' / g),  FR(2) = W_c (phi_C + y_C'' / g),
 /// y_C'', phi_C'' = rows of x'' = M^-1 (F0 u + F1 u' - C x' - K x). The input rate u' (the
-/// car body rows of M^-1 F1 are not zero) is the central difference
-/// V (y(s + d) - y(s - d)) / (2 d) of the profile: used only for these two outputs, never in
-/// the integration. For a sampled (piecewise linear) profile give d = ds / 2 (the mean slope
-/// of the two segments at a sample); for a smooth profile a small d. Neither FR9DOF's static
-/// force term [D5] nor its non-complex force product [D4] has a time-domain meaning: the
-/// forces are the complex product's of the corrected formulation in both formulations.
-/// @param[in] derivative_step d [m] > 0
+/// car body rows of M^-1 F1 are not zero) is the integrated input's own: simulate's input is
+/// linear between the samples u(t_n) (the first-order hold), so u' is the slope of a segment,
+/// exactly; at a sample, where the slope steps, the mean of the two segments'
+/// (u(t_{n+1}) - u(t_{n-1})) / (2 h), from the profile at the same distances the integration
+/// used. No differentiation of the profile beyond the hold it was integrated with. Neither
+/// FR9DOF's static force term [D5] nor its non-complex force product [D4] has a time-domain
+/// meaning: the forces are the complex product's of the corrected formulation in both
+/// formulations.
 Table<double, kQuantities> response_histories(const VehicleModel& model, TrackInput input,
                                               const TrackProfile& profile,
-                                              const SimulationResult& r, double derivative_step);
+                                              const SimulationResult& r);
 
 }  // namespace fr9dof
