@@ -139,6 +139,18 @@ void run_simulate(const SimulateOptions& o) {
     std::vector<std::size_t> counts(kBatches, 0);
     std::size_t first = 0;
     while (first < rows && ra.t[first] < t0) ++first;
+    // time_history.svg: the track at axle 1 and a few responses, at the written samples.
+    const std::array<int, 4> plotted{kDofs - 3, kDofs - 1, kAxleForce0, kCenterplateForce};
+    std::vector<double> plot_t;
+    std::vector<io::TimePanel> panels(2 + plotted.size());
+    panels[0].title = "Alignment at axle 1";
+    panels[0].y_label = fmt::format("[{}]", unit_label(Dimension::length, s));
+    panels[1].title = "Crosslevel at axle 1";
+    panels[1].y_label = "[rad]";
+    for (std::size_t i = 0; i < plotted.size(); ++i) {
+        panels[2 + i].title = quantity_names()[std::size_t(plotted[i])];
+        panels[2 + i].y_label = fmt::format("[{}]", csv_unit(plotted[i], s));
+    }
     for (std::size_t k = 0; k < rows; ++k) {
         const double t = ra.t[k];
         const bool written = k % o.every == 0;
@@ -152,9 +164,18 @@ void run_simulate(const SimulateOptions& o) {
             if (k >= first) sums[batch][std::size_t(q)] += v * v;
         }
         if (k >= first) ++counts[batch];
-        if (written)
+        if (written) {
             csv += "," + io::format_number(from_si(ya(V * t), Dimension::length, s)) + "," +
                    io::format_number(yc(V * t)) + "\r\n";
+            plot_t.push_back(t);
+            panels[0].y.push_back(from_si(ya(V * t), Dimension::length, s));
+            panels[1].y.push_back(yc(V * t));
+            for (std::size_t i = 0; i < plotted.size(); ++i) {
+                const int q = plotted[i];
+                panels[2 + i].y.push_back(
+                    from_si(qa(Index(k), q) + qc(Index(k), q), quantity_dimension(q), s));
+            }
+        }
     }
     if (rows - first < std::size_t(10 * kBatches))
         throw CliError(usage, "", "--transient leaves fewer than 100 samples for the rms");
@@ -188,7 +209,15 @@ void run_simulate(const SimulateOptions& o) {
         text += fmt::format("  {:<36} {:>12.5g} +- {:<10.3g} {}\n", quantity_names()[std::size_t(q)],
                             from_si(r, d, s), from_si(se, d, s), csv_unit(q, s));
     }
-    folder.write({{"time_history.csv", csv}, {"simulate_rms.csv", rms}});
+    const std::string svg = io::render_time_history_svg(
+        "Time histories: alignment and crosslevel together",
+        fmt::format("{}  |  {:g} {}, {} formulation, step {:g} s, {}", config.label,
+                    io::speed_in_units(V, s), unit_label(Dimension::speed, s),
+                    to_string(mo.formulation), o.step,
+                    o.profile.empty() ? fmt::format("synthesized track, seed {}", o.seed)
+                                      : "profile " + fs::path(o.profile).filename().string()),
+        "simulate", plot_t, panels);
+    folder.write({{"time_history.csv", csv}, {"simulate_rms.csv", rms}, {"time_history.svg", svg}});
     folder.commit();
     fmt::print("{}", text);
     if (!quiet()) fmt::print(stderr, "fr9dof: simulate: written to {}\n", outdir.string());

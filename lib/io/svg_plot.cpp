@@ -19,6 +19,7 @@
 #include <string>
 
 #include "detail.hpp"
+#include "fr9dof/io/track.hpp"
 
 namespace fr9dof::io {
 using namespace detail;  // this file implements both
@@ -79,6 +80,7 @@ struct Panel {
     std::string y_label;
     std::vector<Series> series;
     bool linear_x = false;  // x axis linear (speed), else log (frequency)
+    bool linear_y = false;  // y axis linear (signed values: time histories), else log
     std::string speed_unit;  // for a colour-scale legend
 };
 
@@ -175,6 +177,22 @@ Range x_range(const Panel& p) {
 
 Range y_range(const Panel& p, bool* any) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    if (p.linear_y) {
+        for (const auto& s : p.series)
+            for (std::size_t i = 0; i < s.y.size() && i < s.x.size(); ++i)
+                if (std::isfinite(s.y[i]) && std::isfinite(s.x[i])) {
+                    lo = std::min(lo, s.y[i]);
+                    hi = std::max(hi, s.y[i]);
+                }
+        *any = std::isfinite(lo);
+        if (!*any) return {-1, 1};
+        if (hi - lo <= 1e-12 * std::max(std::fabs(lo), std::fabs(hi)) || hi == lo) {
+            const double d = std::max(1e-300, 0.5 * std::fabs(hi));
+            return {lo - d, hi + d};
+        }
+        const double pad = 0.05 * (hi - lo);
+        return {lo - pad, hi + pad};
+    }
     for (const auto& s : p.series)
         for (std::size_t i = 0; i < s.y.size() && i < s.x.size(); ++i) {
             const double y = s.y[i];
@@ -260,8 +278,22 @@ std::string render_panel(const Panel& p, double x0, double y0, double w, double 
             }
         }
     }
+    if (p.linear_y) {
+        // Ticks at 1, 2 or 5 x 10^n, about 6 over the axis, labelled with {:.3g}.
+        const double raw = (yr.hi - yr.lo) / 6;
+        const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+        const double step = raw / mag < 1.5 ? mag : raw / mag < 3.5 ? 2 * mag : raw / mag < 7.5 ? 5 * mag : 10 * mag;
+        for (double v = std::ceil(yr.lo / step) * step; v <= yr.hi + 1e-9 * step; v += step) {
+            const double Y = py(v);
+            grid_major += fmt::format("M{:.1f} {:.1f}H{:.1f}", left, Y, right);
+            ticks += fmt::format("M{:.1f} {:.1f}h{:.1f}", left, Y, -0.5 * font);
+            labels += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:.3g}</text>\n",
+                                  left - 0.7 * font, Y + 0.35 * font,
+                                  std::fabs(v) < 1e-9 * step ? 0.0 : v);
+        }
+    }
     const int y_step = y_decade_px < 1.6 * font ? 2 : 1;  // label every other decade if tight
-    for (int e = static_cast<int>(yr.lo); e <= static_cast<int>(yr.hi); ++e) {
+    for (int e = static_cast<int>(yr.lo); !p.linear_y && e <= static_cast<int>(yr.hi); ++e) {
         for (int m = 1; m <= 9; ++m) {
             const double ly = e + std::log10(static_cast<double>(m));
             if (ly < yr.lo - 1e-9 || ly > yr.hi + 1e-9) continue;
@@ -299,8 +331,10 @@ std::string render_panel(const Panel& p, double x0, double y0, double w, double 
                 pen_down = false;  // break the line at a missing value
                 continue;
             }
-            double ly = (y > 0 && std::isfinite(y)) ? std::log10(y) : (y > 0 ? yr.hi : yr.lo);
-            ly = std::clamp(ly, yr.lo, yr.hi + 0.02);  // clipped to the bottom edge
+            double ly = p.linear_y ? y
+                        : (y > 0 && std::isfinite(y)) ? std::log10(y)
+                                                      : (y > 0 ? yr.hi : yr.lo);
+            if (!p.linear_y) ly = std::clamp(ly, yr.lo, yr.hi + 0.02);  // clipped to the bottom edge
             const double X = px(p.linear_x ? x : std::log10(x)), Y = py(ly);
             fmt::format_to(std::back_inserter(d), "{}{:.2f} {:.2f}", pen_down ? "L" : "M", X, Y);
             if (i < s.marked.size() && s.marked[i])
@@ -319,8 +353,8 @@ std::string render_panel(const Panel& p, double x0, double y0, double w, double 
     if (!any) {
         o += fmt::format(
             "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\" fill=\"#888\">"
-            "no positive values to plot</text>\n",
-            (left + right) / 2, (top + bottom) / 2);
+            "no {}values to plot</text>\n",
+            (left + right) / 2, (top + bottom) / 2, p.linear_y ? "" : "positive ");
     }
 
     // Frame, ticks, tick labels, axis labels.
@@ -720,4 +754,45 @@ std::string render_curves_svg(const std::string& title, const std::string& subti
 }
 
 }  // namespace detail
+
+std::string render_time_history_svg(const std::string& title, const std::string& subtitle,
+                                    const std::string& curve_label, const std::vector<double>& t_s,
+                                    const std::vector<TimePanel>& panels) {
+    // More than 4000 samples: the minimum and maximum of each of 2000 buckets, in time order,
+    // so that the envelope of a long record is drawn and no peak is lost.
+    constexpr std::size_t kBuckets = 2000;
+    std::vector<detail::Panel> out;
+    for (const TimePanel& tp : panels) {
+        detail::Panel p;
+        p.title = tp.title;
+        p.x_label = "time [s]";
+        p.y_label = tp.y_label;
+        p.linear_x = p.linear_y = true;
+        detail::Series s;
+        s.label = curve_label;
+        s.color = detail::kPalette[0];
+        const std::size_t n = std::min(t_s.size(), tp.y.size());
+        if (n <= 2 * kBuckets) {
+            s.x.assign(t_s.begin(), t_s.begin() + std::ptrdiff_t(n));
+            s.y.assign(tp.y.begin(), tp.y.begin() + std::ptrdiff_t(n));
+        } else {
+            for (std::size_t b = 0; b < kBuckets; ++b) {
+                const std::size_t i0 = b * n / kBuckets, i1 = (b + 1) * n / kBuckets;
+                std::size_t lo = i0, hi = i0;
+                for (std::size_t i = i0; i < i1; ++i) {
+                    if (tp.y[i] < tp.y[lo]) lo = i;
+                    if (tp.y[i] > tp.y[hi]) hi = i;
+                }
+                for (std::size_t i : {std::min(lo, hi), std::max(lo, hi)}) {
+                    s.x.push_back(t_s[i]);
+                    s.y.push_back(tp.y[i]);
+                }
+            }
+        }
+        p.series.push_back(std::move(s));
+        out.push_back(std::move(p));
+    }
+    return detail::render_grid(title, subtitle, out, 2);
+}
+
 }  // namespace fr9dof::io

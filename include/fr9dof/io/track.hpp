@@ -54,6 +54,20 @@ TrackProfileData read_profile_csv(const std::filesystem::path& file);
 /// @brief The profile as CSV in `system` (distance and alignment in m or ft), CRLF.
 std::string render_profile_csv(const TrackProfileData& profile, UnitSystem system);
 
+/// @brief One panel of a time-history plot: a quantity over time.
+struct TimePanel {
+    std::string title;      ///< e.g. "Car body roll"
+    std::string y_label;    ///< with its unit, e.g. "car_body_roll [rad]"
+    std::vector<double> y;  ///< values at the plot's times, in the label's unit
+};
+
+/// @brief Time histories as SVG: the panels in a grid of 2 columns, linear axes, time [s]
+/// below, one legend entry `curve_label`. Records of more than 4000 samples are drawn as the
+/// minimum and maximum of each of 2000 buckets (the envelope; no peak lost).
+std::string render_time_history_svg(const std::string& title, const std::string& subtitle,
+                                    const std::string& curve_label, const std::vector<double>& t_s,
+                                    const std::vector<TimePanel>& panels);
+
 }  // namespace fr9dof::io
 
 namespace fr9dof::io {
