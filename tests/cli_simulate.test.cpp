@@ -293,6 +293,12 @@ TEST_CASE("simulate on a synthesized random track: the rms of every quantity is 
                                              fmt_double(h), "--seed", "7", "--every", "100", "-o",
                                              (tmp / "sim").string()}),
                    tmp / "sim.log");
+    // The plot: six panels over time, units on the axes.
+    const std::string svg = slurp(tmp / "sim" / "time_history.svg");
+    CHECK(svg.rfind("<?xml", 0) == 0);
+    CHECK(svg.find(">time [s]</text>") != std::string::npos);
+    CHECK(svg.find(">[lb]</text>") != std::string::npos);
+    CHECK(svg.find(">[rad]</text>") != std::string::npos);
     const auto rms = fr9dof::test::read_csv((tmp / "sim" / "simulate_rms.csv").string());
     REQUIRE(rms.rows.size() == 15);
     double worst = 0;
