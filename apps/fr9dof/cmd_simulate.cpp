@@ -33,6 +33,7 @@ struct SimulateOptions {
     double duration = 0;   // [s]
     double step = 2e-3;    // [s]
     double transient = -1;  // [s], < 0: duration / 5
+    std::size_t every = 1;  // write every n-th sample to time_history.csv
     std::uint64_t seed = 1;
     bool seed_given = false;
     std::string profile;
@@ -55,7 +56,11 @@ struct Sampled {
     }
 };
 
-std::string csv_unit(int q, UnitSystem s) { return std::string(unit_label(quantity_dimension(q), s)); }
+/// The unit of quantity q in the CSV headers: the dimensionless ones are the angles, in rad.
+std::string csv_unit(int q, UnitSystem s) {
+    const Dimension d = quantity_dimension(q);
+    return d == Dimension::dimensionless ? std::string("rad") : std::string(unit_label(d, s));
+}
 
 void run_simulate(const SimulateOptions& o) {
     const io::Study config = io::load_study(o.config);
@@ -118,8 +123,8 @@ void run_simulate(const SimulateOptions& o) {
     so.duration = o.duration;
     const SimulationResult ra = simulate(model, TrackInput::alignment, ya, so);
     const SimulationResult rc = simulate(model, TrackInput::crosslevel, yc, so);
-    const auto qa = response_histories(model, TrackInput::alignment, ya, ra, ds / 2);
-    const auto qc = response_histories(model, TrackInput::crosslevel, yc, rc, ds / 2);
+    const auto qa = response_histories(model, TrackInput::alignment, ya, ra);
+    const auto qc = response_histories(model, TrackInput::crosslevel, yc, rc);
 
     // time_history.csv and the rms after the transient, with batch-means errors.
     const double t0 = o.transient >= 0 ? o.transient : o.duration / 5;
@@ -134,20 +139,43 @@ void run_simulate(const SimulateOptions& o) {
     std::vector<std::size_t> counts(kBatches, 0);
     std::size_t first = 0;
     while (first < rows && ra.t[first] < t0) ++first;
+    // time_history.svg: the track at axle 1 and a few responses, at the written samples.
+    const std::array<int, 4> plotted{kDofs - 3, kDofs - 1, kAxleForce0, kCenterplateForce};
+    std::vector<double> plot_t;
+    std::vector<io::TimePanel> panels(2 + plotted.size());
+    panels[0].title = "Alignment at axle 1";
+    panels[0].y_label = fmt::format("[{}]", unit_label(Dimension::length, s));
+    panels[1].title = "Crosslevel at axle 1";
+    panels[1].y_label = "[rad]";
+    for (std::size_t i = 0; i < plotted.size(); ++i) {
+        panels[2 + i].title = quantity_names()[std::size_t(plotted[i])];
+        panels[2 + i].y_label = fmt::format("[{}]", csv_unit(plotted[i], s));
+    }
     for (std::size_t k = 0; k < rows; ++k) {
         const double t = ra.t[k];
-        csv += io::format_number(t);
+        const bool written = k % o.every == 0;
+        if (written) csv += io::format_number(t);
         const std::size_t batch =
             k >= first ? std::min<std::size_t>(kBatches - 1, (k - first) * kBatches / (rows - first))
                        : 0;
         for (int q = 0; q < kQuantities; ++q) {
             const double v = qa(Index(k), q) + qc(Index(k), q);
-            csv += "," + io::format_number(from_si(v, quantity_dimension(q), s));
+            if (written) csv += "," + io::format_number(from_si(v, quantity_dimension(q), s));
             if (k >= first) sums[batch][std::size_t(q)] += v * v;
         }
         if (k >= first) ++counts[batch];
-        csv += "," + io::format_number(from_si(ya(V * t), Dimension::length, s)) + "," +
-               io::format_number(yc(V * t)) + "\r\n";
+        if (written) {
+            csv += "," + io::format_number(from_si(ya(V * t), Dimension::length, s)) + "," +
+                   io::format_number(yc(V * t)) + "\r\n";
+            plot_t.push_back(t);
+            panels[0].y.push_back(from_si(ya(V * t), Dimension::length, s));
+            panels[1].y.push_back(yc(V * t));
+            for (std::size_t i = 0; i < plotted.size(); ++i) {
+                const int q = plotted[i];
+                panels[2 + i].y.push_back(
+                    from_si(qa(Index(k), q) + qc(Index(k), q), quantity_dimension(q), s));
+            }
+        }
     }
     if (rows - first < std::size_t(10 * kBatches))
         throw CliError(usage, "", "--transient leaves fewer than 100 samples for the rms");
@@ -181,7 +209,15 @@ void run_simulate(const SimulateOptions& o) {
         text += fmt::format("  {:<36} {:>12.5g} +- {:<10.3g} {}\n", quantity_names()[std::size_t(q)],
                             from_si(r, d, s), from_si(se, d, s), csv_unit(q, s));
     }
-    folder.write({{"time_history.csv", csv}, {"simulate_rms.csv", rms}});
+    const std::string svg = io::render_time_history_svg(
+        "Time histories: alignment and crosslevel together",
+        fmt::format("{}  |  {:g} {}, {} formulation, step {:g} s, {}", config.label,
+                    io::speed_in_units(V, s), unit_label(Dimension::speed, s),
+                    to_string(mo.formulation), o.step,
+                    o.profile.empty() ? fmt::format("synthesized track, seed {}", o.seed)
+                                      : "profile " + fs::path(o.profile).filename().string()),
+        "simulate", plot_t, panels);
+    folder.write({{"time_history.csv", csv}, {"simulate_rms.csv", rms}, {"time_history.svg", svg}});
     folder.commit();
     fmt::print("{}", text);
     if (!quiet()) fmt::print(stderr, "fr9dof: simulate: written to {}\n", outdir.string());
@@ -200,6 +236,9 @@ void register_simulate_command(CLI::App& app) {
     cmd->add_option("--duration", o->duration, "simulated time T [s]")->required();
     cmd->add_option("--step", o->step, "time step H [s] (0.002)");
     cmd->add_option("--transient", o->transient, "rms from this time on [s] (T/5)");
+    cmd->add_option("--every", o->every,
+                    "write every N-th sample to time_history.csv (1); the rms uses all")
+        ->check(CLI::Range(std::size_t(1), std::size_t(1000000000)));
     auto* seed = cmd->add_option("--seed", o->seed, "synthesize the track with this seed (1)");
     cmd->add_option("--profile", o->profile, "track profile CSV (docs/cli.md track-psd)");
     cmd->add_option("--formulation", o->formulation, "override the config's formulation")
