@@ -40,9 +40,14 @@ RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>
         }
     }
     if (study.outputs.rms) files.push_back({"rms.csv", render_rms_csv(study, results)});
+    // The plots (the slowest output of a many-speed run) are rendered on a thread of their
+    // own too; their files take their place in the list when they are done.
+    std::future<std::vector<OutputFile>> plots;
+    std::size_t plots_at = 0;
     if (study.outputs.plots) {
-        for (auto& f : detail::render_plots(detail::plot_data_json(study, results), "results"))
-            files.push_back(std::move(f));
+        plots = std::async(results.size() > 1 ? std::launch::async : std::launch::deferred,
+                           [&] { return detail::render_plots(detail::plot_data_json(study, results), "results"); });
+        plots_at = files.size();
     }
     // The extended responses, when the config asks for them ("ride") or the outputs do.
     std::vector<ExtendedResponses> extended;
@@ -61,6 +66,11 @@ RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>
     // The ride files, when the config has a "ride" object.
     if (study.ride) {
         for (auto& f : render_ride_outputs(study, results, extended)) files.push_back(std::move(f));
+    }
+    if (plots.valid()) {
+        std::vector<OutputFile> p = plots.get();
+        files.insert(files.begin() + static_cast<std::ptrdiff_t>(plots_at),
+                     std::make_move_iterator(p.begin()), std::make_move_iterator(p.end()));
     }
     if (report.valid()) {
         files.front().content = report.get();
