@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "support/approx.hpp"
+#include "support/files.hpp"
 #include "support/temp_dir.hpp"
 #include "support/csv.hpp"
 
@@ -29,33 +30,21 @@ using nlohmann::json;
 
 namespace {
 
+using fr9dof::test::read_text;
+using fr9dof::test::shell_quote;
+using fr9dof::test::write_text;
+std::string slurp(const fs::path& p) { return read_text(p); }
+/// Runs the CLI with `args`; stdout and stderr go to `log`. @return its exit code
+int run_cli(const std::vector<std::string>& args, const fs::path& log) {
+    return fr9dof::test::run_program(FR9DOF_CLI_PATH, args, log);
+}
+
 const fs::path kSampleConfig = fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.json";
 
 /// A fresh folder under the system's temporary folder, removed at scope exit.
 struct TempDir : fr9dof::test::TempDir {
     TempDir() : fr9dof::test::TempDir("fr9dof_cli_output") {}
 };
-
-std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-/// Runs the CLI with `args`; stdout and stderr go to `log`. @return its exit code
-int run_cli(const std::vector<std::string>& args, const fs::path& log) {
-    std::string cmd = quote(FR9DOF_CLI_PATH);
-    for (const auto& a : args) cmd += " " + quote(a);
-    cmd += " >" + quote(log.string()) + " 2>&1";
-    const int status = std::system(cmd.c_str());
-    if (status == -1 || !WIFEXITED(status)) return -1;
-    return WEXITSTATUS(status);
-}
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 std::set<std::string> entries(const fs::path& dir) {
     std::set<std::string> names;

@@ -22,6 +22,7 @@
 
 #include "support/approx.hpp"
 #include "support/csv.hpp"
+#include "support/files.hpp"
 #include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -31,6 +32,15 @@ using fr9dof::test::within_rel;
 #ifdef FR9DOF_CLI_PATH
 
 namespace {
+
+using fr9dof::test::read_text;
+using fr9dof::test::shell_quote;
+using fr9dof::test::write_text;
+std::string slurp(const fs::path& p) { return read_text(p); }
+/// Runs the CLI with `args`; stdout and stderr go to `log`. @return its exit code
+int run_cli(const std::vector<std::string>& args, const fs::path& log) {
+    return fr9dof::test::run_program(FR9DOF_CLI_PATH, args, log);
+}
 
 const fs::path kSampleConfig = fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.json";
 constexpr double kPi = 3.141592653589793238462643383279502884;
@@ -57,32 +67,6 @@ int kind_of(std::size_t q) {
 constexpr int kKinds = 5;
 const char* const kKindNames[kKinds] = {"lateral DOFs", "angle DOFs", "axle forces",
                                         "centerplate position", "centerplate force"};
-
-std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-/// Runs the CLI with `args`, stdout and stderr to `log`. @return its exit code
-int run_cli(const std::vector<std::string>& args, const fs::path& log) {
-    std::string cmd = quote(FR9DOF_CLI_PATH);
-    for (const auto& a : args) cmd += " " + quote(a);
-    cmd += " >" + quote(log.string()) + " 2>&1";
-    const int status = std::system(cmd.c_str());
-    if (status == -1 || !WIFEXITED(status)) return -1;
-    return WEXITSTATUS(status);
-}
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-void write_text(const fs::path& p, const std::string& text) {
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-}
 
 std::string fmt_double(double v) {
     char b[40];

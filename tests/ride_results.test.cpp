@@ -19,6 +19,7 @@
 #include "fr9dof/io/track.hpp"
 #include "support/approx.hpp"
 #include "support/csv.hpp"
+#include "support/files.hpp"
 #include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -27,12 +28,9 @@ using fr9dof::test::within_rel;
 
 namespace {
 
-const fs::path kExample = fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.json";
+std::string slurp(const fs::path& p) { return fr9dof::test::read_text(p); }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+const fs::path kExample = fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.json";
 
 // The sample config with top-level keys added or replaced.
 std::string sample_with(const nlohmann::ordered_json& extra) {

@@ -15,34 +15,21 @@
 #include <vector>
 
 #include "support/approx.hpp"
+#include "support/files.hpp"
 #include "support/temp_dir.hpp"
 
 #ifdef FR9DOF_CLI_PATH
 
 namespace {
 
+using fr9dof::test::read_text;
+using fr9dof::test::write_text;
+std::string quote(const std::string& s) { return fr9dof::test::shell_quote(s); }
+
 namespace fs = std::filesystem;
 using fr9dof::test::within_rel;
 
 const fs::path kExamples = fs::path(FR9DOF_SOURCE_DIR) / "examples";
-
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-void write_text(const fs::path& p, const std::string& text) {
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-}
-
-std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (const char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-    return q + "'";
-}
 
 struct Run {
     int code = -1;

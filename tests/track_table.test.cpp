@@ -20,9 +20,13 @@
 #include "fr9dof/io/error.hpp"
 #include "fr9dof/io/track.hpp"
 #include "support/approx.hpp"
+#include "support/files.hpp"
 #include "support/temp_dir.hpp"
 
 namespace {
+
+using fr9dof::test::read_text;
+using fr9dof::test::write_text;
 
 namespace fs = std::filesystem;
 using namespace fr9dof;
@@ -30,18 +34,6 @@ using fr9dof::test::within_rel;
 
 const fs::path kExamples = fs::path(FR9DOF_SOURCE_DIR) / "examples";
 constexpr double kTwoPi = 6.283185307179586476925286766559;
-
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-void write_text(const fs::path& p, const std::string& text) {
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-}
 
 /// The first error of a parse, located.
 template <class F>
