@@ -16,6 +16,7 @@
 #include "fr9dof/io/io.hpp"
 #include "support/approx.hpp"
 #include "support/files.hpp"
+#include "support/sample_config.hpp"
 #include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -26,15 +27,9 @@ namespace {
 
 std::string slurp(const fs::path& p) { return fr9dof::test::read_text(p); }
 
-const fs::path kExample = fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.json";
+const fs::path kExample = fr9dof::test::kSampleJson;
 
-// The sample config with `ride` added (and other top-level keys replaced).
-std::string sample_with(const nlohmann::ordered_json& extra) {
-    nlohmann::ordered_json j = nlohmann::ordered_json::parse(slurp(kExample));
-    j.erase("$schema");
-    for (const auto& item : extra.items()) j[item.key()] = item.value();
-    return j.dump(1);
-}
+using fr9dof::test::sample_with;
 
 // Sperling's lateral weighting and ISO's Wd written again, independently of lib/ride.cpp.
 double b_lateral(double f) {
