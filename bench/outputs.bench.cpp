@@ -77,8 +77,7 @@ void BM_plots(benchmark::State& state) {
     const Case& c = pick(state);
     for (auto _ : state)
         benchmark::DoNotOptimize(
-            io::detail::render_plots(io::detail::plot_data_json(c.study, c.results), "results")
-                .size());
+io::detail::render_plots(io::detail::plot_data(c.study, c.results)).size());
 }
 
 #define FR9DOF_OUTPUT_BENCH(name) \

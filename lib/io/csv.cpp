@@ -17,6 +17,7 @@
 #include <iterator>
 
 #include "detail.hpp"
+#include "number_text.hpp"
 
 namespace fr9dof::io {
 using namespace detail;  // this file implements both
@@ -29,9 +30,7 @@ constexpr const char* kEol = "\r\n";
 void number(std::string& out, double v) {
     if (!std::isfinite(v)) return;
     if (v == 0) v = 0;  // no "-0"
-    char buf[32];
-    const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
-    out.append(buf, res.ptr);
+    append_general(out, v, 10);  // std::to_chars general 10, faster (number_text.hpp)
 }
 
 void record(std::string& out, const std::vector<std::string>& fields) {

@@ -5,6 +5,7 @@
 // limits are below.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <optional>
@@ -159,17 +160,55 @@ std::string write_results_json(const Study& config, const std::vector<SpeedResul
                                std::vector<std::string>* non_finite,
                                const std::vector<ExtendedResponses>* extended = nullptr);
 
-/// The part of results.json that render_plots reads (units, and per run the speed, flags,
-/// frequencies, RMS values, PSDs and, when the run has them, transfer magnitudes), as a
-/// JSON value: what `run` renders its plots from, without parsing its own file.
-nlohmann::json plot_data_json(const Study& config, const std::vector<SpeedResult>& results);
+/// The quantities of the PSD plots psd_<input>_<quantity>.svg (the manual's 12 plots).
+inline constexpr std::string_view kPsdPlotQuantities[] = {
+    "front_truck_lateral",  "front_truck_warp",     "car_body_lateral",
+    "car_body_roll",        "axle_1_lateral_force", "axle_3_lateral_force"};
+inline constexpr int kPsdPlots = 6;
+
+/// What the plots draw, in the config's unit system: the part of results.json that
+/// render_plots reads. Non-finite values are NaN (a break in a line).
+struct PlotInput {
+    std::array<double, kQuantities> rms{};  ///< [quantity unit]
+    /// PSD of kPsdPlotQuantities[i] at each frequency [quantity unit^2/Hz]
+    std::array<std::vector<double>, kPsdPlots> psd;
+    /// |H| of every quantity at each frequency [quantity unit / input unit]; empty when
+    /// the run has no transfer tables (has_transfer false)
+    std::array<std::vector<double>, kQuantities> transfer_magnitude;
+    bool has_transfer = false;
+};
+struct PlotRun {
+    double speed = 0;       ///< [config speed unit]
+    bool unstable = false;  ///< checked and found unstable
+    std::vector<double> f_hz;
+    std::array<PlotInput, 2> inputs;  ///< alignment, crosslevel
+};
+struct PlotData {
+    std::string label;
+    std::string formulation = "?", unit_system = "?";  ///< as written in the subtitle
+    std::string speed_unit;                           ///< "ft/s", "m/s"
+    std::array<std::string, kQuantities> rms_unit;    ///< per quantity ("ft", "rad", "lb")
+    std::array<std::array<std::string, kPsdPlots>, 2> psd_unit;         ///< per input
+    std::array<std::array<std::string, kQuantities>, 2> transfer_unit;  ///< per input
+    std::vector<PlotRun> runs;
+};
+
+/// The plot data of a run's results, straight from the results (what `run` draws).
+PlotData plot_data(const Study& config, const std::vector<SpeedResult>& results);
+
+/// The plot data of a results.json value (what `plot` draws). Each run's unit system and
+/// formulation (its own, or the file's for a results.json before format version 2) must be
+/// the same: a file merged from runs in US and SI units, or of both formulations, is
+/// refused, not drawn on wrong axes.
+/// @throws IoError (65) with a JSON pointer when a key the plots need is missing or wrong
+PlotData plot_data(const nlohmann::json& results, const std::string& source);
 
 /// One RFC 4180 field: quoted when it holds a comma, a quote, CR or LF.
 std::string csv_field(std::string_view text);
 
-/// Every SVG plot of a results.json value (or of plot_data_json()).
-/// @throws IoError (65) with a JSON pointer when a key the plots need is missing
-std::vector<OutputFile> render_plots(const nlohmann::json& results, const std::string& source);
+/// Every SVG plot of a run: rms_vs_speed.svg for several speeds, the 12 PSD plots, and the
+/// transfer plots when every run has transfer magnitudes.
+std::vector<OutputFile> render_plots(const PlotData& data);
 
 /// One curve of render_curves_svg.
 struct PlotCurve {

@@ -24,12 +24,12 @@ RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>
     std::vector<OutputFile>& files = out.files;
     const auto tags = speed_tags(study, results);
     const bool transfer = study.outputs.transfer_for(results.size());
-    // The report (the largest text of a many-speed run) is rendered on a second thread
-    // while the other files are: the files and their order do not depend on it.
+    // The report and the plots are rendered on threads of their own while this one writes
+    // the tables and results.json (the sample run: 1.3, 1.7 and 2.8 ms of CPU, 6 ms on one
+    // thread; bench/outputs.bench.cpp): the files and their order do not depend on it.
     std::future<std::string> report;
     if (study.outputs.report)
-        report = std::async(results.size() > 1 ? std::launch::async : std::launch::deferred,
-                            [&] { return render_report(study, results); });
+        report = std::async(std::launch::async, [&] { return render_report(study, results); });
     files.push_back({"report.txt", {}});
     if (study.outputs.csv && study.outputs.tables_for(results.size())) {
         for (std::size_t k = 0; k < results.size(); ++k) {
@@ -40,13 +40,12 @@ RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>
         }
     }
     if (study.outputs.rms) files.push_back({"rms.csv", render_rms_csv(study, results)});
-    // The plots (the slowest output of a many-speed run) are rendered on a thread of their
-    // own too; their files take their place in the list when they are done.
+    // The plots' files take their place in the list when they are done.
     std::future<std::vector<OutputFile>> plots;
     std::size_t plots_at = 0;
     if (study.outputs.plots) {
-        plots = std::async(results.size() > 1 ? std::launch::async : std::launch::deferred,
-                           [&] { return detail::render_plots(detail::plot_data_json(study, results), "results"); });
+        plots = std::async(std::launch::async,
+                           [&] { return detail::render_plots(detail::plot_data(study, results)); });
         plots_at = files.size();
     }
     // The extended responses, when the config asks for them ("ride") or the outputs do.
@@ -105,7 +104,7 @@ std::vector<OutputFile> render_plots_from_results(std::string_view text, const s
     const nlohmann::json j = detail::parse_json_text(text, name);
     if (!j.is_object() || !j.contains("runs"))
         throw IoError(data_error, name + ": /runs", "not a results.json of fr9dof run");
-    return detail::render_plots(j, name);
+    return detail::render_plots(detail::plot_data(j, name));
 }
 
 }  // namespace fr9dof::io

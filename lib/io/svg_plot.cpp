@@ -19,6 +19,7 @@
 #include <string>
 
 #include "detail.hpp"
+#include "number_text.hpp"
 #include "fr9dof/io/track.hpp"
 
 namespace fr9dof::io {
@@ -64,6 +65,17 @@ constexpr int kMaxYDecades = 8;
 
 const char* const kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
                                 "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
+
+void append_fixed2(std::string& out, double v) { append_fixed(out, v, 2); }
+
+/// Appends a path command of 1-decimal numbers: path1(out, 'M', x, ' ', y, 'V', y2) writes
+/// what fmt::format("M{:.1f} {:.1f}V{:.1f}", x, y, y2) does.
+inline void path1_part(std::string& out, char c) { out += c; }
+inline void path1_part(std::string& out, double v) { append_fixed(out, v, 1); }
+template <class... Parts>
+void path1(std::string& out, Parts... parts) {
+    (path1_part(out, parts), ...);
+}
 
 struct Series {
     std::string label;
@@ -150,7 +162,35 @@ struct Range {
     double lo = 0, hi = 1;  // log10
 };
 
-Range x_range(const Panel& p) {
+/// The decimal logarithms of a panel's values, computed once per point: the ranges and the
+/// lines use the same numbers. NaN where a value is not finite and positive (or, for y, its
+/// x is not).
+struct LogValues {
+    std::vector<std::vector<double>> x, y;  // per series
+};
+
+LogValues log_values(const Panel& p) {
+    LogValues l;
+    l.x.resize(p.series.size());
+    l.y.resize(p.series.size());
+    for (std::size_t k = 0; k < p.series.size(); ++k) {
+        const Series& s = p.series[k];
+        const std::size_t n = std::min(s.x.size(), s.y.size());
+        if (!p.linear_x) {
+            l.x[k].resize(s.x.size());
+            for (std::size_t i = 0; i < s.x.size(); ++i)
+                l.x[k][i] = std::isfinite(s.x[i]) && s.x[i] > 0 ? std::log10(s.x[i]) : kNaN;
+        }
+        if (!p.linear_y) {
+            l.y[k].resize(n);
+            for (std::size_t i = 0; i < n; ++i)
+                l.y[k][i] = std::isfinite(s.y[i]) && s.y[i] > 0 ? std::log10(s.y[i]) : kNaN;
+        }
+    }
+    return l;
+}
+
+Range x_range(const Panel& p, const LogValues& l) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     if (p.linear_x) {
         for (const auto& s : p.series)
@@ -164,18 +204,18 @@ Range x_range(const Panel& p) {
         const double pad = 0.03 * (hi - lo);
         return {lo - pad, hi + pad};
     }
-    for (const auto& s : p.series)
-        for (double x : s.x)
-            if (std::isfinite(x) && x > 0) {
-                lo = std::min(lo, std::log10(x));
-                hi = std::max(hi, std::log10(x));
+    for (const auto& lx : l.x)
+        for (double x : lx)
+            if (!std::isnan(x)) {
+                lo = std::min(lo, x);
+                hi = std::max(hi, x);
             }
     if (!std::isfinite(lo)) return {-1, 1};
     if (hi - lo < 1e-9) return {lo - 0.5, hi + 0.5};
     return {lo, hi};
 }
 
-Range y_range(const Panel& p, bool* any) {
+Range y_range(const Panel& p, const LogValues& l, bool* any) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     if (p.linear_y) {
         for (const auto& s : p.series)
@@ -193,14 +233,16 @@ Range y_range(const Panel& p, bool* any) {
         const double pad = 0.05 * (hi - lo);
         return {lo - pad, hi + pad};
     }
-    for (const auto& s : p.series)
-        for (std::size_t i = 0; i < s.y.size() && i < s.x.size(); ++i) {
-            const double y = s.y[i];
-            if (std::isfinite(y) && y > 0 && std::isfinite(s.x[i]) && s.x[i] > 0) {
-                lo = std::min(lo, std::log10(y));
-                hi = std::max(hi, std::log10(y));
+    for (std::size_t k = 0; k < p.series.size(); ++k) {
+        const Series& s = p.series[k];
+        for (std::size_t i = 0; i < l.y[k].size(); ++i) {
+            const double ly = l.y[k][i];
+            if (!std::isnan(ly) && std::isfinite(s.x[i]) && s.x[i] > 0) {
+                lo = std::min(lo, ly);
+                hi = std::max(hi, ly);
             }
         }
+    }
     *any = std::isfinite(lo);
     if (!*any) return {-1, 0};
     Range r{std::floor(lo), std::ceil(hi)};
@@ -216,7 +258,8 @@ std::string render_panel(const Panel& p, double x0, double y0, double w, double 
     const double top = y0 + 2.2 * font, bottom = y0 + h - 3.6 * font;
     const double pw = right - left, ph = bottom - top;
     bool any = false;
-    const Range xr = x_range(p), yr = y_range(p, &any);
+    const LogValues logs = log_values(p);
+    const Range xr = x_range(p, logs), yr = y_range(p, logs, &any);
     auto px = [&](double lx) { return left + (lx - xr.lo) / (xr.hi - xr.lo) * pw; };
     auto py = [&](double ly) { return bottom - (ly - yr.lo) / (yr.hi - yr.lo) * ph; };
 
@@ -244,8 +287,8 @@ std::string render_panel(const Panel& p, double x0, double y0, double w, double 
         const double step = raw / mag < 1.5 ? mag : raw / mag < 3.5 ? 2 * mag : raw / mag < 7.5 ? 5 * mag : 10 * mag;
         for (double v = std::ceil(xr.lo / step) * step; v <= xr.hi + 1e-9 * step; v += step) {
             const double X = px(v);
-            grid_major += fmt::format("M{:.1f} {:.1f}V{:.1f}", X, top, bottom);
-            ticks += fmt::format("M{:.1f} {:.1f}v{:.1f}", X, bottom, 0.5 * font);
+            path1(grid_major, 'M', X, ' ', top, 'V', bottom);
+            path1(ticks, 'M', X, ' ', bottom, 'v', 0.5 * font);
             labels += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:g}</text>\n",
                                   X, bottom + 1.6 * font, std::fabs(v) < 1e-9 * step ? 0.0 : v);
         }
@@ -257,15 +300,15 @@ std::string render_panel(const Panel& p, double x0, double y0, double w, double 
             if (lx < xr.lo - 1e-9 || lx > xr.hi + 1e-9) continue;
             const double X = px(lx);
             if (m == 1) {
-                grid_major += fmt::format("M{:.1f} {:.1f}V{:.1f}", X, top, bottom);
-                ticks += fmt::format("M{:.1f} {:.1f}v{:.1f}", X, bottom, 0.5 * font);
+                path1(grid_major, 'M', X, ' ', top, 'V', bottom);
+                path1(ticks, 'M', X, ' ', bottom, 'v', 0.5 * font);
                 std::string t = decade_text(e);
                 labels += fmt::format(
                     "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{}</text>\n", X,
                     bottom + 1.6 * font, t.empty() ? power_of_ten(e) : t);
             } else if (x_decade_px > 60) {
-                grid_minor += fmt::format("M{:.1f} {:.1f}V{:.1f}", X, top, bottom);
-                ticks += fmt::format("M{:.1f} {:.1f}v{:.1f}", X, bottom, 0.3 * font);
+                path1(grid_minor, 'M', X, ' ', top, 'V', bottom);
+                path1(ticks, 'M', X, ' ', bottom, 'v', 0.3 * font);
                 const std::string value = decade_text(e).empty()
                                               ? std::string()
                                               : fmt::format("{:g}", m * std::pow(10.0, e));
@@ -285,8 +328,8 @@ std::string render_panel(const Panel& p, double x0, double y0, double w, double 
         const double step = raw / mag < 1.5 ? mag : raw / mag < 3.5 ? 2 * mag : raw / mag < 7.5 ? 5 * mag : 10 * mag;
         for (double v = std::ceil(yr.lo / step) * step; v <= yr.hi + 1e-9 * step; v += step) {
             const double Y = py(v);
-            grid_major += fmt::format("M{:.1f} {:.1f}H{:.1f}", left, Y, right);
-            ticks += fmt::format("M{:.1f} {:.1f}h{:.1f}", left, Y, -0.5 * font);
+            path1(grid_major, 'M', left, ' ', Y, 'H', right);
+            path1(ticks, 'M', left, ' ', Y, 'h', -0.5 * font);
             labels += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:.3g}</text>\n",
                                   left - 0.7 * font, Y + 0.35 * font,
                                   std::fabs(v) < 1e-9 * step ? 0.0 : v);
@@ -299,14 +342,14 @@ std::string render_panel(const Panel& p, double x0, double y0, double w, double 
             if (ly < yr.lo - 1e-9 || ly > yr.hi + 1e-9) continue;
             const double Y = py(ly);
             if (m == 1) {
-                grid_major += fmt::format("M{:.1f} {:.1f}H{:.1f}", left, Y, right);
-                ticks += fmt::format("M{:.1f} {:.1f}h{:.1f}", left, Y, -0.5 * font);
+                path1(grid_major, 'M', left, ' ', Y, 'H', right);
+                path1(ticks, 'M', left, ' ', Y, 'h', -0.5 * font);
                 if ((e - static_cast<int>(yr.lo)) % y_step == 0)
                     labels += fmt::format(
                         "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{}</text>\n",
                         left - 0.7 * font, Y + 0.35 * font, power_of_ten(e));
             } else if (y_decade_px > 80) {
-                grid_minor += fmt::format("M{:.1f} {:.1f}H{:.1f}", left, Y, right);
+                path1(grid_minor, 'M', left, ' ', Y, 'H', right);
             }
         }
     }
@@ -322,8 +365,10 @@ std::string render_panel(const Panel& p, double x0, double y0, double w, double 
         "stroke-width=\"{:.2f}\" stroke-linejoin=\"round\">\n",
         x0, y0, std::max(1.2, font / 8));
     std::string rings;  // drawn over every line
-    for (const auto& s : p.series) {
+    for (std::size_t k = 0; k < p.series.size(); ++k) {
+        const Series& s = p.series[k];
         std::string d;
+        d.reserve(16 * std::min(s.x.size(), s.y.size()));
         bool pen_down = false;
         for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
             const double x = s.x[i], y = s.y[i];
@@ -332,11 +377,14 @@ std::string render_panel(const Panel& p, double x0, double y0, double w, double 
                 continue;
             }
             double ly = p.linear_y ? y
-                        : (y > 0 && std::isfinite(y)) ? std::log10(y)
+                        : (y > 0 && std::isfinite(y)) ? logs.y[k][i]
                                                       : (y > 0 ? yr.hi : yr.lo);
             if (!p.linear_y) ly = std::clamp(ly, yr.lo, yr.hi + 0.02);  // clipped to the bottom edge
-            const double X = px(p.linear_x ? x : std::log10(x)), Y = py(ly);
-            fmt::format_to(std::back_inserter(d), "{}{:.2f} {:.2f}", pen_down ? "L" : "M", X, Y);
+            const double X = px(p.linear_x ? x : logs.x[k][i]), Y = py(ly);
+            d += pen_down ? 'L' : 'M';
+            append_fixed2(d, X);
+            d += ' ';
+            append_fixed2(d, Y);
             if (i < s.marked.size() && s.marked[i])
                 fmt::format_to(std::back_inserter(rings),
                                "<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.1f}\" stroke=\"{}\"/>\n", X,
@@ -501,7 +549,10 @@ std::string render_grid(const std::string& title, const std::string& subtitle,
 }
 
 // ---------------------------------------------------------------------------------------
-// Reading what the plots need from results.json
+// What the plots need: from the results of a run, or read from a results.json
+
+/// A value as results.json would give it back: non-finite numbers are null there, NaN here.
+double finite_or_nan(double v) { return std::isfinite(v) ? v : kNaN; }
 
 class Reader {
 public:
@@ -513,6 +564,7 @@ public:
             throw IoError(data_error, source_ + ": " + pointer, "missing in results file");
         return j_.at(ptr);
     }
+    bool has(const std::string& pointer) const { return j_.contains(json::json_pointer(pointer)); }
     std::string text(const std::string& pointer, const std::string& fallback) const {
         const json::json_pointer ptr(pointer);
         if (!j_.contains(ptr) || !j_.at(ptr).is_string()) return fallback;
@@ -555,171 +607,266 @@ private:
     std::string source_;
 };
 
-struct RunView {
+constexpr const char* kInputKeys[] = {"alignment", "crosslevel"};
+
+/// One run as the plots show it: legend text, colour and dash.
+struct RunStyle {
     std::string legend;
     std::string key;  // the speed alone
-    double speed = 0;
-    bool unstable = false;
     std::string color, dash;
-    std::string prefix;  // "/runs/k"
-    std::vector<double> f_hz;
 };
 
-/// The runs to draw. Each run's unit system and formulation (its own, or the file's for a
-/// results.json before format version 2) must be the same: a file merged from runs in US
-/// and SI units, or of both formulations, is refused, not drawn on wrong axes.
-std::vector<RunView> run_views(const Reader& rd, const json& results) {
+std::vector<RunStyle> run_styles(const PlotData& d) {
+    std::vector<RunStyle> styles;
+    const std::size_t n = d.runs.size();
+    for (std::size_t k = 0; k < n; ++k) {
+        const PlotRun& r = d.runs[k];
+        RunStyle v;
+        v.key = fmt::format("{:g}", r.speed);
+        v.legend = fmt::format("V = {:g} {}{}", r.speed, d.speed_unit, r.unstable ? " (unstable)" : "");
+        // Stable speeds are solid, unstable ones dashed: no other line style is used.
+        v.color = n > kMaxLegendEntries ? scale_colour(k, n)
+                                        : std::string(kPalette[k % std::size(kPalette)]);
+        v.dash = r.unstable ? std::string("6,3") : std::string();
+        styles.push_back(std::move(v));
+    }
+    return styles;
+}
+
+}  // namespace
+
+PlotData plot_data(const Study& config, const std::vector<SpeedResult>& results) {
+    const UnitSystem s = config.unit_system;
+    const bool transfer = config.outputs.transfer_for(results.size());
+    const auto& names = quantity_names();
+    PlotData d;
+    d.label = config.label;
+    d.unit_system = std::string(to_string(s));
+    d.formulation = std::string(to_string(config.analysis.model.formulation));
+    d.speed_unit = std::string(unit_label(Dimension::speed, s));
+    for (int q = 0; q < kQuantities; ++q) d.rms_unit[std::size_t(q)] = quantity_unit(q, s);
+    int psd_column[kPsdPlots];
+    for (int i = 0; i < kPsdPlots; ++i) {
+        psd_column[i] = int(std::find(names.begin(), names.end(), kPsdPlotQuantities[i]) - names.begin());
+        for (int in = 0; in < 2; ++in)
+            d.psd_unit[std::size_t(in)][std::size_t(i)] = quantity_psd_unit(psd_column[i], s);
+    }
+    for (int in = 0; in < 2; ++in)
+        for (int q = 0; q < kQuantities; ++q)
+            d.transfer_unit[std::size_t(in)][std::size_t(q)] =
+                transfer_unit(q, in == 0 ? TrackInput::alignment : TrackInput::crosslevel, s);
+    d.runs.reserve(results.size());
+    for (const SpeedResult& r : results) {
+        PlotRun run;
+        run.speed = speed_in_units(r.speed, s);
+        run.unstable = r.stability.checked && !r.stability.stable;
+        run.f_hz.reserve(r.f_hz.size());
+        for (double f : r.f_hz) run.f_hz.push_back(finite_or_nan(f));
+        const auto n = static_cast<Index>(r.f_hz.size());
+        for (int in = 0; in < 2; ++in) {
+            const TrackInput input = in == 0 ? TrackInput::alignment : TrackInput::crosslevel;
+            const InputResponse& resp = in == 0 ? r.alignment : r.crosslevel;
+            PlotInput& p = run.inputs[std::size_t(in)];
+            for (int q = 0; q < kQuantities; ++q)
+                p.rms[std::size_t(q)] =
+                    finite_or_nan(resp.rms[q] * rms_from_si_multiplier(q, input, s));
+            for (int i = 0; i < kPsdPlots; ++i) {
+                const int c = psd_column[i];
+                const double k = spectrum_from_si_multiplier(c, input, s);
+                std::vector<double>& v = p.psd[std::size_t(i)];
+                v.assign(static_cast<std::size_t>(n), 0.0);  // rows missing: 0, as before
+                for (Index j = 0; j < n && j < resp.psd.rows(); ++j)
+                    v[std::size_t(j)] = finite_or_nan(resp.psd(j, c) * k);
+            }
+            p.has_transfer = transfer;
+            if (!transfer) continue;
+            for (int q = 0; q < kQuantities; ++q) {
+                const double k = transfer_from_si_multiplier(q, input, s);
+                std::vector<double>& v = p.transfer_magnitude[std::size_t(q)];
+                v.assign(static_cast<std::size_t>(n), 0.0);
+                for (Index j = 0; j < n && j < resp.transfer.rows(); ++j)
+                    v[std::size_t(j)] = finite_or_nan(std::abs(resp.transfer(j, q)) * k);
+            }
+        }
+        d.runs.push_back(std::move(run));
+    }
+    return d;
+}
+
+PlotData plot_data(const json& results, const std::string& source) {
+    const Reader rd(results, source);
     const json& runs = rd.at("/runs");
-    if (!runs.is_array()) throw IoError(data_error, "/runs", "expected an array");
-    const std::string speed_unit = rd.text("/units/speed", "");
+    if (!runs.is_array()) throw IoError(data_error, source + ": /runs", "expected an array");
+    PlotData d;
+    d.label = rd.text("/label", "");
+    d.formulation = rd.text("/formulation", "?");
+    d.unit_system = rd.text("/unit_system", "?");
+    d.speed_unit = rd.text("/units/speed", "");
     const std::string file_units = rd.text("/unit_system", "");
     const std::string file_formulation = rd.text("/formulation", "");
-    std::vector<RunView> views;
+    const auto& names = quantity_names();
+    for (int q = 0; q < kQuantities; ++q)
+        d.rms_unit[std::size_t(q)] = rd.text(fmt::format("/units/alignment/rms/{}", names[q]), "?");
+    for (int in = 0; in < 2; ++in) {
+        for (int i = 0; i < kPsdPlots; ++i)
+            d.psd_unit[std::size_t(in)][std::size_t(i)] =
+                rd.text(fmt::format("/units/{}/psd/{}", kInputKeys[in], kPsdPlotQuantities[i]), "?");
+        for (int q = 0; q < kQuantities; ++q)
+            d.transfer_unit[std::size_t(in)][std::size_t(q)] = rd.text(
+                fmt::format("/units/{}/transfer/{}/magnitude", kInputKeys[in], names[q]), "?");
+    }
     std::string first_units, first_formulation;
     for (std::size_t k = 0; k < runs.size(); ++k) {
-        RunView v;
-        v.prefix = fmt::format("/runs/{}", k);
-        const std::string units = rd.text(v.prefix + "/unit_system", file_units);
-        const std::string formulation = rd.text(v.prefix + "/formulation", file_formulation);
+        const std::string prefix = fmt::format("/runs/{}", k);
+        const std::string units = rd.text(prefix + "/unit_system", file_units);
+        const std::string formulation = rd.text(prefix + "/formulation", file_formulation);
         if (k == 0) {
             first_units = units;
             first_formulation = formulation;
         } else if (units != first_units) {
-            throw IoError(data_error, rd.source() + ": " + v.prefix + "/unit_system",
+            throw IoError(data_error, source + ": " + prefix + "/unit_system",
                           fmt::format("unit system \"{}\" differs from \"{}\" of /runs/0: "
                                       "plot does not mix unit systems in one figure (plot each "
                                       "run's results.json on its own)",
                                       units, first_units));
         } else if (formulation != first_formulation) {
-            throw IoError(data_error, rd.source() + ": " + v.prefix + "/formulation",
+            throw IoError(data_error, source + ": " + prefix + "/formulation",
                           fmt::format("formulation \"{}\" differs from \"{}\" of /runs/0: "
                                       "plot does not mix formulations in one figure",
                                       formulation, first_formulation));
         }
-        v.speed = rd.number(v.prefix + "/speed");
-        const json& run = runs[k];
-        v.unstable =
-            run.contains("stable") && run["stable"].is_boolean() && !run["stable"].get<bool>();
-        v.key = fmt::format("{:g}", v.speed);
-        v.legend = fmt::format("V = {:g} {}{}", v.speed, speed_unit, v.unstable ? " (unstable)" : "");
-        // Stable speeds are solid, unstable ones dashed: no other line style is used.
-        v.color = runs.size() > kMaxLegendEntries ? scale_colour(k, runs.size())
-                                                  : std::string(kPalette[k % std::size(kPalette)]);
-        v.dash = v.unstable ? std::string("6,3") : std::string();
-        v.f_hz = rd.numbers(v.prefix + "/frequencies_hz");
-        views.push_back(std::move(v));
+        PlotRun run;
+        run.speed = rd.number(prefix + "/speed");
+        const json& r = runs[k];
+        run.unstable = r.is_object() && r.contains("stable") && r["stable"].is_boolean() &&
+                       !r["stable"].get<bool>();
+        run.f_hz = rd.numbers(prefix + "/frequencies_hz");
+        d.runs.push_back(std::move(run));
     }
-    (void)results;
-    return views;
+    // The RMS values only for a plot of several speeds, the transfer magnitudes only when
+    // every run has them: what is not drawn is not required.
+    for (std::size_t k = 0; k < d.runs.size(); ++k) {
+        const std::string prefix = fmt::format("/runs/{}", k);
+        for (int in = 0; in < 2; ++in) {
+            PlotInput& p = d.runs[k].inputs[std::size_t(in)];
+            if (d.runs.size() > 1)
+                for (int q = 0; q < kQuantities; ++q)
+                    p.rms[std::size_t(q)] = rd.number_or_nan(
+                        fmt::format("{}/{}/rms/{}", prefix, kInputKeys[in], names[q]));
+            for (int i = 0; i < kPsdPlots; ++i)
+                p.psd[std::size_t(i)] = rd.numbers(
+                    fmt::format("{}/{}/psd/{}", prefix, kInputKeys[in], kPsdPlotQuantities[i]));
+        }
+    }
+    for (int in = 0; in < 2; ++in) {
+        bool all = true;
+        for (std::size_t k = 0; k < d.runs.size() && all; ++k)
+            all = rd.has(fmt::format("/runs/{}/{}/transfer", k, kInputKeys[in]));
+        if (!all) continue;
+        for (std::size_t k = 0; k < d.runs.size(); ++k) {
+            PlotInput& p = d.runs[k].inputs[std::size_t(in)];
+            p.has_transfer = true;
+            for (int q = 0; q < kQuantities; ++q)
+                p.transfer_magnitude[std::size_t(q)] = rd.numbers(fmt::format(
+                    "/runs/{}/{}/transfer/{}/magnitude", k, kInputKeys[in], names[q]));
+        }
+    }
+    return d;
 }
 
-}  // namespace
-
-std::vector<OutputFile> render_plots(const json& results, const std::string& source) {
-    const Reader rd(results, source);
-    const auto views = run_views(rd, results);
-    const std::string label = rd.text("/label", "");
+std::vector<OutputFile> render_plots(const PlotData& d) {
+    const auto styles = run_styles(d);
     const std::string subtitle =
-        fmt::format("{}{}formulation {}, {} units", label, label.empty() ? "" : "  |  ",
-                    rd.text("/formulation", "?"), rd.text("/unit_system", "?"));
+        fmt::format("{}{}formulation {}, {} units", d.label, d.label.empty() ? "" : "  |  ",
+                    d.formulation, d.unit_system);
     std::vector<OutputFile> files;
-    const std::string speed_unit = rd.text("/units/speed", "");
+    const std::string& speed_unit = d.speed_unit;
+    const auto& names = quantity_names();
 
     // RMS versus speed, each quantity, both inputs, unstable speeds ringed: what a speed
     // study is read from. Only for runs of several speeds.
-    if (views.size() > 1) {
-        std::vector<double> speeds;
-        std::vector<bool> unstable;
-        for (const auto& v : views) {
-            speeds.push_back(v.speed);
-            unstable.push_back(v.unstable);
-        }
-        std::vector<std::size_t> order(views.size());
+    if (d.runs.size() > 1) {
+        std::vector<std::size_t> order(d.runs.size());
         for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-        std::stable_sort(order.begin(), order.end(),
-                         [&](std::size_t a, std::size_t b) { return speeds[a] < speeds[b]; });
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+            return d.runs[a].speed < d.runs[b].speed;
+        });
         std::vector<Panel> panels;
-        const auto& names = quantity_names();
+        bool any_unstable = false;
+        for (const PlotRun& r : d.runs) any_unstable = any_unstable || r.unstable;
         for (int qi = 0; qi < kQuantities; ++qi) {
-            const std::string q(names[qi]);
             Panel p;
             p.linear_x = true;
-            p.title = quantity_title(q);
+            p.title = quantity_title(std::string(names[qi]));
             p.x_label = fmt::format("Speed [{}]", speed_unit);
-            p.y_label = fmt::format(
-                "RMS [{}]", pretty_unit(rd.text(fmt::format("/units/alignment/rms/{}", q), "?")));
-            for (const char* input : {"alignment", "crosslevel"}) {
+            p.y_label = fmt::format("RMS [{}]", pretty_unit(d.rms_unit[std::size_t(qi)]));
+            for (int in = 0; in < 2; ++in) {
                 Series sr;
-                sr.label = std::string(input) + " input";
-                sr.color = std::string(input) == "alignment" ? "#1f77b4" : "#d62728";
+                sr.label = std::string(kInputKeys[in]) + " input";
+                sr.color = in == 0 ? "#1f77b4" : "#d62728";
                 for (std::size_t k : order) {
-                    sr.x.push_back(speeds[k]);
-                    sr.y.push_back(
-                        rd.number_or_nan(fmt::format("{}/{}/rms/{}", views[k].prefix, input, q)));
-                    sr.marked.push_back(unstable[k]);
+                    sr.x.push_back(d.runs[k].speed);
+                    sr.y.push_back(d.runs[k].inputs[std::size_t(in)].rms[std::size_t(qi)]);
+                    sr.marked.push_back(d.runs[k].unstable);
                 }
                 p.series.push_back(std::move(sr));
             }
             panels.push_back(std::move(p));
         }
-        std::string note = std::any_of(unstable.begin(), unstable.end(), [](bool u) { return u; })
-                               ? "  |  ringed: unstable speed (not a stationary response)"
-                               : "";
+        const std::string note =
+            any_unstable ? "  |  ringed: unstable speed (not a stationary response)" : "";
         files.push_back({"rms_vs_speed.svg",
                          render_grid("RMS response versus speed, alignment and crosslevel inputs",
                                      subtitle + note, panels, 3)});
     }
 
-    const char* const psd_quantities[] = {"front_truck_lateral",  "front_truck_warp",
-                                          "car_body_lateral",     "car_body_roll",
-                                          "axle_1_lateral_force", "axle_3_lateral_force"};
-    for (const char* input : {"alignment", "crosslevel"}) {
-        const std::string input_text =
-            std::string(input) == "alignment" ? "alignment input" : "crosslevel input";
-        for (const char* q : psd_quantities) {
+    for (int in = 0; in < 2; ++in) {
+        const std::string input = kInputKeys[in];
+        const std::string input_text = input + " input";
+        for (int i = 0; i < kPsdPlots; ++i) {
+            const std::string q(kPsdPlotQuantities[i]);
             Panel p;
             p.speed_unit = speed_unit;
             p.title = fmt::format("{} PSD, {}", quantity_title(q), input_text);
             p.x_label = "Frequency [Hz]";
-            p.y_label = fmt::format(
-                "PSD [{}]", pretty_unit(rd.text(fmt::format("/units/{}/psd/{}", input, q), "?")));
-            for (const auto& v : views) {
-                p.series.push_back({v.legend, v.f_hz,
-                                    rd.numbers(fmt::format("{}/{}/psd/{}", v.prefix, input, q)),
-                                    v.color, v.dash, {}, v.key});
+            p.y_label = fmt::format("PSD [{}]", pretty_unit(d.psd_unit[std::size_t(in)][std::size_t(i)]));
+            p.series.reserve(d.runs.size());
+            for (std::size_t k = 0; k < d.runs.size(); ++k) {
+                const RunStyle& v = styles[k];
+                p.series.push_back({v.legend, d.runs[k].f_hz,
+                                    d.runs[k].inputs[std::size_t(in)].psd[std::size_t(i)], v.color,
+                                    v.dash, {}, v.key});
             }
             files.push_back({fmt::format("psd_{}_{}.svg", input, q), render_single(p, subtitle)});
         }
 
         // Transfer magnitudes: the 9 DOFs, then the forces and centerplate quantities.
+        // Runs without transfer tables (a lean speed study) get no transfer plots.
+        const bool has_transfer =
+            !d.runs.empty() && std::all_of(d.runs.begin(), d.runs.end(), [&](const PlotRun& r) {
+                return r.inputs[std::size_t(in)].has_transfer;
+            });
+        if (!has_transfer) continue;
         auto transfer_panels = [&](int first, int last) {
             std::vector<Panel> panels;
-            const auto& names = quantity_names();
             for (int qi = first; qi < last; ++qi) {
-                const std::string q(names[qi]);
                 Panel p;
                 p.speed_unit = speed_unit;
-                p.title = quantity_title(q);
+                p.title = quantity_title(std::string(names[qi]));
                 p.x_label = "Frequency [Hz]";
                 p.y_label = fmt::format(
-                    "|H| [{}]",
-                    pretty_unit(
-                        rd.text(fmt::format("/units/{}/transfer/{}/magnitude", input, q), "?")));
-                for (const auto& v : views) {
+                    "|H| [{}]", pretty_unit(d.transfer_unit[std::size_t(in)][std::size_t(qi)]));
+                for (std::size_t k = 0; k < d.runs.size(); ++k) {
+                    const RunStyle& v = styles[k];
                     p.series.push_back(
-                        {v.legend, v.f_hz,
-                         rd.numbers(fmt::format("{}/{}/transfer/{}/magnitude", v.prefix, input, q)),
+                        {v.legend, d.runs[k].f_hz,
+                         d.runs[k].inputs[std::size_t(in)].transfer_magnitude[std::size_t(qi)],
                          v.color, v.dash, {}, v.key});
                 }
                 panels.push_back(std::move(p));
             }
             return panels;
         };
-        // Runs without transfer tables (a lean speed study) get no transfer plots.
-        const bool has_transfer = std::all_of(views.begin(), views.end(), [&](const RunView& v) {
-            return results.contains(json::json_pointer(fmt::format("{}/{}/transfer", v.prefix, input)));
-        });
-        if (!has_transfer || views.empty()) continue;
         files.push_back(
             {fmt::format("transfer_{}.svg", input),
              render_grid(fmt::format("Transfer function magnitudes of the 9 DOFs, {}", input_text),

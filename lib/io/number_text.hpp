@@ -1,0 +1,21 @@
+// Fast number texts for the large outputs (CSV tables, SVG coordinates): the same bytes as
+// the standard formatting they replace, at a fraction of its cost. Each falls back to the
+// standard formatter where its own rounding could differ (values within 1e-6 of a rounding
+// tie), so the text is always the one std::to_chars / fmt would give; tests/number_text
+// .test.cpp checks both against the standard on millions of values.
+#pragma once
+
+#include <string>
+
+namespace fr9dof::io::detail {
+
+/// Appends v with `decimals` (1 or 2) digits after the point: fmt's "{:.1f}" / "{:.2f}"
+/// (printf's "%.1f" / "%.2f"), "-0.00" for a small negative value included. v finite.
+void append_fixed(std::string& out, double v, int decimals);
+
+/// Appends v with `precision` (1..17) significant digits in printf's "%.{precision}g"
+/// style: what std::to_chars(first, last, v, std::chars_format::general, precision) writes.
+/// v finite.
+void append_general(std::string& out, double v, int precision);
+
+}  // namespace fr9dof::io::detail
