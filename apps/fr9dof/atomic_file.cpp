@@ -2,11 +2,12 @@
 // the final name; output folders are written into a private temporary folder beside the
 // target and swapped in as one unit (output_dir.hpp, docs/reliability.md).
 //
-// Durability: no file is fsync'ed one by one (that was most of a run's wall time); after a
-// rename or a folder swap the parent folder is fsync'ed once, so the new name is on disk.
-// A process that is killed never leaves a half-written result under a final name; after a
-// power loss within the kernel's writeback delay (about 30 s) the newest files may be
-// incomplete (docs/cli.md, "Output folders and durability").
+// Durability: by default nothing is fsync'ed (even one fsync of the folder was a third of
+// the sample run's wall time on a busy disk): a process that is killed never leaves a
+// half-written result under a final name, but after a power loss within the kernel's
+// writeback delay (about 30 s) the newest files may be missing or incomplete. With --sync
+// every file is fsync'ed before its rename, the staging folder before the swap and the
+// parent after it (docs/cli.md, "Output folders and durability").
 #include <fcntl.h>
 #include <fmt/core.h>
 #include <pthread.h>
@@ -59,6 +60,7 @@ void write_new_file(const fs::path& path, const std::string& content, const std:
     if (fd < 0)
         throw CliError(cant_create, shown, fmt::format("cannot create file: {}", errno_text(errno)));
     int err = write_all(fd, content);
+    if (err == 0 && sync_outputs() && ::fsync(fd) != 0) err = errno;
     if (::close(fd) != 0 && err == 0) err = errno;
     if (err != 0) {
         std::error_code ec;
@@ -67,9 +69,10 @@ void write_new_file(const fs::path& path, const std::string& content, const std:
     }
 }
 
-/// fsync of a folder, so that the renames in it are on disk (errors ignored: some file
-/// systems do not sync folders).
+/// With --sync, fsync of a folder, so that the renames in it are on disk (errors ignored:
+/// some file systems do not sync folders); without it nothing.
 void sync_folder(const fs::path& dir) {
+    if (!sync_outputs()) return;
     const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (fd < 0) return;
     (void)::fsync(fd);
@@ -541,6 +544,7 @@ void OutputFolder::write(const std::vector<OutputFile>& files) {
 void OutputFolder::commit() {
     State& s = *state_;
     const fs::path& dir = staging();
+    sync_folder(dir);  // --sync: the new files' names on disk before the swap
     std::unique_lock<std::mutex> guard(g_mutex);
     const std::string shown = target_.string();
     // Undone because of a signal: let the signal thread clean up and exit 130/143; this

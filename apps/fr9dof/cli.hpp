@@ -43,6 +43,9 @@ std::vector<double> command_line_speeds(const std::vector<double>& speeds, UnitS
 /// timing and the kernel version. Set by main.cpp once the command line is parsed.
 bool quiet();
 bool verbose();
+/// --sync: every output file and its folder are fsync'ed (docs/cli.md, "durability");
+/// without it nothing is, and the atomic rename alone guards against a half-written set.
+bool sync_outputs();
 
 /// "" when text is a plain decimal number (sign, digits, point, exponent), else a message:
 /// the check of CLI11 validators on number options (no "0x10", no empty list item).

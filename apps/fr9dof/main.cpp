@@ -14,9 +14,11 @@ namespace fr9dof::cli {
 
 namespace {
 int g_verbosity = 1;
+bool g_sync = false;
 }
 bool quiet() { return g_verbosity <= 0; }
 bool verbose() { return g_verbosity >= 2; }
+bool sync_outputs() { return g_sync; }
 
 }  // namespace fr9dof::cli
 
@@ -131,12 +133,17 @@ int main(int argc, char** argv) {
                                      fr9dof::io::dependency_versions(),
                                      fr9dof::transfer_kernel_version()));
     app.require_subcommand(1);
-    bool quiet_flag = false, verbose_flag = false;
+    bool quiet_flag = false, verbose_flag = false, sync_flag = false;
     app.add_flag("-q,--quiet", quiet_flag, "print no warnings or notes (errors still print)");
     app.add_flag("-v,--verbose", verbose_flag, "also print the timing and the kernel version");
-    app.fallthrough();  // -q and -v also after the subcommand
+    app.add_flag("--sync", sync_flag,
+                 "flush every file written and its folder to the disk before exiting (fsync): "
+                 "the results survive a power loss; without it the output is atomic but left "
+                 "to the kernel's writeback");
+    app.fallthrough();  // -q, -v and --sync also after the subcommand
     app.parse_complete_callback([&] {
         fr9dof::cli::g_verbosity = quiet_flag ? 0 : verbose_flag ? 2 : 1;
+        fr9dof::cli::g_sync = sync_flag;
     });
     register_run_command(app);
     register_validate_command(app);
