@@ -11,6 +11,7 @@
 #include "fr9dof/fr9dof.hpp"
 #include "fr9dof/io/config.hpp"
 #include "fr9dof/io/results.hpp"
+#include "fr9dof/io/ride.hpp"
 #include "fr9dof/io/track.hpp"
 
 namespace {
@@ -21,7 +22,9 @@ using namespace fr9dof;
 struct Case {
     io::Study study;
     std::vector<SpeedResult> results;
-    explicit Case(int speeds) : study(io::load_study(FR9DOF_SOURCE_DIR "/examples/hopper.json")) {
+    explicit Case(int speeds, bool ride = false)
+        : study(io::load_study(FR9DOF_SOURCE_DIR "/examples/hopper.json")) {
+        if (ride) study.ride = ExtendedOptions{};  // a "ride": {} object: the default points
         if (speeds > 1) {
             study.speeds.clear();
             for (int k = 1; k <= speeds; ++k) study.speeds.push_back(2.0 * k * 0.3048);
@@ -34,6 +37,11 @@ struct Case {
 const Case& sample() { static const Case c(1); return c; }
 const Case& hundred() { static const Case c(100); return c; }
 const Case& pick(benchmark::State& state) { return state.range(0) == 1 ? sample() : hundred(); }
+const Case& ride_sample() { static const Case c(1, true); return c; }
+const Case& ride_hundred() { static const Case c(100, true); return c; }
+const Case& pick_ride(benchmark::State& state) {
+    return state.range(0) == 1 ? ride_sample() : ride_hundred();
+}
 
 void BM_analysis(benchmark::State& state) {
     const Case& c = pick(state);
@@ -80,6 +88,28 @@ void BM_plots(benchmark::State& state) {
 io::detail::render_plots(io::detail::plot_data(c.study, c.results)).size());
 }
 
+/// With a "ride" object: the extended responses, and every file of the run.
+void BM_ride_compute_extended(benchmark::State& state) {
+    const Case& c = pick_ride(state);
+    for (auto _ : state) benchmark::DoNotOptimize(io::compute_extended(c.study, c.results).size());
+}
+void BM_ride_render_run_outputs(benchmark::State& state) {
+    const Case& c = pick_ride(state);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(io::render_run_outputs(c.study, c.results).files.size());
+}
+void BM_ride_files(benchmark::State& state) {
+    const Case& c = pick_ride(state);
+    const auto extended = io::compute_extended(c.study, c.results);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(io::render_ride_outputs(c.study, c.results, extended).size());
+}
+void BM_ride_json(benchmark::State& state) {
+    const Case& c = pick_ride(state);
+    const auto extended = io::compute_extended(c.study, c.results);
+    for (auto _ : state) benchmark::DoNotOptimize(io::ride_json(c.study, extended).size());
+}
+
 #define FR9DOF_OUTPUT_BENCH(name) \
     BENCHMARK(name)->ArgName("speeds")->Arg(1)->Arg(100)->Unit(benchmark::kMillisecond)
 FR9DOF_OUTPUT_BENCH(BM_analysis);
@@ -89,5 +119,9 @@ FR9DOF_OUTPUT_BENCH(BM_results_json);
 FR9DOF_OUTPUT_BENCH(BM_rms_csv);
 FR9DOF_OUTPUT_BENCH(BM_input_csv);
 FR9DOF_OUTPUT_BENCH(BM_plots);
+FR9DOF_OUTPUT_BENCH(BM_ride_compute_extended);
+FR9DOF_OUTPUT_BENCH(BM_ride_render_run_outputs);
+FR9DOF_OUTPUT_BENCH(BM_ride_files);
+FR9DOF_OUTPUT_BENCH(BM_ride_json);
 
 }  // namespace

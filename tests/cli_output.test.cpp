@@ -445,6 +445,23 @@ TEST_CASE("the tool as users meet it: lean many-speed runs, --outputs, -q, usage
                             "'--outputs'?); see fr9dof run --help\n");
     }
 
+    SECTION("--sync (before or after the subcommand) writes the same files, byte for byte") {
+        REQUIRE(run_cli({"run", kSampleConfig.string(), "-o", (tmp / "a").string()}, log) == 0);
+        REQUIRE(run_cli({"--sync", "run", kSampleConfig.string(), "-o", (tmp / "b").string()},
+                        log) == 0);
+        REQUIRE(run_cli({"run", kSampleConfig.string(), "-o", (tmp / "c").string(), "--sync"},
+                        log) == 0);
+        const std::set<std::string> names = entries(tmp / "a");
+        CHECK(names.size() == 21);
+        CHECK(entries(tmp / "b") == names);
+        CHECK(entries(tmp / "c") == names);
+        for (const auto& n : names) {
+            INFO(n);
+            CHECK(slurp(tmp / "b" / n) == slurp(tmp / "a" / n));
+            CHECK(slurp(tmp / "c" / n) == slurp(tmp / "a" / n));
+        }
+    }
+
     SECTION("plot refuses runs of different unit systems in one file") {
         REQUIRE(run_cli({"run", kSampleConfig.string(), "-o", (tmp / "p").string(), "--outputs",
                          "results_json"},
