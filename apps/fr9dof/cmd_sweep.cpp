@@ -177,10 +177,11 @@ void run_sweep_command(const SweepArgs& args) {
     folder.commit();
 
     fmt::print(
-        "sweep: {} of {} cases (shard {}/{}), {} frequencies, {} threads, {:.2f} s, "
+        "sweep: {} of {} cases (shard {}/{}), {} frequencies, {} thread{}, {:.2f} s, "
         "{} unstable, {} failed -> {}\n",
         summary.cases_run, summary.cases_total, shard_index + 1, shard_count, config.f_hz.size(),
-        summary.threads, seconds, summary.unstable, summary.failed, outdir.string());
+        summary.threads, summary.threads == 1 ? "" : "s", seconds, summary.unstable,
+        summary.failed, outdir.string());
 }
 
 }  // namespace
