@@ -254,12 +254,34 @@ Range y_range(const Panel& p, const LogValues& l, bool* any) {
 /// One panel (axes, grid, ticks, labels, lines) inside the box (x0, y0, w, h), which holds
 /// the whole panel including its title and tick labels.
 std::string render_panel(const Panel& p, double x0, double y0, double w, double h, double font) {
-    const double left = x0 + 5.2 * font, right = x0 + w - 1.2 * font;
-    const double top = y0 + 2.2 * font, bottom = y0 + h - 3.6 * font;
-    const double pw = right - left, ph = bottom - top;
     bool any = false;
     const LogValues logs = log_values(p);
     const Range xr = x_range(p, logs), yr = y_range(p, logs, &any);
+    // A linear y axis: ticks at 1, 2 or 5 x 10^n, about 6 over the axis, written with the
+    // decimals of the step ("0.0015", "3500"; 3 significant digits beyond 1e6 or below
+    // 1e-6); the left margin is as wide as the widest of them, so the axis label never
+    // touches them.
+    std::vector<std::pair<double, std::string>> y_ticks;
+    std::size_t widest = 0;
+    if (p.linear_y) {
+        const double raw = (yr.hi - yr.lo) / 6;
+        const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+        const double step = raw / mag < 1.5 ? mag : raw / mag < 3.5 ? 2 * mag : raw / mag < 7.5 ? 5 * mag : 10 * mag;
+        const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
+        const bool plain = std::max(std::fabs(yr.lo), std::fabs(yr.hi)) < 1e6 && step >= 1e-6;
+        for (double v = std::ceil(yr.lo / step) * step; v <= yr.hi + 1e-9 * step; v += step) {
+            const double value = std::fabs(v) < 1e-9 * step ? 0.0 : v;
+            std::string text = plain ? fmt::format("{:.{}f}", value, decimals)
+                                     : fmt::format("{:.3g}", value);
+            if (text.front() == '-') text = "\u2212" + text.substr(1);  // a minus sign, not a hyphen
+            widest = std::max(widest, text.size() - (text.rfind("\u2212", 0) == 0 ? 2 : 0));
+            y_ticks.emplace_back(v, std::move(text));
+        }
+    }
+    const double left_em = p.linear_y ? std::max(5.2, 2.6 + 0.62 * static_cast<double>(widest)) : 5.2;
+    const double left = x0 + left_em * font, right = x0 + w - 1.2 * font;
+    const double top = y0 + 2.2 * font, bottom = y0 + h - 3.6 * font;
+    const double pw = right - left, ph = bottom - top;
     auto px = [&](double lx) { return left + (lx - xr.lo) / (xr.hi - xr.lo) * pw; };
     auto py = [&](double ly) { return bottom - (ly - yr.lo) / (yr.hi - yr.lo) * ph; };
 
@@ -321,19 +343,12 @@ std::string render_panel(const Panel& p, double x0, double y0, double w, double 
             }
         }
     }
-    if (p.linear_y) {
-        // Ticks at 1, 2 or 5 x 10^n, about 6 over the axis, labelled with {:.3g}.
-        const double raw = (yr.hi - yr.lo) / 6;
-        const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-        const double step = raw / mag < 1.5 ? mag : raw / mag < 3.5 ? 2 * mag : raw / mag < 7.5 ? 5 * mag : 10 * mag;
-        for (double v = std::ceil(yr.lo / step) * step; v <= yr.hi + 1e-9 * step; v += step) {
-            const double Y = py(v);
-            path1(grid_major, 'M', left, ' ', Y, 'H', right);
-            path1(ticks, 'M', left, ' ', Y, 'h', -0.5 * font);
-            labels += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:.3g}</text>\n",
-                                  left - 0.7 * font, Y + 0.35 * font,
-                                  std::fabs(v) < 1e-9 * step ? 0.0 : v);
-        }
+    for (const auto& [v, text] : y_ticks) {
+        const double Y = py(v);
+        path1(grid_major, 'M', left, ' ', Y, 'H', right);
+        path1(ticks, 'M', left, ' ', Y, 'h', -0.5 * font);
+        labels += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{}</text>\n",
+                              left - 0.7 * font, Y + 0.35 * font, text);
     }
     const int y_step = y_decade_px < 1.6 * font ? 2 : 1;  // label every other decade if tight
     for (int e = static_cast<int>(yr.lo); !p.linear_y && e <= static_cast<int>(yr.hi); ++e) {
