@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -247,5 +248,110 @@ TEST_CASE("fr9dof run writes extended_psd_v<tag>.csv: velocity and acceleration 
     CHECK(fs::exists(dir.path() / "asked" / "extended_psd_v40.csv"));
     CHECK_FALSE(fs::exists(dir.path() / "asked" / "ride.json"));
     CHECK(nlohmann::json::parse(slurp(dir.path() / "asked" / "results.json"))["runs"][0].contains("extended"));
+}
+#endif
+
+#ifdef FR9DOF_CLI_PATH
+TEST_CASE("extended_rms.csv and ride.csv read back equal extended_responses() to 1e-9 relative; "
+          "10 significant digits, non-finite is an empty field",
+          "[ride][cli][csv]") {
+    // Two speeds and a body point, so the rows of more than one speed and point are read.
+    const std::string text = sample_with(
+        {{"speeds", {40.0, 60.0}},
+         {"ride",
+          {{"body_points", {{{"name", "cab"}, {"distance_ahead", 20.0}, {"height_above_cg", 2.0}}}}}}});
+    fr9dof::test::TempDir dir("fr9dof_extended_rms_csv");
+    const fs::path cfg = dir.path() / "car.json";
+    fr9dof::test::write_text(cfg, text);
+    const fs::path out = dir.path() / "out";
+    REQUIRE(run_cli("run -q '" + cfg.string() + "' -o '" + out.string() + "'", dir.path() / "o",
+                    dir.path() / "e") == 0);
+    // The reference: the library on the same config, independently of the file writer.
+    const Run run = analyse(text);
+    const io::Study& s = run.study;
+    REQUIRE(run.results.size() == 2);
+    const ExtendedOptions opt = io::ride_options(s);
+    std::vector<ExtendedResponses> xs;
+    for (const SpeedResult& r : run.results) xs.push_back(extended_responses(r, opt));
+
+    const auto t = fr9dof::test::read_csv((out / "extended_rms.csv").string());
+    REQUIRE(t.header.size() == 10);
+    CHECK(t.header[0] == "speed [ft/s]");
+    CHECK(t.header[5] == "rms");
+    const std::size_t n_q = xs[0].quantities.size();
+    REQUIRE(t.rows.size() == xs.size() * kExtendedInputs * n_q);
+    std::size_t row = 0;
+    for (const ExtendedResponses& x : xs)
+        for (int i = 0; i < kExtendedInputs; ++i)
+            for (std::size_t q = 0; q < n_q; ++q, ++row) {
+                const auto& cells = t.rows[row];
+                const ExtendedInputResult& in = x.inputs[std::size_t(i)];
+                const double c = extended_si_to(x.quantities[q], s.unit_system);
+                INFO("row " << row << ": " << to_string(ExtendedInput(i)) << " "
+                            << x.quantities[q].name);
+                REQUIRE(cells.size() == 10);
+                CHECK(cells[1] == to_string(ExtendedInput(i)));
+                CHECK(cells[2] == x.quantities[q].name);
+                CHECK(cells[4] == extended_unit(x.quantities[q], s.unit_system));
+                auto agrees = [](const std::string& cell,
+                                 double expected) -> fr9dof::test::CloseResult {
+                    if (!std::isfinite(expected))
+                        return {cell.empty(), "non-finite expected, cell \"" + cell + "\""};
+                    return within_rel(fr9dof::test::to_double_or_nan(cell), expected, 1e-9, 0.0);
+                };
+                CHECK(agrees(cells[0], x.speed / si_factor(Dimension::speed, s.unit_system)));
+                CHECK(agrees(cells[5], in.rms[q] * c));
+                CHECK(agrees(cells[6], in.peaks[q].zero_upcrossing_rate_hz));
+                CHECK(agrees(cells[7], in.peaks[q].peak_factor));
+                CHECK(agrees(cells[8], in.peaks[q].expected_maximum * c));
+                CHECK(agrees(cells[9], in.peaks[q].duration_s));
+            }
+
+    // ride.csv: one row per speed, body point and input, in that order.
+    const auto r = fr9dof::test::read_csv((out / "ride.csv").string());
+    std::size_t rr = 0;
+    for (const ExtendedResponses& x : xs)
+        for (const BodyPointRide& b : x.body_points)
+            for (int i = 0; i < kExtendedInputs; ++i, ++rr) {
+                REQUIRE(rr < r.rows.size());
+                const auto& cells = r.rows[rr];
+                INFO("ride.csv row " << rr << ": " << b.point.name);
+                CHECK(cells[1] == b.point.name);
+                CHECK(within_rel(std::stod(cells[5]), b.acceleration_rms[std::size_t(i)], 1e-9, 0.0));
+                CHECK(within_rel(std::stod(cells[6]), b.sperling_wz[std::size_t(i)].value, 1e-9, 0.0));
+                CHECK(within_rel(std::stod(cells[8]), b.iso2631_wd_rms[std::size_t(i)].value, 1e-9, 0.0));
+            }
+    CHECK(rr == r.rows.size());
+
+    // The writer itself: a non-finite value is an empty field (not "nan"), a negative zero
+    // is "0", and a value keeps 10 significant digits.
+    std::vector<ExtendedResponses> odd{xs[0]};
+    auto& al = odd[0].inputs[0];
+    al.rms[0] = std::nan("");
+    al.peaks[0].expected_maximum = std::numeric_limits<double>::infinity();
+    al.peaks[0].peak_factor = -0.0;
+    al.rms[1] = 1.234567890123 / extended_si_to(odd[0].quantities[1], s.unit_system);
+    const std::string csv = io::render_extended_rms_csv(s, odd);
+    CHECK(csv.find("nan") == std::string::npos);
+    CHECK(csv.find("inf") == std::string::npos);
+    const auto first = csv.substr(csv.find("\r\n") + 2);
+    const std::string q0 = odd[0].quantities[0].name;  // row 1: alignment, quantity 0
+    const std::string row0 = first.substr(0, first.find("\r\n"));
+    // speed,input,quantity,group,unit,rms(empty),rate,0,expected_maximum(empty),duration
+    const auto t0 = [&] {
+        std::vector<std::string> f;
+        std::size_t a = 0;
+        for (std::size_t b; (b = row0.find(',', a)) != std::string::npos; a = b + 1)
+            f.push_back(row0.substr(a, b - a));
+        f.push_back(row0.substr(a));
+        return f;
+    }();
+    REQUIRE(t0.size() == 10);
+    CHECK(t0[2] == q0);
+    CHECK(t0[5].empty());
+    CHECK(t0[7] == "0");
+    CHECK(t0[8].empty());
+    CHECK(csv.find("," + odd[0].quantities[1].name + ",") != std::string::npos);
+    CHECK(csv.find(",1.23456789,") != std::string::npos);  // 10 digits: 1.234567890 -> 1.23456789
 }
 #endif

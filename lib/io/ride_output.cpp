@@ -29,7 +29,18 @@ json num(double v, std::size_t& nulls) {
     return nullptr;
 }
 
+// For the report's text tables only (fixed widths): 6 significant digits, "nan".
 std::string g6(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "nan"; }
+
+// A CSV number field with the convention of rms.csv (lib/io/csv.cpp): 10 significant
+// digits (shortest form, std::to_chars general), an empty field for a non-finite value,
+// never "-0".
+std::string csv_number(double v) {
+    if (!std::isfinite(v)) return {};
+    if (v == 0) v = 0;
+    char buf[32];
+    return std::string(buf, std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10).ptr);
+}
 
 }  // namespace
 
@@ -237,13 +248,15 @@ std::string render_ride_csv(const Study& study, const std::vector<ExtendedRespon
         for (const BodyPointRide& b : x.body_points)
             for (ExtendedInput in : kInputs) {
                 const auto i = std::size_t(in);
-                t += fmt::format("{:.10g},{},{:.10g},{:.10g},{},{},{},{},{},{}{}",
-                                 speed_in_units(x.speed, us), detail::csv_field(b.point.name),
-                                 from_si(b.point.distance_ahead, Dimension::length, us),
-                                 from_si(b.point.height_above_cg, Dimension::length, us),
-                                 to_string(in), g6(b.acceleration_rms[i]), g6(b.sperling_wz[i].value),
+                t += fmt::format("{},{},{},{},{},{},{},{},{},{}{}",
+                                 csv_number(speed_in_units(x.speed, us)),
+                                 detail::csv_field(b.point.name),
+                                 csv_number(from_si(b.point.distance_ahead, Dimension::length, us)),
+                                 csv_number(from_si(b.point.height_above_cg, Dimension::length, us)),
+                                 to_string(in), csv_number(b.acceleration_rms[i]),
+                                 csv_number(b.sperling_wz[i].value),
                                  b.sperling_wz[i].band_complete ? "true" : "false",
-                                 g6(b.iso2631_wd_rms[i].value),
+                                 csv_number(b.iso2631_wd_rms[i].value),
                                  b.iso2631_wd_rms[i].band_complete ? "true" : "false", kEol);
             }
     return t;
@@ -261,11 +274,14 @@ std::string render_extended_rms_csv(const Study& study, const std::vector<Extend
             for (std::size_t c = 0; c < x.quantities.size(); ++c) {
                 const ExtendedQuantity& q = x.quantities[c];
                 const double s = extended_si_to(q, us);
-                t += fmt::format("{:.10g},{},{},{},{},{},{},{},{},{}{}", speed_in_units(x.speed, us),
-                                 to_string(in), q.name, q.group, extended_unit(q, us),
-                                 g6(r.rms[c] * s), g6(r.peaks[c].zero_upcrossing_rate_hz),
-                                 g6(r.peaks[c].peak_factor), g6(r.peaks[c].expected_maximum * s),
-                                 g6(r.peaks[c].duration_s), kEol);
+                t += fmt::format("{},{},{},{},{},{},{},{},{},{}{}",
+                                 csv_number(speed_in_units(x.speed, us)), to_string(in), q.name,
+                                 q.group, detail::csv_field(extended_unit(q, us)),
+                                 csv_number(r.rms[c] * s),
+                                 csv_number(r.peaks[c].zero_upcrossing_rate_hz),
+                                 csv_number(r.peaks[c].peak_factor),
+                                 csv_number(r.peaks[c].expected_maximum * s),
+                                 csv_number(r.peaks[c].duration_s), kEol);
             }
         }
     return t;

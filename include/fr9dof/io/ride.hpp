@@ -49,11 +49,13 @@ std::string render_ride_text(const Study& study, const std::vector<ExtendedRespo
 /// the combined input.
 std::string render_extended_text(const Study& study, const std::vector<ExtendedResponses>& extended);
 
-/// @brief ride.csv: one row per speed, body point and input (CRLF).
+/// @brief ride.csv: one row per speed, body point and input (CRLF). Numbers as in rms.csv:
+/// 10 significant digits, an empty field for a non-finite value.
 std::string render_ride_csv(const Study& study, const std::vector<ExtendedResponses>& extended);
 
 /// @brief extended_rms.csv: one row per speed, input and quantity: unit, rms, zero
-/// up-crossing rate, peak factor, expected maximum over T (CRLF).
+/// up-crossing rate, peak factor, expected maximum over T (CRLF). Numbers as in rms.csv:
+/// 10 significant digits, an empty field for a non-finite value.
 std::string render_extended_rms_csv(const Study& study,
                                     const std::vector<ExtendedResponses>& extended);
 
