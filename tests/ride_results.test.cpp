@@ -355,3 +355,68 @@ TEST_CASE("extended_rms.csv and ride.csv read back equal extended_responses() to
     CHECK(csv.find(",1.23456789,") != std::string::npos);  // 10 digits: 1.234567890 -> 1.23456789
 }
 #endif
+
+#ifdef FR9DOF_CLI_PATH
+TEST_CASE("the config's outputs.extended: run writes extended_rms.csv and results.json's extended; "
+          "a non-boolean is exit 65 at /outputs/extended; convert writes it back",
+          "[ride][cli][config]") {
+    fr9dof::test::TempDir dir("fr9dof_outputs_extended");
+    const fs::path cfg = dir.path() / "car.json";
+    fr9dof::test::write_text(cfg, sample_with({{"outputs", {{"extended", true}}}}));
+    const fs::path out = dir.path() / "out";
+    REQUIRE(run_cli("run -q '" + cfg.string() + "' -o '" + out.string() + "'", dir.path() / "o",
+                    dir.path() / "e") == 0);
+    REQUIRE(fs::exists(out / "extended_rms.csv"));
+    CHECK(fs::exists(out / "extended_psd_v40.csv"));
+    CHECK(fs::exists(out / "rms.csv"));            // the other outputs keep their defaults
+    CHECK_FALSE(fs::exists(out / "ride.json"));    // no "ride" object: no ride files
+    CHECK_FALSE(fs::exists(out / "ride.csv"));
+    const auto j = nlohmann::json::parse(slurp(out / "results.json"));
+    REQUIRE(j["runs"][0].contains("extended"));
+    // The table's rms of one extended quantity is results.json's (10 vs 17 digits).
+    const auto t = fr9dof::test::read_csv((out / "extended_rms.csv").string());
+    int found = 0;
+    for (const auto& row : t.rows)
+        if (row[1] == "combined" && row[2] == "car_body_roll_acceleration") {
+            CHECK(within_rel(std::stod(row[5]),
+                             j["runs"][0]["extended"]["combined"]["rms"]["car_body_roll_acceleration"]
+                                 .get<double>(),
+                             1e-9, 0.0));
+            ++found;
+        }
+    CHECK(found == 1);
+
+    // Without the key (or false): none of it.
+    fr9dof::test::write_text(cfg, sample_with({{"outputs", {{"extended", false}}}}));
+    REQUIRE(run_cli("run -q '" + cfg.string() + "' -o '" + (dir.path() / "off").string() + "'",
+                    dir.path() / "o", dir.path() / "e") == 0);
+    CHECK_FALSE(fs::exists(dir.path() / "off" / "extended_rms.csv"));
+    CHECK(slurp(dir.path() / "off" / "results.json").find("\"extended\"") == std::string::npos);
+
+    // A value that is not a boolean: a data error at its pointer, naming the value.
+    fr9dof::test::write_text(cfg, sample_with({{"outputs", {{"extended", "yes"}}}}));
+    CHECK(run_cli("validate '" + cfg.string() + "'", dir.path() / "o", dir.path() / "e") == 65);
+    const std::string err = slurp(dir.path() / "e");
+    CHECK(err.find("car.json: /outputs/extended: expected true or false") != std::string::npos);
+    CHECK(err.find("\"yes\"") != std::string::npos);
+    CHECK(run_cli("run -q '" + cfg.string() + "' -o '" + (dir.path() / "bad").string() + "'",
+                  dir.path() / "o", dir.path() / "e") == 65);
+    CHECK_FALSE(fs::exists(dir.path() / "bad"));
+
+    // convert keeps it: true is written back and reloads as true; false is the default.
+    fr9dof::test::write_text(cfg, sample_with({{"outputs", {{"extended", true}, {"csv", false}}}}));
+    const fs::path conv = dir.path() / "converted.json";
+    REQUIRE(run_cli("convert '" + cfg.string() + "' -o '" + conv.string() + "'", dir.path() / "o",
+                    dir.path() / "e") == 0);
+    const auto c = nlohmann::json::parse(slurp(conv));
+    CHECK(c["outputs"]["extended"] == true);
+    CHECK(c["outputs"]["csv"] == false);
+    const io::Study back = io::load_study(conv);
+    CHECK(back.outputs.extended);
+    CHECK_FALSE(back.outputs.csv);
+    CHECK(io::write_config(back) == slurp(conv));  // a fixed point
+    const io::Study plain = io::parse_config(sample_with({}), "plain.json");
+    CHECK_FALSE(plain.outputs.extended);
+    CHECK_FALSE(nlohmann::json::parse(io::write_config(plain))["outputs"].contains("extended"));
+}
+#endif

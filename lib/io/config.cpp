@@ -615,7 +615,8 @@ namespace {
 // The corrections' config keys come from the library's single table (D1..D9).
 const std::vector<fr9dof::CorrectionField>& correction_table() { return fr9dof::correction_fields(); }
 
-// "transfer" (unset = by the number of speeds) is read and written beside these.
+// "transfer" (unset = by the number of speeds) and "extended" (default false, written back
+// only when true) are read and written beside these.
 const char* const kOutputKeys[] = {"report", "csv", "rms", "plots", "results_json"};
 bool OutputSelection::*const kOutputMembers[] = {&OutputSelection::report, &OutputSelection::csv,
                                                  &OutputSelection::rms, &OutputSelection::plots,
@@ -1260,14 +1261,17 @@ private:
         if (!expect_object(v, "/outputs", "an object of true/false per output")) return;
         std::vector<std::string> known(std::begin(kOutputKeys), std::end(kOutputKeys));
         known.push_back("transfer");
+        known.push_back("extended");
         unknown_keys(v, "/outputs", known);
-        for (std::size_t i = 0; i + 1 < known.size(); ++i) {
+        for (std::size_t i = 0; i < std::size(kOutputKeys); ++i) {
             if (!v.contains(known[i])) continue;
             if (auto b = boolean(v[known[i]], "/outputs/" + known[i]))
                 cfg.outputs.*kOutputMembers[i] = *b;
         }
         if (v.contains("transfer"))
             if (auto b = boolean(v["transfer"], "/outputs/transfer")) cfg.outputs.transfer = *b;
+        if (v.contains("extended"))
+            if (auto b = boolean(v["extended"], "/outputs/extended")) cfg.outputs.extended = *b;
     }
 
     void mark_bad(const ParamNode& node) {
@@ -1734,6 +1738,7 @@ std::vector<std::string> preferred_order(const std::vector<std::string>& path) {
     if (path.size() == 1 && path[0] == "outputs") {
         std::vector<std::string> order(std::begin(kOutputKeys), std::end(kOutputKeys));
         order.push_back("transfer");
+        order.push_back("extended");
         return order;
     }
     if (path.size() == 1 && path[0] == "corrections") {
@@ -1897,6 +1902,8 @@ nlohmann::json to_json_config(const Study& config) {
     for (std::size_t i = 0; i < std::size(detail::kOutputKeys); ++i)
         j["outputs"][detail::kOutputKeys[i]] = config.outputs.*detail::kOutputMembers[i];
     if (config.outputs.transfer) j["outputs"]["transfer"] = *config.outputs.transfer;
+    // Only when true: configs without it (every example) convert unchanged.
+    if (config.outputs.extended) j["outputs"]["extended"] = true;
 
     // Speeds: a range when they are evenly spaced (3 or more), else a list.
     std::vector<double> speeds;

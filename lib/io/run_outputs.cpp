@@ -63,9 +63,12 @@ RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>
                          detail::write_results_json(study, results, &out.warnings,
                                                     extended_outputs(study) ? &extended : nullptr)});
     }
-    // The ride files, when the config has a "ride" object.
+    // The ride files, when the config has a "ride" object; without it, the extended
+    // outputs (outputs.extended, --outputs extended) still give the statistics table.
     if (study.ride) {
         for (auto& f : render_ride_outputs(study, results, extended)) files.push_back(std::move(f));
+    } else if (study.outputs.extended) {
+        files.push_back({"extended_rms.csv", render_extended_rms_csv(study, extended)});
     }
     if (plots.valid()) {
         std::vector<OutputFile> p = plots.get();

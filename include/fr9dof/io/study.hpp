@@ -72,9 +72,10 @@ struct OutputSelection {
     /// most kTransferTablesMaxSpeeds speeds (the report then prints the matrices and RMS
     /// values per speed, the PSDs are in results.json).
     std::optional<bool> tables;
-    /// The extended responses (docs/model.md section 13) in results.json and the
-    /// extended_psd_v<tag>.csv tables even without a "ride" object in the config (with the
-    /// default ride options); a config with "ride" has them anyway.
+    /// The extended responses (docs/model.md section 13) in results.json, extended_rms.csv
+    /// and the extended_psd_v<tag>.csv tables even without a "ride" object in the config
+    /// (with the default ride options); a config with "ride" has them anyway. The config's
+    /// "outputs": {"extended": true} or `--outputs extended`.
     bool extended = false;
 
     /// @brief Whether a run of `speeds` speeds writes the transfer tables.
