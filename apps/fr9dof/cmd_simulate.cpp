@@ -2,8 +2,9 @@
 //  [--step H] [--transient T0] -o OUTDIR`: time histories of the linear 9-DOF equations on a
 // track (docs/cli.md "simulate", docs/model.md section 11): the DOFs, the axle lateral
 // forces and the centerplate quantities, their rms after the transient with a statistical
-// error. The library integrates (fr9dof/time_domain.hpp); this file picks the profile and
-// writes the files through the atomic output folder.
+// error. The library integrates (fr9dof/time_domain.hpp) and formats the files
+// (fr9dof/io/time_history.hpp); this file picks the profile and writes the files through
+// the atomic output folder.
 #include <fmt/core.h>
 #include <fmt/format.h>
 
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "fr9dof/io/time_history.hpp"
 #include "fr9dof/io/track.hpp"
 #include "fr9dof/time_domain.hpp"
 #include "fr9dof/track_estimate.hpp"
@@ -25,7 +27,7 @@ namespace fr9dof::cli {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr int kBatches = 10;
+constexpr int kBatches = io::kSimulateRmsBatches;
 
 struct SimulateOptions {
     std::string config;
@@ -57,10 +59,7 @@ struct Sampled {
 };
 
 /// The unit of quantity q in the CSV headers: the dimensionless ones are the angles, in rad.
-std::string csv_unit(int q, UnitSystem s) {
-    const Dimension d = quantity_dimension(q);
-    return d == Dimension::dimensionless ? std::string("rad") : std::string(unit_label(d, s));
-}
+std::string csv_unit(int q, UnitSystem s) { return io::time_history_unit(q, s); }
 
 void run_simulate(const SimulateOptions& o) {
     const io::Study config = io::load_study(o.config);
@@ -126,19 +125,17 @@ void run_simulate(const SimulateOptions& o) {
     const auto qa = response_histories(model, TrackInput::alignment, ya, ra);
     const auto qc = response_histories(model, TrackInput::crosslevel, yc, rc);
 
-    // time_history.csv and the rms after the transient, with batch-means errors.
+    // The responses to both inputs together and the track under axle 1 at every sample.
     const double t0 = o.transient >= 0 ? o.transient : o.duration / 5;
-    std::string csv = "time [s]";
-    for (int q = 0; q < kQuantities; ++q)
-        csv += fmt::format(",{} [{}]", quantity_names()[std::size_t(q)], csv_unit(q, s));
-    csv += fmt::format(",alignment_axle_1 [{}],crosslevel_axle_1 [rad]\r\n",
-                       unit_label(Dimension::length, s));
     const std::size_t rows = ra.t.size();
-    std::vector<std::array<double, kQuantities>> sums(kBatches);
-    for (auto& b : sums) b.fill(0.0);
-    std::vector<std::size_t> counts(kBatches, 0);
-    std::size_t first = 0;
-    while (first < rows && ra.t[first] < t0) ++first;
+    Table<double, kQuantities> q_sum{Index(rows)};
+    std::vector<double> track_a(rows), track_c(rows);
+    for (std::size_t k = 0; k < rows; ++k) {
+        for (int q = 0; q < kQuantities; ++q)
+            q_sum(Index(k), q) = qa(Index(k), q) + qc(Index(k), q);
+        track_a[k] = ya(V * ra.t[k]);
+        track_c[k] = yc(V * ra.t[k]);
+    }
     // time_history.svg: the track at axle 1 and a few responses, at the written samples.
     const std::array<int, 4> plotted{kDofs - 3, kDofs - 1, kAxleForce0, kCenterplateForce};
     std::vector<double> plot_t;
@@ -151,36 +148,24 @@ void run_simulate(const SimulateOptions& o) {
         panels[2 + i].title = quantity_names()[std::size_t(plotted[i])];
         panels[2 + i].y_label = fmt::format("[{}]", csv_unit(plotted[i], s));
     }
-    for (std::size_t k = 0; k < rows; ++k) {
-        const double t = ra.t[k];
-        const bool written = k % o.every == 0;
-        if (written) csv += io::format_number(t);
-        const std::size_t batch =
-            k >= first ? std::min<std::size_t>(kBatches - 1, (k - first) * kBatches / (rows - first))
-                       : 0;
-        for (int q = 0; q < kQuantities; ++q) {
-            const double v = qa(Index(k), q) + qc(Index(k), q);
-            if (written) csv += "," + io::format_number(from_si(v, quantity_dimension(q), s));
-            if (k >= first) sums[batch][std::size_t(q)] += v * v;
-        }
-        if (k >= first) ++counts[batch];
-        if (written) {
-            csv += "," + io::format_number(from_si(ya(V * t), Dimension::length, s)) + "," +
-                   io::format_number(yc(V * t)) + "\r\n";
-            plot_t.push_back(t);
-            panels[0].y.push_back(from_si(ya(V * t), Dimension::length, s));
-            panels[1].y.push_back(yc(V * t));
-            for (std::size_t i = 0; i < plotted.size(); ++i) {
-                const int q = plotted[i];
-                panels[2 + i].y.push_back(
-                    from_si(qa(Index(k), q) + qc(Index(k), q), quantity_dimension(q), s));
-            }
+    for (std::size_t k = 0; k < rows; k += o.every) {
+        plot_t.push_back(ra.t[k]);
+        panels[0].y.push_back(from_si(track_a[k], Dimension::length, s));
+        panels[1].y.push_back(track_c[k]);
+        for (std::size_t i = 0; i < plotted.size(); ++i) {
+            const int q = plotted[i];
+            panels[2 + i].y.push_back(from_si(q_sum(Index(k), q), quantity_dimension(q), s));
         }
     }
-    if (rows - first < std::size_t(10 * kBatches))
+    // The rms after the transient, with batch-means errors.
+    io::TimeHistoryRms stats;
+    try {
+        stats = io::time_history_rms(ra.t, q_sum, t0, kBatches);
+    } catch (const InvalidParameter&) {
         throw CliError(usage, "", "--transient leaves fewer than 100 samples for the rms");
-    std::string rms = fmt::format(
-        "quantity,rms,rms_standard_error,unit\r\n");
+    }
+    const std::string csv = io::render_time_history_csv(ra.t, q_sum, track_a, track_c, s, o.every);
+    const std::string rms = io::render_simulate_rms_csv(stats, s);
     std::string text = fmt::format(
         "fr9dof simulate: {} at {:g} {}, {} formulation, {:g} s at step {:g} s ({}), rms over "
         "t >= {:g} s; standard error by batch means ({} batches)\n",
@@ -189,25 +174,10 @@ void run_simulate(const SimulateOptions& o) {
         o.profile.empty() ? fmt::format("synthesized track, seed {}", o.seed) : "profile " + o.profile,
         t0, kBatches);
     for (int q = 0; q < kQuantities; ++q) {
-        double total = 0;
-        std::size_t count = 0;
-        std::vector<double> b;
-        for (int i = 0; i < kBatches; ++i) {
-            total += sums[std::size_t(i)][std::size_t(q)];
-            count += counts[std::size_t(i)];
-            b.push_back(std::sqrt(sums[std::size_t(i)][std::size_t(q)] / double(counts[std::size_t(i)])));
-        }
-        const double r = std::sqrt(total / double(count));
-        double mean = 0, var = 0;
-        for (double x : b) mean += x / kBatches;
-        for (double x : b) var += (x - mean) * (x - mean) / (kBatches - 1);
-        const double se = std::sqrt(var / kBatches);
         const Dimension d = quantity_dimension(q);
-        rms += fmt::format("{},{},{},{}\r\n", quantity_names()[std::size_t(q)],
-                           io::format_number(from_si(r, d, s)), io::format_number(from_si(se, d, s)),
-                           csv_unit(q, s));
         text += fmt::format("  {:<36} {:>12.5g} +- {:<10.3g} {}\n", quantity_names()[std::size_t(q)],
-                            from_si(r, d, s), from_si(se, d, s), csv_unit(q, s));
+                            from_si(stats.rms[std::size_t(q)], d, s),
+                            from_si(stats.standard_error[std::size_t(q)], d, s), csv_unit(q, s));
     }
     const std::string svg = io::render_time_history_svg(
         "Time histories: alignment and crosslevel together",

@@ -13,3 +13,4 @@
 #include "fr9dof/io/stability_output.hpp"
 #include "fr9dof/io/study.hpp"
 #include "fr9dof/io/sweep_output.hpp"
+#include "fr9dof/io/time_history.hpp"

@@ -1,0 +1,107 @@
+// The files of `fr9dof simulate`: time_history.csv and simulate_rms.csv (io/time_history.hpp).
+#include "fr9dof/io/time_history.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "fr9dof/error.hpp"
+#include "fr9dof/io/format.hpp"
+
+namespace fr9dof::io {
+
+std::string time_history_unit(int q, UnitSystem s) {
+    const Dimension d = quantity_dimension(q);
+    return d == Dimension::dimensionless ? std::string("rad") : std::string(unit_label(d, s));
+}
+
+TimeHistoryRms time_history_rms(const std::vector<double>& t_s,
+                                const Table<double, kQuantities>& quantities, double transient_s,
+                                int batches) {
+    const std::size_t rows = t_s.size();
+    if (quantities.rows() != Index(rows))
+        throw InvalidParameter({{"quantities.rows", double(quantities.rows()),
+                                 fmt::format("must equal the {} sample times", rows)}});
+    if (batches < 2) throw InvalidParameter({{"batches", double(batches), "must be >= 2"}});
+    TimeHistoryRms out;
+    std::size_t first = 0;
+    while (first < rows && t_s[first] < transient_s) ++first;
+    out.first_sample = first;
+    out.samples = rows - first;
+    if (out.samples < std::size_t(10) * std::size_t(batches))
+        throw InvalidParameter({{"transient_s", transient_s,
+                                 fmt::format("leaves {} samples for the rms; at least 10 per "
+                                             "batch ({}) are needed",
+                                             out.samples, 10 * batches)}});
+    const auto nb = std::size_t(batches);
+    std::vector<std::array<double, kQuantities>> sums(nb);
+    for (auto& b : sums) b.fill(0.0);
+    std::vector<std::size_t> counts(nb, 0);
+    for (std::size_t k = first; k < rows; ++k) {
+        const std::size_t batch = std::min<std::size_t>(nb - 1, (k - first) * nb / (rows - first));
+        for (int q = 0; q < kQuantities; ++q) {
+            const double v = quantities(Index(k), q);
+            sums[batch][std::size_t(q)] += v * v;
+        }
+        ++counts[batch];
+    }
+    for (int q = 0; q < kQuantities; ++q) {
+        double total = 0;
+        std::size_t count = 0;
+        std::vector<double> b;
+        for (std::size_t i = 0; i < nb; ++i) {
+            total += sums[i][std::size_t(q)];
+            count += counts[i];
+            b.push_back(std::sqrt(sums[i][std::size_t(q)] / double(counts[i])));
+        }
+        double mean = 0, var = 0;
+        for (double x : b) mean += x / batches;
+        for (double x : b) var += (x - mean) * (x - mean) / (batches - 1);
+        out.rms[std::size_t(q)] = std::sqrt(total / double(count));
+        out.standard_error[std::size_t(q)] = std::sqrt(var / batches);
+    }
+    return out;
+}
+
+std::string render_time_history_csv(const std::vector<double>& t_s,
+                                    const Table<double, kQuantities>& quantities,
+                                    const std::vector<double>& alignment_m,
+                                    const std::vector<double>& crosslevel_rad, UnitSystem s,
+                                    std::size_t every) {
+    const std::size_t rows = t_s.size();
+    if (quantities.rows() != Index(rows) || alignment_m.size() != rows ||
+        crosslevel_rad.size() != rows)
+        throw InvalidParameter(
+            {{"quantities.rows, alignment_m.size, crosslevel_rad.size", double(quantities.rows()),
+              fmt::format("must equal the {} sample times ({}, {}, {})", rows, quantities.rows(),
+                          alignment_m.size(), crosslevel_rad.size())}});
+    if (every == 0) throw InvalidParameter({{"every", 0.0, "must be >= 1"}});
+    std::string csv = "time [s]";
+    for (int q = 0; q < kQuantities; ++q)
+        csv += fmt::format(",{} [{}]", quantity_names()[std::size_t(q)], time_history_unit(q, s));
+    csv += fmt::format(",alignment_axle_1 [{}],crosslevel_axle_1 [rad]\r\n",
+                       unit_label(Dimension::length, s));
+    for (std::size_t k = 0; k < rows; k += every) {
+        csv += format_number(t_s[k]);
+        for (int q = 0; q < kQuantities; ++q)
+            csv += "," + format_number(from_si(quantities(Index(k), q), quantity_dimension(q), s));
+        csv += "," + format_number(from_si(alignment_m[k], Dimension::length, s)) + "," +
+               format_number(crosslevel_rad[k]) + "\r\n";
+    }
+    return csv;
+}
+
+std::string render_simulate_rms_csv(const TimeHistoryRms& r, UnitSystem s) {
+    std::string out = "quantity,rms,rms_standard_error,unit\r\n";
+    for (int q = 0; q < kQuantities; ++q) {
+        const Dimension d = quantity_dimension(q);
+        out += fmt::format("{},{},{},{}\r\n", quantity_names()[std::size_t(q)],
+                           format_number(from_si(r.rms[std::size_t(q)], d, s)),
+                           format_number(from_si(r.standard_error[std::size_t(q)], d, s)),
+                           time_history_unit(q, s));
+    }
+    return out;
+}
+
+}  // namespace fr9dof::io
