@@ -525,6 +525,8 @@ TEST_CASE("stability: critical speed outcomes and argument checks", "[stability]
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "fr9dof/io/io.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -608,6 +610,42 @@ TEST_CASE("cli: critical-speed --json prints one object in the config's unit", "
     const auto js = nlohmann::json::parse(si.out);
     CHECK(js.at("unit") == "m/s");
     CHECK(within_rel(js.at("critical_speed").get<double>(), v * 0.3048, 2e-4, 0.0));
+}
+
+TEST_CASE("cli: critical-speed --json: steps as requested, scan_steps and speeds_evaluated as "
+          "the library's scan",
+          "[stability][cli]") {
+    const CliRun r = run_cli({"critical-speed", example("hopper.json"), "--from", "20", "--to",
+                              "400", "--tol", "0.01", "--steps", "100", "--formulation", "fr9dof",
+                              "--json"});
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j.at("steps") == 100);
+    // 20 .. 400 ft/s is 1.301 decades: ceil(130.1) = 131 coarse steps, more than asked.
+    CHECK(j.at("scan_steps") == 131);
+    // The library on the same car, range and tolerance (SI), counted independently.
+    const io::Study study = io::load_study(example("hopper.json"));
+    const CriticalSpeedResult lib =
+        critical_speed(study.vehicle, io::model_options_with_override(study, "fr9dof"),
+                       20 * 0.3048, 400 * 0.3048, 0.01 * 0.3048, 100);
+    REQUIRE(lib.status == CriticalSpeedStatus::found);
+    const int evaluated = j.at("speeds_evaluated").get<int>();
+    CHECK(evaluated == int(lib.speeds.size()));
+    CHECK(evaluated >= 131 + 1);  // the coarse speeds, both ends, at least
+    CHECK(evaluated >= j.at("steps").get<int>());
+    CHECK(j.at("evaluations").get<int>() == lib.evaluations);
+    CHECK(j.at("evaluations").get<int>() > evaluated);  // the bisection solves more
+    // Without an unstable speed nothing is bisected: every eigenproblem is a scan speed.
+    const CliRun none = run_cli({"critical-speed", example("hopper.json"), "--from", "20", "--to",
+                                 "60", "--steps", "10", "--json"});
+    REQUIRE(none.code == 0);
+    const auto jn = nlohmann::json::parse(none.out);
+    CHECK(jn.at("status") == "none_in_range");
+    CHECK(jn.at("steps") == 10);
+    CHECK(jn.at("scan_steps") == 48);  // ceil(100 log10 3) = ceil(47.7)
+    CHECK(jn.at("speeds_evaluated") == jn.at("evaluations"));
+    CHECK(jn.at("speeds_evaluated").get<int>() >= 49);
 }
 
 TEST_CASE("cli: critical-speed with none in the range, plots and errors", "[stability][cli]") {

@@ -112,7 +112,13 @@ std::string critical_speed_json(const Study& study, const ModelOptions& options,
         {"status", std::string(to_string(r.status))},
         {"range", {{"from", o.from}, {"to", o.to}}},
         {"tolerance", o.tolerance},
-        {"steps", o.steps},
+        {"steps", o.steps},  // as requested (--steps)
+        // The coarse steps the scan took (at least kScanStepsPerDecade per decade) and the
+        // speeds at which it solved the eigenproblem (coarse, refinements and tracking
+        // halvings: the loci's speeds; the bisection's are in "evaluations" only).
+        {"scan_steps", critical_speed_scan_steps(to_si(o.from, Dimension::speed, units),
+                                                 to_si(o.to, Dimension::speed, units), o.steps)},
+        {"speeds_evaluated", r.speeds.size()},
         {"bracket", r.status == CriticalSpeedStatus::found
                         ? json{{"low", speed_in_units(r.bracket_low, units)},
                                {"high", speed_in_units(r.bracket_high, units)}}

@@ -35,11 +35,14 @@ struct CriticalSpeedRequest {
     double from = 0;        ///< lowest speed [study units]
     double to = 0;          ///< highest speed [study units]
     double tolerance = 0;   ///< bisection tolerance [study units]
-    int steps = 100;        ///< coarse scan steps [-]
+    int steps = 100;        ///< least number of coarse scan steps, as requested [-]
     bool loci = false;      ///< add the tracked modes at every speed of the scan
 };
 
-/// @brief The document of `fr9dof critical-speed --json` (ends with "\n").
+/// @brief The document of `fr9dof critical-speed --json` (ends with "\n"): besides the
+/// result, "steps" (request.steps), "scan_steps" (critical_speed_scan_steps() of the
+/// request), "speeds_evaluated" (result.speeds.size(): the scan's speeds, refinements
+/// included) and "evaluations" (result.evaluations: those plus the bisection's).
 std::string critical_speed_json(const Study& study, const ModelOptions& options,
                                 const CriticalSpeedResult& result,
                                 const CriticalSpeedRequest& request);
