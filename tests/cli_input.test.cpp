@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "support/approx.hpp"
+#include "support/files.hpp"
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -32,17 +33,8 @@ const fs::path kSourceDir = FR9DOF_SOURCE_DIR;
 const fs::path kExamples = kSourceDir / "examples";
 const fs::path kBadInputs = fs::path(FR9DOF_TEST_DATA_DIR) / "bad_inputs";
 
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-void write_text(const fs::path& p, const std::string& text) {
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-}
+using fr9dof::test::read_text;
+using fr9dof::test::write_text;
 
 /// A fresh folder under the system's temporary folder, removed at the end.
 struct TempDir {
@@ -456,17 +448,13 @@ struct CliRun {
     std::string out, err;
 };
 
-std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (const char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-    return q + "'";
-}
+using fr9dof::test::shell_quote;
 
 CliRun run_cli(const std::vector<std::string>& args, const fs::path& dir) {
-    std::string cmd = quote(FR9DOF_CLI_PATH);
-    for (const auto& a : args) cmd += " " + quote(a);
+    std::string cmd = shell_quote(FR9DOF_CLI_PATH);
+    for (const auto& a : args) cmd += " " + shell_quote(a);
     cmd +=
-        " >" + quote((dir / "stdout.txt").string()) + " 2>" + quote((dir / "stderr.txt").string());
+        " >" + shell_quote((dir / "stdout.txt").string()) + " 2>" + shell_quote((dir / "stderr.txt").string());
     const int status = std::system(cmd.c_str());
     CliRun r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -12,6 +12,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/files.hpp"
 #include "support/temp_dir.hpp"
 #include <chrono>
 #include <cstdlib>
@@ -38,16 +39,13 @@ struct TempDir : fr9dof::test::TempDir {
     TempDir() : fr9dof::test::TempDir("fr9dof_rel") {}
 };
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using fr9dof::test::read_text;
 
 /// Every file below dir (relative name -> bytes), hidden ones included.
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
     std::map<std::string, std::string> m;
     for (const auto& e : fs::recursive_directory_iterator(dir))
-        if (e.is_regular_file()) m[fs::relative(e.path(), dir).string()] = slurp(e.path());
+        if (e.is_regular_file()) m[fs::relative(e.path(), dir).string()] = read_text(e.path());
     return m;
 }
 
@@ -105,7 +103,7 @@ bool contains(const std::string& text, const std::string& part) {
 
 /// The sample car on a fine grid: `speeds` speeds x `points` frequencies (a long run).
 fs::path large_config(const TempDir& tmp, int speeds, int points) {
-    nlohmann::json cfg = nlohmann::json::parse(slurp(kSample));
+    nlohmann::json cfg = nlohmann::json::parse(read_text(kSample));
     cfg["speeds"] = nlohmann::json::array();
     for (int k = 0; k < speeds; ++k) cfg["speeds"].push_back(20 + 2 * k);
     cfg["frequency_grid"] = {{"kind", "log"}, {"from_hz", 0.1}, {"to_hz", 20}, {"points", points}};
@@ -141,7 +139,7 @@ TEST_CASE("an earlier run's folder survives a signal byte for byte; 130/143, no 
         std::this_thread::sleep_for(std::chrono::milliseconds(300));
         ::kill(pid, sig);
         CHECK(wait_exit(pid) == 128 + sig);
-        CHECK(contains(slurp(tmp / "sig.log"), "interrupted"));
+        CHECK(contains(read_text(tmp / "sig.log"), "interrupted"));
         CHECK(snapshot(out) == before);
         // Nothing beside it: no temporary folder, no lock file.
         CHECK(names(tmp.path()) ==
@@ -168,7 +166,7 @@ TEST_CASE("a signal in the middle of the folder swap undoes it: the earlier fold
         CHECK_FALSE(fs::exists(out));  // in the middle of the swap
         ::kill(pid, sig);
         CHECK(wait_exit(pid) == 128 + sig);
-        const std::string log = slurp(tmp / "sig.log");
+        const std::string log = read_text(tmp / "sig.log");
         INFO(log);
         CHECK(contains(log, "interrupted"));
         CHECK_FALSE(contains(log, "results of"));
@@ -193,7 +191,7 @@ TEST_CASE("a second writer of one output folder is refused at once (73)", "[cli]
     const auto t0 = std::chrono::steady_clock::now();
     CHECK(run_cli({"run", kSample.string(), "-o", out.string()}, tmp / "b.log") == 73);
     CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30));  // not queued
-    const std::string log = slurp(tmp / "b.log");
+    const std::string log = read_text(tmp / "b.log");
     INFO(log);
     CHECK(contains(log, "another fr9dof (process " + std::to_string(first) +
                             ") is writing this output folder"));
@@ -223,13 +221,13 @@ TEST_CASE("stale temporaries of a killed run are removed; a half-swapped folder 
 
     // The earlier folder comes back first, so its foreign file is found (73 without --force).
     CHECK(run_cli({"run", kSample.string(), "-o", out.string()}, tmp / "run.log") == 73);
-    CHECK(slurp(out / "notes.txt") == "earlier\n");
-    CHECK(contains(slurp(tmp / "run.log"), "holds \"notes.txt\""));
+    CHECK(read_text(out / "notes.txt") == "earlier\n");
+    CHECK(contains(read_text(tmp / "run.log"), "holds \"notes.txt\""));
     CHECK(names(tmp.path()) == std::vector<std::string>{".other.fr9dof-tmp-1-0", "out", "run.log",
                                                         "v.log"});
     // With --force the run writes and keeps the foreign file.
     CHECK(run_cli({"run", kSample.string(), "-o", out.string(), "--force"}, tmp / "run.log") == 0);
-    CHECK(slurp(out / "notes.txt") == "earlier\n");
+    CHECK(read_text(out / "notes.txt") == "earlier\n");
     CHECK(fs::exists(out / "results.json"));
 }
 
@@ -262,17 +260,17 @@ TEST_CASE("a run replaces its earlier folder as one unit", "[cli][reliability]")
 
 TEST_CASE("no output replaces an input", "[cli][reliability]") {
     TempDir tmp;
-    nlohmann::json cfg = nlohmann::json::parse(slurp(kSample));
+    nlohmann::json cfg = nlohmann::json::parse(read_text(kSample));
     SECTION("sweep s/sweep.json -o s: 73, the config unchanged") {
         cfg["sweep"] = {{"speeds", {40, 60}}};
         fs::create_directories(tmp / "s");
         std::ofstream(tmp / "s" / "sweep.json") << cfg.dump(2);
-        const std::string before = slurp(tmp / "s" / "sweep.json");
+        const std::string before = read_text(tmp / "s" / "sweep.json");
         CHECK(run_cli({"sweep", (tmp / "s" / "sweep.json").string(), "-o", (tmp / "s").string()},
                       tmp / "sweep.log") == 73);
-        CHECK(slurp(tmp / "s" / "sweep.json") == before);
+        CHECK(read_text(tmp / "s" / "sweep.json") == before);
         CHECK(names(tmp / "s") == std::vector<std::string>{"sweep.json"});
-        const std::string log = slurp(tmp / "sweep.log");
+        const std::string log = read_text(tmp / "sweep.log");
         INFO(log);
         CHECK(contains(log, "is the input"));
     }
@@ -291,15 +289,15 @@ TEST_CASE("no output replaces an input", "[cli][reliability]") {
     }
     SECTION("critical-speed --plot CONFIG: 73 before computing, the config unchanged") {
         std::ofstream(tmp / "cfg.json") << cfg.dump(2);
-        const std::string before = slurp(tmp / "cfg.json");
+        const std::string before = read_text(tmp / "cfg.json");
         // A hard link: the same file under another name is found by identity.
         fs::create_hard_link(tmp / "cfg.json", tmp / "alias.svg");
         for (const char* target : {"cfg.json", "alias.svg"}) {
             CHECK(run_cli({"critical-speed", (tmp / "cfg.json").string(), "--from", "20", "--to",
                            "400", "--plot", (tmp / target).string()},
                           tmp / "cs.log") == 73);
-            CHECK(slurp(tmp / "cfg.json") == before);
-            CHECK(contains(slurp(tmp / "cs.log"), "is the input"));
+            CHECK(read_text(tmp / "cfg.json") == before);
+            CHECK(contains(read_text(tmp / "cs.log"), "is the input"));
         }
     }
 }
@@ -310,7 +308,7 @@ TEST_CASE("the commands that hung return within seconds", "[cli][reliability]") 
     SECTION("critical-speed --tol 1e-14 ends at the relative floor with the critical speed") {
         CHECK(run_cli({"critical-speed", cfg, "--from", "20", "--to", "400", "--tol", "1e-14"},
                       tmp / "cs.log") == 0);
-        const std::string log = slurp(tmp / "cs.log");
+        const std::string log = read_text(tmp / "cs.log");
         INFO(log);
         // docs/stability.md: the sample car is unstable from 87.77 ft/s.
         CHECK(contains(log, "critical speed: 87.7"));
@@ -325,25 +323,25 @@ TEST_CASE("the commands that hung return within seconds", "[cli][reliability]") 
                 std::vector<std::string> args = {cmd, (data / f).string()};
                 if (cmd == "sweep") args.insert(args.end(), {"-o", (tmp / "sw").string()});
                 CHECK(wait_exit(spawn(args, tmp / "sw.log"), std::chrono::seconds(10)) == 65);
-                CHECK(contains(slurp(tmp / "sw.log"),
+                CHECK(contains(read_text(tmp / "sw.log"),
                                "= 20000000 cases, more than the limit of 10000000"));
                 CHECK_FALSE(fs::exists(tmp / "sw"));
             }
         }
     }
     SECTION("a deck with CR-only line ends reads as the LF one") {
-        std::string deck = slurp(fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.deck");
+        std::string deck = read_text(fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.deck");
         std::replace(deck.begin(), deck.end(), '\n', '\r');
         std::ofstream(tmp / "cr.deck", std::ios::binary) << deck;
         CHECK(run_cli({"validate", (tmp / "cr.deck").string()}, tmp / "cr.log") == 0);
-        CHECK(contains(slurp(tmp / "cr.log"), "cr.deck: ok (1 speeds, 146 frequencies"));
+        CHECK(contains(read_text(tmp / "cr.log"), "cr.deck: ok (1 speeds, 146 frequencies"));
     }
     SECTION("critical-speed ranges beyond the plausible speeds: 64, never 'none in range'") {
         for (const char* to : {"1e10", "1e30", "1e60"}) {
             INFO(to);
             CHECK(run_cli({"critical-speed", cfg, "--from", "20", "--to", to}, tmp / "cs.log") ==
                   64);
-            const std::string log = slurp(tmp / "cs.log");
+            const std::string log = read_text(tmp / "cs.log");
             CHECK(contains(log, "--to: speed"));
             CHECK(contains(log, "outside the plausible range 0.0328084 .. 3280.84 ft/s"));
         }
@@ -352,15 +350,15 @@ TEST_CASE("the commands that hung return within seconds", "[cli][reliability]") 
         // The widest plausible range still finds the onset.
         CHECK(run_cli({"critical-speed", cfg, "--from", "0.05", "--to", "3280"}, tmp / "cs.log") ==
               0);
-        CHECK(contains(slurp(tmp / "cs.log"), "critical speed: 87.7"));
+        CHECK(contains(read_text(tmp / "cs.log"), "critical speed: 87.7"));
     }
     SECTION("plot of a device or a FIFO: 66 at once") {
         CHECK(run_cli({"plot", "/dev/zero", "-o", (tmp / "p").string()}, tmp / "p.log") == 66);
-        CHECK(contains(slurp(tmp / "p.log"), "/dev/zero: is a device"));
+        CHECK(contains(read_text(tmp / "p.log"), "/dev/zero: is a device"));
         REQUIRE(::mkfifo((tmp / "fifo").c_str(), 0600) == 0);
         CHECK(run_cli({"plot", (tmp / "fifo").string(), "-o", (tmp / "p").string()},
                       tmp / "p.log") == 66);
-        CHECK(contains(slurp(tmp / "p.log"), "is a FIFO"));
+        CHECK(contains(read_text(tmp / "p.log"), "is a FIFO"));
         CHECK(run_cli({"validate", (tmp / "fifo").string()}, tmp / "v.log") == 66);
         CHECK_FALSE(fs::exists(tmp / "p"));
     }
@@ -368,14 +366,14 @@ TEST_CASE("the commands that hung return within seconds", "[cli][reliability]") 
 
 TEST_CASE("validate means run: speeds and memory checked before computing", "[cli][reliability]") {
     TempDir tmp;
-    nlohmann::json cfg = nlohmann::json::parse(slurp(kSample));
+    nlohmann::json cfg = nlohmann::json::parse(read_text(kSample));
     SECTION("implausible speeds in a config: 65 at the pointer, in validate and run") {
         for (const char* v : {"1e-300", "1e300", "1e307"}) {
             INFO(v);
             cfg["speeds"] = nlohmann::json::array({40, nlohmann::json::parse(v)});
             std::ofstream(tmp / "c.json") << cfg.dump(2);
             CHECK(run_cli({"validate", (tmp / "c.json").string()}, tmp / "v.log") == 65);
-            const std::string log = slurp(tmp / "v.log");
+            const std::string log = read_text(tmp / "v.log");
             CHECK(contains(log, "/speeds/1"));
             CHECK(contains(log, "outside the plausible range"));
             CHECK(run_cli({"run", (tmp / "c.json").string(), "-o", (tmp / "o").string()},
@@ -389,7 +387,7 @@ TEST_CASE("validate means run: speeds and memory checked before computing", "[cl
         cfg["frequency_grid"] = {{"kind", "log"}, {"from_hz", 0.1}, {"to_hz", 20}, {"points", 100000}};
         std::ofstream(tmp / "c.json") << cfg.dump(2);
         CHECK(run_cli({"validate", (tmp / "c.json").string()}, tmp / "v.log") == 65);
-        const std::string log = slurp(tmp / "v.log");
+        const std::string log = read_text(tmp / "v.log");
         INFO(log);
         CHECK(contains(log, "20 speeds x 100000 frequencies need about 17.0 GB"));
     }
@@ -403,7 +401,7 @@ TEST_CASE("validate means run: speeds and memory checked before computing", "[cl
         for (const char* command : {"validate", "sweep"}) {
             INFO(command);
             CHECK(run_cli({command, (tmp / "s.json").string()}, tmp / "v.log") == 65);
-            const std::string log = slurp(tmp / "v.log");
+            const std::string log = read_text(tmp / "v.log");
             INFO(log);
             CHECK(contains(log, "s.json: /sweep: 2 speeds x car_body/mass (10000000 values) x "
                                 "front_suspension/lateral_stiffness (10000000 values) = "));
@@ -417,7 +415,7 @@ TEST_CASE("validate means run: speeds and memory checked before computing", "[cl
         CHECK(run_cli({"sweep", (tmp / "s.json").string(), "--threads", "100000", "-o",
                        (tmp / "sw").string()},
                       tmp / "t.log") == 0);
-        const std::string log = slurp(tmp / "t.log");
+        const std::string log = read_text(tmp / "t.log");
         INFO(log);
         CHECK(contains(log, "--threads 100000: capped at the "));
         CHECK_FALSE(contains(log, " 100000 threads"));
@@ -427,7 +425,7 @@ TEST_CASE("validate means run: speeds and memory checked before computing", "[cl
         cfg["label"] = std::string(81, 'x');
         std::ofstream(tmp / "c.json") << cfg.dump(2);
         CHECK(run_cli({"validate", (tmp / "c.json").string()}, tmp / "v.log") == 65);
-        const std::string log = slurp(tmp / "v.log");
+        const std::string log = read_text(tmp / "v.log");
         INFO(log);
         CHECK(contains(log, "c.json: /frequency_grid/f_hz: 1 frequency: a grid needs at least 2"));
         CHECK(contains(log, "c.json: /label: the label has 81 characters, more than the limit of 80"));
@@ -438,7 +436,7 @@ TEST_CASE("validate means run: speeds and memory checked before computing", "[cl
     }
     SECTION("a Fortran real with a long exponent (1E0000001) reads as in Fortran") {
         // examples/hopper.deck card 1: 40 40 1 -> 4E0000001 4.0D+0000001 1: the same speeds.
-        std::string deck = slurp(fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.deck");
+        std::string deck = read_text(fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.deck");
         deck.replace(0, deck.find('/'), "4E0000001 4.0D+0000001 1 ");
         std::ofstream(tmp / "long_exponent.deck") << deck;
         CHECK(run_cli({"validate", (tmp / "long_exponent.deck").string()}, tmp / "v.log") == 0);
@@ -462,7 +460,7 @@ TEST_CASE("validate means run: speeds and memory checked before computing", "[cl
         fs::create_symlink(tmp / "nowhere", tmp / "dangling");
         CHECK(run_cli({"run", kSample.string(), "-o", (tmp / "dangling").string()},
                       tmp / "r.log") == 73);
-        CHECK(contains(slurp(tmp / "r.log"), "symbolic link to nothing"));
+        CHECK(contains(read_text(tmp / "r.log"), "symbolic link to nothing"));
         CHECK(run_cli({"run", kSample.string(), "-o", (tmp / "a" / "b" / "c").string(), "--speed",
                        "0x10"},
                       tmp / "r.log") == 64);
@@ -485,7 +483,7 @@ TEST_CASE("a run of more than 3 speeds writes lean outputs unless asked (docs/cl
         return n;
     };
     auto tables = [](const fs::path& dir) {
-        return nlohmann::json::parse(slurp(dir / "results.json"))
+        return nlohmann::json::parse(read_text(dir / "results.json"))
             .at("contents")
             .at("tables")
             .get<bool>();
@@ -495,7 +493,7 @@ TEST_CASE("a run of more than 3 speeds writes lean outputs unless asked (docs/cl
     const fs::path lean = tmp / "lean";
     REQUIRE(run_cli({"run", kSample.string(), "--speed", "20,40,60,80", "-o", lean.string()},
                     tmp / "lean.log") == 0);
-    const std::string report = slurp(lean / "report.txt");
+    const std::string report = read_text(lean / "report.txt");
     CHECK(csv_files(lean) == 0);
     CHECK(count(report, "the table is left out for a run of 4 speeds") == 16);
     CHECK(count(report, "K-MATRIX") == 4);
@@ -509,20 +507,20 @@ TEST_CASE("a run of more than 3 speeds writes lean outputs unless asked (docs/cl
                      "report,csv,results_json", "-o", asked.string()},
                     tmp / "asked.log") == 0);
     CHECK(csv_files(asked) == 8);
-    CHECK(count(slurp(asked / "report.txt"), "PSD (1)") == 8);
+    CHECK(count(read_text(asked / "report.txt"), "PSD (1)") == 8);
     CHECK(tables(asked));
     const fs::path report_only = tmp / "report_only";
     REQUIRE(run_cli({"run", kSample.string(), "--speed", "20,40,60,80", "--outputs",
                      "report,tables,results_json", "-o", report_only.string()},
                     tmp / "r.log") == 0);
     CHECK(csv_files(report_only) == 0);
-    CHECK(count(slurp(report_only / "report.txt"), "PSD (1)") == 8);
+    CHECK(count(read_text(report_only / "report.txt"), "PSD (1)") == 8);
     // 3 speeds: every output, as the sample run.
     const fs::path three = tmp / "three";
     REQUIRE(run_cli({"run", kSample.string(), "--speed", "20,40,60", "-o", three.string()},
                     tmp / "three.log") == 0);
     CHECK(csv_files(three) == 6);
-    CHECK(count(slurp(three / "report.txt"), "PSD (1)") == 6);
+    CHECK(count(read_text(three / "report.txt"), "PSD (1)") == 6);
     CHECK(tables(three));
 }
 

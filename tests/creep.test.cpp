@@ -20,6 +20,7 @@
 #include "fr9dof/fr9dof.hpp"
 #include "fr9dof/io/io.hpp"
 #include "support/approx.hpp"
+#include "support/files.hpp"
 
 using fr9dof::test::within_rel;
 namespace fs = std::filesystem;
@@ -33,12 +34,7 @@ constexpr double kPsi = kLbf / (kIn * kIn);
 
 const fs::path kExamples = fs::path(FR9DOF_SOURCE_DIR) / "examples";
 
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using fr9dof::test::read_text;
 
 /// The manual's wheel and rail: 33-inch wheel, 1/20 cone, 10-inch crown, steel.
 fr9dof::WheelRailContact manual_contact(double nu = 0.25) {

@@ -14,6 +14,7 @@
 #include "fr9dof/fr9dof.hpp"
 #include "fr9dof/io/io.hpp"
 #include "support/approx.hpp"
+#include "support/files.hpp"
 
 namespace {
 
@@ -160,10 +161,7 @@ int run_cli(const std::string& args, const fs::path& log) {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using fr9dof::test::read_text;
 
 }  // namespace
 
@@ -178,9 +176,9 @@ TEST_CASE("fr9dof validate exits 65 on a broken sweep, convert converts a sweep"
     std::ofstream(dir / "bad.json") << bad.dump(2);
 
     CHECK(run_cli("validate '" + (dir / "good.json").string() + "'", dir / "v1.log") == 0);
-    CHECK(slurp(dir / "v1.log").find("sweep of 12 cases") != std::string::npos);
+    CHECK(read_text(dir / "v1.log").find("sweep of 12 cases") != std::string::npos);
     CHECK(run_cli("validate '" + (dir / "bad.json").string() + "'", dir / "v2.log") == 65);
-    CHECK(slurp(dir / "v2.log").find("bad.json: /sweep: car_body/mass=") != std::string::npos);
+    CHECK(read_text(dir / "v2.log").find("bad.json: /sweep: car_body/mass=") != std::string::npos);
     // The sweep command refuses it the same way, and writes nothing.
     CHECK(run_cli("sweep '" + (dir / "bad.json").string() + "' -o '" + (dir / "out").string() + "'",
                   dir / "s.log") == 65);
@@ -189,7 +187,7 @@ TEST_CASE("fr9dof validate exits 65 on a broken sweep, convert converts a sweep"
     REQUIRE(run_cli("convert '" + (dir / "good.json").string() + "' -o '" +
                         (dir / "si.json").string() + "' --unit-system SI",
                     dir / "c.log") == 0);
-    const auto si = nlohmann::json::parse(slurp(dir / "si.json"));
+    const auto si = nlohmann::json::parse(read_text(dir / "si.json"));
     const double slug = 4.4482216152605 / 0.3048;
     CHECK(within_rel(si.at("sweep").at("parameters").at(0).at("values").at(1).get<double>(), 1102 * slug, 1e-15, 0.0));
     // The SI sweep runs the same cases as the US one: identical RMS columns.

@@ -17,6 +17,7 @@
 #include "fr9dof/eigen.hpp"
 #include "fr9dof/fr9dof.hpp"
 #include "support/approx.hpp"
+#include "support/files.hpp"
 
 using namespace fr9dof;
 using fr9dof::test::IsCloseTo;
@@ -537,16 +538,8 @@ struct CliRun {
     std::string err;  // stderr
 };
 
-std::string shell_quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-std::string read_all(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using fr9dof::test::read_text;
+using fr9dof::test::shell_quote;
 
 fs::path scratch_dir() {
     std::random_device rd;
@@ -565,8 +558,8 @@ CliRun run_cli(const std::vector<std::string>& args) {
     CliRun r;
     const int status = std::system(cmd.c_str());
     if (status != -1 && WIFEXITED(status)) r.code = WEXITSTATUS(status);
-    r.out = read_all(dir / "out");
-    r.err = read_all(dir / "err");
+    r.out = read_text(dir / "out");
+    r.err = read_text(dir / "err");
     std::error_code ec;
     fs::remove_all(dir, ec);
     return r;
@@ -664,7 +657,7 @@ TEST_CASE("cli: critical-speed with none in the range, plots and errors", "[stab
     CHECK(j.at("unit") == "ft/s");
     REQUIRE(j.at("loci").at("modes").is_array());
     CHECK(j.at("loci").at("speeds").size() >= 11);
-    const std::string plot = read_all(svg);
+    const std::string plot = read_text(svg);
     CHECK(plot.rfind("<?xml", 0) == 0);
     CHECK(plot.find("</svg>") != std::string::npos);
     CHECK(plot.find("damping ratio [-]") != std::string::npos);

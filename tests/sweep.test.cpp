@@ -21,6 +21,7 @@
 
 #include "fr9dof/fr9dof.hpp"
 #include "support/approx.hpp"
+#include "support/files.hpp"
 
 namespace {
 
@@ -295,16 +296,7 @@ TEST_CASE("a callback exception stops the sweep and reaches the caller", "[sweep
 // The CLI: `fr9dof sweep` writes the same files whatever --threads (needs the built CLI and
 // the sample config examples/hopper.json).
 #ifdef FR9DOF_CLI_PATH
-namespace {
-
-std::string slurp(const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-}  // namespace
+using fr9dof::test::read_text;
 
 TEST_CASE("fr9dof sweep writes identical files with 1, 2 and 4 threads", "[sweep][cli]") {
     namespace fs = std::filesystem;
@@ -338,14 +330,14 @@ TEST_CASE("fr9dof sweep writes identical files with 1, 2 and 4 threads", "[sweep
     REQUIRE(run("--threads 1", dir / "t1") == 0);
     REQUIRE(run("--threads 2", dir / "t2") == 0);
     REQUIRE(run("--threads 4", dir / "t4") == 0);
-    const std::string cases = slurp(dir / "t1" / "cases.jsonl");
-    const std::string summary = slurp(dir / "t1" / "summary.csv");
+    const std::string cases = read_text(dir / "t1" / "cases.jsonl");
+    const std::string summary = read_text(dir / "t1" / "summary.csv");
     REQUIRE_FALSE(cases.empty());
-    CHECK(cases == slurp(dir / "t2" / "cases.jsonl"));
-    CHECK(cases == slurp(dir / "t4" / "cases.jsonl"));
-    CHECK(summary == slurp(dir / "t2" / "summary.csv"));
-    CHECK(summary == slurp(dir / "t4" / "summary.csv"));
-    CHECK(slurp(dir / "t1" / "sweep.json") == slurp(dir / "t4" / "sweep.json"));
+    CHECK(cases == read_text(dir / "t2" / "cases.jsonl"));
+    CHECK(cases == read_text(dir / "t4" / "cases.jsonl"));
+    CHECK(summary == read_text(dir / "t2" / "summary.csv"));
+    CHECK(summary == read_text(dir / "t4" / "summary.csv"));
+    CHECK(read_text(dir / "t1" / "sweep.json") == read_text(dir / "t4" / "sweep.json"));
     CHECK_FALSE(fs::exists(dir / "t1" / "cases.jsonl.tmp"));
 
     // One JSON line per case, in case order, with the declared fields.
@@ -360,7 +352,7 @@ TEST_CASE("fr9dof sweep writes identical files with 1, 2 and 4 threads", "[sweep
         CHECK(j.contains("stable"));
         ++n;
     }
-    const auto meta = nlohmann::json::parse(slurp(dir / "t1" / "sweep.json"));
+    const auto meta = nlohmann::json::parse(read_text(dir / "t1" / "sweep.json"));
     CHECK(meta.at("cases_total").get<std::size_t>() == n);
 
     // Shards 1/2 and 2/2 together hold every line of the whole.
@@ -369,7 +361,7 @@ TEST_CASE("fr9dof sweep writes identical files with 1, 2 and 4 threads", "[sweep
     std::multiset<std::string> whole, parts;
     for (std::istringstream in(cases); std::getline(in, line);) whole.insert(line);
     for (const char* s : {"s1", "s2"})
-        for (std::istringstream in(slurp(dir / s / "cases.jsonl")); std::getline(in, line);)
+        for (std::istringstream in(read_text(dir / s / "cases.jsonl")); std::getline(in, line);)
             parts.insert(line);
     CHECK(whole == parts);
 
