@@ -17,6 +17,7 @@
 #include "fr9dof/eigen.hpp"
 #include "fr9dof/fr9dof.hpp"
 #include "support/approx.hpp"
+#include "support/files.hpp"
 
 using namespace fr9dof;
 using fr9dof::test::IsCloseTo;
@@ -525,6 +526,8 @@ TEST_CASE("stability: critical speed outcomes and argument checks", "[stability]
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "fr9dof/io/io.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -535,16 +538,8 @@ struct CliRun {
     std::string err;  // stderr
 };
 
-std::string shell_quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-std::string read_all(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using fr9dof::test::read_text;
+using fr9dof::test::shell_quote;
 
 fs::path scratch_dir() {
     std::random_device rd;
@@ -563,8 +558,8 @@ CliRun run_cli(const std::vector<std::string>& args) {
     CliRun r;
     const int status = std::system(cmd.c_str());
     if (status != -1 && WIFEXITED(status)) r.code = WEXITSTATUS(status);
-    r.out = read_all(dir / "out");
-    r.err = read_all(dir / "err");
+    r.out = read_text(dir / "out");
+    r.err = read_text(dir / "err");
     std::error_code ec;
     fs::remove_all(dir, ec);
     return r;
@@ -610,6 +605,42 @@ TEST_CASE("cli: critical-speed --json prints one object in the config's unit", "
     CHECK(within_rel(js.at("critical_speed").get<double>(), v * 0.3048, 2e-4, 0.0));
 }
 
+TEST_CASE("cli: critical-speed --json: steps as requested, scan_steps and speeds_evaluated as "
+          "the library's scan",
+          "[stability][cli]") {
+    const CliRun r = run_cli({"critical-speed", example("hopper.json"), "--from", "20", "--to",
+                              "400", "--tol", "0.01", "--steps", "100", "--formulation", "fr9dof",
+                              "--json"});
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j.at("steps") == 100);
+    // 20 .. 400 ft/s is 1.301 decades: ceil(130.1) = 131 coarse steps, more than asked.
+    CHECK(j.at("scan_steps") == 131);
+    // The library on the same car, range and tolerance (SI), counted independently.
+    const io::Study study = io::load_study(example("hopper.json"));
+    const CriticalSpeedResult lib =
+        critical_speed(study.vehicle, io::model_options_with_override(study, "fr9dof"),
+                       20 * 0.3048, 400 * 0.3048, 0.01 * 0.3048, 100);
+    REQUIRE(lib.status == CriticalSpeedStatus::found);
+    const int evaluated = j.at("speeds_evaluated").get<int>();
+    CHECK(evaluated == int(lib.speeds.size()));
+    CHECK(evaluated >= 131 + 1);  // the coarse speeds, both ends, at least
+    CHECK(evaluated >= j.at("steps").get<int>());
+    CHECK(j.at("evaluations").get<int>() == lib.evaluations);
+    CHECK(j.at("evaluations").get<int>() > evaluated);  // the bisection solves more
+    // Without an unstable speed nothing is bisected: every eigenproblem is a scan speed.
+    const CliRun none = run_cli({"critical-speed", example("hopper.json"), "--from", "20", "--to",
+                                 "60", "--steps", "10", "--json"});
+    REQUIRE(none.code == 0);
+    const auto jn = nlohmann::json::parse(none.out);
+    CHECK(jn.at("status") == "none_in_range");
+    CHECK(jn.at("steps") == 10);
+    CHECK(jn.at("scan_steps") == 48);  // ceil(100 log10 3) = ceil(47.7)
+    CHECK(jn.at("speeds_evaluated") == jn.at("evaluations"));
+    CHECK(jn.at("speeds_evaluated").get<int>() >= 49);
+}
+
 TEST_CASE("cli: critical-speed with none in the range, plots and errors", "[stability][cli]") {
     const fs::path dir = scratch_dir();
     const fs::path svg = dir / "loci.svg";
@@ -626,7 +657,7 @@ TEST_CASE("cli: critical-speed with none in the range, plots and errors", "[stab
     CHECK(j.at("unit") == "ft/s");
     REQUIRE(j.at("loci").at("modes").is_array());
     CHECK(j.at("loci").at("speeds").size() >= 11);
-    const std::string plot = read_all(svg);
+    const std::string plot = read_text(svg);
     CHECK(plot.rfind("<?xml", 0) == 0);
     CHECK(plot.find("</svg>") != std::string::npos);
     CHECK(plot.find("damping ratio [-]") != std::string::npos);
