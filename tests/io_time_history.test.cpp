@@ -72,15 +72,16 @@ TEST_CASE("render_time_history_csv: header, units and every n-th row of the arra
     CHECK(r[0][1 + kAxleForce0] == "axle_1_lateral_force [lb]");
     CHECK(r[0][16] == "alignment_axle_1 [ft]");
     CHECK(r[0][17] == "crosslevel_axle_1 [rad]");
-    // Record 4 is sample 21: values converted by the factors of the unit system (1e-15 rel).
+    // Record 4 is sample 21: values converted by the factors of the unit system, written
+    // with the 10 significant digits of every CSV file (5e-10 rel).
     const auto& row = r[4];
     REQUIRE(row.size() == 18);
-    CHECK(within_rel(std::stod(row[0]), 0.21, 1e-15, 0.0));
-    CHECK(within_rel(std::stod(row[1]), 0.1 * 21 / kFt, 1e-15, 0.0));
-    CHECK(within_rel(std::stod(row[1 + kAxleForce0]), 1021.0 / kLbf, 1e-15, 0.0));
-    CHECK(within_rel(std::stod(row[kDofs]), 1e-3 * std::sin(2 * M_PI * 21 / 20.0), 1e-15, 0.0));
-    CHECK(within_rel(std::stod(row[16]), 0.002 * 21 / kFt, 1e-15, 0.0));
-    CHECK(within_rel(std::stod(row[17]), -1e-4 * 21, 1e-15, 0.0));
+    CHECK(within_rel(std::stod(row[0]), 0.21, 5e-10, 0.0));
+    CHECK(within_rel(std::stod(row[1]), 0.1 * 21 / kFt, 5e-10, 0.0));
+    CHECK(within_rel(std::stod(row[1 + kAxleForce0]), 1021.0 / kLbf, 5e-10, 0.0));
+    CHECK(within_rel(std::stod(row[kDofs]), 1e-3 * std::sin(2 * M_PI * 21 / 20.0), 5e-10, 0.0));
+    CHECK(within_rel(std::stod(row[16]), 0.002 * 21 / kFt, 5e-10, 0.0));
+    CHECK(within_rel(std::stod(row[17]), -1e-4 * 21, 5e-10, 0.0));
     CHECK(row[2] == "0");
     // SI: the values as given, every sample.
     const auto si = records(io::render_time_history_csv(h.t, h.q, h.alignment, h.crosslevel,
@@ -89,8 +90,8 @@ TEST_CASE("render_time_history_csv: header, units and every n-th row of the arra
     CHECK(si[0][1] == "front_truck_lateral [m]");
     CHECK(si[0][1 + kAxleForce0] == "axle_1_lateral_force [N]");
     CHECK(si[0][16] == "alignment_axle_1 [m]");
-    CHECK(within_rel(std::stod(si[300][1]), 29.9, 1e-15, 0.0));
-    CHECK(within_rel(std::stod(si[300][16]), 0.598, 1e-15, 0.0));
+    CHECK(within_rel(std::stod(si[300][1]), 29.9, 5e-10, 0.0));
+    CHECK(within_rel(std::stod(si[300][16]), 0.598, 5e-10, 0.0));
     // Arrays of different lengths are refused.
     std::vector<double> short_track(h.alignment.begin(), h.alignment.end() - 1);
     CHECK_THROWS_AS(io::render_time_history_csv(h.t, h.q, short_track, h.crosslevel, UnitSystem::SI),
@@ -123,10 +124,10 @@ TEST_CASE("time_history_rms and render_simulate_rms_csv: rms after the transient
     REQUIRE(cp.size() == 4);
     CHECK(cp[0] == "centerplate_lateral_force");
     CHECK(cp[3] == "lb");
-    CHECK(within_rel(std::stod(cp[1]), std::sqrt(38.5) / kLbf, 1e-14, 0.0));
-    CHECK(within_rel(std::stod(cp[2]), std::sqrt(82.5 / 90) / kLbf, 1e-14, 0.0));
+    CHECK(within_rel(std::stod(cp[1]), std::sqrt(38.5) / kLbf, 5e-10, 0.0));
+    CHECK(within_rel(std::stod(cp[2]), std::sqrt(82.5 / 90) / kLbf, 5e-10, 0.0));
     CHECK(r[1][3] == "ft");
-    CHECK(within_rel(std::stod(r[1][1]), 0.1 * std::sqrt(k2) / kFt, 1e-14, 0.0));
+    CHECK(within_rel(std::stod(r[1][1]), 0.1 * std::sqrt(k2) / kFt, 5e-10, 0.0));
     CHECK(r[kDofs][3] == "rad");
 
     // Too few samples after the transient for 10 batches of 10.

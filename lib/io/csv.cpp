@@ -26,12 +26,9 @@ namespace {
 
 constexpr const char* kEol = "\r\n";
 
-/// Appends a number field (10 significant digits), nothing for a non-finite value.
-void number(std::string& out, double v) {
-    if (!std::isfinite(v)) return;
-    if (v == 0) v = 0;  // no "-0"
-    append_general(out, v, 10);  // std::to_chars general 10, faster (number_text.hpp)
-}
+/// Appends a number field (number_text.hpp: 10 significant digits, nothing for a
+/// non-finite value, no "-0").
+void number(std::string& out, double v) { append_csv_number(out, v); }
 
 void record(std::string& out, const std::vector<std::string>& fields) {
     for (std::size_t i = 0; i < fields.size(); ++i) {

@@ -147,4 +147,16 @@ void append_general(std::string& out, double v, int precision) {
     out.append(buf, q);
 }
 
+void append_csv_number(std::string& out, double v) {
+    if (!std::isfinite(v)) return;
+    if (v == 0) v = 0;  // no "-0"
+    append_general(out, v, 10);
+}
+
+std::string csv_number(double v) {
+    std::string s;
+    append_csv_number(s, v);
+    return s;
+}
+
 }  // namespace fr9dof::io::detail

@@ -18,4 +18,12 @@ void append_fixed(std::string& out, double v, int decimals);
 /// v finite.
 void append_general(std::string& out, double v, int precision);
 
+/// Appends a number field of a CSV file, the one convention of every CSV fr9dof writes
+/// (docs/cli.md, "Conventions"): 10 significant digits (append_general), nothing for a
+/// non-finite value (an empty field), "0" for -0.
+void append_csv_number(std::string& out, double v);
+
+/// append_csv_number as a string.
+std::string csv_number(double v);
+
 }  // namespace fr9dof::io::detail

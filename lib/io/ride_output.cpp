@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "detail.hpp"
+#include "number_text.hpp"
 #include "fr9dof/ride.hpp"
 
 namespace fr9dof::io {
@@ -32,15 +33,8 @@ json num(double v, std::size_t& nulls) {
 // For the report's text tables only (fixed widths): 6 significant digits, "nan".
 std::string g6(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "nan"; }
 
-// A CSV number field with the convention of rms.csv (lib/io/csv.cpp): 10 significant
-// digits (shortest form, std::to_chars general), an empty field for a non-finite value,
-// never "-0".
-std::string csv_number(double v) {
-    if (!std::isfinite(v)) return {};
-    if (v == 0) v = 0;
-    char buf[32];
-    return std::string(buf, std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10).ptr);
-}
+// CSV number fields: detail::csv_number (number_text.hpp), the convention of every CSV.
+using detail::csv_number;
 
 }  // namespace
 

@@ -8,6 +8,7 @@
 
 #include "fr9dof/error.hpp"
 #include "fr9dof/io/format.hpp"
+#include "number_text.hpp"
 
 namespace fr9dof::io {
 
@@ -83,11 +84,16 @@ std::string render_time_history_csv(const std::vector<double>& t_s,
     csv += fmt::format(",alignment_axle_1 [{}],crosslevel_axle_1 [rad]\r\n",
                        unit_label(Dimension::length, s));
     for (std::size_t k = 0; k < rows; k += every) {
-        csv += format_number(t_s[k]);
-        for (int q = 0; q < kQuantities; ++q)
-            csv += "," + format_number(from_si(quantities(Index(k), q), quantity_dimension(q), s));
-        csv += "," + format_number(from_si(alignment_m[k], Dimension::length, s)) + "," +
-               format_number(crosslevel_rad[k]) + "\r\n";
+        detail::append_csv_number(csv, t_s[k]);
+        for (int q = 0; q < kQuantities; ++q) {
+            csv += ',';
+            detail::append_csv_number(csv, from_si(quantities(Index(k), q), quantity_dimension(q), s));
+        }
+        csv += ',';
+        detail::append_csv_number(csv, from_si(alignment_m[k], Dimension::length, s));
+        csv += ',';
+        detail::append_csv_number(csv, crosslevel_rad[k]);
+        csv += "\r\n";
     }
     return csv;
 }
@@ -97,8 +103,8 @@ std::string render_simulate_rms_csv(const TimeHistoryRms& r, UnitSystem s) {
     for (int q = 0; q < kQuantities; ++q) {
         const Dimension d = quantity_dimension(q);
         out += fmt::format("{},{},{},{}\r\n", quantity_names()[std::size_t(q)],
-                           format_number(from_si(r.rms[std::size_t(q)], d, s)),
-                           format_number(from_si(r.standard_error[std::size_t(q)], d, s)),
+                           detail::csv_number(from_si(r.rms[std::size_t(q)], d, s)),
+                           detail::csv_number(from_si(r.standard_error[std::size_t(q)], d, s)),
                            time_history_unit(q, s));
     }
     return out;
