@@ -47,6 +47,10 @@ bool verbose();
 /// without it nothing is, and the atomic rename alone guards against a half-written set.
 bool sync_outputs();
 
+/// The CPUs this process may run on (its affinity mask: taskset, cgroups' cpusets), at
+/// least 1: what --threads 0 means, and the threads `run` and `ride` compute speeds on.
+unsigned usable_cpus();
+
 /// "" when text is a plain decimal number (sign, digits, point, exponent), else a message:
 /// the check of CLI11 validators on number options (no "0x10", no empty list item).
 std::string check_number_text(const std::string& text);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "fr9dof/io/track.hpp"
 #include "fr9dof/io/ride.hpp"
 
 namespace fr9dof::cli {
@@ -33,7 +34,8 @@ void run_ride(const RideOptions& o) {
     if (speeds.empty()) throw CliError(data_error, o.config, "no speed to compute: give --speed");
     if (!quiet()) print_input_warnings(study);
     const std::vector<SpeedResult> results =
-        analyse_speeds(study.vehicle, study.track, speeds, study.f_hz, study.analysis);
+        analyse_speeds(study.vehicle, io::track_spectra(study), speeds, study.f_hz,
+                       study.analysis, usable_cpus());
     const std::vector<ExtendedResponses> extended = io::compute_extended(study, results);
     if (!quiet()) {
         for (const SpeedResult& r : results)

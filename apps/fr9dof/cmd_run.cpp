@@ -165,19 +165,27 @@ void run(const RunOptions& o) {
     const TrackSpectra spectra = io::track_spectra(config);  // eqs. 15-16 or the tables
     const std::size_t n = config.speeds.size();
     const bool progress = n > 3 && !quiet() && ::isatty(STDERR_FILENO) == 1;
+    const unsigned cpus = usable_cpus();
     if (progress) {
+        // In chunks of a few speeds per CPU, each on every CPU: the progress line moves
+        // and the results are those of one call (each speed is computed alone).
         results.reserve(n);
-        for (std::size_t i = 0; i < n; ++i) {
-            fmt::print(stderr, "\rspeed {}/{}: {}\x1b[K", i + 1, n,
-                       speed_text(config.speeds[i], s));
+        const std::size_t chunk = 4 * std::size_t(cpus);
+        for (std::size_t i = 0; i < n; i += chunk) {
+            const std::size_t end = std::min(n, i + chunk);
+            fmt::print(stderr, "\rspeed {}/{}: {}\x1b[K", end, n,
+                       speed_text(config.speeds[end - 1], s));
             std::fflush(stderr);
-            results.push_back(analyse_speed(config.vehicle, spectra, config.speeds[i],
-                                            config.f_hz, config.analysis));
+            const std::vector<double> part(config.speeds.begin() + std::ptrdiff_t(i),
+                                           config.speeds.begin() + std::ptrdiff_t(end));
+            for (auto& r : analyse_speeds(config.vehicle, spectra, part, config.f_hz,
+                                          config.analysis, cpus))
+                results.push_back(std::move(r));
         }
         fmt::print(stderr, "\r\x1b[K");
     } else {
         results = analyse_speeds(config.vehicle, spectra, config.speeds, config.f_hz,
-                                 config.analysis);
+                                 config.analysis, cpus);
     }
 
     // 5. What the user must see, then the files.

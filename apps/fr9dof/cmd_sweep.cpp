@@ -39,18 +39,6 @@ struct SweepArgs {
     bool force = false;
 };
 
-/// The CPUs this process may run on (its affinity mask: taskset, cgroups' cpusets), at
-/// least 1: what --threads 0 means.
-unsigned usable_cpus() {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    if (::sched_getaffinity(0, sizeof set, &set) == 0) {
-        const int n = CPU_COUNT(&set);
-        if (n > 0) return static_cast<unsigned>(n);
-    }
-    return std::max(1u, std::thread::hardware_concurrency());
-}
-
 /// K/N -> (K-1, N); 1 <= K <= N.
 std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
     const auto slash = text.find('/');

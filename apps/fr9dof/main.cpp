@@ -1,5 +1,8 @@
 // fr9dof command-line tool: wiring only. Each subcommand lives in its cmd_*.cpp.
+#include <sched.h>
+
 #include <CLI/CLI.hpp>
+#include <thread>
 #include <algorithm>
 #include <string_view>
 #include <vector>
@@ -19,6 +22,16 @@ bool g_sync = false;
 bool quiet() { return g_verbosity <= 0; }
 bool verbose() { return g_verbosity >= 2; }
 bool sync_outputs() { return g_sync; }
+
+unsigned usable_cpus() {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (::sched_getaffinity(0, sizeof set, &set) == 0) {
+        const int n = CPU_COUNT(&set);
+        if (n > 0) return static_cast<unsigned>(n);
+    }
+    return std::max(1u, std::thread::hardware_concurrency());
+}
 
 }  // namespace fr9dof::cli
 

@@ -87,10 +87,21 @@ void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double s
                    const std::vector<double>& f_hz, const AnalysisOptions& options,
                    SpeedResult& out);
 
-/// @brief The forced response at each speed of a list (sequential; see sweep.hpp for parallel).
+/// @brief The forced response at each speed of a list [m/s], on the calling thread
+/// (see sweep.hpp for parameter sweeps).
 std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackSpectra& track,
                                         const std::vector<double>& speeds,
                                         const std::vector<double>& f_hz,
                                         const AnalysisOptions& options);
+
+/// @brief The same on `threads` threads, the calling thread included (threads - 1 are
+/// started, at most one per speed; 0 = std::thread::hardware_concurrency()). Each speed is
+/// computed by the same code whatever thread runs it: the results are bit for bit those
+/// of the sequential overload, in the order of `speeds`.
+/// @throws what analyse_speed throws, for the first speed (in list order) that fails
+std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackSpectra& track,
+                                        const std::vector<double>& speeds,
+                                        const std::vector<double>& f_hz,
+                                        const AnalysisOptions& options, unsigned threads);
 
 }  // namespace fr9dof
