@@ -15,11 +15,13 @@
 #include <limits>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 #include <utility>
 
 #include "fr9dof/error.hpp"
 #include "fr9dof/frequency_grid.hpp"
+#include "fr9dof/track_table.hpp"
 #include "detail/text.hpp"
 
 namespace fr9dof {
@@ -167,11 +169,20 @@ SweepCaseResult failed_result(SweepCaseResult r, std::string message) {
 /// One case, start to end: analyse_speed() on the case's parameters, of which the RMS
 /// values, cutoff shares, stability flag and warnings are kept (the per-frequency tables
 /// are dropped). fr9dof errors become the result's error; other exceptions propagate.
-/// `s` is the calling thread's scratch result, whose tables are reused from case to case.
-SweepCaseResult compute_case(const VehicleParams& base_vehicle, const TrackPsdParams& base_track,
+/// `scratch` is the calling thread's: its result's tables are reused from case to case, its
+/// spectra hold the base tables (set by the caller) and get the case's constants.
+/// What a thread reuses from case to case: the result's tables, and the spectra (the base
+/// tables, copied once per thread; a case sets only the constants).
+struct Scratch {
+    SpeedResult result;
+    TrackSpectra track;
+};
+
+SweepCaseResult compute_case(const VehicleParams& base_vehicle, const TrackSpectra& base_track,
                              const std::vector<ResolvedAxis>& axes, const SweepDefinition& sweep,
                              const std::vector<double>& f_hz, const AnalysisOptions& analysis,
-                             std::size_t index, SpeedResult& s) {
+                             std::size_t index, Scratch& scratch) {
+    SpeedResult& s = scratch.result;
     SweepCaseResult r;
     r.index = index;
     const std::size_t n_speeds = sweep.speeds.size();
@@ -180,10 +191,10 @@ SweepCaseResult compute_case(const VehicleParams& base_vehicle, const TrackPsdPa
     for (std::size_t k = 0; k < axes.size(); ++k)
         r.axis_values.push_back(sweep.axes[k].values[r.value_index[k]]);
     VehicleParams car;
-    TrackPsdParams track;
     try {
-        build_variant(base_vehicle, base_track, axes, sweep, r.value_index, car, track);
-        analyse_speed(car, track, r.speed, f_hz, analysis, s);
+        build_variant(base_vehicle, base_track.constants, axes, sweep, r.value_index, car,
+                      scratch.track.constants);
+        analyse_speed(car, scratch.track, r.speed, f_hz, analysis, s);
         r.alignment_rms = s.alignment.rms;
         r.crosslevel_rms = s.crosslevel.rms;
         r.alignment_cutoff_share = s.alignment.cutoff_share;
@@ -212,6 +223,37 @@ struct JoinAll {
             if (t.joinable()) t.join();
     }
 };
+
+/// Every sweep speed's band 2 pi f_1 / V .. 2 pi f_n / V must lie where the tables define
+/// the spectrum (the check analyse_speed makes per case, made once for all of them before
+/// any runs, with the same arithmetic). @throws InvalidParameter naming each speed
+void table_coverage(const TrackSpectra& track, const std::vector<double>& speeds,
+                    const std::vector<double>& f_hz) {
+    if (!track.tabulated() || f_hz.empty()) return;
+    constexpr double kPi = 3.14159265358979323846;
+    std::vector<ParameterProblem> problems;
+    for (auto [table, field] : {std::pair{&track.alignment, "track/alignment_table"},
+                                {&track.crosslevel, "track/crosslevel_table"}}) {
+        if (!*table) continue;
+        const PsdTable& t = **table;
+        for (std::size_t i = 0; i < speeds.size() && problems.size() < kMaxProblems; ++i) {
+            const double v = speeds[i];
+            for (double f : {f_hz.front(), f_hz.back()}) {
+                const double om = 2 * kPi * f / v;
+                if (t.defined_at(om)) continue;
+                problems.push_back(
+                    {"speeds[" + std::to_string(i) + "]", v,
+                     "[m/s]: its band needs the spectrum at 2 pi f / V = " +
+                         detail::number_text(om) + " rad/m (f = " + detail::number_text(f) +
+                         " Hz), outside " + field + " [" + detail::number_text(t.omega.front()) +
+                         ", " + detail::number_text(t.omega.back()) +
+                         "] rad/m whose tail rule there is error: widen the table or give a "
+                         "power-law tail"});
+            }
+        }
+    }
+    if (!problems.empty()) throw InvalidParameter(std::move(problems));
+}
 
 }  // namespace
 
@@ -249,7 +291,7 @@ std::size_t case_count(const SweepDefinition& sweep) {
     return *variants * n;
 }
 
-SweepCase sweep_case(const VehicleParams& base_vehicle, const TrackPsdParams& base_track,
+SweepCase sweep_case(const VehicleParams& base_vehicle, const TrackSpectra& base_track,
                      const SweepDefinition& sweep, std::size_t index) {
     const std::size_t total = case_count(sweep);
     if (index >= total)
@@ -267,12 +309,14 @@ SweepCase sweep_case(const VehicleParams& base_vehicle, const TrackPsdParams& ba
     c.value_index = variant_indices(sweep, index / sweep.speeds.size());
     for (std::size_t k = 0; k < axes.size(); ++k)
         c.axis_values.push_back(sweep.axes[k].values[c.value_index[k]]);
-    build_variant(base_vehicle, base_track, axes, sweep, c.value_index, c.vehicle, c.track);
+    c.track = base_track;  // the tables as they are; the constants get the case's axes
+    build_variant(base_vehicle, base_track.constants, axes, sweep, c.value_index, c.vehicle,
+                  c.track.constants);
     return c;
 }
 
 std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
-                                             const TrackPsdParams& base_track,
+                                             const TrackSpectra& base_track,
                                              const SweepDefinition& sweep) {
     std::vector<ParameterProblem> problems;
     if (sweep.speeds.empty()) problems.push_back({"speeds", kNaN, "must list at least one speed"});
@@ -316,6 +360,17 @@ std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
                      "is derived by the creep form: a value would contradict it (vary the "
                      "form's inputs, or scale the derived coefficients)"});
                 axes_ok = false;
+            } else if (field->track != nullptr) {
+                if (const std::string tables = tables_replacing(base_track, axis.paths[i]);
+                    !tables.empty()) {
+                    problems.push_back(
+                        {name + ": " + axis.paths[i], kNaN,
+                         "enters only the spectra that " + tables +
+                             " replace: the axis would change nothing (sweep a constant of an "
+                             "input without a table, or give that input eq. 15-16 instead of "
+                             "its table)"});
+                    axes_ok = false;
+                }
             }
         }
         if (axis.values.empty()) {
@@ -335,6 +390,13 @@ std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
         problems.push_back({"sweep", kNaN, "has more cases than a size_t can count"});
         return problems;
     }
+    // The tables do not change from variant to variant: their rules once, unlabelled.
+    if (base_track.alignment)
+        for (auto& p : base_track.alignment->problems("track/alignment_table"))
+            problems.push_back(std::move(p));
+    if (base_track.crosslevel)
+        for (auto& p : base_track.crosslevel->problems("track/crosslevel_table"))
+            problems.push_back(std::move(p));
     if (!axes_ok) return problems;  // variants cannot be built
 
     for (std::size_t v = 0; v < *variants && problems.size() < kMaxProblems; ++v) {
@@ -347,7 +409,7 @@ std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
         TrackPsdParams track;
         std::vector<ParameterProblem> found;
         try {
-            build_variant(base_vehicle, base_track, axes, sweep, idx, car, track);
+            build_variant(base_vehicle, base_track.constants, axes, sweep, idx, car, track);
             found = car.problems();
         } catch (const InvalidParameter& e) {
             // The creep form's inputs of the variant; `car` and `track` are the variant's
@@ -370,7 +432,7 @@ std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
     return problems;
 }
 
-SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackPsdParams& base_track,
+SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& base_track,
                        const std::vector<double>& f_hz, const AnalysisOptions& analysis,
                        const SweepDefinition& sweep, const SweepOptions& options,
                        const SweepCallback& on_result) {
@@ -384,6 +446,7 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackPsdParams& 
         if (!problems.empty()) throw InvalidParameter(std::move(problems));
     }
     validate_grid(f_hz);
+    table_coverage(base_track, sweep.speeds, f_hz);
 
     SweepSummary summary;
     summary.cases_total = case_count(sweep);
@@ -393,7 +456,7 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackPsdParams& 
     const std::size_t m =
         summary.cases_total > first ? (summary.cases_total - first - 1) / stride + 1 : 0;
     const auto axes = resolve(sweep);
-    auto run_one = [&](std::size_t j, SpeedResult& scratch) {
+    auto run_one = [&](std::size_t j, Scratch& scratch) {
         return compute_case(base_vehicle, base_track, axes, sweep, f_hz, analysis,
                             first + j * stride, scratch);
     };
@@ -404,7 +467,7 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackPsdParams& 
     summary.threads = threads;
 
     if (threads == 1) {
-        SpeedResult scratch;
+        Scratch scratch{SpeedResult{}, base_track};
         for (std::size_t j = 0; j < m; ++j) {
             const SweepCaseResult r = run_one(j, scratch);
             count(summary, r);
@@ -428,7 +491,7 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackPsdParams& 
     std::exception_ptr failure;
 
     auto worker = [&] {
-        SpeedResult scratch;
+        Scratch scratch{SpeedResult{}, base_track};
         for (;;) {
             std::size_t j;
             {
@@ -471,7 +534,7 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackPsdParams& 
             // idle waiting and none is woken per case (a context switch per case otherwise).
             pool.reserve(threads - 1);
             for (unsigned t = 0; t + 1 < threads; ++t) pool.emplace_back(worker);
-            SpeedResult scratch;
+            Scratch scratch{SpeedResult{}, base_track};
             while (delivered < m) {
                 std::unique_lock<std::mutex> lock(mutex);
                 if (failure) break;

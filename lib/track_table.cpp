@@ -92,6 +92,25 @@ double crosslevel_temporal_psd(const TrackSpectra& t, double V, double f_hz, dou
     return c * kPi / V * (*t.crosslevel)(2 * kPi * f_hz / V);
 }
 
+std::string tables_replacing(const TrackSpectra& t, std::string_view path) {
+    // Which equation each constant enters (track_psd.hpp): eq. (15) A_a, Omega_c; eq. (16)
+    // A_s, Omega_c, Omega_s. Found by the field's address, not by how its path is spelled.
+    TrackPsdParams probe{};
+    for (const auto& f : track_fields()) {
+        if (f.path != path) continue;
+        const double* address = &f.ref(probe);
+        const bool in_15 = address == &probe.alignment_constant ||
+                           address == &probe.rolloff_frequency;
+        const bool in_16 = address == &probe.crosslevel_constant ||
+                           address == &probe.rolloff_frequency ||
+                           address == &probe.crosslevel_rolloff;
+        if ((in_15 && !t.alignment) || (in_16 && !t.crosslevel)) return {};
+        if (in_15 && in_16) return "track/alignment_table and track/crosslevel_table";
+        return in_15 ? "track/alignment_table" : "track/crosslevel_table";
+    }
+    return {};
+}
+
 PsdTable sample_table(double (*spatial_psd)(const TrackPsdParams&, double),
                       const TrackPsdParams& constants, double omega_min, double omega_max,
                       std::size_t points) {

@@ -3,7 +3,7 @@
 ///
 /// A sweep is the Cartesian product of a list of speeds and of zero or more parameter
 /// axes. An axis changes one or several scalar fields of VehicleParams (any path of
-/// parameter_fields()) or TrackPsdParams (any path of track_fields()), either by scale
+/// parameter_fields()) or the track constants (any path of track_fields()), either by scale
 /// factors or by a list of values. The axis creep_scale_axis() scales Kalker's four
 /// creep coefficients F11, F12, F22 and F33 together, the sensitivity check the manual
 /// recommends for every configuration (30 % to 100 % of Kalker's values).
@@ -28,6 +28,16 @@
 /// RMS values, cutoff shares, stability flag and warnings are exactly analyse_speed()'s at
 /// that speed with those parameters (its per-frequency tables are not kept).
 ///
+/// Tabulated track spectra (track_table.hpp): the base track is a TrackSpectra, the constants
+/// of eqs. (15)-(16) and optionally a table per input (a TrackPsdParams converts to it
+/// implicitly). A case's spectra are the base tables, unchanged, with the case's constants.
+/// An axis on a constant that the tables replace in every equation it enters
+/// (tables_replacing(): AX with an alignment table; APHI or OMGS with a crosslevel table;
+/// OMGC with both) would change nothing and is a problem naming the axis and the table(s);
+/// the constants of an input without a table stay sweepable (OMGC with one table changes
+/// the other input's equation only). Every sweep speed's band 2 pi f / V must lie inside a
+/// table with an `error` tail (run_sweep checks it before any case runs).
+///
 /// Memory: results are delivered one by one, in increasing case index, to a callback on
 /// the calling thread; at most SweepOptions::max_pending results wait for delivery, so a
 /// sweep's memory does not grow with its number of cases (only with the grid size and
@@ -44,6 +54,7 @@
 #include "fr9dof/analysis.hpp"
 #include "fr9dof/creep.hpp"
 #include "fr9dof/track_psd.hpp"
+#include "fr9dof/track_table.hpp"
 #include "fr9dof/vehicle.hpp"
 
 namespace fr9dof {
@@ -96,14 +107,22 @@ struct SweepCase {
     std::vector<std::size_t> value_index;  ///< per axis: the index into axis.values
     std::vector<double> axis_values;       ///< per axis: the factor [-] or value [SI] applied
     VehicleParams vehicle{};               ///< base vehicle with the case's changes [SI]
-    TrackPsdParams track{};                ///< base track with the case's changes [SI]
+    /// Base spectra with the case's changes [SI]: track.constants are the base constants
+    /// with the case's axes applied, track.alignment / track.crosslevel the base tables
+    /// (what analyse_speed takes). Was a TrackPsdParams: read a constant as
+    /// track.constants.alignment_constant.
+    TrackSpectra track{};
 };
 
 /// @brief Builds case `index` from the base parameters (with SweepDefinition::creep, its
 /// F11..F33 derived again). Does not validate the result.
+/// @param[in] base_vehicle vehicle [SI] the axes change
+/// @param[in] base_track spectra [SI]: the constants the axes change and the tables (if any),
+///            copied into the case unchanged (a TrackPsdParams converts: no tables)
+/// @param[in] sweep speeds [m/s] and axes @param[in] index case index < case_count(sweep)
 /// @throws InvalidParameter when index >= case_count(sweep), an axis path is unknown or the
 ///         case's creep form inputs are bad
-SweepCase sweep_case(const VehicleParams& base_vehicle, const TrackPsdParams& base_track,
+SweepCase sweep_case(const VehicleParams& base_vehicle, const TrackSpectra& base_track,
                      const SweepDefinition& sweep, std::size_t index);
 
 /// @brief Every problem of a sweep: no speeds, a speed <= 0 or not finite, an empty axis,
@@ -112,9 +131,14 @@ SweepCase sweep_case(const VehicleParams& base_vehicle, const TrackPsdParams& ba
 /// derives, a variant whose creep form inputs are bad, and every rule that a parameter variant
 /// breaks (VehicleParams::problems(), TrackPsdParams::problems()), the field named
 /// "<axis name>=<value>: <field>" so that the variant can be found. Each distinct variant
-/// is checked once (speeds do not change parameters).
+/// is checked once (speeds do not change parameters). With tables: an axis on a constant
+/// the tables replace (file comment; field "<axis name>: <path>", the rule naming the
+/// table), and the tables' own rules (PsdTable::problems(), once, not per variant). The
+/// tables' coverage of the band needs the grid: run_sweep checks it.
+/// @param[in] base_vehicle vehicle [SI] @param[in] base_track spectra [SI] (constants and
+///            optional tables; a TrackPsdParams converts) @param[in] sweep speeds [m/s], axes
 std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
-                                             const TrackPsdParams& base_track,
+                                             const TrackSpectra& base_track,
                                              const SweepDefinition& sweep);
 
 /// @brief Which cases to run and how.
@@ -168,14 +192,20 @@ struct SweepSummary {
 
 /// @brief Runs the cases of the shard on `options.threads` threads and hands each result
 /// to `on_result` in increasing case index.
-/// @param[in] base_vehicle vehicle [SI] the axes change @param[in] base_track track [SI]
+/// @param[in] base_vehicle vehicle [SI] the axes change
+/// @param[in] base_track spectra [SI]: eqs. (15)-(16) constants the axes change, and an
+///            optional table per input that every case uses as it is (a TrackPsdParams
+///            converts: no tables, eqs. 15-16 as before)
 /// @param[in] f_hz grid [Hz] (validate_grid) @param[in] analysis as for analyse_speed
-/// @param[in] sweep speeds and axes @param[in] options threads, shard, memory bound
+/// @param[in] sweep speeds [m/s] and axes @param[in] options threads, shard, memory bound
 /// @param[in] on_result receives every result; an exception it throws stops the sweep
 ///            (the workers are joined) and is rethrown
-/// @throws InvalidParameter listing all of sweep_problems() before any case runs, or on a
-///         bad grid or shard; rethrows a worker's non-fr9dof exception (e.g. bad_alloc)
-SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackPsdParams& base_track,
+/// @throws InvalidParameter listing all of sweep_problems() before any case runs, on a bad
+///         grid or shard, or when a sweep speed's band 2 pi f_1 / V .. 2 pi f_n / V [rad/m]
+///         leaves a table whose tail rule there is `error` (field "speeds[i]", the value
+///         the speed [m/s], the rule naming the table); rethrows a worker's non-fr9dof
+///         exception (e.g. bad_alloc)
+SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& base_track,
                        const std::vector<double>& f_hz, const AnalysisOptions& analysis,
                        const SweepDefinition& sweep, const SweepOptions& options,
                        const SweepCallback& on_result);

@@ -14,6 +14,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fr9dof/error.hpp"
@@ -73,6 +74,16 @@ double alignment_temporal_psd(const TrackSpectra& t, double speed, double f_hz);
 /// @brief Temporal crosslevel PSD [rad^2/Hz]; conversion_factor_over_pi as track_psd.hpp.
 double crosslevel_temporal_psd(const TrackSpectra& t, double speed, double f_hz,
                                double conversion_factor_over_pi = 2.0);
+
+/// @brief The tables of `t` that replace every equation the track constant `path` (a path of
+/// track_fields()) enters: AX (`track/alignment_constant`) enters eq. (15) only, APHI
+/// (`track/crosslevel_constant`) and OMGS (`track/crosslevel_rolloff_frequency`) eq. (16)
+/// only, OMGC (`track/rolloff_frequency`) both. Changing such a constant changes nothing in
+/// an analysis on `t`.
+/// @return "track/alignment_table", "track/crosslevel_table" or both joined by " and ";
+///         "" when the constant still enters an equation of `t` (an input without a table)
+///         or `path` is not a track constant
+std::string tables_replacing(const TrackSpectra& t, std::string_view path);
 
 /// @brief A table that samples a function at `points` log-spaced Omega in [omega_min,
 /// omega_max] [rad/m] (e.g. eq. 15 to check the interpolation), with `error` tails.
