@@ -911,6 +911,7 @@ public:
             }
             if (cfg.sweep)
                 for (auto& e : sweep_errors(cfg, name_)) errors_.push_back(std::move(e));
+            if (cfg.sweep) check_sweep_table_coverage(cfg, root.at("sweep"));
             if (!errors_.empty()) throw IoErrors(std::move(errors_));
         }
         return cfg;
@@ -1143,9 +1144,6 @@ private:
             read_grid(root["frequency_grid"], cfg);
 
         check_table_coverage(cfg);
-        if (root.contains("sweep") && (cfg.alignment_table || cfg.crosslevel_table))
-            error("/sweep", "a sweep over a track given by tables is not supported: the sweep "
-                            "runs the constants of eqs. 15-16 (remove the tables or the sweep)");
 
         if (!cfg.speeds.empty() && !cfg.f_hz.empty())
             if (auto m = check_evaluation_count(cfg.speeds.size(), cfg.f_hz.size()); !m.empty())
@@ -1376,6 +1374,12 @@ private:
         if (v.contains("crosslevel_table"))
             detail::read_track_table(v["crosslevel_table"], "/track/crosslevel_table",
                                      TrackInput::crosslevel, dir, err, loc, cfg.crosslevel_table);
+        // The file a table names, as written (outputs say where the spectrum came from).
+        for (auto [key, file] : {std::pair{"alignment_table", &cfg.alignment_table_file},
+                                 {"crosslevel_table", &cfg.crosslevel_table_file}})
+            if (v.contains(key) && v[key].is_object() && v[key].contains("file") &&
+                v[key]["file"].is_string())
+                *file = v[key]["file"].get<std::string>();
     }
 
     // A table must define the spectrum over every speed's band 2 pi f / V (or have a
@@ -1407,6 +1411,49 @@ private:
         }
     }
     static const char* unit_system_length(UnitSystem s) { return s == UnitSystem::US ? "ft" : "m"; }
+
+    // A sweep with its own "speeds" runs them, not the config's: each table must cover the
+    // band 2 pi f / V of every sweep speed too (fr9dof::run_sweep would refuse it later,
+    // unlocated). One error per table and side, at the sweep speed that needs the most.
+    void check_sweep_table_coverage(const Study& cfg, const ojson& sweep) {
+        const std::vector<double>& speeds = cfg.sweep->definition.speeds;
+        if (!cfg.sweep->speeds_given || speeds.empty() || cfg.f_hz.empty() ||
+            !sweep.contains("speeds"))
+            return;  // the config's speeds: check_table_coverage did them
+        const auto [vmin, vmax] = std::minmax_element(speeds.begin(), speeds.end());
+        constexpr double kPi = 3.14159265358979323846;
+        const double l = to_si(1.0, Dimension::length, cfg.unit_system);
+        const char* len = unit_system_length(cfg.unit_system);
+        const std::string vunit(unit_label(Dimension::speed, cfg.unit_system));
+        const bool listed = sweep.at("speeds").is_array();
+        for (auto [table, ptr] : {std::pair{&cfg.alignment_table, "/track/alignment_table"},
+                                  {&cfg.crosslevel_table, "/track/crosslevel_table"}}) {
+            if (!*table) continue;
+            const PsdTable& t = **table;
+            for (auto [v, side] : {std::pair{vmax, "below"}, {vmin, "above"}}) {
+                const bool below = side == std::string("below");
+                // The same arithmetic as the analysis: 2 pi f / V.
+                const double om = 2 * kPi * (below ? cfg.f_hz.front() : cfg.f_hz.back()) / *v;
+                if (t.defined_at(om)) continue;
+                std::size_t outside = 0;
+                for (double w : speeds)
+                    if (!t.defined_at(2 * kPi * (below ? cfg.f_hz.front() : cfg.f_hz.back()) / w))
+                        ++outside;
+                const auto i = static_cast<std::size_t>(v - speeds.begin());
+                error(listed ? fmt::format("/sweep/speeds/{}", i) : std::string("/sweep/speeds"),
+                      fmt::format(
+                          "sweep speed {} {} needs the spectrum of {} at {} rad/{} (2 pi f / V "
+                          "for the grid's {} frequency) but the table covers {} .. {} rad/{} "
+                          "and its \"{}\" rule is \"error\" ({} of the {} sweep speeds): widen "
+                          "the table, give \"{}\": {{\"power_law_exponent\": p}} or change the "
+                          "sweep's speeds",
+                          format_number(speed_in_units(*v, cfg.unit_system)), vunit, ptr,
+                          format_number(om * l), len, below ? "lowest" : "highest",
+                          format_number(t.omega.front() * l), format_number(t.omega.back() * l),
+                          len, side, outside, speeds.size(), side));
+            }
+        }
+    }
 
     void check_problems(Study& cfg, UnitSystem us) {
         std::vector<ParameterProblem> problems = cfg.vehicle.problems();

@@ -13,6 +13,8 @@
 
 #include "detail.hpp"
 #include "fr9dof/creep.hpp"
+#include "fr9dof/io/track.hpp"
+#include "fr9dof/track_table.hpp"
 
 namespace fr9dof::io::detail {
 namespace {
@@ -273,6 +275,7 @@ private:
                 fail(where, "all paths of one axis must have the same dimension");
             dim = d;
             check_creep_path(a.paths[i], spec.contains("values"), where);
+            check_table_path(name, a.paths[i], where);
         }
         const bool has_scale = spec.contains("scale"), has_values = spec.contains("values");
         if (has_scale == has_values) fail(ptr, "needs exactly one of \"scale\" and \"values\"");
@@ -321,6 +324,24 @@ private:
                                     "(creep/wheel_load, creep/factor, ...) or \"scale\" the "
                                     "derived coefficients",
                                     path, src->from));
+    }
+
+    /// An axis on a track constant that the config's tables replace in every equation it
+    /// enters (AX with an alignment table, APHI or OMGS with a crosslevel table, OMGC with
+    /// both) would change nothing (fr9dof::tables_replacing, sweep.hpp).
+    void check_table_path(const std::string& axis, const std::string& path,
+                          const std::string& where) const {
+        if (!config_.alignment_table && !config_.crosslevel_table) return;
+        std::string tables = tables_replacing(track_spectra(config_), path);
+        if (tables.empty()) return;
+        for (std::size_t at = 0; (at = tables.find("track/", at)) != std::string::npos; at += 7)
+            tables.insert(at, "/");  // JSON pointers
+        fail(where,
+             fmt::format("{}\"{}\" enters only the spectra that {} replace{}: the axis would "
+                         "change nothing (sweep a constant of an input without a table, or "
+                         "remove the table to sweep eqs. 15-16)",
+                         axis == path ? std::string() : fmt::format("axis \"{}\": ", axis), path,
+                         tables, tables.find(" and ") == std::string::npos ? "s" : ""));
     }
 
     const Study& config_;
@@ -402,7 +423,7 @@ std::vector<IoError> sweep_errors(const Study& study, const std::string& name) {
         }
         return text;
     };
-    for (const auto& p : sweep_problems(study.vehicle, study.track, def)) {
+    for (const auto& p : sweep_problems(study.vehicle, track_spectra(study), def)) {
         std::string value = format_number(p.value);
         const auto colon = p.field.rfind(": ");
         const std::string field = colon == std::string::npos ? p.field : p.field.substr(colon + 2);

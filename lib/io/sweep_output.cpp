@@ -53,6 +53,48 @@ std::string axis_unit(const SweepAxis& axis, UnitSystem us) {
     return dim ? std::string(unit_label(*dim, us)) : std::string();
 }
 
+/// What gives an input's spectrum, for summary.csv: "eq15" / "eq16", or "table:<file>"
+/// ("table:inline" for a table written in the config).
+std::string spectrum_of(const Study& s, TrackInput input) {
+    const bool alignment = input == TrackInput::alignment;
+    if (!(alignment ? s.alignment_table : s.crosslevel_table)) return alignment ? "eq15" : "eq16";
+    const std::string& file = alignment ? s.alignment_table_file : s.crosslevel_table_file;
+    return "table:" + (file.empty() ? std::string("inline") : file);
+}
+
+/// sweep.json's "track" of a tabulated study: per input, the equation or the table (its
+/// source, points, range in the study's units, tail rules). The constants the axes may
+/// change are in the config.
+ojson track_description(const Study& s) {
+    const UnitSystem us = s.unit_system;
+    ojson j;
+    for (const auto input : {TrackInput::alignment, TrackInput::crosslevel}) {
+        const bool alignment = input == TrackInput::alignment;
+        const auto& table = alignment ? s.alignment_table : s.crosslevel_table;
+        ojson d;
+        if (!table) {
+            d["spectrum"] = alignment ? "eq15" : "eq16";
+        } else {
+            const std::string& file = alignment ? s.alignment_table_file : s.crosslevel_table_file;
+            auto tail = [](const TableTail& t) -> ojson {
+                if (t.kind == TableTail::Kind::error) return "error";
+                return {{"power_law_exponent", t.exponent}};
+            };
+            d["spectrum"] = "table";
+            d["source"] = file.empty() ? std::string("inline") : file;
+            d["points"] = table->omega.size();
+            d["spatial_frequency_unit"] = us == UnitSystem::US ? "rad/ft" : "rad/m";
+            d["spatial_frequency_range"] = {
+                detail::clean_from_si(table->omega.front(), Dimension::spatial_frequency, us),
+                detail::clean_from_si(table->omega.back(), Dimension::spatial_frequency, us)};
+            d["below"] = tail(table->below);
+            d["above"] = tail(table->above);
+        }
+        j[alignment ? "alignment" : "crosslevel"] = std::move(d);
+    }
+    return j;
+}
+
 /// Shortest round-trip text of a double; "nan", "inf" as such (CSV).
 std::string num(double v) {
     if (std::isnan(v)) return "nan";
@@ -97,10 +139,13 @@ ojson case_line(const SweepCaseResult& r, const SweepDefinition& def, UnitSystem
     return j;
 }
 
-std::string csv_header(const SweepDefinition& def, UnitSystem us) {
+std::string csv_header(const Study& study, const SweepDefinition& def, UnitSystem us) {
     std::string h = fmt::format("case,speed [{}]", unit_label(Dimension::speed, us));
     for (const auto& a : def.axes)
         h += "," + csv_field(fmt::format("{} [{}]", a.name, axis_unit(a, us)));
+    // Only with a table (the columns of a sweep on eqs. 15-16 stay as they were).
+    if (study.alignment_table || study.crosslevel_table)
+        h += ",alignment_spectrum,crosslevel_spectrum";
     h += ",stable,max_real_part [1/s]";
     for (const auto input : {TrackInput::alignment, TrackInput::crosslevel})
         for (int c = 0; c < kSpectra; ++c)
@@ -110,10 +155,14 @@ std::string csv_header(const SweepDefinition& def, UnitSystem us) {
     return h + ",warnings,error\r\n";
 }
 
-std::string csv_row(const SweepCaseResult& r, const SweepDefinition& def, UnitSystem us) {
+std::string csv_row(const Study& study, const SweepCaseResult& r, const SweepDefinition& def,
+                    UnitSystem us) {
     std::string row = fmt::format("{},{}", r.index, num(speed_out(r.speed, us)));
     for (std::size_t k = 0; k < def.axes.size(); ++k)
         row += "," + num(axis_value_out(def.axes[k], r.axis_values[k], us));
+    if (study.alignment_table || study.crosslevel_table)
+        row += "," + csv_field(spectrum_of(study, TrackInput::alignment)) + "," +
+               csv_field(spectrum_of(study, TrackInput::crosslevel));
     row += r.stability.checked ? (r.stability.stable ? ",true," : ",false,") : ",,";
     row += r.stability.checked ? num(r.stability.max_real_part) : std::string();
     for (const auto input : {TrackInput::alignment, TrackInput::crosslevel}) {
@@ -144,6 +193,8 @@ ojson describe(const Study& config, const SweepDefinition& def, const SweepSumma
     j["grid"] = {{"points", config.f_hz.size()},
                  {"fstart_hz", config.f_hz.empty() ? 0.0 : config.f_hz.front()},
                  {"fstop_hz", config.f_hz.empty() ? 0.0 : config.f_hz.back()}};
+    if (config.alignment_table || config.crosslevel_table)  // absent on eqs. 15-16 (as before)
+        j["track"] = track_description(config);
     ojson speeds = ojson::array();
     for (double v : def.speeds) speeds.push_back(speed_out(v, us));
     j["speeds"] = std::move(speeds);
@@ -189,12 +240,12 @@ std::string sweep_case_line(const Study& study, const SweepDefinition& sweep,
 }
 
 std::string sweep_csv_header(const Study& study, const SweepDefinition& sweep) {
-    return csv_header(sweep, study.unit_system);
+    return csv_header(study, sweep, study.unit_system);
 }
 
 std::string sweep_csv_row(const Study& study, const SweepDefinition& sweep,
                           const SweepCaseResult& result) {
-    return csv_row(result, sweep, study.unit_system);
+    return csv_row(study, result, sweep, study.unit_system);
 }
 
 std::string sweep_description_json(const Study& study, const SweepDefinition& sweep,

@@ -107,6 +107,11 @@ struct Study {
     /// (io::track_spectra(study) gives what analyse_speed takes; docs/config.md).
     std::optional<PsdTable> alignment_table;
     std::optional<PsdTable> crosslevel_table;  ///< "/track/crosslevel_table": replaces eq. (16)
+    /// Where each table came from, as outputs name it (sweep.json, summary.csv): the
+    /// table's "file" as the config writes it (relative to the config's folder), or empty
+    /// for an inline table (or one a program set).
+    std::string alignment_table_file;
+    std::string crosslevel_table_file;  ///< as alignment_table_file
     std::vector<double> speeds;        ///< [m/s]
     GridSpec grid;                     ///< as specified
     std::vector<double> f_hz;          ///< the grid [Hz]
