@@ -1422,7 +1422,12 @@ private:
             return;  // the config's speeds: check_table_coverage did them
         const auto [vmin, vmax] = std::minmax_element(speeds.begin(), speeds.end());
         constexpr double kPi = 3.14159265358979323846;
-        const double l = to_si(1.0, Dimension::length, cfg.unit_system);
+        // Spatial frequencies in the config's units to 6 digits: what a reader compares, and
+        // no conversion noise (3.048e-05 rad/ft, not 3.0480000000000006e-05).
+        auto clean = [&](double om_si) {
+            return fmt::format("{:.6g}", from_si(om_si, Dimension::spatial_frequency,
+                                                 cfg.unit_system));
+        };
         const char* len = unit_system_length(cfg.unit_system);
         const std::string vunit(unit_label(Dimension::speed, cfg.unit_system));
         const bool listed = sweep.at("speeds").is_array();
@@ -1448,9 +1453,8 @@ private:
                           "the table, give \"{}\": {{\"power_law_exponent\": p}} or change the "
                           "sweep's speeds",
                           format_number(speed_in_units(*v, cfg.unit_system)), vunit, ptr,
-                          format_number(om * l), len, below ? "lowest" : "highest",
-                          format_number(t.omega.front() * l), format_number(t.omega.back() * l),
-                          len, side, outside, speeds.size(), side));
+                          clean(om), len, below ? "lowest" : "highest", clean(t.omega.front()),
+                          clean(t.omega.back()), len, side, outside, speeds.size(), side));
             }
         }
     }
