@@ -17,6 +17,7 @@
 #include <exception>
 #include <fr9dof/fr9dof.hpp>
 #include <fr9dof/io/io.hpp>
+#include <fr9dof/io/track.hpp>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -586,12 +587,19 @@ PYBIND11_MODULE(fr9dof, m) {
              })
         .def(py::pickle(
             [](const io::Study& s) {
-                return py::make_tuple(io::write_config(s), s.source.string(), s.source_kind);
+                // The config writes tables inline: the files they came from travel apart, so
+                // that a pickled study's sweep outputs name them as the original's do.
+                return py::make_tuple(io::write_config(s), s.source.string(), s.source_kind,
+                                      s.alignment_table_file, s.crosslevel_table_file);
             },
             [](py::tuple t) {
                 io::Study s = io::parse_config(t[0].cast<std::string>(), t[1].cast<std::string>());
                 s.source = t[1].cast<std::string>();
                 s.source_kind = t[2].cast<std::string>();
+                if (t.size() >= 5) {
+                    s.alignment_table_file = t[3].cast<std::string>();
+                    s.crosslevel_table_file = t[4].cast<std::string>();
+                }
                 return s;
             }));
 
@@ -759,7 +767,7 @@ PYBIND11_MODULE(fr9dof, m) {
             for (auto& r : out) r = std::make_shared<SpeedResult>();
             // Copies (small structs): another Python thread may change the study meanwhile.
             const VehicleParams car = s.vehicle;
-            const TrackPsdParams track = s.track;
+            const TrackSpectra track = io::track_spectra(s);  // eqs. 15-16 or the tables
             {
                 py::gil_scoped_release release;
                 parallel_for(v.size(), threads, [&](std::size_t i) {
@@ -976,7 +984,8 @@ PYBIND11_MODULE(fr9dof, m) {
             {
                 py::gil_scoped_release release;
                 out->summary = run_sweep(  // on the copy: `s` may change meanwhile
-                    out->study.vehicle, out->study.track, out->study.f_hz, out->study.analysis,
+                    out->study.vehicle, io::track_spectra(out->study), out->study.f_hz,
+                    out->study.analysis,
                     out->definition, options,
                     [&](const SweepCaseResult& r) {
                         index.push_back(r.index);
