@@ -9,6 +9,7 @@
 
 #include "fr9dof/error.hpp"
 #include "fr9dof/io/time_history.hpp"
+#include "fr9dof/io/track.hpp"
 #include "support/approx.hpp"
 
 using namespace fr9dof;
@@ -132,4 +133,26 @@ TEST_CASE("time_history_rms and render_simulate_rms_csv: rms after the transient
 
     // Too few samples after the transient for 10 batches of 10.
     CHECK_THROWS_AS(io::time_history_rms(h.t, h.q, 2.5, 10), InvalidParameter);
+}
+
+TEST_CASE("render_time_history_svg: the start-up transient shaded and left out of the scale",
+          "[io][time_domain]") {
+    // A record of 1000 samples over 10 s: within +-1 except a spike of 1e4 at t = 0.05 s,
+    // inside a 2 s transient. With the transient given, the y ticks span about +-1 (the
+    // spike runs off the edge); without it, the spike sets the scale (ticks to 10000).
+    std::vector<double> t(1000), y(1000);
+    for (std::size_t k = 0; k < t.size(); ++k) {
+        t[k] = 0.01 * double(k);
+        y[k] = std::sin(2 * M_PI * t[k]);
+    }
+    y[5] = 1e4;
+    const std::vector<fr9dof::io::TimePanel> panels{{"Lateral centerplate force", "[lb]", y}};
+    const std::string with = fr9dof::io::render_time_history_svg("T", "S", "c", t, panels, 2.0);
+    const std::string without = fr9dof::io::render_time_history_svg("T", "S", "c", t, panels);
+    CHECK(with.find(">start-up transient</text>") != std::string::npos);
+    CHECK(without.find("start-up transient") == std::string::npos);
+    CHECK(with.find(">1.0</text>") != std::string::npos);    // a tick at 1 (step 0.5)
+    CHECK(with.find(">10000</text>") == std::string::npos);  // no tick near the spike
+    CHECK(without.find(">10000</text>") != std::string::npos);
+    CHECK(with.find(">\u22121.0</text>") != std::string::npos);  // a real minus sign
 }

@@ -110,6 +110,47 @@ int run_cli(const std::string& args, const fs::path& out, const fs::path& err) {
 }
 }  // namespace
 
+TEST_CASE("fr9dof ride uses the config's tabulated track spectra", "[ride][cli][track_table]") {
+    // Tables of 4 x eqs. 15-16 (sampled at 100 points per decade, 1e-4 .. 1e2 rad/m, as in
+    // track_table.test.cpp): every acceleration rms doubles against the analytic config,
+    // within the interpolation error there (5e-5 on the rms; 1e-4 here). Before the fix
+    // `ride` ran eqs. 15-16 whatever the tables said (ratio 1).
+    fr9dof::test::TempDir dir("fr9dof_ride_tables");
+    const TrackPsdParams tr = sample_track();
+    const double ft = 0.3048;
+    nlohmann::ordered_json a = {{"spatial_frequency_unit", "rad/ft"}, {"psd_unit", "ft^2/(rad/ft)"},
+                                {"sided", "one"}, {"points", nlohmann::ordered_json::array()}};
+    nlohmann::ordered_json c = {{"spatial_frequency_unit", "rad/ft"}, {"psd_unit", "rad^2/(rad/ft)"},
+                                {"sided", "one"}, {"points", nlohmann::ordered_json::array()}};
+    for (int i = 0; i <= 600; ++i) {
+        const double om = 1e-4 * std::pow(10.0, i / 100.0);  // [rad/m]
+        a["points"].push_back({om * ft, 4 * alignment_spatial_psd(tr, om) / (ft * ft * ft)});
+        c["points"].push_back({om * ft, 4 * crosslevel_spatial_psd(tr, om) / ft});
+    }
+    nlohmann::ordered_json base = nlohmann::ordered_json::parse(slurp(kExample));
+    nlohmann::ordered_json track = base["track"];
+    track["alignment_table"] = a;
+    track["crosslevel_table"] = c;
+    std::ofstream(dir.path() / "plain.json") << sample_with({{"ride", nlohmann::ordered_json::object()}});
+    std::ofstream(dir.path() / "tables.json")
+        << sample_with({{"ride", nlohmann::ordered_json::object()}, {"track", track}});
+    for (const char* name : {"plain", "tables"})
+        REQUIRE(run_cli(std::string("ride '") + (dir.path() / name).string() +
+                            ".json' --speed 40 --json",
+                        dir.path() / (std::string(name) + ".out"), dir.path() / "err.txt") == 0);
+    const auto p = nlohmann::json::parse(slurp(dir.path() / "plain.out"));
+    const auto t = nlohmann::json::parse(slurp(dir.path() / "tables.out"));
+    REQUIRE(p["runs"][0]["points"].size() == t["runs"][0]["points"].size());
+    REQUIRE(p["runs"][0]["points"].size() == 3);
+    for (std::size_t k = 0; k < 3; ++k)
+        for (const char* in : {"alignment", "crosslevel", "combined"}) {
+            INFO(p["runs"][0]["points"][k]["name"] << " " << in);
+            const double rp = p["runs"][0]["points"][k][in]["acceleration_rms"].get<double>();
+            const double rt = t["runs"][0]["points"][k][in]["acceleration_rms"].get<double>();
+            CHECK(within_rel(rt, 2 * rp, 1e-4, 0.0));
+        }
+}
+
 TEST_CASE("fr9dof ride --json: indices recomputed from the reported PSDs", "[ride][cli]") {
     fr9dof::test::TempDir dir("fr9dof_ride_cli");
     const fs::path cfg = dir.path() / "car.json";

@@ -145,7 +145,7 @@ void run_simulate(const SimulateOptions& o) {
     panels[1].title = "Crosslevel at axle 1";
     panels[1].y_label = "[rad]";
     for (std::size_t i = 0; i < plotted.size(); ++i) {
-        panels[2 + i].title = quantity_names()[std::size_t(plotted[i])];
+        panels[2 + i].title = io::quantity_title(quantity_names()[std::size_t(plotted[i])]);
         panels[2 + i].y_label = fmt::format("[{}]", csv_unit(plotted[i], s));
     }
     for (std::size_t k = 0; k < rows; k += o.every) {
@@ -186,7 +186,7 @@ void run_simulate(const SimulateOptions& o) {
                     to_string(mo.formulation), o.step,
                     o.profile.empty() ? fmt::format("synthesized track, seed {}", o.seed)
                                       : "profile " + fs::path(o.profile).filename().string()),
-        "simulate", plot_t, panels);
+        "simulate", plot_t, panels, t0);
     folder.write({{"time_history.csv", csv}, {"simulate_rms.csv", rms}, {"time_history.svg", svg}});
     folder.commit();
     fmt::print("{}", text);

@@ -94,6 +94,11 @@ struct Panel {
     bool linear_x = false;  // x axis linear (speed), else log (frequency)
     bool linear_y = false;  // y axis linear (signed values: time histories), else log
     std::string speed_unit;  // for a colour-scale legend
+    /// A linear y axis is scaled by the points at x >= this (a start-up transient left
+    /// out of the scale; its points are clipped at the edge); the x range before it is
+    /// shaded and labelled `shade_label`.
+    double scale_from_x = -std::numeric_limits<double>::infinity();
+    std::string shade_label;
 };
 
 /// Runs of more speeds than this get a colour scale (dark blue to yellow, by speed order)
@@ -220,7 +225,7 @@ Range y_range(const Panel& p, const LogValues& l, bool* any) {
     if (p.linear_y) {
         for (const auto& s : p.series)
             for (std::size_t i = 0; i < s.y.size() && i < s.x.size(); ++i)
-                if (std::isfinite(s.y[i]) && std::isfinite(s.x[i])) {
+                if (std::isfinite(s.y[i]) && std::isfinite(s.x[i]) && s.x[i] >= p.scale_from_x) {
                     lo = std::min(lo, s.y[i]);
                     hi = std::max(hi, s.y[i]);
                 }
@@ -298,6 +303,18 @@ std::string render_panel(const Panel& p, double x0, double y0, double w, double 
         "<clipPath id=\"clip{:.0f}_{:.0f}\"><rect x=\"{:.1f}\" y=\"{:.1f}\" "
         "width=\"{:.1f}\" height=\"{:.1f}\"/></clipPath>\n",
         x0, y0, left - 1, top - 1, pw + 2, ph + 2);
+    std::string shade_text;
+    if (p.linear_x && std::isfinite(p.scale_from_x) && p.scale_from_x > xr.lo) {
+        const double shade_w = std::min(px(p.scale_from_x), right) - left;
+        o += fmt::format(
+            "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" "
+            "fill=\"#eeeeee\" stroke=\"none\"/>\n",
+            left, top, shade_w, ph);
+        if (!p.shade_label.empty())  // drawn over the grid lines, below the curves
+            shade_text = fmt::format(
+                "<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"80%\" fill=\"#666\">{}</text>\n",
+                left + 0.3 * font, top + 1.1 * font, xml_escape(p.shade_label));
+    }
 
     // Grid and ticks. Minor lines at 2..9 x 10^n where a decade is wide enough.
     const double x_decade_px = pw / (xr.hi - xr.lo), y_decade_px = ph / (yr.hi - yr.lo);
@@ -373,6 +390,7 @@ std::string render_panel(const Panel& p, double x0, double y0, double w, double 
                          grid_minor);
     o += fmt::format("<path d=\"{}\" stroke=\"#c8c8c8\" stroke-width=\"1\" fill=\"none\"/>\n",
                      grid_major);
+    o += shade_text;
 
     // The lines, clipped to the plot area.
     o += fmt::format(
@@ -919,7 +937,7 @@ std::string render_curves_svg(const std::string& title, const std::string& subti
 
 std::string render_time_history_svg(const std::string& title, const std::string& subtitle,
                                     const std::string& curve_label, const std::vector<double>& t_s,
-                                    const std::vector<TimePanel>& panels) {
+                                    const std::vector<TimePanel>& panels, double transient_s) {
     // More than 4000 samples: the minimum and maximum of each of 2000 buckets, in time order,
     // so that the envelope of a long record is drawn and no peak is lost.
     constexpr std::size_t kBuckets = 2000;
@@ -930,6 +948,10 @@ std::string render_time_history_svg(const std::string& title, const std::string&
         p.x_label = "time [s]";
         p.y_label = tp.y_label;
         p.linear_x = p.linear_y = true;
+        if (transient_s > 0) {
+            p.scale_from_x = transient_s;
+            p.shade_label = "start-up transient";
+        }
         detail::Series s;
         s.label = curve_label;
         s.color = detail::kPalette[0];
@@ -955,6 +977,10 @@ std::string render_time_history_svg(const std::string& title, const std::string&
         out.push_back(std::move(p));
     }
     return detail::render_grid(title, subtitle, out, 2);
+}
+
+std::string quantity_title(std::string_view quantity_name) {
+    return detail::quantity_title(std::string(quantity_name));
 }
 
 }  // namespace fr9dof::io

@@ -63,10 +63,17 @@ struct TimePanel {
 
 /// @brief Time histories as SVG: the panels in a grid of 2 columns, linear axes, time [s]
 /// below, one legend entry `curve_label`. Records of more than 4000 samples are drawn as the
-/// minimum and maximum of each of 2000 buckets (the envelope; no peak lost).
+/// minimum and maximum of each of 2000 buckets (the envelope; no peak lost). With
+/// `transient_s` > 0 [s] the start t < transient_s is shaded and labelled "start-up
+/// transient", and each panel's scale is set by the samples after it (the transient's
+/// larger values run off the panel's edge instead of flattening the rest).
 std::string render_time_history_svg(const std::string& title, const std::string& subtitle,
                                     const std::string& curve_label, const std::vector<double>& t_s,
-                                    const std::vector<TimePanel>& panels);
+                                    const std::vector<TimePanel>& panels, double transient_s = 0);
+
+/// @brief The title of a response quantity in plots: "Car body lateral displacement" for
+/// car_body_lateral, "Lateral contact force, axle 1" for axle_1_lateral_force.
+std::string quantity_title(std::string_view quantity_name);
 
 }  // namespace fr9dof::io
 
