@@ -2,10 +2,6 @@
 #include "fr9dof/analysis.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <system_error>
-#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -14,6 +10,7 @@
 #include "fr9dof/integrator.hpp"
 #include "fr9dof/stability.hpp"
 #include "detail/eigen_view.hpp"
+#include "detail/parallel.hpp"
 #include "detail/text.hpp"
 
 namespace fr9dof {
@@ -255,37 +252,10 @@ std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackSpe
                                         const std::vector<double>& speeds,
                                         const std::vector<double>& f, const AnalysisOptions& opt,
                                         unsigned threads) {
-    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-    const std::size_t n = speeds.size();
-    const auto workers = static_cast<unsigned>(std::min<std::size_t>(threads, n));
-    if (workers <= 1) return analyse_speeds(car, track, speeds, f, opt);
-    std::vector<SpeedResult> out(n);
-    std::vector<std::exception_ptr> errors(n);
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> failed{false};
-    auto work = [&] {
-        for (std::size_t i; !failed.load(std::memory_order_relaxed) && (i = next.fetch_add(1)) < n;) {
-            try {
-                analyse_speed(car, track, speeds[i], f, opt, out[i]);
-            } catch (...) {
-                errors[i] = std::current_exception();
-                failed.store(true, std::memory_order_relaxed);
-            }
-        }
-    };
-    std::vector<std::thread> pool;
-    pool.reserve(workers - 1);
-    try {
-        for (unsigned t = 1; t < workers; ++t) pool.emplace_back(work);
-    } catch (const std::system_error&) {
-        // No more threads to be had: the ones started and this one do the work.
-    }
-    work();
-    for (auto& th : pool) th.join();
-    // Indices are handed out in increasing order, so every speed before a failing one was
-    // computed: the first error in list order is the one the sequential overload throws.
-    for (const auto& e : errors)
-        if (e) std::rethrow_exception(e);
+    if (threads == 1 || speeds.size() <= 1) return analyse_speeds(car, track, speeds, f, opt);
+    std::vector<SpeedResult> out(speeds.size());
+    detail::parallel_for(speeds.size(), threads,
+                         [&](std::size_t i) { analyse_speed(car, track, speeds[i], f, opt, out[i]); });
     return out;
 }
 

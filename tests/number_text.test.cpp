@@ -82,6 +82,14 @@ TEST_CASE("append_general writes what std::to_chars general writes", "[io][forma
             }
         }
     }
+    // 12 digits (extended_psd_v<speed>.csv), log-uniform and with ties of the 12th digit.
+    for (int i = 0; i < 1'000'000; ++i) {
+        const double v = std::pow(10.0, decade(rng));
+        m.check(fast_general(v, 12), standard_general(v, 12), v);
+        const double tie = (std::floor(v * 1e11 / std::pow(10.0, std::floor(std::log10(v)))) + 0.5) *
+                           std::pow(10.0, std::floor(std::log10(v))) * 1e-11;
+        m.check(fast_general(tie, 12), standard_general(tie, 12), tie);
+    }
     // Other precisions (the fast path serves 1..12, the rest is the standard's).
     for (int precision = 1; precision <= 17; ++precision)
         for (int i = 0; i < 50'000; ++i) {

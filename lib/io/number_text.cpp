@@ -6,6 +6,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -71,12 +72,13 @@ double scale_by_pow10(double a, int k) {
 
 void append_general(std::string& out, double v, int precision) {
     // The P significant digits are the integer nearest to m = |v| 10^(P-1-E), E the decimal
-    // exponent. m carries at most two roundings, 2.2e-16 m < 2.2e-6 for P <= 10: away from
-    // a tie of that rounding by 1e-4 the digits are those of the exact binary value, which
-    // is what the standard's rounding gives. Zero, subnormals, P > 10, decimal exponents
-    // beyond 10^(P-45) .. 10^(P+43) and near-ties: the standard's text.
+    // exponent. m carries at most two roundings, |error| <= 2.2e-16 m < 2.2e-16 10^P (2.2e-6
+    // for P = 10, 2.2e-4 for P = 12): away from a tie of that rounding by a margin 20 times
+    // wider (at least 1e-4) the digits are those of the exact binary value, which is what
+    // the standard's rounding gives. Zero, subnormals, P > 12, decimal exponents beyond
+    // 10^(P-45) .. 10^(P+43) and near-ties: the standard's text.
     const double a = std::fabs(v);
-    if (precision < 1 || precision > 10 || !(a >= std::numeric_limits<double>::min()) ||
+    if (precision < 1 || precision > 12 || !(a >= std::numeric_limits<double>::min()) ||
         !(a <= std::numeric_limits<double>::max())) {
         append_general_standard(out, v, precision);
         return;
@@ -97,7 +99,8 @@ void append_general(std::string& out, double v, int precision) {
     }
     const double whole = std::floor(m);
     const double frac = m - whole;
-    if (!(m >= kPow10[P - 1] && m < kPow10[P]) || std::fabs(frac - 0.5) < 1e-4) {
+    const double margin = std::max(1e-4, 20 * 2.3e-16 * kPow10[P]);
+    if (!(m >= kPow10[P - 1] && m < kPow10[P]) || std::fabs(frac - 0.5) < margin) {
         append_general_standard(out, v, precision);
         return;
     }

@@ -13,9 +13,9 @@ namespace fr9dof::io::detail {
 /// (printf's "%.1f" / "%.2f"), "-0.00" for a small negative value included. v finite.
 void append_fixed(std::string& out, double v, int decimals);
 
-/// Appends v with `precision` (1..17) significant digits in printf's "%.{precision}g"
-/// style: what std::to_chars(first, last, v, std::chars_format::general, precision) writes.
-/// v finite.
+/// Appends v with `precision` (1..17; the fast path serves 1..12) significant digits in
+/// printf's "%.{precision}g" style: what std::to_chars(first, last, v,
+/// std::chars_format::general, precision) writes. v finite.
 void append_general(std::string& out, double v, int precision);
 
 /// Appends a number field of a CSV file, the one convention of every CSV fr9dof writes

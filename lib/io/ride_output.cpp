@@ -12,6 +12,7 @@
 
 #include "detail.hpp"
 #include "number_text.hpp"
+#include "../detail/parallel.hpp"
 #include "fr9dof/ride.hpp"
 
 namespace fr9dof::io {
@@ -45,9 +46,12 @@ ExtendedOptions ride_options(const Study& study) {
 std::vector<ExtendedResponses> compute_extended(const Study& study,
                                                 const std::vector<SpeedResult>& results) {
     const ExtendedOptions o = ride_options(study);
-    std::vector<ExtendedResponses> out;
-    out.reserve(results.size());
-    for (const SpeedResult& r : results) out.push_back(extended_responses(r, o));
+    // One speed per task on every CPU (the same numbers as one after the other: each speed
+    // is computed alone); 100 speeds: 51 ms on one thread (bench_outputs).
+    std::vector<ExtendedResponses> out(results.size());
+    fr9dof::detail::parallel_for(results.size(), 0, [&](std::size_t k) {
+        out[k] = extended_responses(results[k], o);
+    });
     return out;
 }
 
@@ -317,8 +321,7 @@ std::string render_extended_psd_csv(const Study& study, const ExtendedResponses&
     auto number = [&t](double v) {
         if (!std::isfinite(v)) return;
         if (v == 0) v = 0;
-        char buf[32];
-        t.append(buf, std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 12).ptr);
+        detail::append_general(t, v, 12);  // std::to_chars general 12, faster
     };
     t.reserve(t.size() + n * (cols.size() * (transfer ? 7 : 3)) * 19);
     for (std::size_t k = 0; k < n; ++k) {

@@ -51,6 +51,19 @@ RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>
     // The extended responses, when the config asks for them ("ride") or the outputs do.
     std::vector<ExtendedResponses> extended;
     if (extended_outputs(study)) extended = compute_extended(study, results);
+    // The ride files and the report's ride text on a thread of their own too (ride.json
+    // and a PSD plot per speed: 115 ms of a 100-speed run on one thread).
+    std::future<std::vector<OutputFile>> ride;
+    std::future<std::string> ride_text;
+    if (study.ride) {
+        ride = std::async(std::launch::async,
+                          [&] { return render_ride_outputs(study, results, extended); });
+        if (study.outputs.report)
+            ride_text = std::async(std::launch::async, [&] {
+                return "\n" + render_ride_text(study, extended) + "\n" +
+                       render_extended_text(study, extended);
+            });
+    }
     if (extended_outputs(study) && study.outputs.csv && study.outputs.tables_for(results.size())) {
         for (std::size_t k = 0; k < results.size(); ++k)
             files.push_back({fmt::format("extended_psd_v{}.csv", tags[k]),
@@ -64,8 +77,8 @@ RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>
     }
     // The ride files, when the config has a "ride" object; without it, the extended
     // outputs (outputs.extended, --outputs extended) still give the statistics table.
-    if (study.ride) {
-        for (auto& f : render_ride_outputs(study, results, extended)) files.push_back(std::move(f));
+    if (ride.valid()) {
+        for (auto& f : ride.get()) files.push_back(std::move(f));
     } else if (study.outputs.extended) {
         files.push_back({"extended_rms.csv", render_extended_rms_csv(study, extended)});
     }
@@ -76,9 +89,7 @@ RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>
     }
     if (report.valid()) {
         files.front().content = report.get();
-        if (study.ride)
-            files.front().content += "\n" + render_ride_text(study, extended) + "\n" +
-                                     render_extended_text(study, extended);
+        if (ride_text.valid()) files.front().content += ride_text.get();
     } else {
         files.erase(files.begin());
     }
