@@ -12,6 +12,8 @@
 #include <iterator>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -412,11 +414,44 @@ TEST_CASE("the config's outputs.extended: run writes extended_rms.csv and result
     CHECK(c["outputs"]["extended"] == true);
     CHECK(c["outputs"]["csv"] == false);
     const io::Study back = io::load_study(conv);
-    CHECK(back.outputs.extended);
+    CHECK(back.outputs.extended == std::optional<bool>(true));
     CHECK_FALSE(back.outputs.csv);
     CHECK(io::write_config(back) == slurp(conv));  // a fixed point
     const io::Study plain = io::parse_config(sample_with({}), "plain.json");
-    CHECK_FALSE(plain.outputs.extended);
+    CHECK_FALSE(plain.outputs.extended.has_value());  // unset: "when there is a ride object"
     CHECK_FALSE(nlohmann::json::parse(io::write_config(plain))["outputs"].contains("extended"));
+}
+
+TEST_CASE("a ride object's files follow the output selection: --outputs replaces it, "
+          "\"extended\": false switches them off",
+          "[ride][cli][config]") {
+    fr9dof::test::TempDir dir("fr9dof_ride_outputs");
+    const fs::path cfg = dir.path() / "car.json";
+    fr9dof::test::write_text(cfg, sample_with({{"ride", nlohmann::ordered_json::object()}}));
+    auto files = [&](const std::string& extra, const std::string& name) {
+        const fs::path out = dir.path() / name;
+        REQUIRE(run_cli("run -q '" + cfg.string() + "' -o '" + out.string() + "' " + extra,
+                        dir.path() / "o", dir.path() / "e") == 0);
+        std::set<std::string> names;
+        if (fs::exists(out))
+            for (const auto& e : fs::directory_iterator(out)) names.insert(e.path().filename().string());
+        return names;
+    };
+    const auto all = files("", "default");  // the ride object alone: everything, ride files too
+    CHECK(all.count("ride.json") == 1);
+    CHECK(all.count("ride_psd_v40.svg") == 1);
+    CHECK(all.size() == 26);
+    CHECK(files("--outputs none", "none").empty());
+    CHECK(files("--outputs rms", "rms") == std::set<std::string>{"rms.csv"});
+    CHECK(files("--outputs rms,extended", "rmsx") ==
+          std::set<std::string>{"rms.csv", "extended_rms.csv", "ride.json", "ride.csv"});
+    fr9dof::test::write_text(cfg, sample_with({{"ride", nlohmann::ordered_json::object()},
+                                               {"outputs", {{"extended", false}}}}));
+    const auto off = files("", "off");
+    CHECK(off.count("ride.json") == 0);
+    CHECK(off.count("extended_rms.csv") == 0);
+    CHECK(off.count("rms.csv") == 1);
+    CHECK(slurp(dir.path() / "off" / "report.txt").find("RIDE AT BODY POINTS") == std::string::npos);
+    CHECK(slurp(dir.path() / "default" / "report.txt").find("RIDE AT BODY POINTS") != std::string::npos);
 }
 #endif

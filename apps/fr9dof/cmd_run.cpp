@@ -47,6 +47,7 @@ io::OutputSelection outputs_from_list(const std::vector<std::string>& list) {
     io::OutputSelection sel;
     sel.report = sel.csv = sel.rms = sel.plots = sel.results_json = false;
     sel.transfer = false;
+    sel.extended = false;  // a list replaces the selection: no ride files unless named
     for (const auto& name : list) {
         if (name == "all") {
             sel.report = sel.csv = sel.rms = sel.plots = sel.results_json = true;
@@ -242,8 +243,8 @@ void register_run_command(CLI::App& app) {
                     "transfer tables), tables (the report's PSD tables; by default both only "
                     "for runs of at most 3 speeds), extended (velocities, accelerations, "
                     "suspension deflections, body points in results.json and "
-                    "extended_psd_v<speed>.csv; on with a \"ride\" object), all, none; "
-                    "replaces the config's "
+                    "extended_psd_v<speed>.csv, and the ride files of a \"ride\" object), all, "
+                    "none; replaces the config's "
                     "\"outputs\"")
         ->delimiter(',');
     cmd->add_flag("--no-stability-check", o->no_stability_check,

@@ -1954,7 +1954,7 @@ nlohmann::json to_json_config(const Study& config) {
         j["outputs"][detail::kOutputKeys[i]] = config.outputs.*detail::kOutputMembers[i];
     if (config.outputs.transfer) j["outputs"]["transfer"] = *config.outputs.transfer;
     // Only when true: configs without it (every example) convert unchanged.
-    if (config.outputs.extended) j["outputs"]["extended"] = true;
+    if (config.outputs.extended) j["outputs"]["extended"] = *config.outputs.extended;
 
     // Speeds: a range when they are evenly spaced (3 or more), else a list.
     std::vector<double> speeds;

@@ -55,7 +55,7 @@ RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>
     // and a PSD plot per speed: 115 ms of a 100-speed run on one thread).
     std::future<std::vector<OutputFile>> ride;
     std::future<std::string> ride_text;
-    if (study.ride) {
+    if (study.ride && extended_outputs(study)) {
         ride = std::async(std::launch::async,
                           [&] { return render_ride_outputs(study, results, extended); });
         if (study.outputs.report)
@@ -79,7 +79,7 @@ RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>
     // outputs (outputs.extended, --outputs extended) still give the statistics table.
     if (ride.valid()) {
         for (auto& f : ride.get()) files.push_back(std::move(f));
-    } else if (study.outputs.extended) {
+    } else if (extended_outputs(study)) {
         files.push_back({"extended_rms.csv", render_extended_rms_csv(study, extended)});
     }
     if (plots.valid()) {

@@ -19,10 +19,11 @@
 
 namespace fr9dof::io {
 
-/// @brief Whether a run of the study writes the extended responses: the config has a
-/// "ride" object or the outputs ask for them (OutputSelection::extended).
+/// @brief Whether a run of the study writes the extended responses (and, with a "ride"
+/// object, the ride files): OutputSelection::extended, unset meaning "when the config has
+/// a ride object".
 inline bool extended_outputs(const Study& study) {
-    return study.ride.has_value() || study.outputs.extended;
+    return study.outputs.extended.value_or(study.ride.has_value());
 }
 
 /// @brief The study's ride options (defaults when the config has no "ride" object).

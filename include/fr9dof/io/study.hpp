@@ -73,10 +73,12 @@ struct OutputSelection {
     /// values per speed, the PSDs are in results.json).
     std::optional<bool> tables;
     /// The extended responses (docs/model.md section 13) in results.json, extended_rms.csv
-    /// and the extended_psd_v<tag>.csv tables even without a "ride" object in the config
-    /// (with the default ride options); a config with "ride" has them anyway. The config's
-    /// "outputs": {"extended": true} or `--outputs extended`.
-    bool extended = false;
+    /// and the extended_psd_v<tag>.csv tables, and with a "ride" object the ride files
+    /// (ride.json, ride.csv, the ride plots and report section). Unset: on exactly when the
+    /// config has a "ride" object. The config's "outputs": {"extended": true|false};
+    /// `--outputs` sets it (true when the list names `extended` or `all`, else false: a
+    /// list replaces the selection, so `--outputs rms` writes no ride files).
+    std::optional<bool> extended;
 
     /// @brief Whether a run of `speeds` speeds writes the transfer tables.
     bool transfer_for(std::size_t speeds) const {
