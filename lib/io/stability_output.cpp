@@ -13,7 +13,9 @@
 namespace fr9dof::io {
 namespace {
 
-using nlohmann::json;
+// Ordered: the keys are written in the order below (identification first, then the
+// results), as results.json's are, not alphabetically.
+using json = nlohmann::ordered_json;
 
 json complex_json(std::complex<double> z) { return json{{"re", z.real()}, {"im", z.imag()}}; }
 
@@ -75,7 +77,9 @@ std::string modes_json(const Study& study, const ModelOptions& options,
                        const std::vector<ModesAtSpeed>& speeds) {
     const UnitSystem units = study.unit_system;
     const double length_scale = mode_length_scale(study.vehicle);
-    json out{{"command", "modes"},
+    json out{{"format_version", 1},
+             {"command", "modes"},
+             {"unit_system", std::string(to_string(units))},
              {"source", study.source.string()},
              {"formulation", std::string(to_string(options.formulation))},
              {"unit", std::string(unit_label(Dimension::speed, units))},
@@ -102,7 +106,9 @@ std::string critical_speed_json(const Study& study, const ModelOptions& options,
                                 const CriticalSpeedResult& r, const CriticalSpeedRequest& o) {
     const UnitSystem units = study.unit_system;
     json out{
+        {"format_version", 1},
         {"command", "critical-speed"},
+        {"unit_system", std::string(to_string(units))},
         {"source", study.source.string()},
         {"critical_speed",
          r.critical_speed ? json(speed_in_units(*r.critical_speed, units)) : json(nullptr)},
