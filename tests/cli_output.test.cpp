@@ -477,6 +477,42 @@ TEST_CASE("the tool as users meet it: lean many-speed runs, --outputs, -q, usage
     }
 }
 
+TEST_CASE("the config's outputs.tables: the PSD tables at any number of speeds, or none",
+          "[cli][output][config]") {
+    TempDir tmp;
+    const fs::path log = tmp / "log.txt";
+    auto config = [&](const json& outputs) {
+        json j = json::parse(slurp(kSampleConfig));
+        j.erase("$schema");
+        j["outputs"] = outputs;
+        const fs::path p = tmp / "car.json";
+        write_text(p, j.dump(1));
+        return p.string();
+    };
+    // Six speeds: lean by default; "tables": true brings the per-speed CSVs and the report's
+    // PSD tables back, without the transfer tables.
+    REQUIRE(run_cli({"run", config({{"tables", true}}), "-o", (tmp / "six").string(), "--speed",
+                     "20,40,60,80,100,120"},
+                    log) == 0);
+    CHECK(fs::exists(tmp / "six" / "alignment_v60.csv"));
+    CHECK(slurp(tmp / "six" / "alignment_v60.csv").find("transfer") == std::string::npos);
+    CHECK(slurp(tmp / "six" / "report.txt").find("PSD(1)") != std::string::npos);  // a table
+    const json j = json::parse(slurp(tmp / "six" / "results.json"));
+    CHECK(j["contents"]["tables"] == true);
+    CHECK(j["contents"]["transfer"] == false);
+    // One speed with "tables": false: no per-speed CSV, no PSD tables in the report.
+    REQUIRE(run_cli({"run", config({{"tables", false}}), "-o", (tmp / "one").string()}, log) == 0);
+    CHECK_FALSE(fs::exists(tmp / "one" / "alignment_v40.csv"));
+    CHECK(slurp(tmp / "one" / "report.txt").find("PSD(1)") == std::string::npos);
+    CHECK(fs::exists(tmp / "one" / "rms.csv"));
+    // Not a boolean: 65 at its pointer; convert writes it back.
+    CHECK(run_cli({"validate", config({{"tables", 1}})}, log) == 65);
+    CHECK(slurp(log).find("/outputs/tables: expected true or false") != std::string::npos);
+    REQUIRE(run_cli({"convert", config({{"tables", false}}), "-o", (tmp / "c.json").string()},
+                    log) == 0);
+    CHECK(json::parse(slurp(tmp / "c.json"))["outputs"]["tables"] == false);
+}
+
 TEST_CASE("sweep files share run's conventions: CRLF, rad, <input>/<quantity>_rms, rounded speeds",
           "[cli][output][ux]") {
     TempDir tmp;

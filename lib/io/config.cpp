@@ -1259,6 +1259,7 @@ private:
         if (!expect_object(v, "/outputs", "an object of true/false per output")) return;
         std::vector<std::string> known(std::begin(kOutputKeys), std::end(kOutputKeys));
         known.push_back("transfer");
+        known.push_back("tables");
         known.push_back("extended");
         unknown_keys(v, "/outputs", known);
         for (std::size_t i = 0; i < std::size(kOutputKeys); ++i) {
@@ -1268,6 +1269,8 @@ private:
         }
         if (v.contains("transfer"))
             if (auto b = boolean(v["transfer"], "/outputs/transfer")) cfg.outputs.transfer = *b;
+        if (v.contains("tables"))
+            if (auto b = boolean(v["tables"], "/outputs/tables")) cfg.outputs.tables = *b;
         if (v.contains("extended"))
             if (auto b = boolean(v["extended"], "/outputs/extended")) cfg.outputs.extended = *b;
     }
@@ -1953,7 +1956,8 @@ nlohmann::json to_json_config(const Study& config) {
     for (std::size_t i = 0; i < std::size(detail::kOutputKeys); ++i)
         j["outputs"][detail::kOutputKeys[i]] = config.outputs.*detail::kOutputMembers[i];
     if (config.outputs.transfer) j["outputs"]["transfer"] = *config.outputs.transfer;
-    // Only when true: configs without it (every example) convert unchanged.
+    if (config.outputs.tables) j["outputs"]["tables"] = *config.outputs.tables;
+    // Only when given: configs without it (every example) convert unchanged.
     if (config.outputs.extended) j["outputs"]["extended"] = *config.outputs.extended;
 
     // Speeds: a range when they are evenly spaced (3 or more), else a list.
