@@ -6,12 +6,12 @@
 #include <charconv>
 #include <cmath>
 #include <complex>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "detail.hpp"
 #include "number_text.hpp"
+#include "json_out.hpp"
 #include "../detail/parallel.hpp"
 #include "fr9dof/ride.hpp"
 
@@ -19,17 +19,9 @@ namespace fr9dof::io {
 
 namespace {
 
-using json = nlohmann::ordered_json;
 constexpr const char* kEol = "\r\n";
 constexpr ExtendedInput kInputs[] = {ExtendedInput::alignment, ExtendedInput::crosslevel,
                                      ExtendedInput::combined};
-
-// A finite number, or null counted in `nulls`.
-json num(double v, std::size_t& nulls) {
-    if (std::isfinite(v)) return v;
-    ++nulls;
-    return nullptr;
-}
 
 // For the report's text tables only (fixed widths): 6 significant digits, "nan".
 std::string g6(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "nan"; }
@@ -56,101 +48,165 @@ std::vector<ExtendedResponses> compute_extended(const Study& study,
 }
 
 std::string ride_json(const Study& study, const std::vector<ExtendedResponses>& ext) {
+    // Streamed (detail::JsonOut, as results.json): objects one member per line, arrays of
+    // numbers on one line, non-finite numbers null and counted in the run's warnings.
     const UnitSystem us = study.unit_system;
     const std::string speed_unit(unit_label(Dimension::speed, us));
     const std::string length_unit(unit_label(Dimension::length, us));
-    json j;
-    j["format"] = "fr9dof-ride";
-    j["format_version"] = 1;
-    j["unit_system"] = std::string(to_string(us));
-    j["label"] = study.label;
-    j["formulation"] = std::string(to_string(study.analysis.model.formulation));
     const ExtendedOptions o = ride_options(study);
-    j["coherence"] = o.coherence;
-    j["units"] = {{"speed", speed_unit},
-                  {"distance_ahead", length_unit},
-                  {"height_above_cg", length_unit},
-                  {"f_hz", "Hz"},
-                  {"acceleration_psd", "(m/s^2)^2/Hz"},
-                  {"acceleration_rms", "m/s^2"},
-                  {"sperling_wz", "-"},
-                  {"iso2631_wd_rms", "m/s^2"},
-                  {"peak_duration_s", "s"},
-                  {"zero_upcrossing_rate_hz", "Hz"},
-                  {"lateral_to_vertical", "-"}};
-    j["acceleration"] =
-        "body-fixed lateral accelerometer: -w^2 y_P + g phi_C, positive to the left "
-        "(docs/model.md 13.3)";
-    json runs = json::array();
+    std::size_t points = 0;
+    for (const ExtendedResponses& x : ext) points += x.frequencies * (1 + 3 * x.body_points.size());
+    std::string text;
+    text.reserve(4096 + ext.size() * 60000 + points * 24);
+    detail::JsonOut j(text);
+    auto count = [](std::vector<std::pair<std::string, int>> found) {
+        std::size_t n = 0;
+        for (const auto& f : found) n += std::size_t(f.second);
+        return n;
+    };
+    j.begin_object();
+    j.key("format");
+    j.value("fr9dof-ride");
+    j.key("format_version");
+    j.integer(1);
+    j.key("unit_system");
+    j.value(to_string(us));
+    j.key("label");
+    j.value(study.label);
+    j.key("formulation");
+    j.value(to_string(study.analysis.model.formulation));
+    j.key("coherence");
+    j.number(o.coherence, "");
+    j.key("units");
+    j.begin_object();
+    for (const auto& [k, v] : std::initializer_list<std::pair<const char*, std::string>>{
+             {"speed", speed_unit},
+             {"distance_ahead", length_unit},
+             {"height_above_cg", length_unit},
+             {"f_hz", "Hz"},
+             {"acceleration_psd", "(m/s^2)^2/Hz"},
+             {"acceleration_rms", "m/s^2"},
+             {"sperling_wz", "-"},
+             {"iso2631_wd_rms", "m/s^2"},
+             {"peak_duration_s", "s"},
+             {"zero_upcrossing_rate_hz", "Hz"},
+             {"lateral_to_vertical", "-"}}) {
+        j.key(k);
+        j.value(v);
+    }
+    j.end_object();
+    j.key("acceleration");
+    j.value("body-fixed lateral accelerometer: -w^2 y_P + g phi_C, positive to the left "
+            "(docs/model.md 13.3)");
+    (void)j.take();
+    j.key("runs");
+    j.begin_array();
     for (const ExtendedResponses& x : ext) {
-        std::size_t nulls = 0;
-        json run;
-        run["speed"] = speed_in_units(x.speed, us);
-        run["speed_m_per_s"] = x.speed;
-        run["peak_duration_s"] = x.peak_duration_s;
-        run["f_hz"] = x.f_hz;
-        json points = json::array();
+        j.begin_object();
+        j.key("speed");
+        j.number(speed_in_units(x.speed, us), "");
+        j.key("speed_m_per_s");
+        j.number(x.speed, "");
+        j.key("peak_duration_s");
+        j.number(x.peak_duration_s, "");
+        j.key("f_hz");
+        j.numbers(x.f_hz, "");
+        j.key("points");
+        j.begin_array();
         for (const BodyPointRide& b : x.body_points) {
-            json p;
-            p["name"] = b.point.name;
-            p["distance_ahead"] = from_si(b.point.distance_ahead, Dimension::length, us);
-            p["height_above_cg"] = from_si(b.point.height_above_cg, Dimension::length, us);
+            j.begin_object();
+            j.key("name");
+            j.value(b.point.name);
+            j.key("distance_ahead");
+            j.number(from_si(b.point.distance_ahead, Dimension::length, us), "");
+            j.key("height_above_cg");
+            j.number(from_si(b.point.height_above_cg, Dimension::length, us), "");
             for (ExtendedInput in : kInputs) {
                 const auto i = std::size_t(in);
-                json q;
-                json psd = json::array();
+                j.key(to_string(in));
+                j.begin_object();
                 const double* g = x.psd(in, std::size_t(b.acceleration_column));
-                for (std::size_t k = 0; k < x.frequencies; ++k) psd.push_back(num(g[k], nulls));
-                q["acceleration_psd"] = std::move(psd);
-                q["acceleration_rms"] = num(b.acceleration_rms[i], nulls);
-                q["sperling_wz"] = num(b.sperling_wz[i].value, nulls);
-                q["sperling_band_complete"] = b.sperling_wz[i].band_complete;
-                q["sperling_ride_quality"] = std::string(sperling_ride_quality(b.sperling_wz[i].value));
-                q["sperling_comfort"] = std::string(sperling_comfort(b.sperling_wz[i].value));
-                q["iso2631_wd_rms"] = num(b.iso2631_wd_rms[i].value, nulls);
-                q["iso2631_band_complete"] = b.iso2631_wd_rms[i].band_complete;
-                q["iso2631_comfort"] = std::string(iso2631_comfort(b.iso2631_wd_rms[i].value));
-                p[to_string(in)] = std::move(q);
+                j.key("acceleration_psd");
+                j.numbers(std::vector<double>(g, g + x.frequencies), "");
+                j.key("acceleration_rms");
+                j.number(b.acceleration_rms[i], "");
+                j.key("sperling_wz");
+                j.number(b.sperling_wz[i].value, "");
+                j.key("sperling_band_complete");
+                j.value(b.sperling_wz[i].band_complete);
+                j.key("sperling_ride_quality");
+                j.value(sperling_ride_quality(b.sperling_wz[i].value));
+                j.key("sperling_comfort");
+                j.value(sperling_comfort(b.sperling_wz[i].value));
+                j.key("iso2631_wd_rms");
+                j.number(b.iso2631_wd_rms[i].value, "");
+                j.key("iso2631_band_complete");
+                j.value(b.iso2631_wd_rms[i].band_complete);
+                j.key("iso2631_comfort");
+                j.value(iso2631_comfort(b.iso2631_wd_rms[i].value));
+                j.end_object();
             }
-            points.push_back(std::move(p));
+            j.end_object();
         }
-        run["points"] = std::move(points);
-        json quantities = json::array();
+        j.end_array();
+        j.key("quantities");
+        j.begin_array();
         for (std::size_t c = 0; c < x.quantities.size(); ++c) {
             const ExtendedQuantity& q = x.quantities[c];
             const double s = extended_si_to(q, us);
-            json e;
-            e["name"] = q.name;
-            e["group"] = q.group;
-            e["unit"] = extended_unit(q, us);
+            j.begin_object();
+            j.key("name");
+            j.value(q.name);
+            j.key("group");
+            j.value(q.group);
+            j.key("unit");
+            j.value(extended_unit(q, us));
             for (ExtendedInput in : kInputs) {
                 const auto& r = x.inputs[std::size_t(in)];
-                e[to_string(in)] = {{"rms", num(r.rms[c] * s, nulls)},
-                                    {"zero_upcrossing_rate_hz", num(r.peaks[c].zero_upcrossing_rate_hz, nulls)},
-                                    {"expected_maximum", num(r.peaks[c].expected_maximum * s, nulls)}};
+                j.key(to_string(in));
+                j.begin_object(true);
+                j.key("rms");
+                j.number(r.rms[c] * s, "");
+                j.key("zero_upcrossing_rate_hz");
+                j.number(r.peaks[c].zero_upcrossing_rate_hz, "");
+                j.key("expected_maximum");
+                j.number(r.peaks[c].expected_maximum * s, "");
+                j.end_object();
             }
-            quantities.push_back(std::move(e));
+            j.end_object();
         }
-        run["quantities"] = std::move(quantities);
-        json lv;
+        j.end_array();
+        j.key("lateral_to_vertical");
+        j.begin_object();
         for (ExtendedInput in : kInputs) {
-            json a = json::array();
-            for (double v : x.lateral_to_vertical[std::size_t(in)]) a.push_back(num(v, nulls));
-            lv[to_string(in)] = std::move(a);
+            j.key(to_string(in));
+            j.numbers(x.lateral_to_vertical[std::size_t(in)], "");
         }
-        run["lateral_to_vertical"] = std::move(lv);
-        json warnings = json::array();
-        for (const Warning& w : x.warnings) warnings.push_back({{"code", w.code}, {"message", w.message}});
+        j.end_object();
+        const std::size_t nulls = count(j.take());
+        j.key("warnings");
+        j.begin_array();
+        auto warning = [&](std::string_view code, std::string_view message) {
+            j.begin_object(true);
+            j.key("code");
+            j.value(code);
+            j.key("message");
+            j.value(message);
+            j.end_object();
+        };
+        for (const Warning& w : x.warnings) warning(w.code, w.message);
         if (nulls > 0)
-            warnings.push_back({{"code", "non_finite_output"},
-                                {"message", fmt::format("{} non-finite values written as null "
-                                                        "(singular frequencies or no variance)",
-                                                        nulls)}});
-        run["warnings"] = std::move(warnings);
-        runs.push_back(std::move(run));
+            warning("non_finite_output",
+                    fmt::format("{} non-finite values written as null (singular frequencies or "
+                                "no variance)",
+                                nulls));
+        j.end_array();
+        j.end_object();
     }
-    j["runs"] = std::move(runs);
-    return j.dump() + "\n";
+    j.end_array();
+    j.end_object();
+    text += '\n';
+    return text;
 }
 
 std::string render_ride_text(const Study& study, const std::vector<ExtendedResponses>& ext) {
