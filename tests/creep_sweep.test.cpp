@@ -20,6 +20,7 @@
 #include "fr9dof/fr9dof.hpp"
 #include "fr9dof/io/io.hpp"
 #include "support/approx.hpp"
+#include "support/files.hpp"
 #include "support/temp_dir.hpp"
 
 using fr9dof::test::within_rel;
@@ -289,10 +290,8 @@ TEST_CASE("fr9dof sweep over creep/wheel_load names the axis with its unit", "[c
                                        {"creep_scale", {0.5, 1}}});
     std::ofstream(dir / "k.json") << cfg.dump(2);
     auto run = [&](const std::string& args) {
-        const std::string cmd = std::string("'") + FR9DOF_CLI_PATH + "' " + args + " >'" +
-                                (dir / "out.txt").string() + "' 2>'" + (dir / "err.txt").string() + "'";
-        const int st = std::system(cmd.c_str());
-        return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+        return fr9dof::test::run_command_line(FR9DOF_CLI_PATH, args, dir / "out.txt",
+                                              dir / "err.txt");
     };
     REQUIRE(run("sweep '" + (dir / "k.json").string() + "' --threads 2 -o '" + (dir / "out").string() + "'") == 0);
     const std::string csv = read_text(dir / "out" / "summary.csv");

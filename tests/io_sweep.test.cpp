@@ -155,10 +155,7 @@ TEST_CASE("a broken sweep does not load: located errors, as the sweep command gi
 namespace {
 
 int run_cli(const std::string& args, const fs::path& log) {
-    const std::string cmd =
-        std::string("'") + FR9DOF_CLI_PATH + "' " + args + " > '" + log.string() + "' 2>&1";
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return fr9dof::test::run_command_line(FR9DOF_CLI_PATH, args, log);
 }
 
 using fr9dof::test::read_text;

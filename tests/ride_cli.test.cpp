@@ -103,10 +103,7 @@ TEST_CASE("ride config: body points in the unit system, coherence validated", "[
 #ifdef FR9DOF_CLI_PATH
 namespace {
 int run_cli(const std::string& args, const fs::path& out, const fs::path& err) {
-    const std::string cmd = std::string("'") + FR9DOF_CLI_PATH + "' " + args + " >'" +
-                            out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return fr9dof::test::run_command_line(FR9DOF_CLI_PATH, args, out, err);
 }
 }  // namespace
 

@@ -44,4 +44,24 @@ inline int run_program(const std::string& program, const std::vector<std::string
     return WEXITSTATUS(status);
 }
 
+/// Runs `program` followed by `args`, a command-line fragment the caller has quoted
+/// already, through the shell: stdout and stderr to `log`.
+/// @return its exit code, or -1 when it did not exit normally
+inline int run_command_line(const std::string& program, const std::string& args,
+                            const std::filesystem::path& log) {
+    const std::string cmd =
+        shell_quote(program) + " " + args + " >" + shell_quote(log.string()) + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    return status == -1 || !WIFEXITED(status) ? -1 : WEXITSTATUS(status);
+}
+
+/// The same with stdout to `out` and stderr to `err`.
+inline int run_command_line(const std::string& program, const std::string& args,
+                            const std::filesystem::path& out, const std::filesystem::path& err) {
+    const std::string cmd = shell_quote(program) + " " + args + " >" + shell_quote(out.string()) +
+                            " 2>" + shell_quote(err.string());
+    const int status = std::system(cmd.c_str());
+    return status == -1 || !WIFEXITED(status) ? -1 : WEXITSTATUS(status);
+}
+
 }  // namespace fr9dof::test
