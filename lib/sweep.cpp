@@ -2,7 +2,8 @@
 // variant, and the parallel runner that delivers results in case order.
 //
 // Determinism: a case is a pure function of (base parameters, sweep, index, grid,
-// options); it is computed by analyse_speed() alone, on whichever thread takes it, and
+// options); it is computed by analyse_speed() alone (and, with SweepOptions::ride, by
+// extended_responses() of that result), on whichever thread takes it, and
 // nothing is accumulated across cases. So the bits of a result do not depend on the
 // thread count, the scheduling or the shard, and they are analyse_speed()'s own.
 #include "fr9dof/sweep.hpp"
@@ -162,13 +163,15 @@ SweepCaseResult failed_result(SweepCaseResult r, std::string message) {
     r.crosslevel_rms.fill(kNaN);
     r.alignment_cutoff_share.fill(kNaN);
     r.crosslevel_cutoff_share.fill(kNaN);
+    r.ride.clear();
     r.error = std::move(message);
     return r;
 }
 
 /// One case, start to end: analyse_speed() on the case's parameters, of which the RMS
 /// values, cutoff shares, stability flag and warnings are kept (the per-frequency tables
-/// are dropped). fr9dof errors become the result's error; other exceptions propagate.
+/// are dropped); with `ride`, extended_responses() of that result, of which the body
+/// points' ride values are kept. fr9dof errors become the result's error; other exceptions propagate.
 /// `scratch` is the calling thread's: its result's tables are reused from case to case, its
 /// spectra hold the base tables (set by the caller) and get the case's constants.
 /// What a thread reuses from case to case: the result's tables, and the spectra (the base
@@ -181,7 +184,8 @@ struct Scratch {
 SweepCaseResult compute_case(const VehicleParams& base_vehicle, const TrackSpectra& base_track,
                              const std::vector<ResolvedAxis>& axes, const SweepDefinition& sweep,
                              const std::vector<double>& f_hz, const AnalysisOptions& analysis,
-                             std::size_t index, Scratch& scratch) {
+                             const std::optional<ExtendedOptions>& ride, std::size_t index,
+                             Scratch& scratch) {
     SpeedResult& s = scratch.result;
     SweepCaseResult r;
     r.index = index;
@@ -195,6 +199,7 @@ SweepCaseResult compute_case(const VehicleParams& base_vehicle, const TrackSpect
         build_variant(base_vehicle, base_track.constants, axes, sweep, r.value_index, car,
                       scratch.track.constants);
         analyse_speed(car, scratch.track, r.speed, f_hz, analysis, s);
+        if (ride) r.ride = std::move(extended_responses(s, *ride).body_points);
         r.alignment_rms = s.alignment.rms;
         r.crosslevel_rms = s.crosslevel.rms;
         r.alignment_cutoff_share = s.alignment.cutoff_share;
@@ -443,6 +448,11 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& ba
         else if (options.shard_index >= options.shard_count)
             problems.push_back({"shard_index", double(options.shard_index),
                                 "must be < shard_count " + std::to_string(options.shard_count)});
+        if (options.ride)
+            for (auto& p : options.ride->problems()) {
+                p.field = "ride." + p.field;
+                problems.push_back(std::move(p));
+            }
         if (!problems.empty()) throw InvalidParameter(std::move(problems));
     }
     validate_grid(f_hz);
@@ -457,7 +467,7 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& ba
         summary.cases_total > first ? (summary.cases_total - first - 1) / stride + 1 : 0;
     const auto axes = resolve(sweep);
     auto run_one = [&](std::size_t j, Scratch& scratch) {
-        return compute_case(base_vehicle, base_track, axes, sweep, f_hz, analysis,
+        return compute_case(base_vehicle, base_track, axes, sweep, f_hz, analysis, options.ride,
                             first + j * stride, scratch);
     };
 

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -36,6 +37,7 @@ struct Fixture {
     std::vector<double> f = fr9dof_grid(0.1, 10, 20);
     AnalysisOptions analysis;
     SweepDefinition sweep;
+    std::optional<ExtendedOptions> ride;  ///< SweepOptions::ride of run()
 
     Fixture() {
         analysis.check_stability = true;
@@ -55,6 +57,7 @@ struct Fixture {
                                      std::size_t shard_count = 1,
                                      std::size_t max_pending = 0) const {
         SweepOptions options;
+        options.ride = ride;
         options.threads = threads;
         options.shard_index = shard_index;
         options.shard_count = shard_count;
@@ -81,8 +84,32 @@ bool same_bits(const std::array<double, N>& a, const std::array<double, N>& b) {
     return std::memcmp(a.data(), b.data(), sizeof(double) * N) == 0;
 }
 
+bool same_bits(const RideIndex& a, const RideIndex& b) {
+    return same_bits(a.value, b.value) && same_bits(a.covered_from_hz, b.covered_from_hz) &&
+           same_bits(a.covered_to_hz, b.covered_to_hz) && a.band_complete == b.band_complete &&
+           a.valid == b.valid;
+}
+
+/// The ride values of two cases, bit for bit (the point names and coordinates included).
+bool identical_ride(const std::vector<BodyPointRide>& a, const std::vector<BodyPointRide>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t p = 0; p < a.size(); ++p) {
+        if (a[p].point.name != b[p].point.name ||
+            !same_bits(a[p].point.distance_ahead, b[p].point.distance_ahead) ||
+            !same_bits(a[p].point.height_above_cg, b[p].point.height_above_cg) ||
+            !same_bits(a[p].acceleration_rms, b[p].acceleration_rms))
+            return false;
+        for (int i = 0; i < kExtendedInputs; ++i)
+            if (!same_bits(a[p].sperling_wz[i], b[p].sperling_wz[i]) ||
+                !same_bits(a[p].iso2631_wd_rms[i], b[p].iso2631_wd_rms[i]))
+                return false;
+    }
+    return true;
+}
+
 /// Everything a sweep writes about a case, compared bit for bit.
 bool identical(const SweepCaseResult& a, const SweepCaseResult& b) {
+    if (!identical_ride(a.ride, b.ride)) return false;
     if (a.index != b.index || !same_bits(a.speed, b.speed) || a.value_index != b.value_index ||
         a.axis_values.size() != b.axis_values.size() || a.error != b.error ||
         a.warnings.size() != b.warnings.size())
@@ -247,6 +274,121 @@ TEST_CASE("a case at creep_scale 1 equals analyse_speed exactly", "[sweep]") {
     }
 }
 
+/// Ride options of the ride tests: a point ahead and above, one behind and below, and a
+/// partial coherence so that the combined input differs from both.
+ExtendedOptions ride_fixture_options() {
+    ExtendedOptions o;
+    o.body_points = {{"cab_end", 9.0, 1.2}, {"b_end_floor", -8.5, -0.9}};
+    o.coherence = 0.4;
+    return o;
+}
+
+TEST_CASE("without SweepOptions::ride a case has no ride values", "[sweep][ride]") {
+    const Fixture fx;
+    for (const auto& r : fx.run(2)) CHECK(r.ride.empty());
+}
+
+TEST_CASE("a sweep's ride values are extended_responses() of each case's parameters",
+          "[sweep][ride]") {
+    // 3 speeds x front lateral stiffness {0.5, 2} x creep {0.5, 1} = 12 cases, two
+    // body points, then the default points.
+    for (const bool defaults : {false, true}) {
+        Fixture fx;
+        fx.ride = defaults ? ExtendedOptions{} : ride_fixture_options();
+        fx.ride->coherence = 0.4;
+        const auto results = fx.run(2);
+        REQUIRE(results.size() == 12);
+        for (const auto& r : results) {
+            INFO("defaults " << defaults << ", case " << r.index);
+            REQUIRE(r.error.empty());
+            const SweepCase c = sweep_case(fx.car, fx.track, fx.sweep, r.index);
+            const SpeedResult direct = analyse_speed(c.vehicle, c.track, c.speed, fx.f, fx.analysis);
+            const ExtendedResponses x = extended_responses(direct, *fx.ride);
+            REQUIRE(r.ride.size() == x.body_points.size());
+            REQUIRE(r.ride.size() == (defaults ? default_body_points(fx.car).size() : 2));
+            for (std::size_t p = 0; p < r.ride.size(); ++p) {
+                const BodyPointRide& got = r.ride[p];
+                const BodyPointRide& want = x.body_points[p];
+                INFO("point " << want.point.name);
+                CHECK(got.point.name == want.point.name);
+                CHECK(got.point.distance_ahead == want.point.distance_ahead);
+                for (int i = 0; i < kExtendedInputs; ++i) {
+                    INFO("input " << to_string(ExtendedInput(i)));
+                    // The same code on the same numbers: 1e-12 relative (in practice equal bits).
+                    CHECK(within_rel(got.acceleration_rms[i], want.acceleration_rms[i], 1e-12, 0.0));
+                    CHECK(within_rel(got.sperling_wz[i].value, want.sperling_wz[i].value, 1e-12, 0.0));
+                    CHECK(within_rel(got.iso2631_wd_rms[i].value, want.iso2631_wd_rms[i].value,
+                                     1e-12, 0.0));
+                    CHECK(got.sperling_wz[i].band_complete == want.sperling_wz[i].band_complete);
+                    CHECK(got.iso2631_wd_rms[i].band_complete ==
+                          want.iso2631_wd_rms[i].band_complete);
+                    // Real numbers: a freight car's ride at these speeds.
+                    CHECK(got.acceleration_rms[i] > 0);
+                    CHECK(std::isfinite(got.sperling_wz[i].value));
+                    CHECK(got.iso2631_wd_rms[i].value > 0);
+                }
+                // The grid stops at 20 Hz: Sperling's 30 Hz and ISO's 80 Hz are not reached.
+                CHECK_FALSE(got.sperling_wz[0].band_complete);
+                CHECK_FALSE(got.iso2631_wd_rms[0].band_complete);
+            }
+        }
+        // The axes change the ride: stiffness 0.5 vs 2 at the same speed and creep.
+        CHECK_FALSE(same_bits(results[0].ride[0].acceleration_rms, results[6].ride[0].acceleration_rms));
+        // The rest of a case is the sweep's without ride, bit for bit.
+        Fixture plain;
+        const auto without = plain.run(1);
+        for (std::size_t k = 0; k < results.size(); ++k) {
+            SweepCaseResult stripped = results[k];
+            stripped.ride.clear();
+            CHECK(identical(stripped, without[k]));
+        }
+    }
+}
+
+TEST_CASE("a sweep's ride values have the same bits with 1, 2 and 4 threads and any shard",
+          "[sweep][ride]") {
+    Fixture fx;
+    fx.ride = ride_fixture_options();
+    const auto one = fx.run(1);
+    REQUIRE(one.size() == 12);
+    for (const auto& r : one) REQUIRE(r.ride.size() == 2);
+    for (unsigned threads : {2u, 4u}) {
+        for (std::size_t pending : {std::size_t(0), std::size_t(1)}) {
+            INFO("threads " << threads << ", max_pending " << pending);
+            const auto many = fx.run(threads, 0, 1, pending);
+            REQUIRE(many.size() == one.size());
+            for (std::size_t i = 0; i < one.size(); ++i) {
+                INFO("case " << i);
+                CHECK(identical_ride(one[i].ride, many[i].ride));
+                CHECK(identical(one[i], many[i]));
+            }
+        }
+    }
+    for (std::size_t shard = 0; shard < 5; ++shard)
+        for (const auto& r : fx.run(4, shard, 5)) {
+            INFO("shard " << shard << ", case " << r.index);
+            CHECK(identical(r, one[r.index]));
+        }
+}
+
+TEST_CASE("bad ride options stop a sweep before any case runs", "[sweep][ride]") {
+    Fixture fx;
+    fx.ride = ride_fixture_options();
+    fx.ride->coherence = 1.5;
+    std::size_t delivered = 0;
+    SweepOptions options;
+    options.ride = fx.ride;
+    try {
+        run_sweep(fx.car, fx.track, fx.f, fx.analysis, fx.sweep, options,
+                  [&](const SweepCaseResult&) { ++delivered; });
+        FAIL("no exception");
+    } catch (const InvalidParameter& e) {
+        REQUIRE(e.problems().size() == 1);
+        CHECK(e.problems()[0].field == "ride.coherence");
+    }
+    CHECK(delivered == 0);
+}
+
 TEST_CASE("sweep RMS values scale as the square root of the track constants", "[sweep][property]") {
     Fixture fx;
     fx.analysis.check_stability = false;
@@ -368,4 +510,5 @@ TEST_CASE("fr9dof sweep writes identical files with 1, 2 and 4 threads", "[sweep
     CHECK(run("--shard 3/2", dir / "bad") == 64);  // EX_USAGE
     fs::remove_all(dir);
 }
+
 #endif

@@ -38,6 +38,13 @@
 /// the other input's equation only). Every sweep speed's band 2 pi f / V must lie inside a
 /// table with an `error` tail (run_sweep checks it before any case runs).
 ///
+/// Ride (opt-in, SweepOptions::ride): each case's ride indices at the body points, computed
+/// on the worker thread by extended_responses() (extended_response.hpp) from the case's
+/// SpeedResult with the given options, and kept compactly (SweepCaseResult::ride: per point
+/// and input the acceleration rms, Sperling Wz and ISO 2631-1 a_w with their band flags; no
+/// per-frequency PSDs). They are exactly extended_responses()'s values for that case, and as
+/// deterministic as the rest (same bits for any thread count and sharding).
+///
 /// Memory: results are delivered one by one, in increasing case index, to a callback on
 /// the calling thread; at most SweepOptions::max_pending results wait for delivery, so a
 /// sweep's memory does not grow with its number of cases (only with the grid size and
@@ -53,6 +60,7 @@
 
 #include "fr9dof/analysis.hpp"
 #include "fr9dof/creep.hpp"
+#include "fr9dof/extended_response.hpp"
 #include "fr9dof/track_psd.hpp"
 #include "fr9dof/track_table.hpp"
 #include "fr9dof/vehicle.hpp"
@@ -156,6 +164,13 @@ struct SweepOptions {
     /// Results held at most while waiting for their turn to be delivered (bounds memory);
     /// 0 = 4 * threads.
     std::size_t max_pending = 0;
+    /// Ride indices per case (the file comment): the body points and the coherence of the
+    /// combined input (peak_duration_s and peak_distance play no part in the kept values).
+    /// Empty body_points: default_body_points() of each case's car (an axis on a truck
+    /// distance or the c.g. height moves them with it). Unset (default): no ride values,
+    /// the sweep exactly as without this option. Checked by run_sweep before any case runs
+    /// (ExtendedOptions::problems()).
+    std::optional<ExtendedOptions> ride;
 };
 
 /// @brief The result of one case: RMS values and the stability flag.
@@ -173,8 +188,16 @@ struct SweepCaseResult {
     std::array<double, kSpectra> crosslevel_cutoff_share{};
     StabilityFlag stability;        ///< eigenvalue check (checked = false if not run)
     std::vector<Warning> warnings;  ///< as SpeedResult::warnings
-    /// Empty when computed; otherwise why the case failed (fr9dof::Error's message), and
-    /// the RMS values are NaN. A failed case does not stop the sweep.
+    /// With SweepOptions::ride: per body point (in the options' order, or the defaults'),
+    /// extended_responses()'s BodyPointRide of the case: acceleration_rms [m/s^2],
+    /// sperling_wz [-] and iso2631_wd_rms [m/s^2] per ExtendedInput (alignment,
+    /// crosslevel, combined), each index with its band_complete / valid flags. The
+    /// extended responses' own warnings (an incomplete ride band) are not added to
+    /// `warnings`: the flags carry them. Empty without SweepOptions::ride, and for a
+    /// failed case.
+    std::vector<BodyPointRide> ride;
+    /// Empty when computed; otherwise why the case failed (fr9dof::Error's message), the
+    /// RMS values are NaN and `ride` is empty. A failed case does not stop the sweep.
     std::string error;
 };
 
@@ -203,7 +226,8 @@ struct SweepSummary {
 /// @throws InvalidParameter listing all of sweep_problems() before any case runs, on a bad
 ///         grid or shard, or when a sweep speed's band 2 pi f_1 / V .. 2 pi f_n / V [rad/m]
 ///         leaves a table whose tail rule there is `error` (field "speeds[i]", the value
-///         the speed [m/s], the rule naming the table); rethrows a worker's non-fr9dof
+///         the speed [m/s], the rule naming the table), or on bad SweepOptions::ride
+///         (ExtendedOptions::problems(), field prefixed "ride."); rethrows a worker's non-fr9dof
 ///         exception (e.g. bad_alloc)
 SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& base_track,
                        const std::vector<double>& f_hz, const AnalysisOptions& analysis,
