@@ -511,4 +511,157 @@ TEST_CASE("fr9dof sweep writes identical files with 1, 2 and 4 threads", "[sweep
     fs::remove_all(dir);
 }
 
+/// Fields of one CSV line (no quoted fields in the lines this test reads), CRLF stripped.
+std::vector<std::string> csv_fields(std::string line) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::vector<std::string> out;
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t comma = line.find(',', start);
+        out.push_back(line.substr(start, comma - start));
+        if (comma == std::string::npos) return out;
+        start = comma + 1;
+    }
+}
+
+TEST_CASE("fr9dof sweep with a ride object: cases.jsonl and summary.csv agree, and the rest is "
+          "as without it",
+          "[sweep][cli][ride]") {
+    namespace fs = std::filesystem;
+    const fs::path sample = fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.json";
+    if (!fs::exists(sample)) {
+        WARN("examples/hopper.json missing: CLI sweep ride test skipped");
+        return;
+    }
+    const fs::path dir = fs::temp_directory_path() / "fr9dof-sweep-ride-test";
+    fs::remove_all(dir);
+    fs::create_directories(dir / "plain");
+    fs::create_directories(dir / "ride");
+    nlohmann::json config;
+    {
+        std::ifstream in(sample);
+        in >> config;
+    }
+    config["sweep"] = {
+        {"speeds", {{"from", 30}, {"to", 80}, {"step", 10}}},
+        {"parameters", {{Fixture::front_lateral_stiffness_path(), {{"scale", {0.5, 1.0}}}}}},
+        {"creep_scale", {0.5, 1.0}}};
+    // The same file name in two folders: sweep.json's "config" differs by the folder only.
+    std::ofstream(dir / "plain" / "study.json") << config.dump(2);
+    config["ride"] = {{"body_points",
+                       {{{"name", "cab_end"}, {"distance_ahead", 20.0}, {"height_above_cg", 3.0}},
+                        {{"name", "floor_mid"}, {"distance_ahead", 0.0}, {"height_above_cg", -2.99}}}},
+                      {"coherence", 0.3}};
+    std::ofstream(dir / "ride" / "study.json") << config.dump(2);
+
+    auto run = [&](const fs::path& cfg, const std::string& args, const fs::path& out) {
+        const std::string cmd = std::string("\"") + FR9DOF_CLI_PATH + "\" sweep \"" + cfg.string() +
+                                "\" " + args + " -o \"" + out.string() + "\" > \"" +
+                                (dir / "stdout.txt").string() + "\" 2>&1";
+        const int status = std::system(cmd.c_str());
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    };
+    REQUIRE(run(dir / "plain" / "study.json", "--threads 2", dir / "plain-out") == 0);
+    for (const char* t : {"1", "2", "4"})
+        REQUIRE(run(dir / "ride" / "study.json", std::string("--threads ") + t,
+                    dir / (std::string("ride-t") + t)) == 0);
+    const fs::path out = dir / "ride-t1";
+    const std::string cases = read_text(out / "cases.jsonl");
+    const std::string summary = read_text(out / "summary.csv");
+    // (c) Every thread count writes the same bytes.
+    for (const char* t : {"ride-t2", "ride-t4"}) {
+        INFO(t);
+        CHECK(cases == read_text(dir / t / "cases.jsonl"));
+        CHECK(summary == read_text(dir / t / "summary.csv"));
+        CHECK(read_text(out / "sweep.json") == read_text(dir / t / "sweep.json"));
+    }
+
+    // (b) summary.csv's ride columns are cases.jsonl's values to 10 significant digits.
+    std::vector<std::string> rows;
+    for (std::istringstream in(summary); std::getline(in, rows.emplace_back());) {}
+    rows.pop_back();  // the empty string after the last line
+    const auto header = csv_fields(rows.at(0));
+    std::vector<nlohmann::json> lines;
+    {
+        std::istringstream in(cases);
+        for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
+    }
+    REQUIRE(lines.size() == 24);  // 6 speeds x 2 stiffnesses x 2 creep scales
+    REQUIRE(rows.size() == lines.size() + 1);
+    std::size_t compared = 0;
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+        const auto fields = csv_fields(rows[k + 1]);
+        REQUIRE(fields.size() == header.size());
+        const auto& ride = lines[k].at("ride");
+        REQUIRE(ride.size() == 2);
+        CHECK(ride[0].at("name") == "cab_end");
+        for (const auto& point : ride)
+            for (const char* input : {"alignment", "crosslevel", "combined"}) {
+                const auto& v = point.at(input);
+                const std::string stem = point.at("name").get<std::string>() + "/" + input + "/";
+                auto column = [&](const std::string& name) {
+                    const auto it = std::find(header.begin(), header.end(), stem + name);
+                    REQUIRE(it != header.end());
+                    return fields[std::size_t(it - header.begin())];
+                };
+                for (const auto& [key, col] :
+                     {std::pair{"acceleration_rms", "acceleration_rms [m/s^2]"},
+                      {"sperling_wz", "sperling_wz [-]"},
+                      {"iso2631_wd_rms", "iso2631_wd_rms [m/s^2]"}}) {
+                    INFO("case " << k << " " << stem << key);
+                    const double json_value = v.at(key).get<double>();
+                    CHECK(json_value > 0);
+                    CHECK(within_rel(std::stod(column(col)), json_value, 1e-9, 0.0));
+                    ++compared;
+                }
+                CHECK(column("sperling_band_complete") ==
+                      (v.at("sperling_band_complete").get<bool>() ? "true" : "false"));
+                CHECK(column("iso2631_band_complete") ==
+                      (v.at("iso2631_band_complete").get<bool>() ? "true" : "false"));
+            }
+    }
+    CHECK(compared == 24 * 2 * 3 * 3);
+    // The ride columns come last.
+    CHECK(header.back() == "floor_mid/combined/iso2631_band_complete");
+
+    // The rest of the files is byte for byte the sweep without "ride".
+    const std::string plain_summary = read_text(dir / "plain-out" / "summary.csv");
+    std::vector<std::string> plain_rows;
+    for (std::istringstream in(plain_summary); std::getline(in, plain_rows.emplace_back());) {}
+    plain_rows.pop_back();
+    REQUIRE(plain_rows.size() == rows.size());
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        INFO("summary.csv line " << k);
+        std::string plain = plain_rows[k];
+        REQUIRE(plain.back() == '\r');
+        plain.pop_back();
+        CHECK(rows[k].compare(0, plain.size(), plain) == 0);
+        CHECK(rows[k][plain.size()] == ',');
+    }
+    {
+        std::istringstream in(read_text(dir / "plain-out" / "cases.jsonl"));
+        std::size_t k = 0;
+        for (std::string line; std::getline(in, line); ++k) {
+            REQUIRE(k < lines.size());
+            auto with = lines[k];
+            with.erase("ride");
+            CHECK(nlohmann::json::parse(line) == with);
+            CHECK(line.find("\"ride\"") == std::string::npos);
+        }
+        CHECK(k == lines.size());
+    }
+    auto meta = nlohmann::json::parse(read_text(out / "sweep.json"));
+    auto plain_meta = nlohmann::json::parse(read_text(dir / "plain-out" / "sweep.json"));
+    CHECK_FALSE(plain_meta.contains("ride"));
+    const auto& points = meta.at("ride").at("points");
+    REQUIRE(points.size() == 2);
+    CHECK(points[0].at("distance_ahead").get<double>() == 20.0);  // config units
+    CHECK(points[1].at("height_above_cg").get<double>() == -2.99);
+    CHECK(meta.at("ride").at("coherence").get<double>() == 0.3);
+    meta.erase("ride");
+    meta.erase("config");
+    plain_meta.erase("config");
+    CHECK(meta == plain_meta);
+    fs::remove_all(dir);
+}
 #endif

@@ -1,7 +1,8 @@
 // `fr9dof sweep CONFIG [--threads N] [--shard K/N] [-o OUTDIR]`: a parameter study over
 // speeds x named parameters (docs/batch.md). Reads the config's "sweep" object, runs
 // fr9dof::run_sweep and streams one JSON line per case (cases.jsonl) and one CSV row per
-// case (summary.csv); sweep.json describes the columns and their units. The I/O library
+// case (summary.csv); sweep.json describes the columns and their units. With a "ride"
+// object in the config, each case's ride indices too. The I/O library
 // reads the sweep and renders every line; this file streams them into files.
 #include <fmt/core.h>
 #include <sched.h>
@@ -122,6 +123,9 @@ void run_sweep_command(const SweepArgs& args) {
     }
     options.shard_index = shard_index;
     options.shard_count = shard_count;
+    // The config's "ride" object: every case's ride indices at its body points (cases.jsonl
+    // "ride", summary.csv's last columns, sweep.json "ride"); none without it.
+    options.ride = config.ride;
 
     const fs::path& staging = folder.staging();
     StreamedFile cases(staging, "cases.jsonl", outdir / "cases.jsonl");

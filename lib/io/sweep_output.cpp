@@ -4,12 +4,15 @@
 
 #include <fmt/core.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "detail.hpp"
+#include "number_text.hpp"
 
 namespace fr9dof::io {
 namespace {
@@ -95,6 +98,36 @@ ojson track_description(const Study& s) {
     return j;
 }
 
+/// The body points of the study's ride (the config's, or the base car's defaults; with the
+/// defaults a case's own car places them, sweep.hpp), none without a "ride" object.
+std::vector<BodyPoint> ride_points(const Study& s) {
+    if (!s.ride) return {};
+    return s.ride->body_points.empty() ? default_body_points(s.vehicle) : s.ride->body_points;
+}
+
+constexpr std::array<ExtendedInput, kExtendedInputs> kRideInputs = {
+    ExtendedInput::alignment, ExtendedInput::crosslevel, ExtendedInput::combined};
+
+/// cases.jsonl's "ride" of a case: per point its name, per input the three values [SI] and
+/// the band flags (NaN -> null); an empty array for a case without ride values (failed).
+ojson ride_member(const SweepCaseResult& r) {
+    ojson points = ojson::array();
+    for (const BodyPointRide& b : r.ride) {
+        ojson p;
+        p["name"] = b.point.name;
+        for (const ExtendedInput in : kRideInputs) {
+            const auto i = std::size_t(in);
+            p[to_string(in)] = {{"acceleration_rms", b.acceleration_rms[i]},
+                                {"sperling_wz", b.sperling_wz[i].value},
+                                {"sperling_band_complete", b.sperling_wz[i].band_complete},
+                                {"iso2631_wd_rms", b.iso2631_wd_rms[i].value},
+                                {"iso2631_band_complete", b.iso2631_wd_rms[i].band_complete}};
+        }
+        points.push_back(std::move(p));
+    }
+    return points;
+}
+
 /// Shortest round-trip text of a double; "nan", "inf" as such (CSV).
 std::string num(double v) {
     if (std::isnan(v)) return "nan";
@@ -106,7 +139,7 @@ std::string num(double v) {
 
 namespace {
 
-ojson case_line(const SweepCaseResult& r, const SweepDefinition& def, UnitSystem us) {
+ojson case_line(const SweepCaseResult& r, const SweepDefinition& def, UnitSystem us, bool ride) {
     ojson j;
     j["case"] = r.index;
     j["speed"] = speed_out(r.speed, us);
@@ -130,6 +163,7 @@ ojson case_line(const SweepCaseResult& r, const SweepDefinition& def, UnitSystem
         rms[input == TrackInput::alignment ? "alignment" : "crosslevel"] = std::move(col);
     }
     j["rms"] = std::move(rms);
+    if (ride) j["ride"] = ride_member(r);  // only with a "ride" object (else as before)
     std::map<std::string, int> codes;
     for (const auto& w : r.warnings) ++codes[w.code];
     ojson warnings = ojson::object();
@@ -152,7 +186,17 @@ std::string csv_header(const Study& study, const SweepDefinition& def, UnitSyste
             h += fmt::format(",{}/{}_rms [{}]",
                              input == TrackInput::alignment ? "alignment" : "crosslevel",
                              column_name(c), rms_unit(input, c, us));
-    return h + ",warnings,error\r\n";
+    h += ",warnings,error";
+    // With a "ride" object only, after every other column (so those keep their places).
+    for (const BodyPoint& p : ride_points(study))
+        for (const ExtendedInput in : kRideInputs) {
+            const std::string c = p.name + "/" + to_string(in) + "/";
+            for (const char* name :
+                 {"acceleration_rms [m/s^2]", "sperling_wz [-]", "sperling_band_complete",
+                  "iso2631_wd_rms [m/s^2]", "iso2631_band_complete"})
+                h += "," + csv_field(c + name);
+        }
+    return h + "\r\n";
 }
 
 std::string csv_row(const Study& study, const SweepCaseResult& r, const SweepDefinition& def,
@@ -175,7 +219,27 @@ std::string csv_row(const Study& study, const SweepCaseResult& r, const SweepDef
     std::string warn;
     for (const auto& [code, n] : codes)
         warn += fmt::format("{}{}:{}", warn.empty() ? "" : ";", code, n);
-    return row + "," + csv_field(warn) + "," + csv_field(r.error) + "\r\n";
+    row += "," + csv_field(warn) + "," + csv_field(r.error);
+    // Ride columns (docs/cli.md "Conventions": 10 significant digits, empty when not finite;
+    // every field empty for a case without ride values, a failed one).
+    const std::size_t points = ride_points(study).size();
+    for (std::size_t p = 0; p < points; ++p)
+        for (const ExtendedInput in : kRideInputs) {
+            if (p >= r.ride.size()) {
+                row += ",,,,,";
+                continue;
+            }
+            const BodyPointRide& b = r.ride[p];
+            const auto i = std::size_t(in);
+            row += ',';
+            detail::append_csv_number(row, b.acceleration_rms[i]);
+            row += ',';
+            detail::append_csv_number(row, b.sperling_wz[i].value);
+            row += b.sperling_wz[i].band_complete ? ",true," : ",false,";
+            detail::append_csv_number(row, b.iso2631_wd_rms[i].value);
+            row += b.iso2631_wd_rms[i].band_complete ? ",true" : ",false";
+        }
+    return row + "\r\n";
 }
 
 ojson describe(const Study& config, const SweepDefinition& def, const SweepSummary& summary,
@@ -227,6 +291,29 @@ ojson describe(const Study& config, const SweepDefinition& def, const SweepSumma
         units["rms"][input == TrackInput::alignment ? "alignment" : "crosslevel"] = std::move(col);
     }
     j["units"] = std::move(units);
+    if (config.ride) {  // absent without a "ride" object (as before)
+        ojson ride;
+        ride["coherence"] = config.ride->coherence;
+        ride["default_points"] = config.ride->body_points.empty();
+        ride["acceleration"] =
+            "body-fixed lateral accelerometer: -w^2 y_P + g phi_C, positive to the left "
+            "(docs/model.md 13.3)";
+        ojson points = ojson::array();
+        for (const BodyPoint& p : ride_points(config))
+            points.push_back(
+                {{"name", p.name},
+                 {"distance_ahead", detail::clean_from_si(p.distance_ahead, Dimension::length, us)},
+                 {"height_above_cg",
+                  detail::clean_from_si(p.height_above_cg, Dimension::length, us)}});
+        ride["points"] = std::move(points);
+        ride["inputs"] = {"alignment", "crosslevel", "combined"};
+        ride["units"] = {{"distance_ahead", std::string(unit_label(Dimension::length, us))},
+                         {"height_above_cg", std::string(unit_label(Dimension::length, us))},
+                         {"acceleration_rms", "m/s^2"},
+                         {"sperling_wz", "-"},
+                         {"iso2631_wd_rms", "m/s^2"}};
+        j["ride"] = std::move(ride);
+    }
     j["files"] = {"cases.jsonl", "summary.csv"};
     return j;
 }
@@ -236,7 +323,7 @@ ojson describe(const Study& config, const SweepDefinition& def, const SweepSumma
 
 std::string sweep_case_line(const Study& study, const SweepDefinition& sweep,
                             const SweepCaseResult& result) {
-    return case_line(result, sweep, study.unit_system).dump() + "\n";
+    return case_line(result, sweep, study.unit_system, study.ride.has_value()).dump() + "\n";
 }
 
 std::string sweep_csv_header(const Study& study, const SweepDefinition& sweep) {

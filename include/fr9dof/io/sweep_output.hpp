@@ -3,6 +3,17 @@
 /// sweep's output streams: cases.jsonl (one JSON object per line and case), summary.csv
 /// (one row per case) and sweep.json (what was swept, the columns and their units).
 /// Values are in the study's unit system; the axes' values as the config gives them.
+///
+/// Ride (the config's "ride" object, Study::ride, passed to the sweep as SweepOptions::ride):
+/// cases.jsonl's lines get a "ride" member (per body point its name and per input
+/// "alignment", "crosslevel", "combined" acceleration_rms [m/s^2], sperling_wz [-],
+/// sperling_band_complete, iso2631_wd_rms [m/s^2], iso2631_band_complete; SI in every
+/// unit system, as ride.json; [] for a failed case), summary.csv gets per point and input
+/// the columns `<point>/<input>/acceleration_rms [m/s^2]`, `.../sperling_wz [-]`,
+/// `.../sperling_band_complete`, `.../iso2631_wd_rms [m/s^2]`, `.../iso2631_band_complete`
+/// after all others (10 significant digits, empty when not finite, all empty for a failed
+/// case), and sweep.json a "ride" object (coherence, the points in the config's units).
+/// Without a "ride" object every byte is as before.
 #pragma once
 
 #include <cstddef>
