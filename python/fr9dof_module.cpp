@@ -15,6 +15,7 @@
 #include <cmath>
 #include <complex>
 #include <exception>
+#include <limits>
 #include <fr9dof/fr9dof.hpp>
 #include <fr9dof/io/io.hpp>
 #include <fr9dof/io/track.hpp>
@@ -961,6 +962,7 @@ PYBIND11_MODULE(fr9dof, m) {
             check_study(s, s.sweep->definition.speeds, s.f_hz);
             SweepOptions options;
             options.threads = threads;
+            options.ride = s.ride;  // the config's "ride" object: ride values per case
             if (shard) {
                 if (shard->size() != 2) throw py::value_error("shard: expected (index, count)");
                 const auto k = (*shard)[0].cast<long long>(), n = (*shard)[1].cast<long long>();
@@ -981,6 +983,19 @@ PYBIND11_MODULE(fr9dof, m) {
             std::vector<std::uint64_t> index;
             std::vector<double> speed, axis_values, max_re, rms_a, rms_c, cut_a, cut_c;
             std::vector<std::uint8_t> stable, checked;
+            // Ride (with a "ride" object): (cases, points, 3 inputs), NaN / false for a
+            // failed case.
+            std::size_t npoints = 0;
+            std::vector<std::string> point_names;
+            if (out->study.ride) {
+                for (const BodyPoint& p : out->study.ride->body_points.empty()
+                                              ? default_body_points(out->study.vehicle)
+                                              : out->study.ride->body_points)
+                    point_names.push_back(p.name);
+                npoints = point_names.size();
+            }
+            std::vector<double> ride_acc, ride_wz, ride_aw;
+            std::vector<std::uint8_t> ride_wz_complete, ride_aw_complete;
             {
                 py::gil_scoped_release release;
                 out->summary = run_sweep(  // on the copy: `s` may change meanwhile
@@ -1000,6 +1015,16 @@ PYBIND11_MODULE(fr9dof, m) {
                                      r.alignment_cutoff_share.end());
                         cut_c.insert(cut_c.end(), r.crosslevel_cutoff_share.begin(),
                                      r.crosslevel_cutoff_share.end());
+                        for (std::size_t p = 0; p < npoints; ++p)
+                            for (int i = 0; i < kExtendedInputs; ++i) {
+                                const bool has = p < r.ride.size();
+                                const double nan = std::numeric_limits<double>::quiet_NaN();
+                                ride_acc.push_back(has ? r.ride[p].acceleration_rms[i] : nan);
+                                ride_wz.push_back(has ? r.ride[p].sperling_wz[i].value : nan);
+                                ride_aw.push_back(has ? r.ride[p].iso2631_wd_rms[i].value : nan);
+                                ride_wz_complete.push_back(has && r.ride[p].sperling_wz[i].band_complete);
+                                ride_aw_complete.push_back(has && r.ride[p].iso2631_wd_rms[i].band_complete);
+                            }
                         out->errors.push_back(r.error);
                         std::vector<std::pair<std::string, std::string>> w;
                         for (const auto& x : r.warnings) w.emplace_back(x.code, x.message);
@@ -1022,6 +1047,17 @@ PYBIND11_MODULE(fr9dof, m) {
             a["crosslevel_rms"] = owned_array(std::move(rms_c), {n, kSpectra});
             a["alignment_cutoff_share"] = owned_array(std::move(cut_a), {n, kSpectra});
             a["crosslevel_cutoff_share"] = owned_array(std::move(cut_c), {n, kSpectra});
+            if (out->study.ride) {
+                const std::vector<py::ssize_t> shape{n, py::ssize_t(npoints), kExtendedInputs};
+                a["ride_points"] = py::cast(point_names);
+                a["ride_acceleration_rms"] = owned_array(std::move(ride_acc), shape);
+                a["ride_sperling_wz"] = owned_array(std::move(ride_wz), shape);
+                a["ride_iso2631_wd_rms"] = owned_array(std::move(ride_aw), shape);
+                a["ride_sperling_band_complete"] =
+                    owned_array(std::move(ride_wz_complete), shape).attr("astype")("bool");
+                a["ride_iso2631_band_complete"] =
+                    owned_array(std::move(ride_aw_complete), shape).attr("astype")("bool");
+            }
             return out;
         },
         py::arg("study"), py::arg("shard") = py::none(), py::kw_only(), py::arg("threads") = 0,
@@ -1033,5 +1069,8 @@ PYBIND11_MODULE(fr9dof, m) {
         "fr9dof sweep writes them. Arrays: index (cases,) uint64, speed (cases,) [m/s], "
         "axis_values (cases, axes) [factor or SI], stable/checked (cases,) bool, "
         "max_real_part (cases,) [1/s], alignment_rms/crosslevel_rms and *_cutoff_share "
-        "(cases, 16) [SI].");
+        "(cases, 16) [SI]. With a \"ride\" object in the config also ride_points (names), "
+        "ride_acceleration_rms [m/s^2], ride_sperling_wz [-], ride_iso2631_wd_rms [m/s^2] "
+        "(cases, points, 3: alignment, crosslevel, combined; NaN for a failed case) and "
+        "ride_sperling_band_complete / ride_iso2631_band_complete (same shape, bool).");
 }
