@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -36,6 +37,7 @@ struct Fixture {
     std::vector<double> f = fr9dof_grid(0.1, 10, 20);
     AnalysisOptions analysis;
     SweepDefinition sweep;
+    std::optional<ExtendedOptions> ride;  ///< SweepOptions::ride of run()
 
     Fixture() {
         analysis.check_stability = true;
@@ -55,6 +57,7 @@ struct Fixture {
                                      std::size_t shard_count = 1,
                                      std::size_t max_pending = 0) const {
         SweepOptions options;
+        options.ride = ride;
         options.threads = threads;
         options.shard_index = shard_index;
         options.shard_count = shard_count;
@@ -81,8 +84,32 @@ bool same_bits(const std::array<double, N>& a, const std::array<double, N>& b) {
     return std::memcmp(a.data(), b.data(), sizeof(double) * N) == 0;
 }
 
+bool same_bits(const RideIndex& a, const RideIndex& b) {
+    return same_bits(a.value, b.value) && same_bits(a.covered_from_hz, b.covered_from_hz) &&
+           same_bits(a.covered_to_hz, b.covered_to_hz) && a.band_complete == b.band_complete &&
+           a.valid == b.valid;
+}
+
+/// The ride values of two cases, bit for bit (the point names and coordinates included).
+bool identical_ride(const std::vector<BodyPointRide>& a, const std::vector<BodyPointRide>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t p = 0; p < a.size(); ++p) {
+        if (a[p].point.name != b[p].point.name ||
+            !same_bits(a[p].point.distance_ahead, b[p].point.distance_ahead) ||
+            !same_bits(a[p].point.height_above_cg, b[p].point.height_above_cg) ||
+            !same_bits(a[p].acceleration_rms, b[p].acceleration_rms))
+            return false;
+        for (int i = 0; i < kExtendedInputs; ++i)
+            if (!same_bits(a[p].sperling_wz[i], b[p].sperling_wz[i]) ||
+                !same_bits(a[p].iso2631_wd_rms[i], b[p].iso2631_wd_rms[i]))
+                return false;
+    }
+    return true;
+}
+
 /// Everything a sweep writes about a case, compared bit for bit.
 bool identical(const SweepCaseResult& a, const SweepCaseResult& b) {
+    if (!identical_ride(a.ride, b.ride)) return false;
     if (a.index != b.index || !same_bits(a.speed, b.speed) || a.value_index != b.value_index ||
         a.axis_values.size() != b.axis_values.size() || a.error != b.error ||
         a.warnings.size() != b.warnings.size())
@@ -247,6 +274,121 @@ TEST_CASE("a case at creep_scale 1 equals analyse_speed exactly", "[sweep]") {
     }
 }
 
+/// Ride options of the ride tests: a point ahead and above, one behind and below, and a
+/// partial coherence so that the combined input differs from both.
+ExtendedOptions ride_fixture_options() {
+    ExtendedOptions o;
+    o.body_points = {{"cab_end", 9.0, 1.2}, {"b_end_floor", -8.5, -0.9}};
+    o.coherence = 0.4;
+    return o;
+}
+
+TEST_CASE("without SweepOptions::ride a case has no ride values", "[sweep][ride]") {
+    const Fixture fx;
+    for (const auto& r : fx.run(2)) CHECK(r.ride.empty());
+}
+
+TEST_CASE("a sweep's ride values are extended_responses() of each case's parameters",
+          "[sweep][ride]") {
+    // 3 speeds x front lateral stiffness {0.5, 2} x creep {0.5, 1} = 12 cases, two
+    // body points, then the default points.
+    for (const bool defaults : {false, true}) {
+        Fixture fx;
+        fx.ride = defaults ? ExtendedOptions{} : ride_fixture_options();
+        fx.ride->coherence = 0.4;
+        const auto results = fx.run(2);
+        REQUIRE(results.size() == 12);
+        for (const auto& r : results) {
+            INFO("defaults " << defaults << ", case " << r.index);
+            REQUIRE(r.error.empty());
+            const SweepCase c = sweep_case(fx.car, fx.track, fx.sweep, r.index);
+            const SpeedResult direct = analyse_speed(c.vehicle, c.track, c.speed, fx.f, fx.analysis);
+            const ExtendedResponses x = extended_responses(direct, *fx.ride);
+            REQUIRE(r.ride.size() == x.body_points.size());
+            REQUIRE(r.ride.size() == (defaults ? default_body_points(fx.car).size() : 2));
+            for (std::size_t p = 0; p < r.ride.size(); ++p) {
+                const BodyPointRide& got = r.ride[p];
+                const BodyPointRide& want = x.body_points[p];
+                INFO("point " << want.point.name);
+                CHECK(got.point.name == want.point.name);
+                CHECK(got.point.distance_ahead == want.point.distance_ahead);
+                for (int i = 0; i < kExtendedInputs; ++i) {
+                    INFO("input " << to_string(ExtendedInput(i)));
+                    // The same code on the same numbers: 1e-12 relative (in practice equal bits).
+                    CHECK(within_rel(got.acceleration_rms[i], want.acceleration_rms[i], 1e-12, 0.0));
+                    CHECK(within_rel(got.sperling_wz[i].value, want.sperling_wz[i].value, 1e-12, 0.0));
+                    CHECK(within_rel(got.iso2631_wd_rms[i].value, want.iso2631_wd_rms[i].value,
+                                     1e-12, 0.0));
+                    CHECK(got.sperling_wz[i].band_complete == want.sperling_wz[i].band_complete);
+                    CHECK(got.iso2631_wd_rms[i].band_complete ==
+                          want.iso2631_wd_rms[i].band_complete);
+                    // Real numbers: a freight car's ride at these speeds.
+                    CHECK(got.acceleration_rms[i] > 0);
+                    CHECK(std::isfinite(got.sperling_wz[i].value));
+                    CHECK(got.iso2631_wd_rms[i].value > 0);
+                }
+                // The grid stops at 20 Hz: Sperling's 30 Hz and ISO's 80 Hz are not reached.
+                CHECK_FALSE(got.sperling_wz[0].band_complete);
+                CHECK_FALSE(got.iso2631_wd_rms[0].band_complete);
+            }
+        }
+        // The axes change the ride: stiffness 0.5 vs 2 at the same speed and creep.
+        CHECK_FALSE(same_bits(results[0].ride[0].acceleration_rms, results[6].ride[0].acceleration_rms));
+        // The rest of a case is the sweep's without ride, bit for bit.
+        Fixture plain;
+        const auto without = plain.run(1);
+        for (std::size_t k = 0; k < results.size(); ++k) {
+            SweepCaseResult stripped = results[k];
+            stripped.ride.clear();
+            CHECK(identical(stripped, without[k]));
+        }
+    }
+}
+
+TEST_CASE("a sweep's ride values have the same bits with 1, 2 and 4 threads and any shard",
+          "[sweep][ride]") {
+    Fixture fx;
+    fx.ride = ride_fixture_options();
+    const auto one = fx.run(1);
+    REQUIRE(one.size() == 12);
+    for (const auto& r : one) REQUIRE(r.ride.size() == 2);
+    for (unsigned threads : {2u, 4u}) {
+        for (std::size_t pending : {std::size_t(0), std::size_t(1)}) {
+            INFO("threads " << threads << ", max_pending " << pending);
+            const auto many = fx.run(threads, 0, 1, pending);
+            REQUIRE(many.size() == one.size());
+            for (std::size_t i = 0; i < one.size(); ++i) {
+                INFO("case " << i);
+                CHECK(identical_ride(one[i].ride, many[i].ride));
+                CHECK(identical(one[i], many[i]));
+            }
+        }
+    }
+    for (std::size_t shard = 0; shard < 5; ++shard)
+        for (const auto& r : fx.run(4, shard, 5)) {
+            INFO("shard " << shard << ", case " << r.index);
+            CHECK(identical(r, one[r.index]));
+        }
+}
+
+TEST_CASE("bad ride options stop a sweep before any case runs", "[sweep][ride]") {
+    Fixture fx;
+    fx.ride = ride_fixture_options();
+    fx.ride->coherence = 1.5;
+    std::size_t delivered = 0;
+    SweepOptions options;
+    options.ride = fx.ride;
+    try {
+        run_sweep(fx.car, fx.track, fx.f, fx.analysis, fx.sweep, options,
+                  [&](const SweepCaseResult&) { ++delivered; });
+        FAIL("no exception");
+    } catch (const InvalidParameter& e) {
+        REQUIRE(e.problems().size() == 1);
+        CHECK(e.problems()[0].field == "ride.coherence");
+    }
+    CHECK(delivered == 0);
+}
+
 TEST_CASE("sweep RMS values scale as the square root of the track constants", "[sweep][property]") {
     Fixture fx;
     fx.analysis.check_stability = false;
@@ -366,6 +508,160 @@ TEST_CASE("fr9dof sweep writes identical files with 1, 2 and 4 threads", "[sweep
     CHECK(whole == parts);
 
     CHECK(run("--shard 3/2", dir / "bad") == 64);  // EX_USAGE
+    fs::remove_all(dir);
+}
+
+/// Fields of one CSV line (no quoted fields in the lines this test reads), CRLF stripped.
+std::vector<std::string> csv_fields(std::string line) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::vector<std::string> out;
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t comma = line.find(',', start);
+        out.push_back(line.substr(start, comma - start));
+        if (comma == std::string::npos) return out;
+        start = comma + 1;
+    }
+}
+
+TEST_CASE("fr9dof sweep with a ride object: cases.jsonl and summary.csv agree, and the rest is "
+          "as without it",
+          "[sweep][cli][ride]") {
+    namespace fs = std::filesystem;
+    const fs::path sample = fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.json";
+    if (!fs::exists(sample)) {
+        WARN("examples/hopper.json missing: CLI sweep ride test skipped");
+        return;
+    }
+    const fs::path dir = fs::temp_directory_path() / "fr9dof-sweep-ride-test";
+    fs::remove_all(dir);
+    fs::create_directories(dir / "plain");
+    fs::create_directories(dir / "ride");
+    nlohmann::json config;
+    {
+        std::ifstream in(sample);
+        in >> config;
+    }
+    config["sweep"] = {
+        {"speeds", {{"from", 30}, {"to", 80}, {"step", 10}}},
+        {"parameters", {{Fixture::front_lateral_stiffness_path(), {{"scale", {0.5, 1.0}}}}}},
+        {"creep_scale", {0.5, 1.0}}};
+    // The same file name in two folders: sweep.json's "config" differs by the folder only.
+    std::ofstream(dir / "plain" / "study.json") << config.dump(2);
+    config["ride"] = {{"body_points",
+                       {{{"name", "cab_end"}, {"distance_ahead", 20.0}, {"height_above_cg", 3.0}},
+                        {{"name", "floor_mid"}, {"distance_ahead", 0.0}, {"height_above_cg", -2.99}}}},
+                      {"coherence", 0.3}};
+    std::ofstream(dir / "ride" / "study.json") << config.dump(2);
+
+    auto run = [&](const fs::path& cfg, const std::string& args, const fs::path& out) {
+        const std::string cmd = std::string("\"") + FR9DOF_CLI_PATH + "\" sweep \"" + cfg.string() +
+                                "\" " + args + " -o \"" + out.string() + "\" > \"" +
+                                (dir / "stdout.txt").string() + "\" 2>&1";
+        const int status = std::system(cmd.c_str());
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    };
+    REQUIRE(run(dir / "plain" / "study.json", "--threads 2", dir / "plain-out") == 0);
+    for (const char* t : {"1", "2", "4"})
+        REQUIRE(run(dir / "ride" / "study.json", std::string("--threads ") + t,
+                    dir / (std::string("ride-t") + t)) == 0);
+    const fs::path out = dir / "ride-t1";
+    const std::string cases = read_text(out / "cases.jsonl");
+    const std::string summary = read_text(out / "summary.csv");
+    // (c) Every thread count writes the same bytes.
+    for (const char* t : {"ride-t2", "ride-t4"}) {
+        INFO(t);
+        CHECK(cases == read_text(dir / t / "cases.jsonl"));
+        CHECK(summary == read_text(dir / t / "summary.csv"));
+        CHECK(read_text(out / "sweep.json") == read_text(dir / t / "sweep.json"));
+    }
+
+    // (b) summary.csv's ride columns are cases.jsonl's values to 10 significant digits.
+    std::vector<std::string> rows;
+    for (std::istringstream in(summary); std::getline(in, rows.emplace_back());) {}
+    rows.pop_back();  // the empty string after the last line
+    const auto header = csv_fields(rows.at(0));
+    std::vector<nlohmann::json> lines;
+    {
+        std::istringstream in(cases);
+        for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
+    }
+    REQUIRE(lines.size() == 24);  // 6 speeds x 2 stiffnesses x 2 creep scales
+    REQUIRE(rows.size() == lines.size() + 1);
+    std::size_t compared = 0;
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+        const auto fields = csv_fields(rows[k + 1]);
+        REQUIRE(fields.size() == header.size());
+        const auto& ride = lines[k].at("ride");
+        REQUIRE(ride.size() == 2);
+        CHECK(ride[0].at("name") == "cab_end");
+        for (const auto& point : ride)
+            for (const char* input : {"alignment", "crosslevel", "combined"}) {
+                const auto& v = point.at(input);
+                const std::string stem = point.at("name").get<std::string>() + "/" + input + "/";
+                auto column = [&](const std::string& name) {
+                    const auto it = std::find(header.begin(), header.end(), stem + name);
+                    REQUIRE(it != header.end());
+                    return fields[std::size_t(it - header.begin())];
+                };
+                for (const auto& [key, col] :
+                     {std::pair{"acceleration_rms", "acceleration_rms [m/s^2]"},
+                      {"sperling_wz", "sperling_wz [-]"},
+                      {"iso2631_wd_rms", "iso2631_wd_rms [m/s^2]"}}) {
+                    INFO("case " << k << " " << stem << key);
+                    const double json_value = v.at(key).get<double>();
+                    CHECK(json_value > 0);
+                    CHECK(within_rel(std::stod(column(col)), json_value, 1e-9, 0.0));
+                    ++compared;
+                }
+                CHECK(column("sperling_band_complete") ==
+                      (v.at("sperling_band_complete").get<bool>() ? "true" : "false"));
+                CHECK(column("iso2631_band_complete") ==
+                      (v.at("iso2631_band_complete").get<bool>() ? "true" : "false"));
+            }
+    }
+    CHECK(compared == 24 * 2 * 3 * 3);
+    // The ride columns come last.
+    CHECK(header.back() == "floor_mid/combined/iso2631_band_complete");
+
+    // The rest of the files is byte for byte the sweep without "ride".
+    const std::string plain_summary = read_text(dir / "plain-out" / "summary.csv");
+    std::vector<std::string> plain_rows;
+    for (std::istringstream in(plain_summary); std::getline(in, plain_rows.emplace_back());) {}
+    plain_rows.pop_back();
+    REQUIRE(plain_rows.size() == rows.size());
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        INFO("summary.csv line " << k);
+        std::string plain = plain_rows[k];
+        REQUIRE(plain.back() == '\r');
+        plain.pop_back();
+        CHECK(rows[k].compare(0, plain.size(), plain) == 0);
+        CHECK(rows[k][plain.size()] == ',');
+    }
+    {
+        std::istringstream in(read_text(dir / "plain-out" / "cases.jsonl"));
+        std::size_t k = 0;
+        for (std::string line; std::getline(in, line); ++k) {
+            REQUIRE(k < lines.size());
+            auto with = lines[k];
+            with.erase("ride");
+            CHECK(nlohmann::json::parse(line) == with);
+            CHECK(line.find("\"ride\"") == std::string::npos);
+        }
+        CHECK(k == lines.size());
+    }
+    auto meta = nlohmann::json::parse(read_text(out / "sweep.json"));
+    auto plain_meta = nlohmann::json::parse(read_text(dir / "plain-out" / "sweep.json"));
+    CHECK_FALSE(plain_meta.contains("ride"));
+    const auto& points = meta.at("ride").at("points");
+    REQUIRE(points.size() == 2);
+    CHECK(points[0].at("distance_ahead").get<double>() == 20.0);  // config units
+    CHECK(points[1].at("height_above_cg").get<double>() == -2.99);
+    CHECK(meta.at("ride").at("coherence").get<double>() == 0.3);
+    meta.erase("ride");
+    meta.erase("config");
+    plain_meta.erase("config");
+    CHECK(meta == plain_meta);
     fs::remove_all(dir);
 }
 #endif
