@@ -128,11 +128,9 @@ ojson ride_member(const SweepCaseResult& r) {
     return points;
 }
 
-/// Shortest round-trip text of a double; "nan", "inf" as such (CSV).
-std::string num(double v) {
-    if (std::isnan(v)) return "nan";
-    return fmt::format("{}", v);
-}
+/// A CSV number field: the convention of every CSV (number_text.hpp: 10 significant
+/// digits, an empty field for a non-finite value, no "-0").
+std::string num(double v) { return detail::csv_number(v); }
 
 
 }  // namespace

@@ -82,7 +82,8 @@ def test_sweep_arrays_hold_the_cli_numbers(sweep_config, cli_summary):
         col = header.index(next(h for h in header if h.startswith(f"alignment/{quantity}_rms [")))
         factor = fr9dof.from_si_factors("alignment", study)[k]
         expected = np.array([float(row[col]) for row in rows])
-        np.testing.assert_allclose(r.alignment_rms[:, k] * factor, expected, rtol=1e-12, atol=0)
+        # summary.csv writes 10 significant digits (the CSV convention): 5e-10 relative
+        np.testing.assert_allclose(r.alignment_rms[:, k] * factor, expected, rtol=5e-10, atol=0)
     speed_col = header.index("speed [ft/s]")
     np.testing.assert_allclose(r.speed / 0.3048, [float(row[speed_col]) for row in rows],
                                rtol=1e-12)
