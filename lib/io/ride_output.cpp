@@ -127,7 +127,12 @@ std::string ride_json(const Study& study, const std::vector<ExtendedResponses>& 
                 j.begin_object();
                 const double* g = x.psd(in, std::size_t(b.acceleration_column));
                 j.key("acceleration_psd");
-                j.numbers(std::vector<double>(g, g + x.frequencies), "");
+                struct Span {  // the PSD column in place, without a copy
+                    const double *first, *last;
+                    const double* begin() const { return first; }
+                    const double* end() const { return last; }
+                };
+                j.numbers(Span{g, g + x.frequencies}, "");
                 j.key("acceleration_rms");
                 j.number(b.acceleration_rms[i], "");
                 j.key("sperling_wz");
