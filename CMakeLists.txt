@@ -84,7 +84,8 @@ set_source_files_properties(lib/transfer.cpp PROPERTIES
 # I/O library (target fr9dof_io, fr9dof::io): JSON configs, FR9DOF decks, sweep definitions,
 # results.json, CSV tables, report.txt and SVG plots. nlohmann_json and fmt are private to it:
 # no public header of include/fr9dof/io names them.
-file(GLOB FR9DOF_IO_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/lib/io/*.cpp")
+# The I/O library in wings (lib/io/input, output, plot, files), each file found here.
+file(GLOB_RECURSE FR9DOF_IO_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/lib/io/*.cpp")
 add_library(fr9dof_io ${FR9DOF_IO_SOURCES})
 add_library(fr9dof::io ALIAS fr9dof_io)
 target_link_libraries(fr9dof_io
