@@ -12,7 +12,7 @@
 #include <random>
 #include <string>
 
-#include "../lib/io/number_text.hpp"
+#include "../lib/io/output/number_text.hpp"
 
 namespace {
 

@@ -26,7 +26,7 @@
 #include <utility>
 #include <vector>
 
-#include "detail.hpp"
+#include "../detail.hpp"
 #include "creep_config.hpp"
 #include "track_table.hpp"
 

@@ -17,7 +17,7 @@
 #include <iterator>
 #include <string>
 
-#include "detail.hpp"
+#include "../detail.hpp"
 
 namespace fr9dof::io {
 using namespace detail;  // this file implements both

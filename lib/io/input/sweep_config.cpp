@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "detail.hpp"
+#include "../detail.hpp"
 #include "fr9dof/creep.hpp"
 #include "fr9dof/io/track.hpp"
 #include "fr9dof/track_table.hpp"

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "detail.hpp"
+#include "../detail.hpp"
 #include "fr9dof/io/ride.hpp"
 
 namespace fr9dof::io {

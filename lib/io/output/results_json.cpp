@@ -16,7 +16,7 @@
 #include <utility>
 #include <stdexcept>
 
-#include "detail.hpp"
+#include "../detail.hpp"
 #include "json_out.hpp"
 #include "fr9dof/io/ride.hpp"
 

@@ -18,8 +18,8 @@
 #include <limits>
 #include <string>
 
-#include "detail.hpp"
-#include "number_text.hpp"
+#include "../detail.hpp"
+#include "../output/number_text.hpp"
 #include "fr9dof/io/track.hpp"
 
 namespace fr9dof::io {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "detail.hpp"
+#include "../detail.hpp"
 #include "number_text.hpp"
 
 namespace fr9dof::io {

@@ -23,7 +23,7 @@
 #include <utility>
 #include <vector>
 
-#include "detail.hpp"
+#include "../detail.hpp"
 
 namespace fr9dof::io {
 namespace detail {

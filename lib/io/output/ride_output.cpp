@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "detail.hpp"
+#include "../detail.hpp"
 #include "number_text.hpp"
 #include "json_out.hpp"
-#include "../detail/parallel.hpp"
+#include "../../detail/parallel.hpp"
 #include "fr9dof/ride.hpp"
 
 namespace fr9dof::io {

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "detail.hpp"
+#include "../detail.hpp"
 
 namespace fr9dof::io {
 namespace {

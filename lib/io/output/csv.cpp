@@ -16,7 +16,7 @@
 #include <cmath>
 #include <iterator>
 
-#include "detail.hpp"
+#include "../detail.hpp"
 #include "number_text.hpp"
 
 namespace fr9dof::io {
