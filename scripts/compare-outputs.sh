@@ -142,11 +142,15 @@ run_cases() {
         mkdir -p "$dir/$name"
         (
             cd "$dir/$name" || exit 1
+            # The same argv[0] and input paths for both builds (help texts print argv[0]).
             ln -s "$inputs" IN
-            cmd=${args//FR9DOF/\"$bin\"}
-            eval "\"$bin\" $cmd" >stdout.txt 2>stderr.txt </dev/null
+            ln -s "$bin" fr9dof
+            cmd=${args//FR9DOF/./fr9dof}
+            eval "./fr9dof $cmd" >stdout.txt 2>stderr.txt </dev/null
             echo $? >exit_code.txt
-            rm -f IN
+            rm -f IN fr9dof
+            # Elapsed times are not outputs ("0.07 s" in the sweep's summary line).
+            sed -i -E 's/, [0-9]+(\.[0-9]+)? s, /, <time> s, /' stdout.txt stderr.txt
         )
     done
 }
