@@ -208,7 +208,7 @@ TEST_CASE("sweep_problems: an axis on a constant the tables replace; run_sweep: 
                       "track/crosslevel_rolloff_frequency: track/crosslevel_rolloff_frequency",
                       "track/crosslevel_table replace"));
     // The same axes on eqs. 15-16 are fine.
-    CHECK(sweep_problems(car, sample_track(), sweep).empty());
+    CHECK(sweep_problems(car, TrackSpectra(sample_track()), sweep).empty());
     // A bad table is reported once, not per variant.
     TrackSpectra bad = align_only;
     bad.alignment->psd[3] = -1.0;
@@ -363,7 +363,7 @@ TEST_CASE("fr9dof sweep on a tabulated track: the rms of analyse_speed per case,
     // Case by case, the rms of analyse_speed on the config's spectra with the case's car,
     // as cases.jsonl writes them (US units, shortest round-trip text): 1e-12.
     const io::Study s = io::load_study(cfg);
-    const TrackSpectra spectra = io::track_spectra(s);
+    const TrackSpectra spectra = s.track;
     std::istringstream lines(read_text(tmp / "out" / "cases.jsonl"));
     std::string line;
     std::size_t n = 0;
