@@ -1,15 +1,17 @@
 // Shared interface of the fr9dof CLI (apps/fr9dof): a thin layer over the library. Configs,
-// decks, sweeps and every output file are the I/O library's (fr9dof/io); the CLI parses the
-// command line, checks and writes output folders atomically, prints progress and messages,
-// and maps errors to exit codes.
+// decks, sweeps, every output file and the output folders are the I/O library's (fr9dof/io);
+// the CLI parses the command line, handles signals, prints progress and messages, and maps
+// errors to exit codes.
 #pragma once
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fr9dof/fr9dof.hpp"
 #include "fr9dof/io/io.hpp"
+#include "fr9dof/io/output_folder.hpp"
 
 namespace CLI {
 class App;
@@ -29,9 +31,17 @@ using io::software;
 using io::cant_create;
 using io::io_error;
 
-/// Writes `content` to `path` atomically (temporary in the same folder, then rename).
-/// @throws CliError 73 when the file cannot be created, 74 on a write error
-void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+/// The output folder of a command (io::OutputFolder): --sync applied, and the signal
+/// thread started (signals.cpp), so that SIGINT/SIGTERM undo it and exit 130/143.
+/// @throws CliError 73 (io::OutputFolder's checks)
+io::OutputFolder output_folder(const std::filesystem::path& target,
+                               std::vector<std::filesystem::path> inputs, bool force,
+                               io::Keep keep = io::Keep::foreign);
+
+/// Writes one output file atomically (io::write_output_file with --sync), never over one of
+/// `inputs`. @throws CliError 73 when it cannot be created, 74 on a write error
+void write_output_file(const std::filesystem::path& path, std::string_view content,
+                       std::vector<std::filesystem::path> inputs = {});
 
 /// --speed values in the config's unit system -> [m/s]. @throws CliError 64 for a value <= 0,
 /// for more speeds than a config may list, or (frequencies > 0: the run's grid) for more

@@ -136,7 +136,7 @@ void convert(const ConvertOptions& o) {
         std::fwrite(text.data(), 1, text.size(), stdout);
         std::fflush(stdout);
     } else {
-        write_file_atomically(o.output, text);
+        write_output_file(o.output, text);
     }
 }
 

@@ -24,7 +24,6 @@
 
 #include "cli.hpp"
 #include "fr9dof/stability.hpp"
-#include "output_dir.hpp"
 
 namespace fr9dof::cli {
 namespace fs = std::filesystem;
@@ -272,7 +271,7 @@ void run_critical_speed(const CriticalOptions& o) {
         throw CliError(usage, "--to", m);
     if (!o.plot.empty()) {
         // Before the computation: never over an input, and into a folder that exists.
-        detail::refuse_output_is_input(o.plot, {fs::path(o.config), config.source});
+        io::refuse_output_is_input(o.plot, {fs::path(o.config), config.source});
         std::error_code ec;
         const fs::path dir = fs::path(o.plot).parent_path();
         if (!dir.empty() && !fs::is_directory(dir, ec))
@@ -310,7 +309,7 @@ void run_critical_speed(const CriticalOptions& o) {
         const std::string title =
             fmt::format("{}{}modes against speed, formulation {}", config.label,
                         config.label.empty() ? "" : ": ", formulation);
-        write_file_atomically(
+        write_output_file(
             o.plot, render_plot(plot_curves(r, units), o.from, o.to, v_crit, unit, title));
     }
 

@@ -7,7 +7,6 @@
 #include <memory>
 
 #include "cli.hpp"
-#include "output_dir.hpp"
 
 namespace fr9dof::cli {
 namespace fs = std::filesystem;
@@ -24,7 +23,7 @@ void plot(const PlotOptions& o) {
     fs::path outdir = o.outdir.empty() ? file.parent_path() : fs::path(o.outdir);
     if (outdir.empty()) outdir = ".";
     // Checked and locked before reading: the plots replace only the SVG files of the folder.
-    detail::OutputFolder folder(outdir, {file}, true, detail::Keep::all);
+    io::OutputFolder folder = output_folder(outdir, {file}, true, io::Keep::all);
     const auto files = io::render_plots_from_results(io::read_input_file(file, io::kMaxResultsBytes), file.string());
     folder.write(files);
     folder.commit();

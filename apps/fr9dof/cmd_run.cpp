@@ -5,7 +5,7 @@
 // Order of work, so that a failure leaves nothing behind: read and check the config,
 // apply the overrides, check and lock OUTDIR (not a file, not the input, no foreign files
 // unless --force), compute every speed, render every file in memory, write them into a
-// private temporary folder and swap it in as one unit (atomic_file.cpp, output_dir.hpp).
+// private temporary folder and swap it in as one unit (io::OutputFolder).
 #include <fmt/core.h>
 #include <unistd.h>
 
@@ -21,7 +21,6 @@
 
 #include "cli.hpp"
 #include "fr9dof/io/track.hpp"
-#include "output_dir.hpp"
 
 namespace fr9dof::cli {
 namespace fs = std::filesystem;
@@ -154,8 +153,7 @@ void run(const RunOptions& o) {
     const fs::path outdir =
         o.outdir.empty() ? fs::path("out") / fs::path(o.config).stem() : fs::path(o.outdir);
     if (config.source.empty()) config.source = o.config;
-    detail::OutputFolder folder(outdir, {fs::path(o.config), config.source}, o.force,
-                                detail::Keep::foreign);
+    io::OutputFolder folder = output_folder(outdir, {fs::path(o.config), config.source}, o.force);
 
     // The input side's warnings carry their location already ("FILE: /pointer: ...").
     print_input_warnings(config);
@@ -195,9 +193,6 @@ void run(const RunOptions& o) {
     const io::RunOutputs outputs = io::render_run_outputs(config, results);
     if (!quiet())
         for (const auto& w : outputs.warnings) fmt::print(stderr, "fr9dof: warning: {}\n", w);
-    std::vector<std::string> names;
-    for (const auto& f : outputs.files) names.push_back(f.name);
-    folder.refuse_replacing_inputs(names);
     const auto writing_at = std::chrono::steady_clock::now();
     folder.write(outputs.files);
     folder.commit();

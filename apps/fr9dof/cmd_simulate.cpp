@@ -21,7 +21,6 @@
 #include "fr9dof/io/track.hpp"
 #include "fr9dof/time_domain.hpp"
 #include "fr9dof/track_estimate.hpp"
-#include "output_dir.hpp"
 
 namespace fr9dof::cli {
 namespace {
@@ -115,7 +114,7 @@ void run_simulate(const SimulateOptions& o) {
     const fs::path outdir = o.output.empty() ? fs::path("simulate") : fs::path(o.output);
     std::vector<fs::path> inputs{fs::path(o.config)};
     if (!o.profile.empty()) inputs.emplace_back(o.profile);
-    detail::OutputFolder folder(outdir, inputs, o.force, detail::Keep::foreign);
+    io::OutputFolder folder = output_folder(outdir, inputs, o.force);
 
     SimulationOptions so;
     so.time_step = o.step;

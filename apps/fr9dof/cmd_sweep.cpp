@@ -15,7 +15,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,7 +24,6 @@
 #include "cli.hpp"
 #include "fr9dof/io/track.hpp"
 #include "fr9dof/sweep.hpp"
-#include "output_dir.hpp"
 
 namespace fr9dof::cli {
 namespace {
@@ -63,35 +61,6 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
     return {k - 1, n};
 }
 
-/// A streamed output file inside the private temporary folder (output_dir.hpp): it gets
-/// its final name when the folder is swapped in, so a failed or interrupted sweep leaves
-/// neither its rows nor a temporary under OUTDIR.
-class StreamedFile {
-public:
-    StreamedFile(const fs::path& dir, const std::string& name, fs::path shown)
-        : path_(dir / name), shown_(std::move(shown)) {
-        out_.open(path_, std::ios::binary | std::ios::trunc);
-        if (!out_) throw CliError(ExitCode::cant_create, shown_.string(), "cannot create file");
-    }
-    StreamedFile(const StreamedFile&) = delete;
-    StreamedFile& operator=(const StreamedFile&) = delete;
-    std::ofstream& stream() { return out_; }
-    void check() {
-        if (!out_) throw CliError(ExitCode::io_error, shown_.string(), "write error");
-    }
-    void close() {
-        out_.flush();
-        check();
-        out_.close();
-        if (out_.fail())
-            throw CliError(ExitCode::io_error, shown_.string(), "write error on close");
-    }
-
-private:
-    fs::path path_, shown_;
-    std::ofstream out_;
-};
-
 void run_sweep_command(const SweepArgs& args) {
     const auto [shard_index, shard_count] = parse_shard(args.shard);
     // The I/O library reads the sweep and checks every variant as it loads the config.
@@ -105,8 +74,7 @@ void run_sweep_command(const SweepArgs& args) {
     fs::path outdir = args.outdir;
     if (outdir.empty()) outdir = fs::path(config.source.stem().string() + "-sweep");
     // Checked and locked before the computation; the sweep follows run's folder rules.
-    detail::OutputFolder folder(outdir, {args.config, config.source}, args.force,
-                                detail::Keep::foreign);
+    io::OutputFolder folder = output_folder(outdir, {args.config, config.source}, args.force);
     folder.refuse_replacing_inputs({"cases.jsonl", "summary.csv", "sweep.json"});
 
     SweepOptions options;
@@ -126,10 +94,11 @@ void run_sweep_command(const SweepArgs& args) {
     // "ride", summary.csv's last columns, sweep.json "ride"); none without it.
     options.ride = config.ride;
 
-    const fs::path& staging = folder.staging();
-    StreamedFile cases(staging, "cases.jsonl", outdir / "cases.jsonl");
-    StreamedFile summary_csv(staging, "summary.csv", outdir / "summary.csv");
-    summary_csv.stream() << io::sweep_csv_header(config, def);
+    // Streamed into the folder's temporary files: they get their names when it is swapped
+    // in, so a failed or interrupted sweep leaves neither its rows nor a temporary.
+    io::OutputStream cases = folder.stream("cases.jsonl");
+    io::OutputStream summary_csv = folder.stream("summary.csv");
+    summary_csv << io::sweep_csv_header(config, def);
 
     const auto t0 = std::chrono::steady_clock::now();
     // Progress on a terminal: cases done of this shard's, at most 5 updates a second.
@@ -154,10 +123,8 @@ void run_sweep_command(const SweepArgs& args) {
                               std::fflush(stderr);
                           }
                       }
-                      cases.stream() << io::sweep_case_line(config, def, r);
-                      summary_csv.stream() << io::sweep_csv_row(config, def, r);
-                      cases.check();
-                      summary_csv.check();
+                      cases << io::sweep_case_line(config, def, r);
+                      summary_csv << io::sweep_csv_row(config, def, r);
                   });
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

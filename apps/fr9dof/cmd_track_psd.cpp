@@ -20,7 +20,6 @@
 #include "cli.hpp"
 #include "fr9dof/io/track.hpp"
 #include "fr9dof/track_estimate.hpp"
-#include "output_dir.hpp"
 
 namespace fr9dof::cli {
 namespace {
@@ -63,7 +62,7 @@ void run_synthesize(const TrackPsdOptions& o) {
     p.crosslevel = synthesize_sampled_profile(&crosslevel_spatial_psd, spectra, ds, n, wmin, wmax,
                                               o.seed ^ 0x9E3779B97F4A7C15ull);
     for (std::size_t i = 0; i < n; ++i) p.distance.push_back(double(i) * ds);
-    write_file_atomically(o.output, io::render_profile_csv(p, s));
+    write_output_file(o.output, io::render_profile_csv(p, s));
     if (!quiet())
         fmt::print(stderr,
                    "fr9dof: track-psd: {} samples at {:g} {} ({:g} {}, the next power of 2 of "
@@ -98,7 +97,7 @@ void run_estimate(const TrackPsdOptions& o) {
     const SpectrumFit fc = fit_crosslevel(ec, fa.rolloff, lo, hi, fa.rolloff_rel_error);
 
     const fs::path outdir = o.output.empty() ? fs::path("track_psd") : fs::path(o.output);
-    detail::OutputFolder folder(outdir, {fs::path(o.profile)}, o.force, detail::Keep::foreign);
+    io::OutputFolder folder = output_folder(outdir, {fs::path(o.profile)}, o.force);
 
     auto pct = [](double e) { return fmt::format("{:.2g} %", 100 * e); };
     std::string text = fmt::format(
