@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "bench_common.hpp"
-#include "fr9dof/detail/kernel.hpp"
+#include "../lib/detail/kernel.hpp"
 #include "fr9dof/eigen.hpp"
 #include "fr9dof/fr9dof.hpp"
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "bench_common.hpp"
-#include "fr9dof/detail/kernel.hpp"
+#include "../lib/detail/kernel.hpp"
 #include "fr9dof/fr9dof.hpp"
 #include "fr9dof/stability.hpp"
 

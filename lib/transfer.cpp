@@ -1,7 +1,7 @@
 // Transfer functions, eqs. (18)-(27): one LU factorisation per frequency, two solves, the
 // condition estimate; kTransferBlock frequencies at a time in SIMD lanes (lib/detail/lane_lu.hpp).
 #include "fr9dof/transfer.hpp"
-#include "fr9dof/detail/kernel.hpp"
+#include "detail/kernel.hpp"
 
 #include <algorithm>
 #include <atomic>

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "../lib/detail/lane_lu.hpp"  // the kernel internals: vsincos
-#include "fr9dof/detail/kernel.hpp"  // the test switches of the kernel versions
+#include "../lib/detail/kernel.hpp"  // the test switches of the kernel versions
 #include "fr9dof/eigen.hpp"
 #include "fr9dof/fr9dof.hpp"
 #include "support/models.hpp"

@@ -63,7 +63,7 @@ private:
 /// @brief The instruction-set version of the solve kernel every TransferSolver uses now:
 /// "x86-64-v4" (AVX-512), "x86-64-v3" (AVX2, FMA), "x86-64" (SSE2), or "portable" on other
 /// targets or with FR9DOF_MULTIVERSION=OFF (the best the CPU has, unless a test selected
-/// one: fr9dof/detail/kernel.hpp).
+/// one: the private switches of lib/detail/kernel.hpp).
 std::string transfer_kernel_version();
 
 /// @brief The right-hand side b(w) of eq. (18) for one input, per unit amplitude.

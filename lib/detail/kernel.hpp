@@ -1,6 +1,7 @@
 /// @file detail/kernel.hpp
-/// @brief Test and benchmark switches of the transfer solve kernel (not part of the stable
-///        API: tests/ and bench/ use them to compare the instruction-set versions).
+/// @brief Test and benchmark switches of the transfer solve kernel: private to the library
+///        (not installed; tests/ and bench/ include it by relative path to compare the
+///        instruction-set versions, against the static library).
 #pragma once
 
 #include <string>
