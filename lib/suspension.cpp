@@ -118,7 +118,9 @@ std::complex<double> suspension_deflection(const SuspensionElement& e, const Veh
     return d;
 }
 
-std::vector<OmittedTerm> omitted_suspension_terms(const VehicleModel& m, bool damping) {
+std::vector<OmittedTerm> omitted_suspension_terms(const VehicleModel& m,
+                                                  SuspensionMatrix matrix) {
+    const bool damping = matrix == SuspensionMatrix::damping;
     std::vector<OmittedTerm> out;
     for (const SuspensionElement& e : suspension_elements(m)) {
         if (e.kind != SuspensionKind::vertical || e.side < 0) continue;  // both sides: x2

@@ -69,7 +69,8 @@ TEST_CASE("suspension energy identity: sum k_e a_e a_e^T is K's and C's suspensi
             // FR9DOF's omissions, named: E minus them must be S term by term.
             Matrix9 omitted;
             int nonzero = 0;
-            for (const auto& t : omitted_suspension_terms(m, damping)) {
+            for (const auto& t : omitted_suspension_terms(
+                     m, damping ? SuspensionMatrix::damping : SuspensionMatrix::stiffness)) {
                 omitted(t.row, t.col) += t.value;
                 if (t.value != 0) ++nonzero;
             }

@@ -77,10 +77,15 @@ struct OmittedTerm {
     std::string why;       ///< e.g. "vertical springs: truck lateral force from body roll"
 };
 
+/// @brief Which matrix of the suspension: K (springs k_e) or C (dampers c_e).
+enum class SuspensionMatrix { stiffness, damping };
+
 /// @brief The terms FR9DOF leaves out of its suspension stiffness (damping: the same
 /// entries with c_e for k_e): the vertical springs' forces and moments on the truck rows,
 /// K(1,1), K(1,2), K(2,1), K(2,2), K(1,9) (front; K(4,4) ... K(4,9) rear), entries whose
 /// value is zero (Gamma_1 = Gamma_2 kills the yaw ones) included.
-std::vector<OmittedTerm> omitted_suspension_terms(const VehicleModel& model, bool damping);
+/// @param[in] matrix K [N/m ...] or C [N s/m ...]
+std::vector<OmittedTerm> omitted_suspension_terms(const VehicleModel& model,
+                                                  SuspensionMatrix matrix);
 
 }  // namespace fr9dof
