@@ -7,11 +7,11 @@
 #include <cmath>
 #include <string>
 
+#include "fr9dof/units.hpp"
+
 namespace fr9dof {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Kalker's linear creep coefficients, J.J. Kalker, "On the rolling contact of two elastic
 // bodies in the presence of dry friction", thesis, Delft 1967, and "Three-dimensional elastic

@@ -6,10 +6,11 @@
 #include <complex>
 #include <limits>
 
+#include "fr9dof/units.hpp"
+
 namespace fr9dof {
 
 namespace {
-constexpr double kTwoPi = 6.28318530717958647692;
 double sperling_lateral_squared(double f) noexcept {
     const double b = sperling_lateral_weighting(f);
     return b * b;
@@ -32,8 +33,8 @@ double sperling_lateral_weighting(double f) noexcept { return 1.25 * sperling_ve
 
 double iso2631_wd(double f) noexcept {
     using C = std::complex<double>;
-    const C s(0.0, kTwoPi * f);
-    const double w1 = kTwoPi * 0.4, w2 = kTwoPi * 100.0, w3 = kTwoPi * 2.0, w4 = kTwoPi * 2.0,
+    const C s(0.0, 2 * kPi * f);
+    const double w1 = 2 * kPi * 0.4, w2 = 2 * kPi * 100.0, w3 = 2 * kPi * 2.0, w4 = 2 * kPi * 2.0,
                  q4 = 0.63, r2 = std::sqrt(2.0);
     const C hh = 1.0 / (1.0 + r2 * w1 / s + (w1 / s) * (w1 / s));
     const C hl = 1.0 / (1.0 + r2 * s / w2 + (s / w2) * (s / w2));

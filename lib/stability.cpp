@@ -23,6 +23,7 @@
 
 #include "fr9dof/error.hpp"
 #include "fr9dof/transfer.hpp"
+#include "fr9dof/units.hpp"
 #include "detail/eigen_view.hpp"
 #include "detail/text.hpp"
 
@@ -30,7 +31,6 @@ namespace fr9dof {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 using detail::as_eigen;

@@ -12,13 +12,13 @@
 
 #include "detail/eigen_view.hpp"
 #include "fr9dof/error.hpp"
+#include "fr9dof/units.hpp"
 
 namespace fr9dof {
 namespace {
 
 using MatrixX = Eigen::MatrixXd;
 using VectorX = Eigen::VectorXd;
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 
 /// The input matrices of one input as dense (9 x m) matrices: F0 and F1.
 void input_matrices(const VehicleModel& m, TrackInput input, MatrixX& f0, MatrixX& f1) {
@@ -49,7 +49,7 @@ double SpectralProfile::mean_square() const {
     return sum;
 }
 
-double SpectralProfile::period_m() const { return kTwoPi / wavenumber_step; }
+double SpectralProfile::period_m() const { return 2 * kPi / wavenumber_step; }
 
 SpectralProfile synthesize_profile(const std::function<double(double)>& spatial_psd,
                                    double omega_min, double omega_max, std::size_t count,
@@ -66,7 +66,7 @@ SpectralProfile synthesize_profile(const std::function<double(double)>& spatial_
     p.wavenumber_step = (omega_max - omega_min) / double(count);
     const double k_first = std::max(1.0, std::round(omega_min / p.wavenumber_step));
     std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> uniform(0.0, kTwoPi);
+    std::uniform_real_distribution<double> uniform(0.0, 2 * kPi);
     for (std::size_t k = 0; k < count; ++k) {
         const double w = (k_first + double(k)) * p.wavenumber_step;
         const double psd = spatial_psd(w);

@@ -10,12 +10,12 @@
 
 #include "detail/text.hpp"
 #include "fr9dof/error.hpp"
+#include "fr9dof/units.hpp"
 
 namespace fr9dof {
 
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 using cplx = std::complex<double>;
 
 bool power_of_two(std::size_t n) { return n >= 1 && (n & (n - 1)) == 0; }
@@ -30,7 +30,7 @@ void fft(std::vector<cplx>& a) {
         if (i < j) std::swap(a[i], a[j]);
     }
     for (std::size_t len = 2; len <= n; len <<= 1) {
-        const double ang = -kTwoPi / double(len);
+        const double ang = -(2 * kPi) / double(len);
         for (std::size_t i = 0; i < n; i += len)
             for (std::size_t k = 0; k < len / 2; ++k) {
                 const cplx w = std::polar(1.0, ang * double(k));
@@ -43,7 +43,7 @@ void fft(std::vector<cplx>& a) {
 
 std::vector<double> hann(std::size_t L) {
     std::vector<double> w(L);
-    for (std::size_t n = 0; n < L; ++n) w[n] = 0.5 - 0.5 * std::cos(kTwoPi * double(n) / double(L));
+    for (std::size_t n = 0; n < L; ++n) w[n] = 0.5 - 0.5 * std::cos(2 * kPi * double(n) / double(L));
     return w;
 }
 
@@ -168,7 +168,7 @@ PsdEstimate welch_psd(const std::vector<double>& y, double ds, const WelchOption
     const std::size_t shift = std::max<std::size_t>(1, L - std::size_t(std::lround(opt.overlap * double(L))));
     PsdEstimate e;
     e.segment_length = L;
-    for (std::size_t k = 1; k < L / 2; ++k) e.omega.push_back(kTwoPi * double(k) / (double(L) * ds));
+    for (std::size_t k = 1; k < L / 2; ++k) e.omega.push_back(2 * kPi * double(k) / (double(L) * ds));
     e.psd.assign(e.omega.size(), 0.0);
     std::vector<cplx> buf(L);
     // Linear detrend: the least-squares line over n = 0 .. L-1.
@@ -187,7 +187,7 @@ PsdEstimate welch_psd(const std::vector<double>& y, double ds, const WelchOption
         for (std::size_t k = 1; k < L / 2; ++k) e.psd[k - 1] += std::norm(buf[k]);
         ++e.segments;
     }
-    const double scale = 2 * ds / sw2 / kTwoPi / double(e.segments);  // one-sided, per rad/m
+    const double scale = 2 * ds / sw2 / (2 * kPi) / double(e.segments);  // one-sided, per rad/m
     for (double& p : e.psd) p *= scale;
     // Welch's variance of the average of K overlapping segments.
     const double K = double(e.segments);
@@ -202,7 +202,7 @@ PsdEstimate welch_psd(const std::vector<double>& y, double ds, const WelchOption
     for (int j = 1; j <= 3; ++j) {
         cplx c = 0;
         for (std::size_t i = 0; i < L; ++i)
-            c += w[i] * w[i] * std::polar(1.0, kTwoPi * j * double(i) / double(L));
+            c += w[i] * w[i] * std::polar(1.0, 2 * kPi * j * double(i) / double(L));
         r += std::norm(c) / (sw2 * sw2);
     }
     e.neighbour_inflation = std::sqrt(1 + 2 * r);
@@ -241,12 +241,12 @@ std::vector<double> synthesize_sampled_profile(double (*spatial_psd)(const Track
     if (!(omega_min > 0 && omega_max > omega_min))
         problems.push_back({"band", omega_min, "needs 0 < omega_min < omega_max [rad/m]"});
     if (!problems.empty()) throw InvalidParameter(std::move(problems));
-    const double dW = kTwoPi / (double(N) * ds);
+    const double dW = 2 * kPi / (double(N) * ds);
     std::vector<cplx> z(N, 0.0);
     std::mt19937_64 rng(seed);
     std::size_t used = 0;
     for (std::size_t k = 1; k < N / 2; ++k) {
-        const double phase = kTwoPi * double(rng() >> 11) * 0x1.0p-53;  // drawn for every k
+        const double phase = 2 * kPi * double(rng() >> 11) * 0x1.0p-53;  // drawn for every k
         const double W = double(k) * dW;
         if (W < omega_min || W > omega_max) continue;
         const double s = spatial_psd(spectra, W);

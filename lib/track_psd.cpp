@@ -3,11 +3,9 @@
 #include <cmath>
 #include <string>
 
-namespace fr9dof {
+#include "fr9dof/units.hpp"
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace fr9dof {
 
 #define FR9DOF_TFIELD(path, sym, desc, dim, expr) \
     TrackField { path, sym, desc, dim, [](TrackPsdParams& t) -> double& { return expr; } }

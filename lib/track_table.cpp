@@ -7,11 +7,11 @@
 #include <string>
 
 #include "detail/text.hpp"
+#include "fr9dof/units.hpp"
 
 namespace fr9dof {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 

@@ -32,7 +32,7 @@
 namespace fr9dof {
 
 namespace {
-constexpr double kTwoPi = 6.28318530717958647692;
+constexpr double kTwoPi = 2 * kPi;  // fr9dof/units.hpp
 using Vector8c = Eigen::Matrix<std::complex<double>, 8, 1>;
 using Vector4c = Eigen::Matrix<std::complex<double>, 4, 1>;
 

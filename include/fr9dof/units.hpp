@@ -11,6 +11,11 @@
 
 namespace fr9dof {
 
+/// pi, the library's one definition (C++17 has no std::numbers) [-]. FR9DOF's own 6.2832
+/// (w = 6.2832 f, defect D7) is physics of that formulation, not this constant.
+/// Write 2 pi as 2 * kPi: doubling is exact, the product the same bits as a 2 pi literal.
+inline constexpr double kPi = 3.14159265358979323846;
+
 /// @brief The unit system a config, a deck or an output uses.
 enum class UnitSystem {
     SI,  ///< kg, m, N, s, rad
