@@ -17,12 +17,12 @@
 #include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 #include <utility>
 
 #include "fr9dof/error.hpp"
 #include "fr9dof/frequency_grid.hpp"
 #include "fr9dof/track_table.hpp"
+#include "detail/parallel.hpp"
 #include "detail/text.hpp"
 
 namespace fr9dof {
@@ -219,15 +219,6 @@ void count(SweepSummary& summary, const SweepCaseResult& r) {
     if (!r.error.empty()) ++summary.failed;
     if (r.stability.checked && !r.stability.stable) ++summary.unstable;
 }
-
-/// Joins every thread of the vector when it goes out of scope.
-struct JoinAll {
-    std::vector<std::thread>& threads;
-    ~JoinAll() {
-        for (auto& t : threads)
-            if (t.joinable()) t.join();
-    }
-};
 
 /// Every sweep speed's band 2 pi f_1 / V .. 2 pi f_n / V must lie where the tables define
 /// the spectrum (the check analyse_speed makes per case, made once for all of them before
@@ -471,8 +462,7 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& ba
                             first + j * stride, scratch);
     };
 
-    unsigned threads = options.threads != 0 ? options.threads : std::thread::hardware_concurrency();
-    threads = std::max(1u, threads);
+    unsigned threads = detail::thread_count(options.threads);
     if (m < threads) threads = static_cast<unsigned>(std::max<std::size_t>(1, m));
     summary.threads = threads;
 
@@ -530,20 +520,19 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& ba
         }
     };
 
-    std::vector<std::thread> pool;
     {
-        JoinAll join{pool};
         auto stop_all = [&] {
             std::lock_guard<std::mutex> lock(mutex);
             stop = true;
             work_cv.notify_all();
         };
+        // threads - 1 workers; the calling thread is the last one: it computes cases
+        // too whenever the next result to deliver is not ready yet, so no thread sits
+        // idle waiting and none is woken per case (a context switch per case otherwise).
+        // The pool joins its workers when it goes out of scope, after stop_all().
+        detail::WorkerThreads pool(threads - 1, worker);
+        summary.threads = pool.size() + 1;
         try {
-            // threads - 1 workers; the calling thread is the last one: it computes cases
-            // too whenever the next result to deliver is not ready yet, so no thread sits
-            // idle waiting and none is woken per case (a context switch per case otherwise).
-            pool.reserve(threads - 1);
-            for (unsigned t = 0; t + 1 < threads; ++t) pool.emplace_back(worker);
             Scratch scratch{SpeedResult{}, base_track};
             while (delivered < m) {
                 std::unique_lock<std::mutex> lock(mutex);
@@ -577,7 +566,7 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& ba
             }
         } catch (...) {
             stop_all();
-            throw;  // JoinAll joins the workers first
+            throw;  // the pool joins the workers first
         }
         stop_all();
     }

@@ -26,6 +26,8 @@
 #include <thread>
 #include <vector>
 
+#include "../lib/detail/parallel.hpp"  // the library's one thread pool (header only)
+
 namespace py = pybind11;
 using namespace fr9dof;
 
@@ -357,31 +359,9 @@ py::array rms_multipliers(TrackInput input, UnitSystem us, int power) {
     return owned_array(std::move(k), {kSpectra});
 }
 
-/// Runs fn(i) for i in [0, n) on `threads` threads (0 = all cores), GIL released.
-template <class Fn>
-void parallel_for(std::size_t n, unsigned threads, Fn fn) {
-    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-    threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(n, 1)));
-    std::atomic<std::size_t> next{0};
-    std::exception_ptr failure;
-    std::mutex mutex;
-    auto work = [&] {
-        for (std::size_t i; (i = next++) < n;) {
-            try {
-                fn(i);
-            } catch (...) {
-                std::lock_guard<std::mutex> lock(mutex);
-                if (!failure) failure = std::current_exception();
-                next = n;
-            }
-        }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
-}
+/// Runs fn(i) for i in [0, n) on `threads` threads (0 = all cores): the library's one
+/// parallel primitive (lib/detail/parallel.hpp); callers release the GIL.
+using fr9dof::detail::parallel_for;
 
 // ---------------------------------------------------------------------------------------
 // Sweeps

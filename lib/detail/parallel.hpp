@@ -1,3 +1,8 @@
+// The library's one parallel primitive: worker threads that are joined whatever happens
+// (WorkerThreads), the thread count of a request (thread_count), and on them parallel_for.
+// analyse_speeds runs parallel_for; run_sweep (lib/sweep.cpp) runs its ordered delivery
+// on WorkerThreads; the Python module's loops use parallel_for too.
+//
 // parallel_for: calls work(i) for i = 0 .. n-1 on up to `threads` threads, the calling
 // thread included (0 = std::thread::hardware_concurrency()). Indices are handed out in
 // increasing order; after a failure no new index is started, and the exception of the
@@ -16,10 +21,45 @@
 
 namespace fr9dof::detail {
 
+/// Threads for a request of `requested`: 0 = std::thread::hardware_concurrency(); at least 1.
+inline unsigned thread_count(unsigned requested) {
+    return std::max(1u, requested != 0 ? requested : std::thread::hardware_concurrency());
+}
+
+/// Up to `count` threads, each running a copy of `work`, joined by join() or the
+/// destructor (so that no exit path, exception included, leaves a thread running). When
+/// the system refuses a thread (std::system_error) the ones started are kept: callers
+/// whose own thread works too lose speed, not results. Not copyable.
+class WorkerThreads {
+public:
+    template <class Work>
+    WorkerThreads(unsigned count, const Work& work) {
+        threads_.reserve(count);
+        try {
+            for (unsigned t = 0; t < count; ++t) threads_.emplace_back(work);
+        } catch (const std::system_error&) {
+            // No more threads to be had: the ones started and the caller's do the work.
+        }
+    }
+    WorkerThreads(const WorkerThreads&) = delete;
+    WorkerThreads& operator=(const WorkerThreads&) = delete;
+    ~WorkerThreads() { join(); }
+
+    /// Waits for every thread (each must be able to finish: signal it to stop first).
+    void join() {
+        for (auto& t : threads_)
+            if (t.joinable()) t.join();
+    }
+    /// Threads started.
+    unsigned size() const { return static_cast<unsigned>(threads_.size()); }
+
+private:
+    std::vector<std::thread> threads_;
+};
+
 template <class Work>
 void parallel_for(std::size_t n, unsigned threads, const Work& work) {
-    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-    const auto workers = static_cast<unsigned>(std::min<std::size_t>(threads, n));
+    const auto workers = static_cast<unsigned>(std::min<std::size_t>(thread_count(threads), n));
     if (workers <= 1) {
         for (std::size_t i = 0; i < n; ++i) work(i);
         return;
@@ -37,15 +77,10 @@ void parallel_for(std::size_t n, unsigned threads, const Work& work) {
             }
         }
     };
-    std::vector<std::thread> pool;
-    pool.reserve(workers - 1);
-    try {
-        for (unsigned t = 1; t < workers; ++t) pool.emplace_back(loop);
-    } catch (const std::system_error&) {
-        // No more threads to be had: the ones started and this one do the work.
-    }
-    loop();
-    for (auto& th : pool) th.join();
+    {
+        WorkerThreads pool(workers - 1, loop);
+        loop();
+    }  // joined
     for (const auto& e : errors)
         if (e) std::rethrow_exception(e);
 }
