@@ -78,9 +78,10 @@ void outside_variance(const TransferSolver& solver, const ResponseEvaluator& res
 
 /// RMS and cutoff shares (integrator.hpp) from the trapezoid sums over the band's valid
 /// frequencies and over the ranges outside it.
-void integrate(InputResponse& r, const std::vector<double>& f, const ColumnSums& band,
-               const ColumnSums& outside, const std::string& input_name,
-               const AnalysisOptions& opt, std::vector<Warning>& warnings) {
+void integrate(InputResponse& r, double speed, const std::vector<double>& f,
+               const ColumnSums& band, const ColumnSums& outside, const AnalysisOptions& opt,
+               std::vector<Warning>& warnings) {
+    const std::string input_name = r.input == TrackInput::alignment ? "alignment" : "crosslevel";
     for (int q = 0; q < kSpectra; ++q) {
         if (band.points() < 2) {
             r.rms[q] = std::numeric_limits<double>::quiet_NaN();
@@ -107,7 +108,7 @@ void integrate(InputResponse& r, const std::vector<double>& f, const ColumnSums&
                                 fmt_g(f.front() / 100) + " and " + fmt_g(10 * f.back()) +
                                 " Hz lies outside the band " + fmt_g(f.front()) + "-" +
                                 fmt_g(f.back()) + " Hz: their rms values are band values",
-                            std::numeric_limits<double>::quiet_NaN()});
+                            std::numeric_limits<double>::quiet_NaN(), r.input, speed});
 }
 
 // A table must define the spectrum over the band's spatial frequencies 2 pi f / V.
@@ -190,7 +191,7 @@ void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double s
                                   "system matrix singular at " + fmt_g(fk) +
                                       " Hz (reciprocal condition " + fmt_g(tp.rcond) +
                                       "): point left out of the psd tables and rms",
-                                  fk});
+                                  fk, std::nullopt, speed});
             const double nan = std::numeric_limits<double>::quiet_NaN();
             for (InputResponse* ir : {&r.alignment, &r.crosslevel}) {
                 as_eigen(ir->transfer).row(k).setConstant({nan, nan});
@@ -216,12 +217,12 @@ void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double s
         r.warnings.push_back({"ill_conditioned",
                               "system matrix badly conditioned at " + fmt_g(worst_f) +
                                   " Hz (reciprocal condition " + fmt_g(worst_rcond) + ")",
-                              worst_f});
+                              worst_f, std::nullopt, speed});
     ColumnSums out_a, out_c;
     outside_variance(solver, response, track, speed, cross_factor, f.front(), f.back(), out_a,
                      out_c);
-    integrate(r.alignment, f, band_a, out_a, "alignment", opt, r.warnings);
-    integrate(r.crosslevel, f, band_c, out_c, "crosslevel", opt, r.warnings);
+    integrate(r.alignment, speed, f, band_a, out_a, opt, r.warnings);
+    integrate(r.crosslevel, speed, f, band_c, out_c, opt, r.warnings);
 
     if (opt.check_stability) {
         r.stability = stability_flag(r.model);
@@ -234,7 +235,7 @@ void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double s
                                       fmt_g(r.stability.max_real_part) +
                                       " 1/s): the forced response is not valid" +
                                       (modes.empty() ? "" : ": " + modes),
-                                  std::numeric_limits<double>::quiet_NaN()});
+                                  std::numeric_limits<double>::quiet_NaN(), std::nullopt, speed});
         }
     }
 }

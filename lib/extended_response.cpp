@@ -220,7 +220,7 @@ ExtendedResponses extended_responses(const SpeedResult& r, const ExtendedOptions
                                   " columns cross zero fewer than e times over " +
                                   g4(x.peak_duration_s) +
                                   " s: their expected maximum is the rms (peak factor 1)",
-                              kNaN});
+                              kNaN, std::nullopt, r.speed});
 
     // Ride at the body points (body-fixed acceleration).
     bool cut = false;
@@ -243,7 +243,7 @@ ExtendedResponses extended_responses(const SpeedResult& r, const ExtendedOptions
                               "the grid " + g4(r.f_hz.front()) + "-" + g4(r.f_hz.back()) +
                                   " Hz does not cover the ride-index bands (Sperling 0.5-30 Hz, "
                                   "ISO 2631-1 0.5-80 Hz): Wz and a_w are over the covered part",
-                              kNaN});
+                              kNaN, std::nullopt, r.speed});
     return x;
 }
 

@@ -95,9 +95,8 @@ void print_run_warnings(const std::vector<SpeedResult>& results, UnitSystem s) {
     for (const auto& r : results) {
         for (const auto& w : io::effective_warnings(r)) {
             // One group per code, and per input for the input's warnings ("alignment: ...").
-            const std::string head = w.message.substr(0, w.message.find(':'));
             const std::string key =
-                w.code + "|" + (head == "alignment" || head == "crosslevel" ? head : "");
+                w.code + "|" + (w.input ? std::string(io::input_name(*w.input)) : "");
             auto g = std::find_if(groups.begin(), groups.end(),
                                   [&](const Group& x) { return x.key == key; });
             if (g == groups.end()) {

@@ -10,6 +10,7 @@
 #include <array>
 #include <complex>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,11 +28,17 @@ namespace fr9dof {
 inline constexpr int kSpectra = kQuantities + 1;
 inline constexpr int kTrackInputColumn = kQuantities;
 
-/// @brief A condition of a result that the user must see (not an error).
+/// @brief A condition of a result that the user must see (not an error), as data: a caller
+/// groups or filters warnings by code, input and speed without parsing the message.
 struct Warning {
     std::string code;     ///< "singular_frequency", "ill_conditioned", "band_cutoff", "unstable_speed"
     std::string message;  ///< one line, lower case, no final period
     double frequency_hz = std::numeric_limits<double>::quiet_NaN();  ///< where it applies, or NaN
+    /// The track input it concerns ("band_cutoff": the input whose rms values it names), or
+    /// empty when it concerns the model at that speed (singular_frequency, ill_conditioned,
+    /// unstable_speed).
+    std::optional<TrackInput> input;
+    double speed = std::numeric_limits<double>::quiet_NaN();  ///< V of its result [m/s]
 };
 
 /// @brief Response to one input at one speed.
@@ -64,7 +71,9 @@ struct SpeedResult {
 /// @brief Options of an analysis.
 struct AnalysisOptions {
     ModelOptions model;                 ///< formulation, corrections, gravity
-    bool check_stability = true;        ///< run the eigenvalue guard at each speed
+    /// Run the eigenvalue guard at each speed; an unstable speed adds the one
+    /// "unstable_speed" warning of the result.
+    bool check_stability = true;
     double band_cutoff_warning = 0.5;   ///< warn when a column's cutoff_share exceeds this ("most")
     double ill_conditioned_rcond = 1e-10;  ///< warn when rcond falls below this (not singular)
 };

@@ -68,8 +68,8 @@ std::vector<std::string> speed_tags(const Study& study, const std::vector<SpeedR
 /// @brief "alignment" | "crosslevel".
 std::string_view input_name(TrackInput input);
 
-/// @brief The warnings of a result, plus "unstable_speed" if the flag says so and the
-/// library did not report it already.
+/// @brief The warnings of a result (SpeedResult::warnings: analyse_speed adds the
+/// "unstable_speed" warning of an unstable speed once, with the others).
 std::vector<Warning> effective_warnings(const SpeedResult& result);
 
 }  // namespace fr9dof::io

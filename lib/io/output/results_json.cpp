@@ -162,23 +162,8 @@ std::vector<std::string> speed_tags(const Study& config,
 }
 
 
-std::vector<Warning> effective_warnings(const SpeedResult& r) {
-    std::vector<Warning> w = r.warnings;
-    if (r.stability.checked && !r.stability.stable) {
-        bool reported = false;
-        for (const auto& x : w) reported = reported || x.code == "unstable_speed";
-        if (!reported) {
-            Warning u;
-            u.code = "unstable_speed";
-            u.message = std::isfinite(r.stability.max_real_part)
-                            ? fmt::format("unstable: an eigenvalue has real part {:.4g} 1/s >= 0",
-                                          r.stability.max_real_part)
-                            : std::string("unstable: an eigenvalue has a real part >= 0");
-            w.insert(w.begin(), u);
-        }
-    }
-    return w;
-}
+// analyse_speed adds the one "unstable_speed" warning of an unstable speed itself.
+std::vector<Warning> effective_warnings(const SpeedResult& r) { return r.warnings; }
 
 namespace detail {
 
