@@ -39,9 +39,8 @@ void BM_sweep(benchmark::State& state) {
     SweepDefinition sweep;
     sweep.speeds = linear_grid(5.0, 45.0, n_speeds);  // [m/s], 11-100 mph
     const std::vector<double> f = log_grid(0.1, 20.0, n_freq);
-    AnalysisOptions analysis;
-    analysis.check_stability = true;
     SweepOptions options;
+    options.analysis.check_stability = true;
     options.threads = threads;
 
     double seconds = 0, cpu_seconds = 0;
@@ -51,7 +50,7 @@ void BM_sweep(benchmark::State& state) {
         const double c0 = process_cpu_seconds();
         const auto t0 = std::chrono::steady_clock::now();
         const SweepSummary s =
-            run_sweep(sample_hopper_car(), sample_track(), f, analysis, sweep, options,
+            run_sweep(sample_hopper_car(), sample_track(), f, sweep, options,
                       [&](const SweepCaseResult& r) { checksum += r.alignment_rms[0]; });
         seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         cpu_seconds += process_cpu_seconds() - c0;

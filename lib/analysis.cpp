@@ -133,6 +133,21 @@ void check_table_band(const std::optional<PsdTable>& table, const char* field, d
 
 }  // namespace
 
+std::vector<ParameterProblem> AnalysisOptions::problems() const {
+    std::vector<ParameterProblem> problems;
+    if (!(band_cutoff_warning >= 0 && band_cutoff_warning <= 1))
+        problems.push_back({"band_cutoff_warning", band_cutoff_warning,
+                            "must be a share between 0 and 1 (1: never warn)"});
+    if (!(ill_conditioned_rcond >= 0 && ill_conditioned_rcond <= 1))
+        problems.push_back({"ill_conditioned_rcond", ill_conditioned_rcond,
+                            "must be a reciprocal condition between 0 and 1"});
+    for (auto& p : model.problems()) {
+        p.field = "model." + p.field;
+        problems.push_back(std::move(p));
+    }
+    return problems;
+}
+
 SpeedResult analyse_speed(const VehicleParams& car, const TrackSpectra& track, double speed,
                           const std::vector<double>& f, const AnalysisOptions& opt) {
     SpeedResult r;
@@ -144,6 +159,7 @@ void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double s
                    const std::vector<double>& f, const AnalysisOptions& opt, SpeedResult& r) {
     {
         auto problems = track.problems();
+        for (auto& p : opt.problems()) problems.push_back(std::move(p));
         if (!problems.empty()) throw InvalidParameter(std::move(problems));
     }
     validate_grid(f);

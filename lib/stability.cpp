@@ -661,20 +661,33 @@ int critical_speed_scan_steps(double v_from, double v_to, int coarse_steps) {
     return std::max(coarse_steps, static_cast<int>(std::min(by_decade, 1e6)));
 }
 
-CriticalSpeedResult critical_speed(const VehicleParams& params, const ModelOptions& options,
-                                   double v_from, double v_to, double tolerance_m_per_s,
-                                   int coarse_steps, const CriticalSpeedProgress& progress) {
+std::vector<ParameterProblem> CriticalSpeedOptions::problems() const {
     std::vector<ParameterProblem> problems;
-    if (!(std::isfinite(v_from) && v_from > 0.0))
-        problems.push_back({"critical_speed.v_from", v_from, "must be finite and > 0 [m/s]"});
-    if (!(std::isfinite(v_to) && v_to > v_from))
-        problems.push_back({"critical_speed.v_to", v_to, "must be finite and > v_from [m/s]"});
     if (!(std::isfinite(tolerance_m_per_s) && tolerance_m_per_s > 0.0))
         problems.push_back(
             {"critical_speed.tolerance", tolerance_m_per_s, "must be finite and > 0 [m/s]"});
     if (coarse_steps < 1 || coarse_steps > 100000)
         problems.push_back({"critical_speed.coarse_steps", static_cast<double>(coarse_steps),
                             "must be in 1 .. 100000"});
+    for (auto& p : model.problems()) {
+        p.field = "model." + p.field;
+        problems.push_back(std::move(p));
+    }
+    return problems;
+}
+
+CriticalSpeedResult critical_speed(const VehicleParams& params, double v_from, double v_to,
+                                   const CriticalSpeedOptions& critical_options) {
+    std::vector<ParameterProblem> problems;
+    if (!(std::isfinite(v_from) && v_from > 0.0))
+        problems.push_back({"critical_speed.v_from", v_from, "must be finite and > 0 [m/s]"});
+    if (!(std::isfinite(v_to) && v_to > v_from))
+        problems.push_back({"critical_speed.v_to", v_to, "must be finite and > v_from [m/s]"});
+    for (auto& p : critical_options.problems()) problems.push_back(std::move(p));
+    const ModelOptions& options = critical_options.model;
+    const double tolerance_m_per_s = critical_options.tolerance_m_per_s;
+    const int coarse_steps = critical_options.coarse_steps;
+    const CriticalSpeedProgress& progress = critical_options.progress;
     if (problems.empty() && v_to / v_from > kMaxCriticalSpeedRangeRatio)
         problems.push_back({"critical_speed.v_to", v_to,
                             "must be at most " + detail::number_text(kMaxCriticalSpeedRangeRatio) +

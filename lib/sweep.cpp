@@ -428,22 +428,32 @@ std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
     return problems;
 }
 
+std::vector<ParameterProblem> SweepOptions::problems() const {
+    std::vector<ParameterProblem> problems;
+    if (shard_count == 0)
+        problems.push_back({"shard_count", 0.0, "must be >= 1"});
+    else if (shard_index >= shard_count)
+        problems.push_back({"shard_index", double(shard_index),
+                            "must be < shard_count " + std::to_string(shard_count)});
+    for (auto& p : analysis.problems()) {
+        p.field = "analysis." + p.field;
+        problems.push_back(std::move(p));
+    }
+    if (ride)
+        for (auto& p : ride->problems()) {
+            p.field = "ride." + p.field;
+            problems.push_back(std::move(p));
+        }
+    return problems;
+}
+
 SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& base_track,
-                       const std::vector<double>& f_hz, const AnalysisOptions& analysis,
-                       const SweepDefinition& sweep, const SweepOptions& options,
-                       const SweepCallback& on_result) {
+                       const std::vector<double>& f_hz, const SweepDefinition& sweep,
+                       const SweepOptions& options, const SweepCallback& on_result) {
+    const AnalysisOptions& analysis = options.analysis;
     {
         auto problems = sweep_problems(base_vehicle, base_track, sweep);
-        if (options.shard_count == 0)
-            problems.push_back({"shard_count", 0.0, "must be >= 1"});
-        else if (options.shard_index >= options.shard_count)
-            problems.push_back({"shard_index", double(options.shard_index),
-                                "must be < shard_count " + std::to_string(options.shard_count)});
-        if (options.ride)
-            for (auto& p : options.ride->problems()) {
-                p.field = "ride." + p.field;
-                problems.push_back(std::move(p));
-            }
+        for (auto& p : options.problems()) problems.push_back(std::move(p));
         if (!problems.empty()) throw InvalidParameter(std::move(problems));
     }
     validate_grid(f_hz);

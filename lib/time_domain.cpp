@@ -87,20 +87,25 @@ double foh_gain(double omega, double time_step) noexcept {
     return s * s;
 }
 
+std::vector<ParameterProblem> SimulationOptions::problems() const {
+    std::vector<ParameterProblem> problems;
+    if (!(std::isfinite(time_step) && time_step > 0))
+        problems.push_back({"time_step", time_step, "must be finite and > 0 [s]"});
+    if (!(std::isfinite(duration) && duration > 0))
+        problems.push_back({"duration", duration, "must be finite and > 0 [s]"});
+    if (output_every < 1)
+        problems.push_back({"output_every", double(output_every), "must be >= 1"});
+    if (problems.empty() && duration / time_step > 1e9)
+        problems.push_back({"duration", duration,
+                            "needs more than 1e9 steps of time_step " +
+                                std::to_string(time_step) + " s"});
+    return problems;
+}
+
 SimulationResult simulate(const VehicleModel& model, TrackInput input, const TrackProfile& profile,
                           const SimulationOptions& options) {
-    std::vector<ParameterProblem> problems;
-    if (!(std::isfinite(options.time_step) && options.time_step > 0))
-        problems.push_back({"time_step", options.time_step, "must be finite and > 0 [s]"});
-    if (!(std::isfinite(options.duration) && options.duration > 0))
-        problems.push_back({"duration", options.duration, "must be finite and > 0 [s]"});
-    if (options.output_every < 1)
-        problems.push_back({"output_every", double(options.output_every), "must be >= 1"});
-    if (problems.empty() && options.duration / options.time_step > 1e9)
-        problems.push_back({"duration", options.duration,
-                            "needs more than 1e9 steps of time_step " +
-                                std::to_string(options.time_step) + " s"});
-    if (!problems.empty()) throw InvalidParameter(std::move(problems));
+    if (auto problems = options.problems(); !problems.empty())
+        throw InvalidParameter(std::move(problems));
 
     constexpr int n = kDofs;
     const auto mass = detail::as_eigen(model.mass);

@@ -143,6 +143,15 @@ double g_crosslevel(double w, double ln_os, double oc) {
 
 }  // namespace
 
+std::vector<ParameterProblem> WelchOptions::problems() const {
+    std::vector<ParameterProblem> problems;
+    if (segment_length != 0 && (!power_of_two(segment_length) || segment_length < 16))
+        problems.push_back({"segment_length", double(segment_length), "must be a power of 2 >= 16"});
+    if (!(overlap >= 0 && overlap < 1))
+        problems.push_back({"overlap", overlap, "must be in [0, 1)"});
+    return problems;
+}
+
 PsdEstimate welch_psd(const std::vector<double>& y, double ds, const WelchOptions& opt) {
     const std::size_t n = y.size();
     std::size_t L = opt.segment_length;
@@ -152,10 +161,7 @@ PsdEstimate welch_psd(const std::vector<double>& y, double ds, const WelchOption
     }
     std::vector<ParameterProblem> problems;
     if (!(std::isfinite(ds) && ds > 0)) problems.push_back({"step", ds, "must be > 0 [m]"});
-    if (!power_of_two(L) || L < 16)
-        problems.push_back({"segment_length", double(L), "must be a power of 2 >= 16"});
-    if (!(opt.overlap >= 0 && opt.overlap < 1))
-        problems.push_back({"overlap", opt.overlap, "must be in [0, 1)"});
+    for (auto& p : opt.problems()) problems.push_back(std::move(p));
     if (problems.empty() && n < L)
         problems.push_back({"samples", double(n),
                             "the record is shorter than one segment of " +
@@ -230,17 +236,24 @@ SpectrumFit fit_crosslevel(const PsdEstimate& e, double oc, double omega_min, do
     return f;
 }
 
-std::vector<double> synthesize_sampled_profile(double (*spatial_psd)(const TrackSpectra&, double),
-                                               const TrackSpectra& spectra, double ds,
-                                               std::size_t N, double omega_min,
-                                               double omega_max, std::uint64_t seed) {
+std::vector<ParameterProblem> SampledProfileOptions::problems() const {
     std::vector<ParameterProblem> problems;
-    if (!(std::isfinite(ds) && ds > 0)) problems.push_back({"step", ds, "must be > 0 [m]"});
-    if (!power_of_two(N) || N < 16)
-        problems.push_back({"samples", double(N), "must be a power of 2 >= 16"});
+    if (!(std::isfinite(step) && step > 0)) problems.push_back({"step", step, "must be > 0 [m]"});
+    if (!power_of_two(samples) || samples < 16)
+        problems.push_back({"samples", double(samples), "must be a power of 2 >= 16"});
     if (!(omega_min > 0 && omega_max > omega_min))
         problems.push_back({"band", omega_min, "needs 0 < omega_min < omega_max [rad/m]"});
-    if (!problems.empty()) throw InvalidParameter(std::move(problems));
+    return problems;
+}
+
+std::vector<double> synthesize_sampled_profile(double (*spatial_psd)(const TrackSpectra&, double),
+                                               const TrackSpectra& spectra,
+                                               const SampledProfileOptions& options) {
+    if (auto problems = options.problems(); !problems.empty())
+        throw InvalidParameter(std::move(problems));
+    const double ds = options.step, omega_min = options.omega_min, omega_max = options.omega_max;
+    const std::size_t N = options.samples;
+    const std::uint64_t seed = options.seed;
     const double dW = 2 * kPi / (double(N) * ds);
     std::vector<cplx> z(N, 0.0);
     std::mt19937_64 rng(seed);

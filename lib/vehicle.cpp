@@ -610,13 +610,19 @@ void build_crosslevel_input(const ListingNames& n, double V, Matrix9x4& Bc, Matr
 
 }  // namespace
 
+std::vector<ParameterProblem> ModelOptions::problems() const {
+    std::vector<ParameterProblem> problems;
+    if (!std::isfinite(gravity) || !(gravity > 0))
+        problems.push_back({"gravity", gravity, "must be > 0"});
+    return problems;
+}
+
 VehicleModel build_model(const VehicleParams& prm, double speed, const ModelOptions& options) {
     {
         auto problems = prm.problems();
         if (!std::isfinite(speed) || !(speed > 0))
             problems.push_back({"speed", speed, "must be a finite speed > 0"});
-        if (!std::isfinite(options.gravity) || !(options.gravity > 0))
-            problems.push_back({"gravity", options.gravity, "must be > 0"});
+        for (auto& p : options.problems()) problems.push_back(std::move(p));
         if (!problems.empty()) throw InvalidParameter(std::move(problems));
     }
     const Corrections& cor = options.corrections;

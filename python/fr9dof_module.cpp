@@ -864,12 +864,14 @@ PYBIND11_MODULE(fr9dof, m) {
            std::optional<std::string> formulation) {
             const UnitSystem us = s.unit_system;
             check_study(s, s.speeds.empty() ? std::vector<double>{1.0} : s.speeds, s.f_hz);
-            const ModelOptions options = analysis_options(s, formulation).model;
+            CriticalSpeedOptions options;
+            options.model = analysis_options(s, formulation).model;
+            options.tolerance_m_per_s = to_si(tolerance, Dimension::speed, us);
+            options.coarse_steps = steps;
             const VehicleParams car = s.vehicle;
             py::gil_scoped_release release;
-            return critical_speed(car, options, to_si(v_from, Dimension::speed, us),
-                                  to_si(v_to, Dimension::speed, us),
-                                  to_si(tolerance, Dimension::speed, us), steps);
+            return critical_speed(car, to_si(v_from, Dimension::speed, us),
+                                  to_si(v_to, Dimension::speed, us), options);
         },
         py::arg("study"), py::arg("v_from"), py::arg("v_to"), py::arg("tolerance") = 0.01,
         py::arg("steps") = 100, py::kw_only(), py::arg("formulation") = py::none(),
@@ -942,6 +944,7 @@ PYBIND11_MODULE(fr9dof, m) {
             check_study(s, s.sweep->definition.speeds, s.f_hz);
             SweepOptions options;
             options.threads = threads;
+            options.analysis = s.analysis;
             options.ride = s.ride;  // the config's "ride" object: ride values per case
             if (shard) {
                 if (shard->size() != 2) throw py::value_error("shard: expected (index, count)");
@@ -980,7 +983,6 @@ PYBIND11_MODULE(fr9dof, m) {
                 py::gil_scoped_release release;
                 out->summary = run_sweep(  // on the copy: `s` may change meanwhile
                     out->study.vehicle, io::track_spectra(out->study), out->study.f_hz,
-                    out->study.analysis,
                     out->definition, options,
                     [&](const SweepCaseResult& r) {
                         index.push_back(r.index);

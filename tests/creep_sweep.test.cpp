@@ -85,7 +85,8 @@ std::vector<SweepCaseResult> run_all(const io::Study& s, unsigned threads = 2) {
     std::vector<SweepCaseResult> out;
     SweepOptions o;
     o.threads = threads;
-    run_sweep(s.vehicle, s.track, s.f_hz, s.analysis, s.sweep->definition, o,
+    o.analysis = s.analysis;
+    run_sweep(s.vehicle, s.track, s.f_hz, s.sweep->definition, o,
               [&](const SweepCaseResult& r) { out.push_back(r); });
     return out;
 }

@@ -99,9 +99,9 @@ double ft_per_s(double v_si) { return from_si(v_si, Dimension::speed, UnitSystem
 
 const CriticalSpeedResult& sample_critical(Formulation f) {
     static const CriticalSpeedResult fr9 =
-        critical_speed(sample_hopper_car(), options_of(Formulation::fr9dof), 10.0, 200.0, 1e-3, 95);
+        critical_speed(sample_hopper_car(), 10.0, 200.0, {options_of(Formulation::fr9dof), 1e-3, 95});
     static const CriticalSpeedResult corr = critical_speed(
-        sample_hopper_car(), options_of(Formulation::corrected), 10.0, 200.0, 1e-3, 95);
+        sample_hopper_car(), 10.0, 200.0, {options_of(Formulation::corrected), 1e-3, 95});
     return f == Formulation::fr9dof ? fr9 : corr;
 }
 
@@ -478,31 +478,31 @@ TEST_CASE("stability: the tracked loci are continuous", "[stability][sample]") {
 TEST_CASE("stability: critical speed outcomes and argument checks", "[stability]") {
     const VehicleParams car = sample_hopper_car();
     const ModelOptions options = options_of(Formulation::corrected);
-    const CriticalSpeedResult none = critical_speed(car, options, 5.0, 20.0, 0.01, 10);
+    const CriticalSpeedResult none = critical_speed(car, 5.0, 20.0, {options, 0.01, 10});
     CHECK(none.status == CriticalSpeedStatus::none_in_range);
     CHECK_FALSE(none.critical_speed.has_value());
     CHECK_FALSE(none.mode.has_value());
     CHECK(none.speeds.size() >= 11);
 
-    const CriticalSpeedResult above = critical_speed(car, options, 30.0, 40.0, 0.01, 5);
+    const CriticalSpeedResult above = critical_speed(car, 30.0, 40.0, {options, 0.01, 5});
     CHECK(above.status == CriticalSpeedStatus::unstable_at_start);
     CHECK_FALSE(above.critical_speed.has_value());
     REQUIRE(above.mode.has_value());
     CHECK(above.mode->damping_ratio < 0.0);
 
     // A single coarse step still brackets it.
-    const CriticalSpeedResult one = critical_speed(car, options, 20.0, 30.0, 1e-4, 1);
+    const CriticalSpeedResult one = critical_speed(car, 20.0, 30.0, {options, 1e-4, 1});
     REQUIRE(one.critical_speed.has_value());
     CHECK(within_rel(*one.critical_speed, *sample_critical(Formulation::corrected).critical_speed,
                      1e-4, 0.0));
     CHECK(one.bracket_high - one.bracket_low <= 1e-4);
 
-    CHECK_THROWS_AS(critical_speed(car, options, 0.0, 10.0, 0.01, 10), InvalidParameter);
-    CHECK_THROWS_AS(critical_speed(car, options, 20.0, 10.0, 0.01, 10), InvalidParameter);
-    CHECK_THROWS_AS(critical_speed(car, options, 10.0, 20.0, 0.0, 10), InvalidParameter);
-    CHECK_THROWS_AS(critical_speed(car, options, 10.0, 20.0, 0.01, 0), InvalidParameter);
+    CHECK_THROWS_AS(critical_speed(car, 0.0, 10.0, {options, 0.01, 10}), InvalidParameter);
+    CHECK_THROWS_AS(critical_speed(car, 20.0, 10.0, {options, 0.01, 10}), InvalidParameter);
+    CHECK_THROWS_AS(critical_speed(car, 10.0, 20.0, {options, 0.0, 10}), InvalidParameter);
+    CHECK_THROWS_AS(critical_speed(car, 10.0, 20.0, {options, 0.01, 0}), InvalidParameter);
     try {
-        critical_speed(car, options, -1.0, -2.0, -1.0, 0);
+        critical_speed(car, -1.0, -2.0, {options, -1.0, 0});
         FAIL("no exception");
     } catch (const InvalidParameter& e) {
         CHECK(e.problems().size() == 4);  // every broken rule at once
@@ -620,8 +620,8 @@ TEST_CASE("cli: critical-speed --json: steps as requested, scan_steps and speeds
     // The library on the same car, range and tolerance (SI), counted independently.
     const io::Study study = io::load_study(example("hopper.json"));
     const CriticalSpeedResult lib =
-        critical_speed(study.vehicle, io::model_options_with_override(study, "fr9dof"),
-                       20 * 0.3048, 400 * 0.3048, 0.01 * 0.3048, 100);
+        critical_speed(study.vehicle, 20 * 0.3048, 400 * 0.3048,
+                       {io::model_options_with_override(study, "fr9dof"), 0.01 * 0.3048, 100});
     REQUIRE(lib.status == CriticalSpeedStatus::found);
     const int evaluated = j.at("speeds_evaluated").get<int>();
     CHECK(evaluated == int(lib.speeds.size()));
@@ -798,14 +798,14 @@ TEST_CASE("stability: the log-speed scan finds an unstable window narrower than 
     int calls = 0;
     double last_speed = 0.0;
     const CriticalSpeedResult r = critical_speed(
-        car, options, from, 300.0, 1e-4, 100, [&](double v, double lo, double hi, int n) {
+        car, from, 300.0, {options, 1e-4, 100, [&](double v, double lo, double hi, int n) {
             ++calls;
             CHECK(v >= last_speed);
             CHECK(lo == from);
             CHECK(hi == 300.0);
             CHECK(n >= calls);
             last_speed = v;
-        });
+        }});
     REQUIRE(r.status == CriticalSpeedStatus::found);
     REQUIRE(r.critical_speed.has_value());
     INFO("critical speed " << *r.critical_speed << " m/s, " << r.evaluations << " evaluations");
@@ -826,9 +826,9 @@ TEST_CASE("stability: the critical speed scan is bounded", "[stability]") {
     CHECK(critical_speed_scan_steps(0.01, 1000.0, 100) == 500);
     CHECK(critical_speed_scan_steps(0.01, 1000.0, 1000) == 1000);
     // More than 5 decades: refused, never a coarse answer.
-    CHECK_THROWS_AS(critical_speed(car, options, 0.01, 1001.0, 0.01, 10), InvalidParameter);
+    CHECK_THROWS_AS(critical_speed(car, 0.01, 1001.0, {options, 0.01, 10}), InvalidParameter);
     // The widest range finds the sample car's critical speed (26.75 m/s = 87.77 ft/s).
-    const CriticalSpeedResult wide = critical_speed(car, options, 0.01, 1000.0, 1e-3, 100);
+    const CriticalSpeedResult wide = critical_speed(car, 0.01, 1000.0, {options, 1e-3, 100});
     REQUIRE(wide.critical_speed.has_value());
     CHECK(within_rel(*wide.critical_speed, *sample_critical(Formulation::fr9dof).critical_speed,
                      1e-4, 0.0));

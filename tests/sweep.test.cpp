@@ -62,8 +62,9 @@ struct Fixture {
         options.shard_index = shard_index;
         options.shard_count = shard_count;
         options.max_pending = max_pending;
+        options.analysis = analysis;
         std::vector<SweepCaseResult> out;
-        run_sweep(car, track, f, analysis, sweep, options,
+        run_sweep(car, track, f, sweep, options,
                   [&](const SweepCaseResult& r) { out.push_back(r); });
         return out;
     }
@@ -178,7 +179,9 @@ TEST_CASE("sweep_problems reports every broken rule before a case runs", "[sweep
     CHECK(has("no/such/parameter"));
     CHECK(has("creep_scale"));
     bool ran = false;
-    CHECK_THROWS_AS(run_sweep(fx.car, fx.track, fx.f, fx.analysis, fx.sweep, SweepOptions{},
+    SweepOptions defaults;
+    defaults.analysis = fx.analysis;
+    CHECK_THROWS_AS(run_sweep(fx.car, fx.track, fx.f, fx.sweep, defaults,
                               [&](const SweepCaseResult&) { ran = true; }),
                     InvalidParameter);
     CHECK_FALSE(ran);
@@ -193,8 +196,9 @@ TEST_CASE("sweep_problems reports every broken rule before a case runs", "[sweep
     SweepOptions bad_shard;
     bad_shard.shard_index = 2;
     bad_shard.shard_count = 2;
+    bad_shard.analysis = fx.analysis;
     CHECK_THROWS_AS(
-        run_sweep(fx.car, fx.track, fx.f, fx.analysis, Fixture{}.sweep, bad_shard, nullptr),
+        run_sweep(fx.car, fx.track, fx.f, Fixture{}.sweep, bad_shard, nullptr),
         InvalidParameter);
 }
 
@@ -378,8 +382,9 @@ TEST_CASE("bad ride options stop a sweep before any case runs", "[sweep][ride]")
     std::size_t delivered = 0;
     SweepOptions options;
     options.ride = fx.ride;
+    options.analysis = fx.analysis;
     try {
-        run_sweep(fx.car, fx.track, fx.f, fx.analysis, fx.sweep, options,
+        run_sweep(fx.car, fx.track, fx.f, fx.sweep, options,
                   [&](const SweepCaseResult&) { ++delivered; });
         FAIL("no exception");
     } catch (const InvalidParameter& e) {
@@ -424,8 +429,9 @@ TEST_CASE("a callback exception stops the sweep and reaches the caller", "[sweep
     for (unsigned threads : {1u, 2u}) {
         SweepOptions options;
         options.threads = threads;
+        options.analysis = fx.analysis;
         std::size_t delivered = 0;
-        CHECK_THROWS_WITH(run_sweep(fx.car, fx.track, fx.f, fx.analysis, fx.sweep, options,
+        CHECK_THROWS_WITH(run_sweep(fx.car, fx.track, fx.f, fx.sweep, options,
                                     [&](const SweepCaseResult&) {
                                         if (++delivered == 3) throw std::runtime_error("stop here");
                                     }),

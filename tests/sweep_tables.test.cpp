@@ -60,8 +60,9 @@ std::vector<SweepCaseResult> run(const TrackSpectra& track, const std::vector<do
                                  unsigned threads) {
     SweepOptions options;
     options.threads = threads;
+    options.analysis = analysis;
     std::vector<SweepCaseResult> out;
-    run_sweep(sample_hopper_car(), track, f, analysis, sweep, options,
+    run_sweep(sample_hopper_car(), track, f, sweep, options,
               [&](const SweepCaseResult& r) { out.push_back(r); });
     return out;
 }
@@ -222,8 +223,8 @@ TEST_CASE("sweep_problems: an axis on a constant the tables replace; run_sweep: 
     sweep.speeds = {20.0, 1.0};
     bool ran = false;
     try {
-        run_sweep(car, align_only, fr9dof_grid(0.1, 10, 20), AnalysisOptions{}, sweep,
-                  SweepOptions{}, [&](const SweepCaseResult&) { ran = true; });
+        run_sweep(car, align_only, fr9dof_grid(0.1, 10, 20), sweep, SweepOptions{},
+                  [&](const SweepCaseResult&) { ran = true; });
         FAIL("no exception");
     } catch (const InvalidParameter& e) {
         REQUIRE(e.problems().size() == 1);

@@ -20,7 +20,7 @@ TEST_CASE("a synthesized profile has the spectrum's integral as mean square, exa
     const TrackSpectra t(sample_track());
     const double ds = 0.25;
     const std::size_t n = 1u << 14;
-    const auto y = synthesize_sampled_profile(&alignment_spatial_psd, t, ds, n, 0.01, 10.0, 7);
+    const auto y = synthesize_sampled_profile(&alignment_spatial_psd, t, {ds, n, 0.01, 10.0, 7});
     const double dW = kTwoPi / (double(n) * ds);
     double expected = 0, ms = 0;
     for (std::size_t k = 1; k < n / 2; ++k)
@@ -28,8 +28,8 @@ TEST_CASE("a synthesized profile has the spectrum's integral as mean square, exa
     for (double v : y) ms += v * v / double(n);
     CHECK(within_rel(ms, expected, 1e-12, 0.0));
     // Seeded: the same seed gives the same profile, another seed another one.
-    CHECK(synthesize_sampled_profile(&alignment_spatial_psd, t, ds, n, 0.01, 10.0, 7) == y);
-    CHECK(synthesize_sampled_profile(&alignment_spatial_psd, t, ds, n, 0.01, 10.0, 8) != y);
+    CHECK(synthesize_sampled_profile(&alignment_spatial_psd, t, {ds, n, 0.01, 10.0, 7}) == y);
+    CHECK(synthesize_sampled_profile(&alignment_spatial_psd, t, {ds, n, 0.01, 10.0, 8}) != y);
 }
 
 TEST_CASE("a profile synthesized from known constants gives them back within the estimator's "
@@ -49,9 +49,9 @@ TEST_CASE("a profile synthesized from known constants gives them back within the
     const std::size_t n = 1u << 17;
     for (std::uint64_t seed : {1u, 2u, 3u}) {
         INFO("seed " << seed);
-        const auto ya = synthesize_sampled_profile(&alignment_spatial_psd, t, ds, n, 0.005, 12.0, seed);
+        const auto ya = synthesize_sampled_profile(&alignment_spatial_psd, t, {ds, n, 0.005, 12.0, seed});
         const auto yc =
-            synthesize_sampled_profile(&crosslevel_spatial_psd, t, ds, n, 0.005, 12.0, seed + 100);
+            synthesize_sampled_profile(&crosslevel_spatial_psd, t, {ds, n, 0.005, 12.0, seed + 100});
         WelchOptions opt;
         opt.segment_length = 2048;
         const PsdEstimate ea = welch_psd(ya, ds, opt);

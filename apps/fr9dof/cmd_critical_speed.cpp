@@ -298,10 +298,13 @@ void run_critical_speed(const CriticalOptions& o) {
             std::fflush(stderr);
         };
     }
-    const CriticalSpeedResult r = critical_speed(
-        config.vehicle, options, to_si(o.from, Dimension::speed, units),
-        to_si(o.to, Dimension::speed, units), to_si(o.tol, Dimension::speed, units), o.steps,
-        progress);
+    CriticalSpeedOptions search;
+    search.model = options;
+    search.tolerance_m_per_s = to_si(o.tol, Dimension::speed, units);
+    search.coarse_steps = o.steps;
+    search.progress = progress;
+    const CriticalSpeedResult r = critical_speed(config.vehicle, to_si(o.from, Dimension::speed, units),
+                                                 to_si(o.to, Dimension::speed, units), search);
     if (show_progress) fmt::print(stderr, "\r\x1b[K");
 
     const std::string formulation(to_string(options.formulation));

@@ -103,10 +103,10 @@ void run_simulate(const SimulateOptions& o) {
         while (double(n) * ds < V * o.duration + 2 * longest) n *= 2;
         const TrackSpectra spectra = io::track_spectra(config);
         const double wmin = 6.283185307179586 / (double(n) * ds), wmax = 3.141592653589793 / ds;
-        prof.alignment = synthesize_sampled_profile(&alignment_spatial_psd, spectra, ds, n, wmin,
-                                                    wmax, o.seed);
-        prof.crosslevel = synthesize_sampled_profile(&crosslevel_spatial_psd, spectra, ds, n,
-                                                     wmin, wmax, o.seed ^ 0x9E3779B97F4A7C15ull);
+        prof.alignment = synthesize_sampled_profile(&alignment_spatial_psd, spectra,
+                                                    {ds, n, wmin, wmax, o.seed});
+        prof.crosslevel = synthesize_sampled_profile(
+            &crosslevel_spatial_psd, spectra, {ds, n, wmin, wmax, o.seed ^ 0x9E3779B97F4A7C15ull});
         for (std::size_t i = 0; i < n; ++i) prof.distance.push_back(double(i) * ds - longest);
     }
     const double s0 = prof.distance.front(), ds = prof.distance[1] - prof.distance[0];

@@ -110,6 +110,7 @@ void run_sweep_command(const SweepArgs& args) {
     folder.refuse_replacing_inputs({"cases.jsonl", "summary.csv", "sweep.json"});
 
     SweepOptions options;
+    options.analysis = config.analysis;
     // Threads: at most the CPUs this process may use (its affinity mask; 0 means all of them).
     const unsigned cpus = usable_cpus();
     options.threads = args.threads == 0 ? cpus : args.threads;
@@ -141,8 +142,7 @@ void run_sweep_command(const SweepArgs& args) {
     std::size_t done = 0;
     auto last_progress = t0 - std::chrono::seconds(1);
     const SweepSummary summary =
-        run_sweep(config.vehicle, io::track_spectra(config), config.f_hz, config.analysis, def,
-                  options,
+        run_sweep(config.vehicle, io::track_spectra(config), config.f_hz, def, options,
                   [&](const SweepCaseResult& r) {
                       if (progress) {
                           ++done;

@@ -59,9 +59,9 @@ void run_synthesize(const TrackPsdOptions& o) {
     // The band: the profile's own, from its fundamental 2 pi / (N ds) to Nyquist pi / ds.
     const double wmin = 6.283185307179586 / (double(n) * ds), wmax = 3.141592653589793 / ds;
     io::TrackProfileData p;
-    p.alignment = synthesize_sampled_profile(&alignment_spatial_psd, spectra, ds, n, wmin, wmax, o.seed);
-    p.crosslevel = synthesize_sampled_profile(&crosslevel_spatial_psd, spectra, ds, n, wmin, wmax,
-                                              o.seed ^ 0x9E3779B97F4A7C15ull);
+    p.alignment = synthesize_sampled_profile(&alignment_spatial_psd, spectra, {ds, n, wmin, wmax, o.seed});
+    p.crosslevel = synthesize_sampled_profile(&crosslevel_spatial_psd, spectra,
+                                              {ds, n, wmin, wmax, o.seed ^ 0x9E3779B97F4A7C15ull});
     for (std::size_t i = 0; i < n; ++i) p.distance.push_back(double(i) * ds);
     write_file_atomically(o.output, io::render_profile_csv(p, s));
     if (!quiet())

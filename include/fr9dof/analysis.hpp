@@ -74,8 +74,12 @@ struct AnalysisOptions {
     /// Run the eigenvalue guard at each speed; an unstable speed adds the one
     /// "unstable_speed" warning of the result.
     bool check_stability = true;
-    double band_cutoff_warning = 0.5;   ///< warn when a column's cutoff_share exceeds this ("most")
-    double ill_conditioned_rcond = 1e-10;  ///< warn when rcond falls below this (not singular)
+    double band_cutoff_warning = 0.5;   ///< warn when a column's cutoff_share exceeds this ("most") [-], in [0, 1]
+    double ill_conditioned_rcond = 1e-10;  ///< warn when rcond falls below this (not singular) [-], in [0, 1]
+
+    /// @brief Every broken rule: band_cutoff_warning or ill_conditioned_rcond outside
+    /// [0, 1], and the model's (ModelOptions::problems(), field prefixed "model.").
+    std::vector<ParameterProblem> problems() const;
 };
 
 /// @brief The forced response at one speed.
@@ -84,7 +88,7 @@ struct AnalysisOptions {
 /// 2 pi f / speed or have power-law tails; outside a table with an `error` tail the variance
 /// outside the band (cutoff_share) counts as zero @param[in] speed [m/s] > 0
 /// @param[in] f_hz grid [Hz] (validate_grid) @param[in] options see AnalysisOptions
-/// @throws InvalidParameter on bad inputs
+/// @throws InvalidParameter on bad inputs (every problem of the track and the options at once)
 SpeedResult analyse_speed(const VehicleParams& car, const TrackSpectra& track, double speed,
                           const std::vector<double>& f_hz, const AnalysisOptions& options);
 

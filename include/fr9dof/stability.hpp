@@ -200,6 +200,19 @@ using CriticalSpeedProgress =
 /// ceil(kScanStepsPerDecade * log10(v_to / v_from))).
 int critical_speed_scan_steps(double v_from, double v_to, int coarse_steps);
 
+/// @brief How critical_speed() searches (Ceres Solver::Options style: defaults that work,
+/// problems() listing every broken rule).
+struct CriticalSpeedOptions {
+    ModelOptions model;               ///< formulation, corrections, gravity
+    double tolerance_m_per_s = 0.01;  ///< final bracket width [m/s], finite and > 0
+    int coarse_steps = 100;           ///< least number of coarse scan steps, 1 .. 100000
+    CriticalSpeedProgress progress;   ///< called after each scan speed (may be empty)
+
+    /// @brief Every broken rule (field "critical_speed.tolerance" or
+    /// "critical_speed.coarse_steps", its value, the rule; the model's "model.gravity").
+    std::vector<ParameterProblem> problems() const;
+};
+
 /// @brief Critical speed of a car in [v_from, v_to].
 ///
 /// Scans critical_speed_scan_steps() steps equal in log speed from v_from to v_to. A step
@@ -211,17 +224,14 @@ int critical_speed_scan_steps(double v_from, double v_to, int coarse_steps);
 /// between neighbouring speeds by an optimal assignment (Hungarian) on the cost
 /// 1 - MAC + 0.1 |s1 - s2| / (|s1| + |s2|). The first step where a stable speed is
 /// followed by an unstable one is bisected on max Re(s) until it is no wider than
-/// tolerance_m_per_s (at least 1e-9 x the speed).
+/// options.tolerance_m_per_s (at least 1e-9 x the speed).
 /// @param[in] params  vehicle [SI]; validated
-/// @param[in] options formulation, corrections, gravity
 /// @param[in] v_from, v_to  speed range [m/s], 0 < v_from < v_to <= 1e5 v_from
-/// @param[in] tolerance_m_per_s  final bracket width [m/s], > 0
-/// @param[in] coarse_steps  least number of coarse steps, 1 .. 100000
-/// @param[in] progress  called after each scan speed (may be empty)
-/// @throws InvalidParameter on bad arguments, SingularSystem if M is singular
-CriticalSpeedResult critical_speed(const VehicleParams& params, const ModelOptions& options,
-                                   double v_from, double v_to, double tolerance_m_per_s,
-                                   int coarse_steps, const CriticalSpeedProgress& progress = {});
+/// @param[in] options model options, tolerance [m/s], coarse steps, progress
+/// @throws InvalidParameter on a bad range or options (every problem at once),
+///         SingularSystem if M is singular
+CriticalSpeedResult critical_speed(const VehicleParams& params, double v_from, double v_to,
+                                   const CriticalSpeedOptions& options = {});
 
 /// @brief "found", "none_in_range" or "unstable_at_start".
 std::string_view to_string(CriticalSpeedStatus status) noexcept;

@@ -149,8 +149,11 @@ std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
                                              const TrackSpectra& base_track,
                                              const SweepDefinition& sweep);
 
-/// @brief Which cases to run and how.
+/// @brief Which cases to run and how (Ceres Solver::Options style: defaults that work,
+/// problems() listing every broken rule).
 struct SweepOptions {
+    /// How each case is analysed (analyse_speed's options: model, stability guard, warnings).
+    AnalysisOptions analysis;
     /// Threads computing cases, the calling thread included (threads - 1 are started; the
     /// calling thread delivers the results in order and computes cases while it waits);
     /// 0 = std::thread::hardware_concurrency() (at least 1). With 1, every case runs on the
@@ -171,6 +174,11 @@ struct SweepOptions {
     /// the sweep exactly as without this option. Checked by run_sweep before any case runs
     /// (ExtendedOptions::problems()).
     std::optional<ExtendedOptions> ride;
+
+    /// @brief Every broken rule: shard_count 0, shard_index >= shard_count, the analysis
+    /// options' (AnalysisOptions::problems(), field prefixed "analysis.") and the ride
+    /// options' (ExtendedOptions::problems(), field prefixed "ride.").
+    std::vector<ParameterProblem> problems() const;
 };
 
 /// @brief The result of one case: RMS values and the stability flag.
@@ -219,19 +227,18 @@ struct SweepSummary {
 /// @param[in] base_track spectra [SI]: eqs. (15)-(16) constants the axes change, and an
 ///            optional table per input that every case uses as it is (a TrackPsdParams
 ///            converts: no tables, eqs. 15-16 as before)
-/// @param[in] f_hz grid [Hz] (validate_grid) @param[in] analysis as for analyse_speed
-/// @param[in] sweep speeds [m/s] and axes @param[in] options threads, shard, memory bound
+/// @param[in] f_hz grid [Hz] (validate_grid)
+/// @param[in] sweep speeds [m/s] and axes
+/// @param[in] options each case's analysis options, threads, shard, memory bound, ride
 /// @param[in] on_result receives every result; an exception it throws stops the sweep
 ///            (the workers are joined) and is rethrown
-/// @throws InvalidParameter listing all of sweep_problems() before any case runs, on a bad
-///         grid or shard, or when a sweep speed's band 2 pi f_1 / V .. 2 pi f_n / V [rad/m]
-///         leaves a table whose tail rule there is `error` (field "speeds[i]", the value
-///         the speed [m/s], the rule naming the table), or on bad SweepOptions::ride
-///         (ExtendedOptions::problems(), field prefixed "ride."); rethrows a worker's non-fr9dof
-///         exception (e.g. bad_alloc)
+/// @throws InvalidParameter listing all of sweep_problems() and options.problems() before
+///         any case runs, on a bad grid, or when a sweep speed's band 2 pi f_1 / V ..
+///         2 pi f_n / V [rad/m] leaves a table whose tail rule there is `error` (field
+///         "speeds[i]", the value the speed [m/s], the rule naming the table); rethrows a
+///         worker's non-fr9dof exception (e.g. bad_alloc)
 SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& base_track,
-                       const std::vector<double>& f_hz, const AnalysisOptions& analysis,
-                       const SweepDefinition& sweep, const SweepOptions& options,
-                       const SweepCallback& on_result);
+                       const std::vector<double>& f_hz, const SweepDefinition& sweep,
+                       const SweepOptions& options, const SweepCallback& on_result);
 
 }  // namespace fr9dof

@@ -33,6 +33,7 @@
 #include <functional>
 #include <vector>
 
+#include "fr9dof/error.hpp"
 #include "fr9dof/matrix.hpp"
 #include "fr9dof/response.hpp"
 #include "fr9dof/stability.hpp"
@@ -46,6 +47,10 @@ struct SimulationOptions {
     double duration = 10.0;   ///< [s], > 0; the run has floor(duration / h) + 1 samples
     /// Keep every n-th sample in the result (>= 1): memory for long runs at small steps.
     std::size_t output_every = 1;
+
+    /// @brief Every broken rule: time_step or duration not finite and > 0, output_every 0,
+    /// more than 1e9 steps.
+    std::vector<ParameterProblem> problems() const;
 };
 
 /// @brief A time history of the 9 DOFs.
@@ -65,8 +70,8 @@ using TrackProfile = std::function<double(double distance_m)>;
 /// @param[in] model the model at its speed (build_model) @param[in] input which input
 /// @param[in] profile y(s) [m or rad]; evaluated exactly at the sample times of each axle
 /// @param[in] options step, duration, decimation
-/// @throws InvalidParameter on a bad step, duration or decimation; fr9dof::Error when the
-/// mass matrix is singular
+/// @throws InvalidParameter listing options.problems(); fr9dof::Error when the mass matrix
+/// is singular
 SimulationResult simulate(const VehicleModel& model, TrackInput input, const TrackProfile& profile,
                           const SimulationOptions& options);
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "fr9dof/error.hpp"
 #include "fr9dof/track_psd.hpp"
 #include "fr9dof/track_table.hpp"
 
@@ -20,6 +21,10 @@ namespace fr9dof {
 struct WelchOptions {
     std::size_t segment_length = 0;  ///< L [samples], a power of 2 >= 16; 0: the largest power of 2 <= N / 8 (at least 16)
     double overlap = 0.5;            ///< share of L, in [0, 1)
+
+    /// @brief Every broken rule: segment_length neither 0 nor a power of 2 >= 16, overlap
+    /// outside [0, 1). (That the record holds one segment welch_psd checks.)
+    std::vector<ParameterProblem> problems() const;
 };
 
 /// @brief A one-sided spatial PSD estimate.
@@ -66,18 +71,32 @@ SpectrumFit fit_alignment(const PsdEstimate& e, double omega_min, double omega_m
 SpectrumFit fit_crosslevel(const PsdEstimate& e, double rolloff_frequency, double omega_min,
                            double omega_max, double rolloff_rel_error = 0);
 
+/// @brief The grid, band and seed of synthesize_sampled_profile().
+struct SampledProfileOptions {
+    double step = 0;                 ///< ds [m], > 0
+    std::size_t samples = 0;         ///< N, a power of 2 >= 16
+    double omega_min = 0;            ///< lower end of the band [rad/m], > 0
+    double omega_max = 0;            ///< upper end of the band [rad/m], > omega_min
+    std::uint64_t seed = 0;          ///< of std::mt19937_64 (any)
+
+    /// @brief Every broken rule: "step" <= 0, "samples" not a power of 2 >= 16, "band" not
+    /// 0 < omega_min < omega_max.
+    std::vector<ParameterProblem> problems() const;
+};
+
 /// @brief A sampled profile by the spectral representation method on the DFT grid:
 ///   y(s_n) = sum_k sqrt(2 S(W_k) dW) cos(W_k s_n + phi_k),  s_n = n ds, n = 0 .. N-1,
 ///   W_k = k dW, dW = 2 pi / (N ds), k with W_k in [omega_min, omega_max] and k < N/2,
 /// phases from std::mt19937_64(seed) as 2 pi (r >> 11) 2^-53 (the same on every platform).
 /// Periodic with period N ds, whose mean square is sum_k S(W_k) dW exactly. Evaluated by
 /// an FFT (N a power of 2).
-/// @param[in] spatial_psd one-sided S [unit^2/(rad/m)] @param[in] step ds [m] > 0
-/// @param[in] samples N, a power of 2 >= 16 @param[in] seed any
-/// @throws InvalidParameter on bad arguments or a band without a grid frequency
+/// @param[in] spatial_psd one-sided S [unit^2/(rad/m)] of the spectra (e.g.
+///            alignment_spatial_psd) @param[in] spectra its argument
+/// @param[in] options step ds [m], samples N, band [rad/m], seed
+/// @throws InvalidParameter listing options.problems(), or on a band without a grid
+///         frequency or a spectrum undefined inside it
 std::vector<double> synthesize_sampled_profile(double (*spatial_psd)(const TrackSpectra&, double),
-                                               const TrackSpectra& spectra, double step,
-                                               std::size_t samples, double omega_min,
-                                               double omega_max, std::uint64_t seed);
+                                               const TrackSpectra& spectra,
+                                               const SampledProfileOptions& options);
 
 }  // namespace fr9dof

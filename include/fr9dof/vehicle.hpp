@@ -149,6 +149,8 @@ struct ModelOptions {
 
     /// @brief Options of a formulation with its default corrections.
     static ModelOptions for_formulation(Formulation f) noexcept;
+    /// @brief Every broken rule: "gravity" not finite or <= 0.
+    std::vector<ParameterProblem> problems() const;
 };
 
 /// @brief Frequency-independent matrices of the 9-DOF model at one speed, SI.
