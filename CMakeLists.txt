@@ -65,6 +65,20 @@ set_target_properties(fr9dof PROPERTIES
     VERSION ${PROJECT_VERSION}
     SOVERSION ${PROJECT_VERSION_MAJOR})
 fr9dof_set_warnings(fr9dof)
+# Hidden visibility: a shared build exports what the public headers mark FR9DOF_API /
+# FR9DOF_IO_API (fr9dof/export.hpp) and nothing else, no fr9dof::detail symbol.
+# FR9DOF_SHARED / FR9DOF_BUILDING_CORE select dllexport/dllimport on Windows.
+function(fr9dof_hide_symbols target shared_define building_define)
+    set_target_properties(${target} PROPERTIES
+        CXX_VISIBILITY_PRESET hidden
+        VISIBILITY_INLINES_HIDDEN ON)
+    get_target_property(_type ${target} TYPE)
+    if(_type STREQUAL "SHARED_LIBRARY")
+        target_compile_definitions(${target} PUBLIC ${shared_define})
+    endif()
+    target_compile_definitions(${target} PRIVATE ${building_define})
+endfunction()
+fr9dof_hide_symbols(fr9dof FR9DOF_SHARED FR9DOF_BUILDING_CORE)
 # ABI rule (README "Embedding the library"): no public type, argument or return value is
 # an Eigen type, and no public header but the inline unaligned views of fr9dof/eigen.hpp
 # instantiates an Eigen template (ctest public_headers_without_eigen).
@@ -96,6 +110,9 @@ set_target_properties(fr9dof_io PROPERTIES
     VERSION ${PROJECT_VERSION}
     SOVERSION ${PROJECT_VERSION_MAJOR})
 fr9dof_set_warnings(fr9dof_io)
+# Its headers are not annotated with FR9DOF_IO_API yet (they are being rewritten): until
+# they are, the I/O library keeps default visibility; then
+#   fr9dof_hide_symbols(fr9dof_io FR9DOF_IO_SHARED FR9DOF_BUILDING_IO)
 
 # ---------------------------------------------------------------------------------------------
 # CLI (target fr9dof_cli, program "fr9dof"); the subdirectory skips itself without sources.

@@ -33,8 +33,4 @@ SingularSystem::SingularSystem(double frequency_hz, double reciprocal_condition)
       frequency_hz_(frequency_hz),
       rcond_(reciprocal_condition) {}
 
-namespace detail {
-void throw_error(const std::string& message) { throw Error(message); }
-}  // namespace detail
-
 }  // namespace fr9dof

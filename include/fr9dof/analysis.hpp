@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/matrix.hpp"
 #include "fr9dof/response.hpp"
 #include "fr9dof/stability.hpp"
@@ -69,7 +70,7 @@ struct SpeedResult {
 };
 
 /// @brief Options of an analysis.
-struct AnalysisOptions {
+struct FR9DOF_API AnalysisOptions {
     ModelOptions model;                 ///< formulation, corrections, gravity
     /// Run the eigenvalue guard at each speed; an unstable speed adds the one
     /// "unstable_speed" warning of the result.
@@ -89,20 +90,20 @@ struct AnalysisOptions {
 /// outside the band (cutoff_share) counts as zero @param[in] speed [m/s] > 0
 /// @param[in] f_hz grid [Hz] (validate_grid) @param[in] options see AnalysisOptions
 /// @throws InvalidParameter on bad inputs (every problem of the track and the options at once)
-SpeedResult analyse_speed(const VehicleParams& car, const TrackSpectra& track, double speed,
+FR9DOF_API SpeedResult analyse_speed(const VehicleParams& car, const TrackSpectra& track, double speed,
                           const std::vector<double>& f_hz, const AnalysisOptions& options);
 
 /// @brief analyse_speed into `out`, reusing the storage of an earlier result (its tables,
 /// grid and vectors): the form for loops over many cases, which then allocate nothing
 /// large. Every field of `out` is overwritten. On an exception `out` is valid but its
 /// contents are unspecified.
-void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double speed,
+FR9DOF_API void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double speed,
                    const std::vector<double>& f_hz, const AnalysisOptions& options,
                    SpeedResult& out);
 
 /// @brief The forced response at each speed of a list [m/s], on the calling thread
 /// (see sweep.hpp for parameter sweeps).
-std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackSpectra& track,
+FR9DOF_API std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackSpectra& track,
                                         const std::vector<double>& speeds,
                                         const std::vector<double>& f_hz,
                                         const AnalysisOptions& options);
@@ -112,7 +113,7 @@ std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackSpe
 /// computed by the same code whatever thread runs it: the results are bit for bit those
 /// of the sequential overload, in the order of `speeds`.
 /// @throws what analyse_speed throws, for the first speed (in list order) that fails
-std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackSpectra& track,
+FR9DOF_API std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackSpectra& track,
                                         const std::vector<double>& speeds,
                                         const std::vector<double>& f_hz,
                                         const AnalysisOptions& options, unsigned threads);

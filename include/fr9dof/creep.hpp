@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/units.hpp"
 #include "fr9dof/vehicle.hpp"
 
@@ -20,10 +21,10 @@ namespace fr9dof {
 /// eq. L1): a quarter of the weight of the car body, both bolsters, the four sideframes and
 /// the four wheelsets, WF = WR = (4 XMW + 4 XMS + XMC + 2 XMB) g / 4 [N]. build_model uses
 /// this function; it is the single definition.
-double static_axle_load(const VehicleParams& p, double gravity) noexcept;
+FR9DOF_API double static_axle_load(const VehicleParams& p, double gravity) noexcept;
 
 /// @brief Static load on one wheel: half the static axle load [N].
-double static_wheel_load(const VehicleParams& p, double gravity) noexcept;
+FR9DOF_API double static_wheel_load(const VehicleParams& p, double gravity) noexcept;
 
 /// @brief The manual's eqs. (9)-(12) (new 33-inch AAR 1/20 wheels on rails with a 10-inch
 /// crown), with P the load on one wheel in lb:
@@ -33,7 +34,7 @@ double static_wheel_load(const VehicleParams& p, double gravity) noexcept;
 /// @param[in] wheel_load load on one wheel [N], > 0
 /// @param[in] factor     share of the formula's values [-], in (0, 1.5]
 /// @throws InvalidParameter for a load or factor out of range
-CreepCoefficients manual_creep_coefficients(double wheel_load, double factor = 1.0);
+FR9DOF_API CreepCoefficients manual_creep_coefficients(double wheel_load, double factor = 1.0);
 
 /// @brief The wheel and rail at the contact point, one material for both.
 struct WheelRailContact {
@@ -74,13 +75,13 @@ struct KalkerCreep {
 };
 
 /// @brief Every broken rule of a contact (field names: "wheel_rolling_radius", ...).
-std::vector<ParameterProblem> contact_problems(const WheelRailContact& c);
+FR9DOF_API std::vector<ParameterProblem> contact_problems(const WheelRailContact& c);
 
 /// @brief Hertz's ellipse under the normal load N: the eccentricity from the ratio of the
 /// relative curvatures by the complete elliptic integrals K(e), E(e) (std::comp_ellint_1/2),
 /// then the semi-axes (Johnson, Contact Mechanics, sec. 4.2).
 /// @throws InvalidParameter on a bad contact or load
-ContactEllipse hertz_contact(const WheelRailContact& c, double normal_load);
+FR9DOF_API ContactEllipse hertz_contact(const WheelRailContact& c, double normal_load);
 
 /// @brief Kalker's C11, C22, C23, C33 for the aspect ratio a/b (a along the rolling
 /// direction) and Poisson's ratio: Kalker's table (1967 thesis; "Three-dimensional elastic
@@ -88,12 +89,12 @@ ContactEllipse hertz_contact(const WheelRailContact& c, double normal_load);
 /// (a > b) between the rows g = 0.1, 0.2, ..., 1.0, and linear in nu between the columns
 /// nu = 0, 0.25, 0.5.
 /// @throws InvalidParameter for a/b outside [0.1, 10] or nu outside [0, 0.5]
-KalkerCoefficients kalker_coefficients(double a_over_b, double poisson_ratio);
+FR9DOF_API KalkerCoefficients kalker_coefficients(double a_over_b, double poisson_ratio);
 
 /// @brief The contact ellipse, Kalker's coefficients and the four creep coefficients.
 /// @param[in] factor share of Kalker's values [-], in (0, 1.5]
 /// @throws InvalidParameter on a bad contact, load, factor or an ellipse outside the table
-KalkerCreep kalker_creep(const WheelRailContact& c, double wheel_load, double factor = 1.0);
+FR9DOF_API KalkerCreep kalker_creep(const WheelRailContact& c, double wheel_load, double factor = 1.0);
 
 /// @brief A creep form: how F11..F33 follow from the car and the contact (the config's
 /// `"creep": {"from": "manual" | "kalker", ...}`), so that they can be derived again for a
@@ -116,7 +117,7 @@ struct CreepForm {
 };
 
 /// @brief The load on one wheel the form uses for `car` [N].
-double creep_form_wheel_load(const CreepForm& form, const VehicleParams& car) noexcept;
+FR9DOF_API double creep_form_wheel_load(const CreepForm& form, const VehicleParams& car) noexcept;
 
 /// @brief F11..F33 of the form for `car`: its static wheel load (when the form says so) and,
 /// for Kalker, its rolling radius. The same arithmetic as manual_creep_coefficients() and
@@ -124,7 +125,7 @@ double creep_form_wheel_load(const CreepForm& form, const VehicleParams& car) no
 /// @throws InvalidParameter on a bad input, the fields named as creep_form_fields() paths
 ///         ("creep/wheel_load", "creep/poisson_ratio", ...; "wheelset/rolling_radius",
 ///         "creep/aspect_ratio" for an ellipse outside Kalker's table)
-CreepCoefficients derive_creep(const CreepForm& form, const VehicleParams& car);
+FR9DOF_API CreepCoefficients derive_creep(const CreepForm& form, const VehicleParams& car);
 
 /// @brief One scalar input of a creep form, by the path a sweep axis names it with.
 struct CreepFormField {
@@ -138,9 +139,9 @@ struct CreepFormField {
 /// @brief The inputs of the creep forms a sweep may vary: creep/wheel_load, creep/factor,
 /// creep/rail_crown_radius, creep/wheel_profile_radius, creep/youngs_modulus,
 /// creep/poisson_ratio (the rolling radius is the car's wheelset/rolling_radius).
-const std::vector<CreepFormField>& creep_form_fields();
+FR9DOF_API const std::vector<CreepFormField>& creep_form_fields();
 
 /// @brief The creep form field of `path`, or nullptr.
-const CreepFormField* find_creep_form_field(std::string_view path) noexcept;
+FR9DOF_API const CreepFormField* find_creep_form_field(std::string_view path) noexcept;
 
 }  // namespace fr9dof

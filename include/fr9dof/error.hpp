@@ -10,10 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "fr9dof/export.hpp"
+
 namespace fr9dof {
 
 /// @brief Base class of every exception thrown by fr9dof.
-class Error : public std::runtime_error {
+class FR9DOF_API Error : public std::runtime_error {
 public:
     explicit Error(const std::string& what) : std::runtime_error(what) {}
 };
@@ -26,7 +28,7 @@ struct ParameterProblem {
 };
 
 /// @brief Thrown when parameters break one or more rules; carries all problems at once.
-class InvalidParameter : public Error {
+class FR9DOF_API InvalidParameter : public Error {
 public:
     explicit InvalidParameter(std::vector<ParameterProblem> problems);
     const std::vector<ParameterProblem>& problems() const noexcept { return problems_; }
@@ -36,7 +38,7 @@ private:
 };
 
 /// @brief Thrown when the system matrix [(K - w^2 M) + j w C] is singular at a frequency.
-class SingularSystem : public Error {
+class FR9DOF_API SingularSystem : public Error {
 public:
     SingularSystem(double frequency_hz, double reciprocal_condition);
     double frequency_hz() const noexcept { return frequency_hz_; }
@@ -48,7 +50,8 @@ private:
 };
 
 namespace detail {
-[[noreturn]] void throw_error(const std::string& message);
+/// FR9DOF_CHECK's throw, inline: each library (and user) has its copy, none is exported.
+[[noreturn]] inline void throw_error(const std::string& message) { throw Error(message); }
 }  // namespace detail
 
 }  // namespace fr9dof

@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/analysis.hpp"
 #include "fr9dof/ride.hpp"
 #include "fr9dof/statistics.hpp"
@@ -44,10 +45,10 @@ struct BodyPoint {
 /// and above the rear truck centre (p = -CLR), all at the floor height z = -HCG, i.e. at
 /// the bolster/centerplate plane, the lowest body level of the model (a freight car's floor
 /// or underframe sits at that level within the model's resolution).
-std::vector<BodyPoint> default_body_points(const VehicleParams& car);
+FR9DOF_API std::vector<BodyPoint> default_body_points(const VehicleParams& car);
 
 /// @brief What extended_responses computes.
-struct ExtendedOptions {
+struct FR9DOF_API ExtendedOptions {
     std::vector<BodyPoint> body_points;  ///< empty: default_body_points(car)
     double coherence = 0;                ///< gamma of G_ac = gamma sqrt(G_aa G_cc), [-1, 1]
     double peak_duration_s = 3600;       ///< T of the expected maximum [s] (peak_distance unset)
@@ -61,7 +62,7 @@ struct ExtendedOptions {
 enum class ExtendedInput { alignment = 0, crosslevel = 1, combined = 2 };
 inline constexpr int kExtendedInputs = 3;
 /// @brief "alignment", "crosslevel", "combined".
-const char* to_string(ExtendedInput input) noexcept;
+FR9DOF_API const char* to_string(ExtendedInput input) noexcept;
 
 /// @brief One column of an extended result.
 struct ExtendedQuantity {
@@ -90,7 +91,7 @@ struct BodyPointRide {
 };
 
 /// @brief Everything extended_responses computes at one speed.
-struct ExtendedResponses {
+struct FR9DOF_API ExtendedResponses {
     double speed = 0;                         ///< [m/s]
     std::vector<ExtendedQuantity> quantities; ///< the 15 of quantity_names() first, then the new
     std::size_t frequencies = 0;              ///< n, the grid of the SpeedResult
@@ -114,12 +115,12 @@ struct ExtendedResponses {
 
 /// @brief The extended responses of a speed result (its model, grid, transfer functions
 /// and track PSDs). @throws InvalidParameter for bad options
-ExtendedResponses extended_responses(const SpeedResult& result, const ExtendedOptions& options);
+FR9DOF_API ExtendedResponses extended_responses(const SpeedResult& result, const ExtendedOptions& options);
 
 /// @brief Unit of a column in `system`, e.g. "ft/s^2", "rad/s", "lb" (per unit input for
 /// transfer functions: divide by m/ft or rad).
-std::string extended_unit(const ExtendedQuantity& q, UnitSystem system);
+FR9DOF_API std::string extended_unit(const ExtendedQuantity& q, UnitSystem system);
 /// @brief Factor from SI to `system` of a column's values (rms; square it for a PSD).
-double extended_si_to(const ExtendedQuantity& q, UnitSystem system);
+FR9DOF_API double extended_si_to(const ExtendedQuantity& q, UnitSystem system);
 
 }  // namespace fr9dof

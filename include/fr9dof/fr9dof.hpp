@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/analysis.hpp"
 #include "fr9dof/creep.hpp"
 #include "fr9dof/error.hpp"
@@ -26,8 +27,8 @@
 
 namespace fr9dof {
 /// @brief The library version, e.g. "0.1.0".
-std::string version_string();
+FR9DOF_API std::string version_string();
 /// @brief Versions of the libraries the core was built with, e.g. "Eigen 3.4.0" (the I/O
 /// library adds its own: io::dependency_versions()).
-std::string dependency_versions();
+FR9DOF_API std::string dependency_versions();
 }  // namespace fr9dof

@@ -10,6 +10,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "fr9dof/export.hpp"
+
 namespace fr9dof {
 
 /// Upper bound on the number of frequency points of any grid (memory guard).
@@ -18,16 +20,16 @@ inline constexpr std::size_t kMaxFrequencyPoints = 1'000'000;
 /// @brief FR9DOF's grid. @param[in] fstart [Hz] > 0 @param[in] points_per_decade >= 1
 /// @param[in] fstop [Hz] > fstart @param[in] max_points limit (FR9DOF: 198)
 /// @throws InvalidParameter on bad arguments or when more than max_points would be needed
-std::vector<double> fr9dof_grid(double fstart, int points_per_decade, double fstop,
+FR9DOF_API std::vector<double> fr9dof_grid(double fstart, int points_per_decade, double fstop,
                                 std::size_t max_points = kMaxFrequencyPoints);
 
 /// @brief n points logarithmically spaced from f0 to f1 inclusive [Hz]. @throws InvalidParameter
-std::vector<double> log_grid(double f0, double f1, std::size_t n);
+FR9DOF_API std::vector<double> log_grid(double f0, double f1, std::size_t n);
 
 /// @brief n points linearly spaced from f0 to f1 inclusive [Hz]. @throws InvalidParameter
-std::vector<double> linear_grid(double f0, double f1, std::size_t n);
+FR9DOF_API std::vector<double> linear_grid(double f0, double f1, std::size_t n);
 
 /// @brief Checks a user grid: finite, > 0, strictly increasing, size within limit. @throws InvalidParameter
-void validate_grid(const std::vector<double>& f_hz);
+FR9DOF_API void validate_grid(const std::vector<double>& f_hz);
 
 }  // namespace fr9dof

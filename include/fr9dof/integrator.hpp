@@ -15,6 +15,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "fr9dof/export.hpp"
+
 namespace fr9dof {
 
 /// @brief Trapezoid sums of N PSD columns, accumulated one frequency point at a time.
@@ -61,10 +63,10 @@ private:
 /// @brief sqrt of the trapezoid integral of psd over f. Sizes must match, >= 2 points.
 /// @param[in] f_hz grid [Hz], increasing @param[in] psd values [unit^2/Hz]
 /// @return RMS [unit]
-double trapezoid_rms(const std::vector<double>& f_hz, const std::vector<double>& psd);
+FR9DOF_API double trapezoid_rms(const std::vector<double>& f_hz, const std::vector<double>& psd);
 
 /// @brief Trapezoid integral of psd over f [unit^2] (TrapezoidAccumulator<1>).
-double trapezoid_integral(const std::vector<double>& f_hz, const std::vector<double>& psd);
+FR9DOF_API double trapezoid_integral(const std::vector<double>& f_hz, const std::vector<double>& psd);
 
 /// @brief The band cut-off share of a column: the share of its variance that lies outside
 /// the band [f_1, f_n],
@@ -105,6 +107,6 @@ inline std::array<FrequencyRange, 2> outside_band_ranges(double f1_hz, double fn
 /// below f_1 it holds S_1 f_1 / (p + 1) when p > -1, above f_n S_n f_n / (-p - 1) when
 /// p < -1; otherwise the variance outside the band is unbounded and the share is 1.
 /// @return V_out / (V_band + V_out): 0 = nothing cut off, 1 = the band misses most of it
-double band_cutoff_share(const std::vector<double>& f_hz, const std::vector<double>& psd);
+FR9DOF_API double band_cutoff_share(const std::vector<double>& f_hz, const std::vector<double>& psd);
 
 }  // namespace fr9dof

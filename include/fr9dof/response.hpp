@@ -15,6 +15,7 @@
 #include <complex>
 #include <string_view>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/transfer.hpp"
 #include "fr9dof/vehicle.hpp"
 
@@ -32,22 +33,22 @@ using QuantityVector = FixedMatrix<std::complex<double>, kQuantities, 1>;
 
 /// @brief Names used in files: the 9 dof_names(), "axle_1_lateral_force" .. "axle_4_lateral_force",
 /// "centerplate_force_lateral_position", "centerplate_lateral_force".
-const std::array<std::string_view, kQuantities>& quantity_names() noexcept;
+FR9DOF_API const std::array<std::string_view, kQuantities>& quantity_names() noexcept;
 
 /// @brief Dimension of quantity q per unit input (its PSD is in (dimension)^2/Hz).
-Dimension quantity_dimension(int q) noexcept;
+FR9DOF_API Dimension quantity_dimension(int q) noexcept;
 
 /// @brief All 15 response quantities per unit input at w [rad/s] from the DOF transfer x.
 /// @param[in] input which input x responds to: only FR9DOF's static force term (D5) depends
 ///   on it, because FR9DOF adds a force [lb] to a force per unit input [lb/ft] or [lb/rad];
 ///   the fr9dof formulation keeps that per foot of alignment in every unit system.
-QuantityVector response_quantities(const VehicleModel& model, double omega, const Vector9c& x,
+FR9DOF_API QuantityVector response_quantities(const VehicleModel& model, double omega, const Vector9c& x,
                                    TrackInput input = TrackInput::alignment);
 
 /// @brief response_quantities with the frequency-independent coefficients worked out once
 /// per model: what analyse_speed uses on a grid. Same results as response_quantities to
 /// rounding; keeps a copy of what it needs, so the model may go away.
-class ResponseEvaluator {
+class FR9DOF_API ResponseEvaluator {
 public:
     explicit ResponseEvaluator(const VehicleModel& model);
     /// @brief All 15 response quantities per unit input at w [rad/s] (see response_quantities).
@@ -66,6 +67,6 @@ private:
 };
 
 /// @brief Accelerations -w^2 X of the 9 DOFs [m/s^2 or rad/s^2 per unit input].
-Vector9c accelerations(double omega, const Vector9c& x);
+FR9DOF_API Vector9c accelerations(double omega, const Vector9c& x);
 
 }  // namespace fr9dof

@@ -29,6 +29,8 @@
 #include <string_view>
 #include <vector>
 
+#include "fr9dof/export.hpp"
+
 namespace fr9dof {
 
 /// Sperling's band [Hz] and the ISO 2631-1 comfort band used for a_w [Hz].
@@ -36,11 +38,11 @@ inline constexpr double kSperlingLowHz = 0.5, kSperlingHighHz = 30.0;
 inline constexpr double kIsoLowHz = 0.5, kIsoHighHz = 80.0;
 
 /// @brief Sperling's vertical weighting B(f) [-] at f [Hz] >= 0.
-double sperling_vertical_weighting(double f_hz) noexcept;
+FR9DOF_API double sperling_vertical_weighting(double f_hz) noexcept;
 /// @brief Sperling's lateral weighting 1.25 B_vertical(f) [-].
-double sperling_lateral_weighting(double f_hz) noexcept;
+FR9DOF_API double sperling_lateral_weighting(double f_hz) noexcept;
 /// @brief |Wd(f)| of ISO 2631-1 [-] at f [Hz] > 0.
-double iso2631_wd(double f_hz) noexcept;
+FR9DOF_API double iso2631_wd(double f_hz) noexcept;
 
 /// @brief A ride index and the part of its band the grid covered.
 struct RideIndex {
@@ -53,25 +55,25 @@ struct RideIndex {
 
 /// @brief Sperling's lateral Wz from the acceleration PSD psd[k * stride] [(m/s^2)^2/Hz]
 /// at f_hz[k] [Hz] (ascending).
-RideIndex sperling_wz(const std::vector<double>& f_hz, const double* psd, std::size_t stride = 1);
+FR9DOF_API RideIndex sperling_wz(const std::vector<double>& f_hz, const double* psd, std::size_t stride = 1);
 
 /// @brief The ISO 2631-1 Wd-weighted RMS acceleration [m/s^2] over 0.5-80 Hz from the
 /// acceleration PSD [(m/s^2)^2/Hz] on f_hz [Hz].
-RideIndex iso2631_wd_rms(const std::vector<double>& f_hz, const double* psd,
+FR9DOF_API RideIndex iso2631_wd_rms(const std::vector<double>& f_hz, const double* psd,
                          std::size_t stride = 1);
 
 /// @brief The trapezoid integral over [lo, hi] [Hz] of W(f)^2 psd(f) [(m/s^2)^2 for an
 /// acceleration PSD] (see above); `weighting_squared` gives W(f)^2 (nullptr: 1).
-RideIndex weighted_band_integral(const std::vector<double>& f_hz, const double* psd,
+FR9DOF_API RideIndex weighted_band_integral(const std::vector<double>& f_hz, const double* psd,
                                  std::size_t stride, double lo_hz, double hi_hz,
                                  double (*weighting_squared)(double) noexcept);
 
 /// @brief The comfort wording of a Wz value (Sperling's ride comfort scale, passengers).
-std::string_view sperling_comfort(double wz) noexcept;
+FR9DOF_API std::string_view sperling_comfort(double wz) noexcept;
 /// @brief The vehicle ride-quality wording of a Wz value (Sperling's ride quality scale:
 /// 1 very good .. 4.5 not acceptable for running, 5 dangerous).
-std::string_view sperling_ride_quality(double wz) noexcept;
+FR9DOF_API std::string_view sperling_ride_quality(double wz) noexcept;
 /// @brief The comfort wording of an a_w [m/s^2] (ISO 2631-1 Annex C.2.3, public transport).
-std::string_view iso2631_comfort(double aw_m_per_s2) noexcept;
+FR9DOF_API std::string_view iso2631_comfort(double aw_m_per_s2) noexcept;
 
 }  // namespace fr9dof

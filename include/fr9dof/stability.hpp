@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/matrix.hpp"
 #include "fr9dof/vehicle.hpp"
 
@@ -57,10 +58,10 @@ struct StabilityFlag {
 /// @return A; its lower blocks are -M^-1 K [1/s^2 per DOF unit ratio] and -M^-1 C [1/s]
 /// @throws SingularSystem if M is singular (reciprocal condition of the diagonally
 ///         scaled M below kSingularRcond; its frequency_hz() is +inf)
-Matrix18 state_matrix(const VehicleModel& model);
+FR9DOF_API Matrix18 state_matrix(const VehicleModel& model);
 
 /// @brief The 18 eigenvalues of A [1/s], unsorted. @throws SingularSystem as state_matrix
-Vector18c eigenvalues(const VehicleModel& model);
+FR9DOF_API Vector18c eigenvalues(const VehicleModel& model);
 
 /// @brief The guard: are all eigenvalues in the open left half plane?
 ///
@@ -71,7 +72,7 @@ Vector18c eigenvalues(const VehicleModel& model);
 /// @param[in] model     the model at one speed
 /// @param[in] tolerance damping-ratio margin [-], >= 0; 0 flags Re(s) >= 0
 /// @throws SingularSystem as state_matrix
-StabilityFlag stability_flag(const VehicleModel& model, double tolerance = 0.0);
+FR9DOF_API StabilityFlag stability_flag(const VehicleModel& model, double tolerance = 0.0);
 
 // ---------------------------------------------------------------------------------------
 // Modal analysis
@@ -115,24 +116,24 @@ struct Mode {
 
 /// @brief The characteristic length that makes lateral DOFs comparable with angles: the
 /// semi gauge a [m].
-double mode_length_scale(const VehicleParams& params) noexcept;
+FR9DOF_API double mode_length_scale(const VehicleParams& params) noexcept;
 
 /// @brief Kinematic (Klingel) frequency of a free wheelset, f = V/(2 pi) sqrt(lambda/(a r0))
 /// [Hz], with lambda the mean conicity of the four axles. @param[in] speed V [m/s]
-double wheelset_kinematic_frequency_hz(const VehicleParams& params, double speed) noexcept;
+FR9DOF_API double wheelset_kinematic_frequency_hz(const VehicleParams& params, double speed) noexcept;
 
 /// @brief Kinematic frequency of a rigid (unwarped) two-axle truck,
 /// f = V/(2 pi) sqrt(lambda/(a r0 (1 + b^2/a^2))), b the semi wheelbase [Hz].
-double truck_kinematic_frequency_hz(const VehicleParams& params, double speed) noexcept;
+FR9DOF_API double truck_kinematic_frequency_hz(const VehicleParams& params, double speed) noexcept;
 
 /// @brief Modal assurance criterion |a^H b|^2 / (|a|^2 |b|^2) of two shapes, in [0, 1];
 /// 0 when either is zero.
-double modal_assurance(const Vector9c& a, const Vector9c& b) noexcept;
+FR9DOF_API double modal_assurance(const Vector9c& a, const Vector9c& b) noexcept;
 
 /// @brief All modes of the model: one per conjugate pair and one per real eigenvalue
 /// (9 to 18 modes), sorted by natural frequency.
 /// @throws SingularSystem as state_matrix
-std::vector<Mode> modes(const VehicleModel& model);
+FR9DOF_API std::vector<Mode> modes(const VehicleModel& model);
 
 // ---------------------------------------------------------------------------------------
 // Critical speed
@@ -198,11 +199,11 @@ using CriticalSpeedProgress =
 
 /// @brief Number of coarse scan steps critical_speed() takes: max(coarse_steps,
 /// ceil(kScanStepsPerDecade * log10(v_to / v_from))).
-int critical_speed_scan_steps(double v_from, double v_to, int coarse_steps);
+FR9DOF_API int critical_speed_scan_steps(double v_from, double v_to, int coarse_steps);
 
 /// @brief How critical_speed() searches (Ceres Solver::Options style: defaults that work,
 /// problems() listing every broken rule).
-struct CriticalSpeedOptions {
+struct FR9DOF_API CriticalSpeedOptions {
     ModelOptions model;               ///< formulation, corrections, gravity
     double tolerance_m_per_s = 0.01;  ///< final bracket width [m/s], finite and > 0
     int coarse_steps = 100;           ///< least number of coarse scan steps, 1 .. 100000
@@ -230,10 +231,10 @@ struct CriticalSpeedOptions {
 /// @param[in] options model options, tolerance [m/s], coarse steps, progress
 /// @throws InvalidParameter on a bad range or options (every problem at once),
 ///         SingularSystem if M is singular
-CriticalSpeedResult critical_speed(const VehicleParams& params, double v_from, double v_to,
+FR9DOF_API CriticalSpeedResult critical_speed(const VehicleParams& params, double v_from, double v_to,
                                    const CriticalSpeedOptions& options = {});
 
 /// @brief "found", "none_in_range" or "unstable_at_start".
-std::string_view to_string(CriticalSpeedStatus status) noexcept;
+FR9DOF_API std::string_view to_string(CriticalSpeedStatus status) noexcept;
 
 }  // namespace fr9dof

@@ -23,6 +23,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "fr9dof/export.hpp"
+
 namespace fr9dof {
 
 /// @brief The PSD of a response to alignment and crosslevel together at one frequency.
@@ -32,7 +34,7 @@ namespace fr9dof {
 /// @param[in] coherence gamma in [-1, 1] [-]
 /// @return [unit^2/Hz] @throws InvalidParameter for a coherence outside [-1, 1] or a
 /// negative or non-finite PSD
-double combined_psd(std::complex<double> h_alignment, std::complex<double> h_crosslevel,
+FR9DOF_API double combined_psd(std::complex<double> h_alignment, std::complex<double> h_crosslevel,
                     double g_alignment, double g_crosslevel, double coherence);
 
 /// @brief Spectral moments m_n = integral f^n G(f) df (trapezoid over the grid).
@@ -45,7 +47,7 @@ struct SpectralMoments {
 
 /// @brief Moments of a PSD given at f_hz [Hz] (ascending, as validate_grid checks):
 /// psd[k * stride] is G(f_hz[k]) [unit^2/Hz]. @throws InvalidParameter on size mismatch
-SpectralMoments spectral_moments(const std::vector<double>& f_hz, const double* psd,
+FR9DOF_API SpectralMoments spectral_moments(const std::vector<double>& f_hz, const double* psd,
                                  std::size_t stride = 1);
 
 /// @brief Peak statistics of a Gaussian response over a duration.
@@ -61,6 +63,6 @@ struct PeakStatistics {
 
 /// @brief Davenport's expected largest value over `duration_s` [s] > 0.
 /// @throws InvalidParameter on a non-positive duration or negative moments
-PeakStatistics peak_statistics(const SpectralMoments& moments, double duration_s);
+FR9DOF_API PeakStatistics peak_statistics(const SpectralMoments& moments, double duration_s);
 
 }  // namespace fr9dof

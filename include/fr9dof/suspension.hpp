@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/matrix.hpp"
 #include "fr9dof/units.hpp"
 #include "fr9dof/vehicle.hpp"
@@ -61,12 +62,12 @@ struct SuspensionElement {
 /// @brief The 12 elements, front then rear: lateral left, lateral right, vertical left,
 /// vertical right, centerplate, warp. Left and right lateral deflections are equal (the
 /// model has one bolster lateral motion per truck); both are listed because both springs are.
-std::vector<SuspensionElement> suspension_elements(const VehicleModel& model);
+FR9DOF_API std::vector<SuspensionElement> suspension_elements(const VehicleModel& model);
 
 /// @brief Deflection of element e per unit input at w [rad/s] from the DOF transfer x:
 /// a_e . x + sum_j b_ej U_j(w) with the model's wheelset delays (eq. 25, D9's sign).
 /// [m or rad per unit input]
-std::complex<double> suspension_deflection(const SuspensionElement& e, const VehicleModel& model,
+FR9DOF_API std::complex<double> suspension_deflection(const SuspensionElement& e, const VehicleModel& model,
                                            double omega, const Vector9c& x, TrackInput input);
 
 /// @brief One term of K or C (0-based row, column) that sum k_e a_e a_e^T has and FR9DOF's
@@ -85,7 +86,7 @@ enum class SuspensionMatrix { stiffness, damping };
 /// K(1,1), K(1,2), K(2,1), K(2,2), K(1,9) (front; K(4,4) ... K(4,9) rear), entries whose
 /// value is zero (Gamma_1 = Gamma_2 kills the yaw ones) included.
 /// @param[in] matrix K [N/m ...] or C [N s/m ...]
-std::vector<OmittedTerm> omitted_suspension_terms(const VehicleModel& model,
+FR9DOF_API std::vector<OmittedTerm> omitted_suspension_terms(const VehicleModel& model,
                                                   SuspensionMatrix matrix);
 
 }  // namespace fr9dof

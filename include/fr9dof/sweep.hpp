@@ -58,6 +58,7 @@
 #include <string>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/analysis.hpp"
 #include "fr9dof/creep.hpp"
 #include "fr9dof/extended_response.hpp"
@@ -88,12 +89,12 @@ struct SweepAxis {
 
 /// @brief An axis that scales one field. @param[in] path a parameter_fields() or track_fields()
 /// path
-SweepAxis scale_axis(const std::string& path, std::vector<double> factors);
+FR9DOF_API SweepAxis scale_axis(const std::string& path, std::vector<double> factors);
 /// @brief An axis that sets one field to each value [SI] in turn.
-SweepAxis value_axis(const std::string& path, std::vector<double> values_si);
+FR9DOF_API SweepAxis value_axis(const std::string& path, std::vector<double> values_si);
 /// @brief The axis "creep_scale": F11, F12, F22 and F33 scaled together by each factor [-]
 /// (the manual recommends 0.3 to 1.0, i.e. 30 % to 100 % of Kalker's coefficients).
-SweepAxis creep_scale_axis(std::vector<double> factors);
+FR9DOF_API SweepAxis creep_scale_axis(std::vector<double> factors);
 
 /// @brief What to sweep: speeds x the product of the axes.
 struct SweepDefinition {
@@ -106,7 +107,7 @@ struct SweepDefinition {
 
 /// @brief Number of cases: speeds.size() times the product of the axes' sizes.
 /// @throws InvalidParameter when the product overflows std::size_t
-std::size_t case_count(const SweepDefinition& sweep);
+FR9DOF_API std::size_t case_count(const SweepDefinition& sweep);
 
 /// @brief The inputs of one case.
 struct SweepCase {
@@ -130,7 +131,7 @@ struct SweepCase {
 /// @param[in] sweep speeds [m/s] and axes @param[in] index case index < case_count(sweep)
 /// @throws InvalidParameter when index >= case_count(sweep), an axis path is unknown or the
 ///         case's creep form inputs are bad
-SweepCase sweep_case(const VehicleParams& base_vehicle, const TrackSpectra& base_track,
+FR9DOF_API SweepCase sweep_case(const VehicleParams& base_vehicle, const TrackSpectra& base_track,
                      const SweepDefinition& sweep, std::size_t index);
 
 /// @brief Every problem of a sweep: no speeds, a speed <= 0 or not finite, an empty axis,
@@ -145,13 +146,13 @@ SweepCase sweep_case(const VehicleParams& base_vehicle, const TrackSpectra& base
 /// tables' coverage of the band needs the grid: run_sweep checks it.
 /// @param[in] base_vehicle vehicle [SI] @param[in] base_track spectra [SI] (constants and
 ///            optional tables; a TrackPsdParams converts) @param[in] sweep speeds [m/s], axes
-std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
+FR9DOF_API std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
                                              const TrackSpectra& base_track,
                                              const SweepDefinition& sweep);
 
 /// @brief Which cases to run and how (Ceres Solver::Options style: defaults that work,
 /// problems() listing every broken rule).
-struct SweepOptions {
+struct FR9DOF_API SweepOptions {
     /// How each case is analysed (analyse_speed's options: model, stability guard, warnings).
     AnalysisOptions analysis;
     /// Threads computing cases, the calling thread included (threads - 1 are started; the
@@ -237,7 +238,7 @@ struct SweepSummary {
 ///         2 pi f_n / V [rad/m] leaves a table whose tail rule there is `error` (field
 ///         "speeds[i]", the value the speed [m/s], the rule naming the table); rethrows a
 ///         worker's non-fr9dof exception (e.g. bad_alloc)
-SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& base_track,
+FR9DOF_API SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& base_track,
                        const std::vector<double>& f_hz, const SweepDefinition& sweep,
                        const SweepOptions& options, const SweepCallback& on_result);
 

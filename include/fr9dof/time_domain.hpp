@@ -33,6 +33,7 @@
 #include <functional>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/error.hpp"
 #include "fr9dof/matrix.hpp"
 #include "fr9dof/response.hpp"
@@ -42,7 +43,7 @@
 namespace fr9dof {
 
 /// @brief How to integrate.
-struct SimulationOptions {
+struct FR9DOF_API SimulationOptions {
     double time_step = 1e-3;  ///< h [s], > 0
     double duration = 10.0;   ///< [s], > 0; the run has floor(duration / h) + 1 samples
     /// Keep every n-th sample in the result (>= 1): memory for long runs at small steps.
@@ -72,7 +73,7 @@ using TrackProfile = std::function<double(double distance_m)>;
 /// @param[in] options step, duration, decimation
 /// @throws InvalidParameter listing options.problems(); fr9dof::Error when the mass matrix
 /// is singular
-SimulationResult simulate(const VehicleModel& model, TrackInput input, const TrackProfile& profile,
+FR9DOF_API SimulationResult simulate(const VehicleModel& model, TrackInput input, const TrackProfile& profile,
                           const SimulationOptions& options);
 
 /// @brief A track profile by the spectral representation method: a sum of cosines
@@ -82,7 +83,7 @@ SimulationResult simulate(const VehicleModel& model, TrackInput input, const Tra
 /// Over one period 2 pi / dW of distance its mean square equals sum_k a_k^2 / 2 =
 /// sum_k S(W_k) dW exactly, whatever the phases: a record of one period has no statistical
 /// error, only the quadrature of the spectrum at dW.
-struct SpectralProfile {
+struct FR9DOF_API SpectralProfile {
     double wavenumber_step = 0;       ///< dW [rad/m]
     std::vector<double> wavenumber;   ///< W_k [rad/m]
     std::vector<double> amplitude;    ///< a_k [m or rad]
@@ -100,13 +101,13 @@ struct SpectralProfile {
 /// W_k a multiple of dW, so that the profile is periodic), seeded and reproducible.
 /// @param[in] spatial_psd S(W) [unit^2/(rad/m)], one-sided @param[in] seed any number
 /// @throws InvalidParameter on a bad band or count (0 < W_min < W_max, count >= 1)
-SpectralProfile synthesize_profile(const std::function<double(double)>& spatial_psd,
+FR9DOF_API SpectralProfile synthesize_profile(const std::function<double(double)>& spatial_psd,
                                    double omega_min, double omega_max, std::size_t count,
                                    std::uint64_t seed);
 
 /// @brief sinc^2(w h / 2): the gain of the first-order hold at circular frequency w [rad/s]
 /// for the step h [s] (the time domain's only systematic error for a sinusoid).
-double foh_gain(double omega, double time_step) noexcept;
+FR9DOF_API double foh_gain(double omega, double time_step) noexcept;
 
 }  // namespace fr9dof
 
@@ -127,7 +128,7 @@ namespace fr9dof {
 /// FR9DOF's static force term [D5] nor its non-complex force product [D4] has a time-domain
 /// meaning: the forces are the complex product's of the corrected formulation in both
 /// formulations.
-Table<double, kQuantities> response_histories(const VehicleModel& model, TrackInput input,
+FR9DOF_API Table<double, kQuantities> response_histories(const VehicleModel& model, TrackInput input,
                                               const TrackProfile& profile,
                                               const SimulationResult& r);
 

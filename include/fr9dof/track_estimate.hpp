@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/error.hpp"
 #include "fr9dof/track_psd.hpp"
 #include "fr9dof/track_table.hpp"
@@ -18,7 +19,7 @@ namespace fr9dof {
 /// overlap by `overlap` of a segment; each segment's least-squares line removed (linear
 /// detrending), a Hann window w_n = 0.5 - 0.5 cos(2 pi n / L) applied, its periodogram
 /// taken; the periodograms averaged.
-struct WelchOptions {
+struct FR9DOF_API WelchOptions {
     std::size_t segment_length = 0;  ///< L [samples], a power of 2 >= 16; 0: the largest power of 2 <= N / 8 (at least 16)
     double overlap = 0.5;            ///< share of L, in [0, 1)
 
@@ -45,7 +46,7 @@ struct PsdEstimate {
 /// @brief Welch's estimate of a profile sampled at `step` [m].
 /// @param[in] y samples [m or rad] @param[in] step ds [m] > 0
 /// @throws InvalidParameter when the record is shorter than one segment or the options are bad
-PsdEstimate welch_psd(const std::vector<double>& y, double step, const WelchOptions& options);
+FR9DOF_API PsdEstimate welch_psd(const std::vector<double>& y, double step, const WelchOptions& options);
 
 /// @brief A least-squares fit in log space of one equation.
 struct SpectrumFit {
@@ -62,17 +63,17 @@ struct SpectrumFit {
 /// (E ln S_hat = ln S + psi(nu/2) - ln(nu/2), nu = 2 / relative_error^2) removed.
 /// Standard errors: psi'(nu/2) (J^T J)^-1 times neighbour_inflation^2, J = d ln S / d(ln AX, ln OMGC).
 /// @throws InvalidParameter when fewer than 3 ordinates lie in the band
-SpectrumFit fit_alignment(const PsdEstimate& e, double omega_min, double omega_max);
+FR9DOF_API SpectrumFit fit_alignment(const PsdEstimate& e, double omega_min, double omega_max);
 /// @brief Fits eq. (16) S = APHI OMGC^2 / ((W^2 + OMGC^2)(W^2 + OMGS^2)) with OMGC given
 /// (from the alignment fit) for APHI and OMGS, as fit_alignment. The standard errors add
 /// the propagated error of OMGC, (d ln APHI / d ln OMGC) rolloff_rel_error (and so for
 /// OMGS; the derivatives by refitting at OMGC e^{+-0.01}), in quadrature.
 /// @param[in] rolloff_rel_error standard error of ln OMGC (0: OMGC exact)
-SpectrumFit fit_crosslevel(const PsdEstimate& e, double rolloff_frequency, double omega_min,
+FR9DOF_API SpectrumFit fit_crosslevel(const PsdEstimate& e, double rolloff_frequency, double omega_min,
                            double omega_max, double rolloff_rel_error = 0);
 
 /// @brief The grid, band and seed of synthesize_sampled_profile().
-struct SampledProfileOptions {
+struct FR9DOF_API SampledProfileOptions {
     double step = 0;                 ///< ds [m], > 0
     std::size_t samples = 0;         ///< N, a power of 2 >= 16
     double omega_min = 0;            ///< lower end of the band [rad/m], > 0
@@ -95,7 +96,7 @@ struct SampledProfileOptions {
 /// @param[in] options step ds [m], samples N, band [rad/m], seed
 /// @throws InvalidParameter listing options.problems(), or on a band without a grid
 ///         frequency or a spectrum undefined inside it
-std::vector<double> synthesize_sampled_profile(double (*spatial_psd)(const TrackSpectra&, double),
+FR9DOF_API std::vector<double> synthesize_sampled_profile(double (*spatial_psd)(const TrackSpectra&, double),
                                                const TrackSpectra& spectra,
                                                const SampledProfileOptions& options);
 

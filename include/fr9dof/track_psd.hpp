@@ -11,13 +11,14 @@
 #include <string_view>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/error.hpp"
 #include "fr9dof/units.hpp"
 
 namespace fr9dof {
 
 /// @brief Parameters of the track spectra (FR9DOF card 3), SI.
-struct TrackPsdParams {
+struct FR9DOF_API TrackPsdParams {
     double alignment_constant;     ///< AX = A_a [m rad]
     double crosslevel_constant;    ///< APHI = A_s [rad^3/m]
     double rolloff_frequency;      ///< OMGC = Omega_c [rad/m]
@@ -28,15 +29,15 @@ struct TrackPsdParams {
 };
 
 /// @brief S_a(Omega) [m^2/(rad/m)], eq. (15). @param[in] omega_spatial [rad/m], > 0
-double alignment_spatial_psd(const TrackPsdParams& t, double omega_spatial);
+FR9DOF_API double alignment_spatial_psd(const TrackPsdParams& t, double omega_spatial);
 /// @brief S_s(Omega) [rad^2/(rad/m)], eq. (16). @param[in] omega_spatial [rad/m], >= 0
-double crosslevel_spatial_psd(const TrackPsdParams& t, double omega_spatial);
+FR9DOF_API double crosslevel_spatial_psd(const TrackPsdParams& t, double omega_spatial);
 
 /// @brief Temporal alignment PSD [m^2/Hz] at f [Hz], speed [m/s].
-double alignment_temporal_psd(const TrackPsdParams& t, double speed, double f_hz);
+FR9DOF_API double alignment_temporal_psd(const TrackPsdParams& t, double speed, double f_hz);
 /// @brief Temporal crosslevel PSD [rad^2/Hz] at f [Hz], speed [m/s].
 /// @param[in] conversion_factor_over_pi 2 for eq. (16) (default); FR9DOF used 1.28
-double crosslevel_temporal_psd(const TrackPsdParams& t, double speed, double f_hz,
+FR9DOF_API double crosslevel_temporal_psd(const TrackPsdParams& t, double speed, double f_hz,
                                double conversion_factor_over_pi = 2.0);
 
 /// @brief Description of one track parameter (as ParameterField in vehicle.hpp).
@@ -49,11 +50,11 @@ struct TrackField {
     double get(const TrackPsdParams& t) const { return ref(const_cast<TrackPsdParams&>(t)); }
 };
 /// @brief AX, APHI, OMGC, OMGS in card order.
-const std::vector<TrackField>& track_fields();
+FR9DOF_API const std::vector<TrackField>& track_fields();
 /// @brief Converts every track field between unit systems.
-TrackPsdParams convert(const TrackPsdParams& t, UnitSystem from, UnitSystem to);
+FR9DOF_API TrackPsdParams convert(const TrackPsdParams& t, UnitSystem from, UnitSystem to);
 
 /// @brief The sample run's track (manual chapter 4), SI.
-TrackPsdParams sample_track();
+FR9DOF_API TrackPsdParams sample_track();
 
 }  // namespace fr9dof

@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/error.hpp"
 #include "fr9dof/track_psd.hpp"
 
@@ -33,7 +34,7 @@ struct TableTail {
 };
 
 /// @brief One tabulated one-sided spatial PSD, SI.
-struct PsdTable {
+struct FR9DOF_API PsdTable {
     std::vector<double> omega;  ///< spatial frequencies Omega [rad/m]: > 0, strictly increasing, >= 2
     std::vector<double> psd;    ///< S [m^2/(rad/m)] or [rad^2/(rad/m)]: finite and > 0, same size
     TableTail below;            ///< rule for Omega < omega.front()
@@ -49,7 +50,7 @@ struct PsdTable {
 
 /// @brief The track spectra of an analysis: the constants of eqs. (15)-(16), and for either
 /// input optionally a table that replaces its equation.
-struct TrackSpectra {
+struct FR9DOF_API TrackSpectra {
     TrackPsdParams constants{};            ///< eqs. (15)-(16) [SI]
     std::optional<PsdTable> alignment;     ///< replaces eq. (15) when set
     std::optional<PsdTable> crosslevel;    ///< replaces eq. (16) when set
@@ -66,13 +67,13 @@ struct TrackSpectra {
 
 /// @brief Alignment S_a(Omega) [m^2/(rad/m)]: the table or eq. (15); NaN outside a table
 /// with an `error` tail.
-double alignment_spatial_psd(const TrackSpectra& t, double omega_spatial);
+FR9DOF_API double alignment_spatial_psd(const TrackSpectra& t, double omega_spatial);
 /// @brief Crosslevel S_s(Omega) [rad^2/(rad/m)]: the table or eq. (16); NaN as above.
-double crosslevel_spatial_psd(const TrackSpectra& t, double omega_spatial);
+FR9DOF_API double crosslevel_spatial_psd(const TrackSpectra& t, double omega_spatial);
 /// @brief Temporal alignment PSD [m^2/Hz] at f [Hz] and speed [m/s] (eq. 15 path unchanged).
-double alignment_temporal_psd(const TrackSpectra& t, double speed, double f_hz);
+FR9DOF_API double alignment_temporal_psd(const TrackSpectra& t, double speed, double f_hz);
 /// @brief Temporal crosslevel PSD [rad^2/Hz]; conversion_factor_over_pi as track_psd.hpp.
-double crosslevel_temporal_psd(const TrackSpectra& t, double speed, double f_hz,
+FR9DOF_API double crosslevel_temporal_psd(const TrackSpectra& t, double speed, double f_hz,
                                double conversion_factor_over_pi = 2.0);
 
 /// @brief The tables of `t` that replace every equation the track constant `path` (a path of
@@ -83,11 +84,11 @@ double crosslevel_temporal_psd(const TrackSpectra& t, double speed, double f_hz,
 /// @return "track/alignment_table", "track/crosslevel_table" or both joined by " and ";
 ///         "" when the constant still enters an equation of `t` (an input without a table)
 ///         or `path` is not a track constant
-std::string tables_replacing(const TrackSpectra& t, std::string_view path);
+FR9DOF_API std::string tables_replacing(const TrackSpectra& t, std::string_view path);
 
 /// @brief A table that samples a function at `points` log-spaced Omega in [omega_min,
 /// omega_max] [rad/m] (e.g. eq. 15 to check the interpolation), with `error` tails.
-PsdTable sample_table(double (*spatial_psd)(const TrackPsdParams&, double),
+FR9DOF_API PsdTable sample_table(double (*spatial_psd)(const TrackPsdParams&, double),
                       const TrackPsdParams& constants, double omega_min, double omega_max,
                       std::size_t points);
 

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/vehicle.hpp"
 
 namespace fr9dof {
@@ -42,7 +43,7 @@ struct TransferPoint {
 };
 
 /// @brief Solves eq. (18) for a fixed model; cheap to copy, thread-safe to share (const).
-class TransferSolver {
+class FR9DOF_API TransferSolver {
 public:
     explicit TransferSolver(const VehicleModel& model);
     /// @brief Transfer functions at f [Hz] (w = 2 pi f, or 6.2832 f in FR9DOF's formulation).
@@ -64,9 +65,9 @@ private:
 /// "x86-64-v4" (AVX-512), "x86-64-v3" (AVX2, FMA), "x86-64" (SSE2), or "portable" on other
 /// targets or with FR9DOF_MULTIVERSION=OFF (the best the CPU has, unless a test selected
 /// one: the private switches of lib/detail/kernel.hpp).
-std::string transfer_kernel_version();
+FR9DOF_API std::string transfer_kernel_version();
 
 /// @brief The right-hand side b(w) of eq. (18) for one input, per unit amplitude.
-Vector9c input_vector(const VehicleModel& model, TrackInput input, double omega);
+FR9DOF_API Vector9c input_vector(const VehicleModel& model, TrackInput input, double omega);
 
 }  // namespace fr9dof

@@ -9,6 +9,8 @@
 
 #include <string_view>
 
+#include "fr9dof/export.hpp"
+
 namespace fr9dof {
 
 /// pi, the library's one definition (C++17 has no std::numbers) [-]. FR9DOF's own 6.2832
@@ -56,7 +58,7 @@ inline constexpr double slug_kg = pound_force_N / foot_m;    ///< [kg]
 }  // namespace us
 
 /// @brief Multiplier that converts a value of `dim` from `system` to SI.
-double si_factor(Dimension dim, UnitSystem system) noexcept;
+FR9DOF_API double si_factor(Dimension dim, UnitSystem system) noexcept;
 
 /// @brief value [system units] -> value [SI units].
 inline double to_si(double value, Dimension dim, UnitSystem system) noexcept {
@@ -68,9 +70,9 @@ inline double from_si(double value, Dimension dim, UnitSystem system) noexcept {
 }
 
 /// @brief Unit label of `dim` in `system`, e.g. "lb/ft" or "N/m" (ASCII).
-std::string_view unit_label(Dimension dim, UnitSystem system) noexcept;
+FR9DOF_API std::string_view unit_label(Dimension dim, UnitSystem system) noexcept;
 
 /// @brief "SI" or "US".
-std::string_view to_string(UnitSystem system) noexcept;
+FR9DOF_API std::string_view to_string(UnitSystem system) noexcept;
 
 }  // namespace fr9dof

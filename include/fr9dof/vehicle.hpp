@@ -22,6 +22,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/error.hpp"
 #include "fr9dof/matrix.hpp"
 #include "fr9dof/units.hpp"
@@ -71,7 +72,7 @@ struct CreepCoefficients {
 };
 
 /// @brief Every vehicle parameter of Table 2 of the manual, in SI.
-struct VehicleParams {
+struct FR9DOF_API VehicleParams {
     // --- masses and inertias (cards 5-8)
     double wheelset_mass;               ///< XMW [kg]
     double wheelset_axle_inertia;       ///< XIW1: about the axle centreline [kg m^2]
@@ -113,7 +114,7 @@ enum class Formulation {
 };
 
 /// @brief The individual defects of FR9DOF (docs/model.md section 8); true = remove it.
-struct Corrections {
+struct FR9DOF_API Corrections {
     bool symmetric_mass = true;             ///< D1: M(9,7) = M(7,9), not M(7,8)
     bool trailing_alignment_lever = true;   ///< D2: trailing wheelsets' yaw alignment input uses -TL
     bool per_axle_alignment_columns = true; ///< D3: alignment columns 2i-1, 2i use axle i's coefficients
@@ -137,10 +138,10 @@ struct CorrectionField {
 };
 
 /// @brief Every switch of Corrections in tag order (the single list for configs and reports).
-const std::vector<CorrectionField>& correction_fields();
+FR9DOF_API const std::vector<CorrectionField>& correction_fields();
 
 /// @brief Model options that are not car parameters.
-struct ModelOptions {
+struct FR9DOF_API ModelOptions {
     Formulation formulation = Formulation::corrected;
     Corrections corrections = Corrections::for_formulation(Formulation::corrected);
     /// Gravitational acceleration [m/s^2]. FR9DOF's 32.2 ft/s^2 by default, in both
@@ -179,17 +180,17 @@ struct VehicleModel {
 /// @param[in] speed   forward speed V [m/s], > 0
 /// @param[in] options formulation, corrections and gravity
 /// @throws InvalidParameter on bad parameters or speed
-VehicleModel build_model(const VehicleParams& params, double speed, const ModelOptions& options);
+FR9DOF_API VehicleModel build_model(const VehicleParams& params, double speed, const ModelOptions& options);
 
 /// @brief Factor converting entry (row, col) of M, C or K (0-based) from `system` to SI.
 /// Rows are forces (lateral rows 0, 3, 6) or moments; columns lengths (0, 3, 6) or angles:
 /// e.g. K(0,0) [lb/ft], K(1,0) [lb ft/ft = lb], K(1,1) [lb ft/rad], M(0,0) [slug].
-double matrix_entry_si_factor(int row, int col, UnitSystem system) noexcept;
+FR9DOF_API double matrix_entry_si_factor(int row, int col, UnitSystem system) noexcept;
 
 /// @brief Names of the 9 DOFs as used in files: "front_truck_lateral", ... "car_body_roll".
-const std::array<std::string_view, kDofs>& dof_names() noexcept;
+FR9DOF_API const std::array<std::string_view, kDofs>& dof_names() noexcept;
 /// @brief Dimension of DOF i (0-based): length for the lateral DOFs, dimensionless (rad) otherwise.
-Dimension dof_dimension(int dof) noexcept;
+FR9DOF_API Dimension dof_dimension(int dof) noexcept;
 
 /// @brief Description of one scalar parameter of VehicleParams, for configs, decks, reports.
 struct ParameterField {
@@ -203,14 +204,14 @@ struct ParameterField {
 };
 
 /// @brief All scalar fields of VehicleParams in FR9DOF's echo order (55 entries).
-const std::vector<ParameterField>& parameter_fields();
+FR9DOF_API const std::vector<ParameterField>& parameter_fields();
 
 /// @brief Converts every field between unit systems (through parameter_fields()).
-VehicleParams convert(const VehicleParams& p, UnitSystem from, UnitSystem to);
+FR9DOF_API VehicleParams convert(const VehicleParams& p, UnitSystem from, UnitSystem to);
 
 /// @brief FR9DOF's sample open hopper car of the manual (chapter 4), in SI.
-VehicleParams sample_hopper_car();
+FR9DOF_API VehicleParams sample_hopper_car();
 
-std::string_view to_string(Formulation f) noexcept;
+FR9DOF_API std::string_view to_string(Formulation f) noexcept;
 
 }  // namespace fr9dof
