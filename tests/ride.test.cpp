@@ -15,7 +15,6 @@
 namespace {
 using namespace fr9dof;
 using fr9dof::test::within_rel;
-constexpr double kPi = 3.14159265358979323846;
 
 std::vector<double> linear(double a, double b, std::size_t n) {
     std::vector<double> f(n);

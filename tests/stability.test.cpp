@@ -25,7 +25,6 @@ using fr9dof::test::within_rel;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 using cd = std::complex<double>;
 
 /// Closed-form roots of m s^2 + c s + k = 0 (both, complex or real).
