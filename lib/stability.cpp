@@ -572,6 +572,28 @@ StabilityFlag stability_flag(const VehicleModel& model, double tolerance) {
                      detail::number_text(tolerance));
     StabilityFlag flag;
     flag.checked = true;
+    // Eigenvalues first: a mode is flagged by its eigenvalue alone (make_mode's damping
+    // ratio -Re(s)/|s|), so the eigenvectors (half the cost) are computed only where one
+    // is flagged, for the modes' descriptions. Eigen's Schur form does not depend on
+    // whether the vectors are wanted, so the eigenvalues are bit for bit those of modes().
+    {
+        const EVector18c values = decompose(model, false).values;
+        double max_real = -std::numeric_limits<double>::infinity();
+        bool flagged = false;
+        for (int k = 0; k < kStates; ++k) {
+            const std::complex<double> s = values(k);
+            if (s.imag() < 0.0) continue;  // as modes(): the conjugate of a pair already kept
+            const double abs_s = std::abs(s);
+            const double damping_ratio = abs_s > 0.0 ? -s.real() / abs_s : 0.0;
+            max_real = std::max(max_real, s.real());
+            flagged = flagged || damping_ratio <= tolerance || s.real() >= 0.0;
+        }
+        if (!flagged) {
+            flag.max_real_part = max_real;
+            flag.stable = true;
+            return flag;
+        }
+    }
     const std::vector<Mode> ms = modes(model);
     flag.max_real_part = max_real_part(ms);
     flag.stable = true;
