@@ -9,6 +9,8 @@
 #include "fr9dof/frequency_grid.hpp"
 #include "fr9dof/integrator.hpp"
 #include "fr9dof/stability.hpp"
+#include "detail/analysis_work.hpp"
+#include "detail/certified_solve.hpp"
 #include "detail/eigen_view.hpp"
 #include "detail/parallel.hpp"
 #include "detail/text.hpp"
@@ -62,8 +64,13 @@ void outside_variance(const TransferSolver& solver, const ResponseEvaluator& res
         out_a.start_range();  // the second range adds to the first
         out_c.start_range();
         QuantityVector qa, qc;
-        for (const TransferPoint& tp :
-             solver.solve(log_grid(range.from_hz, range.to_hz, range.points))) {
+        // Only the singular flag is read here, never rcond: certified at its threshold.
+        const std::vector<double> grid = log_grid(range.from_hz, range.to_hz, range.points);
+        std::vector<TransferPoint> points(grid.size());
+        detail::solve_certified(solver, grid.data(), grid.size(),
+                                detail::plan_kernel(solver.model(), kSingularRcond),
+                                points.data());
+        for (const TransferPoint& tp : points) {
             double sa, sc;
             if (spectra_at(response, track, speed, cross_factor, tp, qa, qc, sa, sc)) {
                 // Outside a table with an `error` tail the spectrum is undefined: no variance.
@@ -141,6 +148,14 @@ SpeedResult analyse_speed(const VehicleParams& car, const TrackSpectra& track, d
 
 void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double speed,
                    const std::vector<double>& f, const AnalysisOptions& opt, SpeedResult& r) {
+    detail::analyse_speed_work(car, track, speed, f, opt, r, detail::SpeedWork{});
+}
+
+namespace detail {
+
+void analyse_speed_work(const VehicleParams& car, const TrackSpectra& track, double speed,
+                        const std::vector<double>& f, const AnalysisOptions& opt,
+                        SpeedResult& r, const SpeedWork& work) {
     {
         auto problems = track.problems();
         if (!problems.empty()) throw InvalidParameter(std::move(problems));
@@ -161,13 +176,22 @@ void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double s
 
     r.alignment.input = TrackInput::alignment;
     r.crosslevel.input = TrackInput::crosslevel;
+    const bool tables = work.tables;
     for (InputResponse* ir : {&r.alignment, &r.crosslevel}) {
-        ir->transfer.resize(n, kQuantities);
-        ir->psd.resize(n, kSpectra);
+        ir->transfer.resize(tables ? n : 0, kQuantities);
+        ir->psd.resize(tables ? n : 0, kSpectra);
     }
-    r.rcond.resize(f.size());
+    r.rcond.resize(tables ? f.size() : 0);
+    // The rcond that decides something here: the singular flag and the ill-conditioned
+    // warning (its threshold when that is finite); certified points need no estimate.
+    double certify = 0;
+    if (work.certify_guard) {
+        certify = std::max(kSingularRcond, opt.ill_conditioned_rcond);  // NaN: the first
+        if (!std::isfinite(certify)) certify = 0;
+    }
 
     const TransferSolver solver(r.model);
+    const detail::KernelPlan plan = detail::plan_kernel(r.model, certify);
     const ResponseEvaluator response(r.model);
     std::size_t singular_count = 0;
     double worst_rcond = 1.0, worst_f = 0.0;
@@ -178,12 +202,13 @@ void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double s
         const double fk = f[std::size_t(k)];
         const auto lane = std::size_t(k) % kTransferBlock;
         if (lane == 0)
-            solver.solve(f.data() + k,
-                         std::min<std::size_t>(kTransferBlock, f.size() - std::size_t(k)), block);
+            solve_certified(solver, f.data() + k,
+                            std::min<std::size_t>(kTransferBlock, f.size() - std::size_t(k)),
+                            plan, block);
         const TransferPoint& tp = block[lane];
         double sa, sc;
         const bool ok = spectra_at(response, track, speed, cross_factor, tp, qa, qc, sa, sc);
-        r.rcond[std::size_t(k)] = tp.rcond;
+        if (tables) r.rcond[std::size_t(k)] = tp.rcond;
         if (!ok) {
             ++singular_count;
             r.warnings.push_back({"singular_frequency",
@@ -192,22 +217,25 @@ void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double s
                                       "): point left out of the psd tables and rms",
                                   fk});
             const double nan = std::numeric_limits<double>::quiet_NaN();
-            for (InputResponse* ir : {&r.alignment, &r.crosslevel}) {
-                as_eigen(ir->transfer).row(k).setConstant({nan, nan});
-                as_eigen(ir->psd).row(k).setConstant(nan);
-            }
+            if (tables)
+                for (InputResponse* ir : {&r.alignment, &r.crosslevel}) {
+                    as_eigen(ir->transfer).row(k).setConstant({nan, nan});
+                    as_eigen(ir->psd).row(k).setConstant(nan);
+                }
             continue;
         }
         if (tp.rcond < worst_rcond) {
             worst_rcond = tp.rcond;
             worst_f = fk;
         }
-        as_eigen(r.alignment.transfer).row(k) = as_eigen(qa).transpose();
-        as_eigen(r.crosslevel.transfer).row(k) = as_eigen(qc).transpose();
         const std::array<double, kSpectra> pa = psd_row(qa, sa), pc = psd_row(qc, sc);
-        for (int q = 0; q < kSpectra; ++q) {
-            r.alignment.psd(k, q) = pa[q];
-            r.crosslevel.psd(k, q) = pc[q];
+        if (tables) {
+            as_eigen(r.alignment.transfer).row(k) = as_eigen(qa).transpose();
+            as_eigen(r.crosslevel.transfer).row(k) = as_eigen(qc).transpose();
+            for (int q = 0; q < kSpectra; ++q) {
+                r.alignment.psd(k, q) = pa[q];
+                r.crosslevel.psd(k, q) = pc[q];
+            }
         }
         band_a.add(fk, pa);
         band_c.add(fk, pc);
@@ -238,6 +266,8 @@ void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double s
         }
     }
 }
+
+}  // namespace detail
 
 std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackSpectra& track,
                                         const std::vector<double>& speeds,

@@ -23,6 +23,7 @@
 #include "fr9dof/error.hpp"
 #include "fr9dof/frequency_grid.hpp"
 #include "fr9dof/track_table.hpp"
+#include "detail/analysis_work.hpp"
 #include "detail/text.hpp"
 
 namespace fr9dof {
@@ -198,7 +199,11 @@ SweepCaseResult compute_case(const VehicleParams& base_vehicle, const TrackSpect
     try {
         build_variant(base_vehicle, base_track.constants, axes, sweep, r.value_index, car,
                       scratch.track.constants);
-        analyse_speed(car, scratch.track, r.speed, f_hz, analysis, s);
+        // The tables only for the ride indices; no rcond is kept, so the guard certifies.
+        detail::SpeedWork work;
+        work.tables = ride.has_value();
+        work.certify_guard = true;
+        detail::analyse_speed_work(car, scratch.track, r.speed, f_hz, analysis, s, work);
         if (ride) r.ride = std::move(extended_responses(s, *ride).body_points);
         r.alignment_rms = s.alignment.rms;
         r.crosslevel_rms = s.crosslevel.rms;

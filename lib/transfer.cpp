@@ -10,8 +10,10 @@
 #include <iterator>
 #include <string>
 
+#include "detail/certified_solve.hpp"
 #include "detail/eigen_view.hpp"
 #include "detail/lane_lu.hpp"
+#include "fr9dof/error.hpp"
 
 // The block kernel is compiled for several instruction sets and the best one the CPU has is
 // chosen at the first solve (x86-64 with GCC or Clang): x86-64-v4 (AVX-512), x86-64-v3 (AVX2
@@ -56,10 +58,13 @@ namespace detail {
 
 /// Transfer functions of both inputs at w[l] [rad/s], l < count <= W, into out[l]
 /// (alignment, crosslevel, rcond, singular; f_hz and omega are the caller's). Lanes
-/// count..W-1 repeat the last frequency and are not written.
-template <int W>
+/// count..W-1 repeat the last frequency and are not written. certify_rcond > 0: rcond is
+/// the proven lower bound (lane_rcond_lower_bound) in the lanes where that bound is at
+/// least kCertifyMargin certify_rcond, the estimate elsewhere (certified_solve.hpp); 0:
+/// the estimate everywhere.
+template <int W, bool Arrow>
 FR9DOF_INLINE void transfer_lanes(const VehicleModel& m, const double* w, int count,
-                                  TransferPoint* out) {
+                                  double certify_rcond, TransferPoint* out) {
     using K = Lanes<W>;
     using V = typename K::V;
     using LaneLu = typename K::LaneLu;
@@ -68,13 +73,29 @@ FR9DOF_INLINE void transfer_lanes(const VehicleModel& m, const double* w, int co
     for (int l = 0; l < W; ++l) wl[l] = w[l < count ? l : count - 1];
     const V w2 = wl * wl;
 
+    auto form_z = [&](LaneLu& z) {
+        for (int i = 0; i < kN; ++i)
+            for (int j = 0; j < kN; ++j) {
+                z.re[i][j] = m.stiffness(i, j) - w2 * m.mass(i, j);
+                z.im[i][j] = wl * m.damping(i, j);
+            }
+    };
     LaneLu lu;
-    for (int i = 0; i < kN; ++i)
-        for (int j = 0; j < kN; ++j) {
-            lu.re[i][j] = m.stiffness(i, j) - w2 * m.mass(i, j);
-            lu.im[i][j] = wl * m.damping(i, j);
+    form_z(lu);
+    if constexpr (Arrow) {
+        // The arrowhead factorisation where it is singular-free and its body multipliers
+        // stay small; the dense one in the other lanes (computed only if there are any).
+        K::template lane_factor<true>(lu);
+        const auto dense = !((lu.ok != 0) & (K::lane_arrow_growth(lu) <= kArrowMaxMultiplier));
+        if (K::any(dense)) {
+            LaneLu full;
+            form_z(full);
+            K::template lane_factor<false>(full);
+            K::lane_select(lu, full, dense);
         }
-    K::lane_factor(lu);
+    } else {
+        K::template lane_factor<false>(lu);
+    }
 
     // Right-hand sides b = (B0 + j w B1) U: U8 repeats U4 for the two rails of an axle.
     const double sgn = delay_sign(m);
@@ -102,9 +123,25 @@ FR9DOF_INLINE void transfer_lanes(const VehicleModel& m, const double* w, int co
         xc.re[i] = k0r - wl * k1i;
         xc.im[i] = k0i + wl * k1r;
     }
-    K::lane_estimator_starts(v, alt);
-    K::template lane_solve_many<4>(lu, {&xa, &xc, &v, &alt});
-    const V rcond = K::lane_rcond(lu, v, K::lane_norm1(alt));
+    V rcond;
+    if (certify_rcond > 0) {
+        // Each right-hand side gets exactly the operations it gets in lane_solve_many<4>, so
+        // the solutions are bit for bit those of the estimating branch.
+        K::template lane_solve_many<2>(lu, {&xa, &xc});
+        const V bound = K::lane_rcond_lower_bound(lu);
+        const auto certified = bound >= kCertifyMargin * certify_rcond;  // false for NaN
+        rcond = bound;
+        if (K::any(!certified)) {  // the estimate where the bound does not certify
+            K::lane_estimator_starts(v, alt);
+            K::template lane_solve_many<2>(lu, {&v, &alt});
+            const V estimate = K::lane_rcond(lu, v, K::lane_norm1(alt));
+            rcond = certified ? bound : estimate;
+        }
+    } else {
+        K::lane_estimator_starts(v, alt);
+        K::template lane_solve_many<4>(lu, {&xa, &xc, &v, &alt});
+        rcond = K::lane_rcond(lu, v, K::lane_norm1(alt));
+    }
 
     for (int l = 0; l < count; ++l) {
         TransferPoint& p = out[l];
@@ -127,26 +164,34 @@ FR9DOF_INLINE void transfer_lanes(const VehicleModel& m, const double* w, int co
 /// A block of kTransferBlock frequencies as kTransferBlock / W kernel calls of W lanes.
 template <int W>
 FR9DOF_INLINE void transfer_block(const VehicleModel& m, const double* w, int count,
-                                  TransferPoint* out) {
+                                  const KernelPlan& plan, TransferPoint* out) {
     static_assert(kTransferBlock % W == 0, "whole lane groups per block");
-    for (int l0 = 0; l0 < count; l0 += W)
-        transfer_lanes<W>(m, w + l0, std::min(W, count - l0), out + l0);
+    for (int l0 = 0; l0 < count; l0 += W) {
+        const int n = std::min(W, count - l0);
+        if (plan.arrowhead)
+            transfer_lanes<W, true>(m, w + l0, n, plan.certify_rcond, out + l0);
+        else
+            transfer_lanes<W, false>(m, w + l0, n, plan.certify_rcond, out + l0);
+    }
 }
 
-using KernelFn = void (*)(const VehicleModel&, const double*, int, TransferPoint*);
+using KernelFn = void (*)(const VehicleModel&, const double*, int, const KernelPlan&,
+                          TransferPoint*);
 
 FR9DOF_FLATTEN void transfer_block_portable(const VehicleModel& m, const double* w, int count,
-                                            TransferPoint* out) {
-    transfer_block<2>(m, w, count, out);  // SSE2 registers hold 2 doubles
+                                            const KernelPlan& plan, TransferPoint* out) {
+    transfer_block<2>(m, w, count, plan, out);  // SSE2 registers hold 2 doubles
 }
 #if FR9DOF_HAVE_KERNEL_VERSIONS
 __attribute__((target("arch=x86-64-v3"))) FR9DOF_FLATTEN void transfer_block_v3(
-    const VehicleModel& m, const double* w, int count, TransferPoint* out) {
-    transfer_block<4>(m, w, count, out);
+    const VehicleModel& m, const double* w, int count, const KernelPlan& plan,
+    TransferPoint* out) {
+    transfer_block<4>(m, w, count, plan, out);
 }
 __attribute__((target("arch=x86-64-v4"))) FR9DOF_FLATTEN void transfer_block_v4(
-    const VehicleModel& m, const double* w, int count, TransferPoint* out) {
-    transfer_block<8>(m, w, count, out);
+    const VehicleModel& m, const double* w, int count, const KernelPlan& plan,
+    TransferPoint* out) {
+    transfer_block<8>(m, w, count, plan, out);
 }
 #endif
 
@@ -231,17 +276,47 @@ double TransferSolver::omega_of(double f_hz) const noexcept {
     return model_.options.corrections.exact_two_pi ? kTwoPi * f_hz : 6.2832 * f_hz;
 }
 
-void TransferSolver::solve(const double* f_hz, std::size_t count, TransferPoint* out) const {
-    const detail::KernelFn kernel = detail::current_version().load(std::memory_order_relaxed)->fn;
+namespace detail {
+bool has_arrowhead_structure(const VehicleModel& m) {
+    for (int i = 0; i < kN; ++i)
+        for (int j = 0; j < kN; ++j)
+            if (Lanes<2>::arrow_zero(i, j) &&
+                !(m.mass(i, j) == 0.0 && m.damping(i, j) == 0.0 && m.stiffness(i, j) == 0.0))
+                return false;
+    return true;
+}
+
+KernelPlan plan_kernel(const VehicleModel& m, double certify_rcond) {
+    FR9DOF_CHECK(certify_rcond >= 0 && std::isfinite(certify_rcond),
+                 "internal: the rcond to certify must be finite and >= 0");
+    KernelPlan plan;
+    plan.certify_rcond = certify_rcond;
+    plan.arrowhead = kArrowheadSolve && has_arrowhead_structure(m);
+    return plan;
+}
+
+void solve_certified(const TransferSolver& solver, const double* f_hz, std::size_t count,
+                     double certify_rcond, TransferPoint* out) {
+    solve_certified(solver, f_hz, count, plan_kernel(solver.model(), certify_rcond), out);
+}
+
+void solve_certified(const TransferSolver& solver, const double* f_hz, std::size_t count,
+                     const KernelPlan& plan, TransferPoint* out) {
+    const KernelFn kernel = current_version().load(std::memory_order_relaxed)->fn;
     for (std::size_t k0 = 0; k0 < count; k0 += kTransferBlock) {
         const int n = int(std::min<std::size_t>(kTransferBlock, count - k0));
         double w[kTransferBlock];
         for (int l = 0; l < n; ++l) {
             out[k0 + l].f_hz = f_hz[k0 + l];
-            out[k0 + l].omega = w[l] = omega_of(f_hz[k0 + l]);
+            out[k0 + l].omega = w[l] = solver.omega_of(f_hz[k0 + l]);
         }
-        kernel(model_, w, n, out + k0);
+        kernel(solver.model(), w, n, plan, out + k0);
     }
+}
+}  // namespace detail
+
+void TransferSolver::solve(const double* f_hz, std::size_t count, TransferPoint* out) const {
+    detail::solve_certified(*this, f_hz, count, 0.0, out);
 }
 
 std::vector<TransferPoint> TransferSolver::solve(const std::vector<double>& f_hz) const {

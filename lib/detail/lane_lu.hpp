@@ -162,6 +162,21 @@ struct Lanes {
         V im[kN];
     };
 
+    /// Whether Z(i, j) is zero in every model with the arrowhead structure: the couplings
+    /// of the front truck (DOFs 0-2) and the rear truck (3-5), exactly zero in M, C and K.
+    static constexpr bool arrow_zero(int i, int j) {
+        return (i < 3 && j >= 3 && j < 6) || (i >= 3 && i < 6 && j < 3);
+    }
+
+    /// LU with partial pivoting of each lane's Z into a (see LaneLu). Arrow: Z has the
+    /// arrowhead structure (arrow_zero, checked by the caller); the pivot of a truck's
+    /// columns is then sought among that truck's rows only, and the products with the
+    /// other truck's zero block are skipped (about half the multiply-adds). Where the
+    /// dense search would have chosen the same pivots (a truck row wins whenever the car
+    /// body's rows are not larger in that column), the factors are the dense ones bit for
+    /// bit: the skipped terms add exact zeros. Where a body row would have won, the body's
+    /// multipliers exceed 1: lane_arrow_growth measures them.
+    template <bool Arrow = false>
     static FR9DOF_INLINE void lane_factor(LaneLu& a) {
         a.norm1 = splat(0.0);
         a.ok = splat(1.0);
@@ -175,7 +190,9 @@ struct Lanes {
             // Pivot search: largest |re| + |im| in column k at or below the diagonal.
             V best = vabs(a.re[k][k]) + vabs(a.im[k][k]);
             V p = splat(k);
-            for (int i = k + 1; i < kN; ++i) {
+            // Arrow: rows of k's own block (a truck's 3, or the body's).
+            const int rows_end = Arrow ? (k / 3 + 1) * 3 : kN;
+            for (int i = k + 1; i < rows_end; ++i) {
                 const V s = vabs(a.re[i][k]) + vabs(a.im[i][k]);
                 const Mask gt = s > best;
                 best = gt ? s : best;
@@ -184,6 +201,10 @@ struct Lanes {
             a.piv[k] = p;
             // Row exchange k <-> p (whole rows: the multipliers of L move with them).
             for (int i = k + 1; i < kN; ++i) {
+                if (i >= rows_end) {
+                    a.swaps[k][i] = false;
+                    continue;
+                }
                 const Mask m = p == splat(i);
                 a.swaps[k][i] = any(m);
                 if (!a.swaps[k][i]) continue;
@@ -211,16 +232,44 @@ struct Lanes {
             a.ok = good ? a.ok : splat(0.0);
             // Elimination below the pivot.
             for (int i = k + 1; i < kN; ++i) {
+                if (Arrow && arrow_zero(i, k)) continue;  // l_ik = 0: row i does not change
                 const V lr = a.re[i][k] * ir - a.im[i][k] * ii;
                 const V li = a.re[i][k] * ii + a.im[i][k] * ir;
                 a.re[i][k] = lr;
                 a.im[i][k] = li;
                 for (int j = k + 1; j < kN; ++j) {
+                    if (Arrow && arrow_zero(k, j)) continue;  // u_kj = 0
                     a.re[i][j] -= lr * a.re[k][j] - li * a.im[k][j];
                     a.im[i][j] -= lr * a.im[k][j] + li * a.re[k][j];
                 }
             }
         }
+    }
+
+    /// The largest multiplier |re| + |im| of the car body's rows in the trucks' columns
+    /// (the only ones partial pivoting would have bounded by ~1 and Arrow does not).
+    static FR9DOF_INLINE V lane_arrow_growth(const LaneLu& a) {
+        V g = splat(0.0);
+        for (int i = 6; i < kN; ++i)
+            for (int k = 0; k < 6; ++k) g = vmax(g, vabs(a.re[i][k]) + vabs(a.im[i][k]));
+        return g;
+    }
+
+    /// a = b in the lanes of `take` (every per-lane field; the swap flags of both kept,
+    /// since a flag only says that some lane may exchange those rows).
+    static FR9DOF_INLINE void lane_select(LaneLu& a, const LaneLu& b, Mask take) {
+        for (int i = 0; i < kN; ++i) {
+            for (int j = 0; j < kN; ++j) {
+                a.re[i][j] = take ? b.re[i][j] : a.re[i][j];
+                a.im[i][j] = take ? b.im[i][j] : a.im[i][j];
+                a.swaps[i][j] = a.swaps[i][j] || b.swaps[i][j];
+            }
+            a.inv_re[i] = take ? b.inv_re[i] : a.inv_re[i];
+            a.inv_im[i] = take ? b.inv_im[i] : a.inv_im[i];
+            a.piv[i] = take ? b.piv[i] : a.piv[i];
+        }
+        a.norm1 = take ? b.norm1 : a.norm1;
+        a.ok = take ? b.ok : a.ok;
     }
 
     /// Swap entries k and i of x in the lanes where piv == i (the row exchanges of the LU).
@@ -341,6 +390,55 @@ struct Lanes {
             alternating.im[i] = splat(0.0);
             sign = -sign;
         }
+    }
+
+    /// A proven lower bound of the reciprocal 1-norm condition number of the factored
+    /// matrix per lane, cheap next to lane_rcond (no solve with complex numbers, no square
+    /// root): Z^-1 = U^-1 L^-1 P, and for a triangular T, |T^-1| <= M(T)^-1 entrywise with
+    /// M(T) the comparison matrix (|t_ii| on the diagonal, -|t_ij| off it; Higham, "Accuracy
+    /// and Stability of Numerical Algorithms", 2nd ed., sec. 8.3), so
+    ///   ||Z^-1||_1 <= ||M(U)^-1||_1 ||M(L)^-1||_1,
+    /// and the column sums of the nonnegative M(T)^-1 are one real substitution with M(T)^T.
+    /// |re| + |im| bounds each off-diagonal modulus from above and |Re| + |Im| of the stored
+    /// reciprocal 1/u_kk bounds 1/|u_kk| from above, so every step only enlarges the bound.
+    /// The result is 1 / (||Z||_1 B), B the product; 0 for singular lanes. It is a bound of
+    /// the factors the estimator reads too: lane_rcond's estimate is >= it but for the
+    /// rounding of its own solves (callers certify with a margin; transfer.cpp).
+    static FR9DOF_INLINE V lane_rcond_lower_bound(const LaneLu& a) {
+        // U: y = M(U)^-T e, y_i = (1 + sum_{j<i} |u_ji| y_j) / |u_ii|.
+        V yu[kN];
+        V bu = splat(0.0);
+        for (int i = 0; i < kN; ++i) {
+            V s0 = splat(1.0), s1 = splat(0.0);
+            for (int j = 0; j < i; ++j) {
+                const V c = vabs(a.re[j][i]) + vabs(a.im[j][i]);
+                if (j % 2 == 0)
+                    s0 += c * yu[j];
+                else
+                    s1 += c * yu[j];
+            }
+            yu[i] = (s0 + s1) * (vabs(a.inv_re[i]) + vabs(a.inv_im[i]));
+            bu = vmax(bu, yu[i]);
+        }
+        // L (unit diagonal): y = M(L)^-T e, y_i = 1 + sum_{j>i} |l_ji| y_j.
+        V yl[kN];
+        V bl = splat(0.0);
+        for (int i = kN - 1; i >= 0; --i) {
+            V s0 = splat(1.0), s1 = splat(0.0);
+            for (int j = i + 1; j < kN; ++j) {
+                const V c = vabs(a.re[j][i]) + vabs(a.im[j][i]);
+                if ((j - i) % 2 == 1)
+                    s0 += c * yl[j];
+                else
+                    s1 += c * yl[j];
+            }
+            yl[i] = s0 + s1;
+            bl = vmax(bl, yl[i]);
+        }
+        const V denom = a.norm1 * (bu * bl);
+        const Mask good = (a.ok != 0) & (denom > 0) &
+                          (denom <= std::numeric_limits<double>::max());
+        return good ? 1.0 / (good ? denom : splat(1.0)) : splat(0.0);
     }
 
     /// Reciprocal 1-norm condition estimate per lane from the LU: Hager's ascent with

@@ -1,0 +1,62 @@
+// Internal to the core: the transfer solve with a certified condition guard (issue 22),
+// for callers that need to know only whether rcond reaches a threshold, not its estimate
+// (a sweep's cases: no per-frequency rcond is written, only the singular flag and the
+// ill-conditioned warning).
+//
+// The guard stays honest: at each frequency either a proven lower bound of the reciprocal
+// 1-norm condition number of the factored Z(w) is at least kCertifyMargin * certify_rcond
+// (lib/detail/lane_lu.hpp, lane_rcond_lower_bound), and then TransferPoint::rcond is that
+// bound, or the point gets the Hager-Higham estimate exactly as TransferSolver::solve gives
+// it. The estimate is a lower bound of ||Z^-1||_1, so its rcond is >= the true one >= the
+// bound: a certified point would have passed both thresholds with the estimate too, and
+// the margin (2) covers the rounding of the estimator's own solves (relative ~ n eps / rcond
+// <= 9 * 1.1e-16 / 2e-14 = 0.05 at the singular threshold, less above it). The solutions
+// (alignment, crosslevel) are bit for bit TransferSolver::solve's; so is every decision
+// taken with thresholds <= certify_rcond (singular, ill-conditioned), and so is the rcond
+// of every point the bound does not certify.
+#pragma once
+
+#include <cstddef>
+
+#include "fr9dof/transfer.hpp"
+
+namespace fr9dof::detail {
+
+/// A point certifies when its bound is at least this times the threshold [-].
+inline constexpr double kCertifyMargin = 2.0;
+
+/// Largest car-body multiplier |re| + |im| the arrowhead factorisation keeps; a lane above
+/// it (or with a zero truck pivot) is factorised densely with partial pivoting [-].
+inline constexpr double kArrowMaxMultiplier = 64.0;
+
+/// Whether the solve uses the arrowhead factorisation where the model has the structure
+/// (a switch for measurements: false gives the dense kernel everywhere).
+inline constexpr bool kArrowheadSolve = false;
+
+/// How the kernel runs for one model: what rcond it certifies, whether the arrowhead
+/// factorisation applies (the trucks' coupling blocks of M, C and K exactly zero).
+struct KernelPlan {
+    double certify_rcond = 0;  ///< 0: the estimate everywhere
+    bool arrowhead = false;
+};
+
+/// @brief True when M, C and K have exactly zero front-truck/rear-truck blocks (rows 0-2 x
+/// columns 3-5 and 3-5 x 0-2), the structure of every model build_model makes today; a
+/// variant with truck-truck coupling gets the dense kernel.
+bool has_arrowhead_structure(const VehicleModel& model);
+
+/// @brief The plan of a model (the structure checked once). @throws Error when
+/// certify_rcond is negative or not finite
+KernelPlan plan_kernel(const VehicleModel& model, double certify_rcond);
+
+/// @brief solve_certified with a plan made once for the solver's model.
+void solve_certified(const TransferSolver& solver, const double* f_hz, std::size_t count,
+                     const KernelPlan& plan, TransferPoint* out);
+
+/// @brief TransferSolver::solve of f_hz[k], k < count, into out[k], the condition estimate
+/// only where the bound does not certify rcond >= certify_rcond (there rcond is the bound).
+/// certify_rcond = 0: the estimate everywhere (TransferSolver::solve itself).
+void solve_certified(const TransferSolver& solver, const double* f_hz, std::size_t count,
+                     double certify_rcond, TransferPoint* out);
+
+}  // namespace fr9dof::detail
