@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "../lib/detail/certified_solve.hpp"  // the kernel plans (issue 22)
 #include "bench_common.hpp"
 #include "fr9dof/detail/kernel.hpp"
 #include "fr9dof/eigen.hpp"
@@ -111,6 +112,44 @@ const int kRegisterVersions = [] {
     for (const std::string& v : transfer_kernel_versions())
         benchmark::RegisterBenchmark(("BM_transfer_solve_version/" + v).c_str(),
                                      BM_transfer_solve_version, v);
+    return 0;
+}();
+
+/// The kernel's variants side by side in one run (issue 22), per version the CPU runs:
+/// the estimate everywhere with the dense LU (TransferSolver::solve before), the
+/// certified guard (threshold 1e-10, analyse_speed's ill-conditioned default) with the
+/// dense LU, and the certified guard with the arrowhead LU (what a sweep runs).
+void BM_kernel_variant(benchmark::State& state, const std::string& version, double certify,
+                       bool arrowhead) {
+    if (!select_transfer_kernel(version)) {
+        state.SkipWithError("kernel version not available");
+        return;
+    }
+    const TransferSolver solver(sample_model());
+    detail::KernelPlan plan;
+    plan.certify_rcond = certify;
+    plan.arrowhead = arrowhead;
+    const auto& f = grid();
+    std::size_t k = 0;
+    TransferPoint p[kTransferBlock];
+    for (auto _ : state) {
+        detail::solve_certified(solver, f.data() + k, kTransferBlock, plan, p);
+        benchmark::DoNotOptimize(p);
+        k += kTransferBlock;
+        if (k + kTransferBlock > f.size()) k = 0;
+    }
+    set_block_counters(state, bench::kFlopsKernel, kTransferBlock);
+    select_transfer_kernel("auto");
+}
+const int kRegisterVariants = [] {
+    for (const std::string& v : transfer_kernel_versions()) {
+        benchmark::RegisterBenchmark(("BM_kernel_variant/" + v + "/estimate_dense").c_str(),
+                                     BM_kernel_variant, v, 0.0, false);
+        benchmark::RegisterBenchmark(("BM_kernel_variant/" + v + "/certified_dense").c_str(),
+                                     BM_kernel_variant, v, 1e-10, false);
+        benchmark::RegisterBenchmark(("BM_kernel_variant/" + v + "/certified_arrowhead").c_str(),
+                                     BM_kernel_variant, v, 1e-10, true);
+    }
     return 0;
 }();
 

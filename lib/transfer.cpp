@@ -83,10 +83,11 @@ FR9DOF_INLINE void transfer_lanes(const VehicleModel& m, const double* w, int co
     LaneLu lu;
     form_z(lu);
     if constexpr (Arrow) {
-        // The arrowhead factorisation where it is singular-free and its body multipliers
-        // stay small; the dense one in the other lanes (computed only if there are any).
+        // The arrowhead factorisation where its pivots are the dense search's (then its
+        // factors are the dense ones bit for bit); the dense one in the other lanes,
+        // computed only if there are any.
         K::template lane_factor<true>(lu);
-        const auto dense = !((lu.ok != 0) & (K::lane_arrow_growth(lu) <= kArrowMaxMultiplier));
+        const auto dense = !((lu.ok != 0) & (lu.same_pivots != 0));
         if (K::any(dense)) {
             LaneLu full;
             form_z(full);

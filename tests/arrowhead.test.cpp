@@ -1,7 +1,8 @@
 // The arrowhead factorisation of the transfer kernel (lib/detail/lane_lu.hpp, issue 22):
 // it runs only where the model's front-truck/rear-truck blocks are exactly zero, pivots
-// inside each truck's block, and falls back to the dense factorisation per lane where a
-// truck pivot is zero or a car-body multiplier is large. Checked against the dense kernel
+// inside each truck's block, and falls back to the dense factorisation per lane where the
+// dense search would have taken a car-body row as a truck column's pivot (or a truck
+// pivot is zero); so its results are the dense kernel's bit for bit. Checked against the dense kernel
 // on random cars in both formulations, against Eigen's LU where a truck block needs
 // pivoting, the structure check, and the per-lane fallback.
 #include <Eigen/LU>
@@ -74,7 +75,7 @@ TEST_CASE("arrowhead: the sample car's models have the structure", "[transfer][a
     CHECK_FALSE(detail::has_arrowhead_structure(coupled));
 }
 
-TEST_CASE("arrowhead: random cars in both formulations agree with the dense kernel to 1e-12",
+TEST_CASE("arrowhead: random cars in both formulations agree with the dense kernel bit for bit",
           "[transfer][arrowhead]") {
     const unsigned seed = 2201;
     INFO("seed " << seed);
@@ -83,6 +84,7 @@ TEST_CASE("arrowhead: random cars in both formulations agree with the dense kern
     const std::vector<double> f = log_grid(0.001, 50.0, 301);
     double worst = 0;
     int cars = 0;
+    std::size_t identical = 0, points = 0;
     for (int trial = 0; trial < 40; ++trial) {
         VehicleParams car = sample_hopper_car();
         for (const auto& field : parameter_fields()) field.ref(car) *= factor(rng);
@@ -99,6 +101,10 @@ TEST_CASE("arrowhead: random cars in both formulations agree with the dense kern
         const std::vector<TransferPoint> a = solve(m, f, true), d = solve(m, f, false);
         for (std::size_t k = 0; k < f.size(); ++k) {
             REQUIRE(a[k].singular == d[k].singular);
+            identical += a[k].rcond == d[k].rcond &&
+                         (as_eigen(a[k].alignment).array() == as_eigen(d[k].alignment).array()).all() &&
+                         (as_eigen(a[k].crosslevel).array() == as_eigen(d[k].crosslevel).array()).all();
+            ++points;
             if (d[k].singular) continue;
             worst = std::max({worst, rel_diff(a[k].alignment, d[k].alignment),
                               rel_diff(a[k].crosslevel, d[k].crosslevel)});
@@ -108,6 +114,7 @@ TEST_CASE("arrowhead: random cars in both formulations agree with the dense kern
     INFO(cars << " cars, largest relative difference " << worst);
     CHECK(cars >= 20);
     CHECK(worst < 1e-12);
+    CHECK(identical == points);  // bit for bit: the same pivots, the same operations
 }
 
 TEST_CASE("arrowhead: pivoting inside a truck block matches Eigen's LU",

@@ -69,7 +69,7 @@ int check_grid(const TransferSolver& s, const std::vector<double>& f, double thr
         // A certified point: the bound clears the threshold with the margin and is below
         // the estimate (an upper bound of the true rcond) and the exact rcond.
         CHECK(cert[k].rcond >= detail::kCertifyMargin * threshold);
-        CHECK(cert[k].rcond <= est[k].rcond);
+        CHECK(cert[k].rcond <= est[k].rcond * (1 + 1e-12));  // both exact for a diagonal Z
         if (exact_check)
             CHECK(cert[k].rcond <= exact_rcond(z_of(s.model(), est[k].omega)) * (1 + 1e-12));
     }

@@ -25,13 +25,9 @@ namespace fr9dof::detail {
 /// A point certifies when its bound is at least this times the threshold [-].
 inline constexpr double kCertifyMargin = 2.0;
 
-/// Largest car-body multiplier |re| + |im| the arrowhead factorisation keeps; a lane above
-/// it (or with a zero truck pivot) is factorised densely with partial pivoting [-].
-inline constexpr double kArrowMaxMultiplier = 64.0;
-
 /// Whether the solve uses the arrowhead factorisation where the model has the structure
 /// (a switch for measurements: false gives the dense kernel everywhere).
-inline constexpr bool kArrowheadSolve = false;
+inline constexpr bool kArrowheadSolve = true;
 
 /// How the kernel runs for one model: what rcond it certifies, whether the arrowhead
 /// factorisation applies (the trucks' coupling blocks of M, C and K exactly zero).

@@ -154,6 +154,8 @@ struct Lanes {
         bool swaps[kN][kN];  ///< swaps[k][i]: some lane exchanged rows k and i at step k
         V norm1;             ///< ||Z||_1 (moduli), before factorising
         V ok;                ///< 1: every pivot nonzero and finite; 0: singular
+        V same_pivots;       ///< lane_factor<true>: 1 where the dense search would have
+                             ///< chosen the same pivots (the factors are the dense ones)
     };
 
     /// A right-hand side (or solution) per lane.
@@ -172,14 +174,15 @@ struct Lanes {
     /// arrowhead structure (arrow_zero, checked by the caller); the pivot of a truck's
     /// columns is then sought among that truck's rows only, and the products with the
     /// other truck's zero block are skipped (about half the multiply-adds). Where the
-    /// dense search would have chosen the same pivots (a truck row wins whenever the car
-    /// body's rows are not larger in that column), the factors are the dense ones bit for
-    /// bit: the skipped terms add exact zeros. Where a body row would have won, the body's
-    /// multipliers exceed 1: lane_arrow_growth measures them.
+    /// dense search would have chosen the same pivots (no car-body row larger, in
+    /// |re| + |im|, than the truck's pivot in any truck column: same_pivots), the factors
+    /// are the dense ones bit for bit, since the skipped terms add exact zeros; the caller
+    /// factorises the other lanes densely.
     template <bool Arrow = false>
     static FR9DOF_INLINE void lane_factor(LaneLu& a) {
         a.norm1 = splat(0.0);
         a.ok = splat(1.0);
+        a.same_pivots = splat(1.0);
         for (int j = 0; j < kN; ++j) {
             V s = splat(0.0);
             for (int i = 0; i < kN; ++i)
@@ -197,6 +200,14 @@ struct Lanes {
                 const Mask gt = s > best;
                 best = gt ? s : best;
                 p = gt ? splat(i) : p;
+            }
+            if constexpr (Arrow) {
+                if (k < 6) {  // would a body row have won the dense search?
+                    V body = splat(0.0);
+                    for (int i = 6; i < kN; ++i)
+                        body = vmax(body, vabs(a.re[i][k]) + vabs(a.im[i][k]));
+                    a.same_pivots = body > best ? splat(0.0) : a.same_pivots;
+                }
             }
             a.piv[k] = p;
             // Row exchange k <-> p (whole rows: the multipliers of L move with them).
@@ -246,15 +257,6 @@ struct Lanes {
         }
     }
 
-    /// The largest multiplier |re| + |im| of the car body's rows in the trucks' columns
-    /// (the only ones partial pivoting would have bounded by ~1 and Arrow does not).
-    static FR9DOF_INLINE V lane_arrow_growth(const LaneLu& a) {
-        V g = splat(0.0);
-        for (int i = 6; i < kN; ++i)
-            for (int k = 0; k < 6; ++k) g = vmax(g, vabs(a.re[i][k]) + vabs(a.im[i][k]));
-        return g;
-    }
-
     /// a = b in the lanes of `take` (every per-lane field; the swap flags of both kept,
     /// since a flag only says that some lane may exchange those rows).
     static FR9DOF_INLINE void lane_select(LaneLu& a, const LaneLu& b, Mask take) {
@@ -270,6 +272,7 @@ struct Lanes {
         }
         a.norm1 = take ? b.norm1 : a.norm1;
         a.ok = take ? b.ok : a.ok;
+        a.same_pivots = take ? b.same_pivots : a.same_pivots;
     }
 
     /// Swap entries k and i of x in the lanes where piv == i (the row exchanges of the LU).
