@@ -10,14 +10,17 @@ summary.csv and sweep.json written, all CPUs (or --threads T), release build. Th
 pipeline (bench/numpy_reference.py's analyse(): batched numpy.linalg.solve, the 15
 quantities, the PSDs, trapezoid RMS; no condition guard, no forces beyond those, no
 eigenvalues) on the same model matrices at the same speeds and frequencies, one process,
-BLAS on one thread as installed (NumPy is not parallel here), malloc tuned for it (faster).
+BLAS on one thread (NumPy's batched solve is not parallel), malloc tuned for it (faster).
+The matrices are example_dump_model's, of the corrected formulation: with --formulation
+corrected the RMS values are compared with the sweep's (cases.jsonl, per column up to the
+unit factor); the fr9dof formulation's model differs (docs/model.md deviations), so there
+only the timing is compared (the work per point is the same).
 
 Interleaved pairs (NumPy pass, then each binary), best of --pairs (default 3) for each;
 the ratio is NumPy's best wall time over the sweep's best whole-process wall time. Several
 binaries (e.g. a build before a change and after it) are timed in the same pairs, so their
 ratio to each other is side by side. The RMS values of the sweep's cases.jsonl are compared
-with NumPy's (corrected formulation: to 1e-8; fr9dof formulation: 6.2832 against 2 pi, a
-relative 1e-5 or so). Prints the load average before and after: run on an idle machine.
+with NumPy's (corrected formulation only). Prints the load average before and after: run on an idle machine.
 """
 import json
 import os
@@ -26,6 +29,13 @@ import sys
 import tempfile
 import time
 
+# NumPy with glibc malloc told to keep freed memory (its ~1 MB temporaries are otherwise
+# mmap'ed and page-faulted anew on every call: 3.6x slower here; docs/performance.md):
+# the faster NumPy, so the ratio is the conservative one. The sweeps run without it.
+TUNED = {"MALLOC_MMAP_THRESHOLD_": "268435456", "MALLOC_TRIM_THRESHOLD_": "1073741824"}
+if os.environ.get("MALLOC_MMAP_THRESHOLD_") != TUNED["MALLOC_MMAP_THRESHOLD_"]:
+    os.execve(sys.executable, [sys.executable] + sys.argv, {**os.environ, **TUNED})
+CHILD_ENV = {k: v for k, v in os.environ.items() if k not in TUNED}
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.dirname(here)
 sys.path.insert(0, here)
@@ -90,11 +100,11 @@ def main():
 
     def sweep_run(binary, k):
         out = os.path.join(tmp, "out-%d" % k)
-        cmd = [binary, "-q", "sweep", cfg_path, "-o", out, "--force"]
+        cmd = [binary, "sweep", cfg_path, "-o", out, "--force"]
         if o["threads"]:
             cmd += ["--threads", str(o["threads"])]
         t0 = time.perf_counter()
-        subprocess.run(cmd, check=True)
+        subprocess.run(cmd, check=True, env=CHILD_ENV, stdout=subprocess.DEVNULL)
         return time.perf_counter() - t0, out
 
     print("machine: %s, %d CPUs; load before: %s" % (
