@@ -7,7 +7,8 @@
 #   bench/sweep_scaling.sh [FR9DOF_BINARY ...]     (default build-perf/bin/fr9dof)
 #
 # Several binaries are run one after the other per grid (side by side). Best of 3 per
-# grid below 10^7 points, one run at 10^7. Prints the load average before and after.
+# grid below 10^7 points, one run at 10^7 (GRIDS="SPEEDSxFREQS ..." picks grids). Prints the
+# load average before and after.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bins=("$@")
@@ -16,7 +17,7 @@ tmp=$(mktemp -d /tmp/fr9dof-scaling.XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
 echo "load before: $(cut -d' ' -f1-3 /proc/loadavg); $(nproc) CPUs"
 printf '%-10s %-8s %-8s %-28s %9s %12s %10s\n' points speeds freqs binary "wall [s]" "max RSS [MB]" "out [MB]"
-for grid in 10x1000 100x1000 1000x1000 100x100000 1000x10000; do
+for grid in ${GRIDS:-10x1000 100x1000 1000x1000 100x100000 1000x10000}; do
     ns=${grid%x*}
     nf=${grid#*x}
     cfg="$tmp/study-$grid.json"

@@ -25,9 +25,12 @@ namespace fr9dof::detail {
 /// A point certifies when its bound is at least this times the threshold [-].
 inline constexpr double kCertifyMargin = 2.0;
 
-/// Whether the solve uses the arrowhead factorisation where the model has the structure
-/// (a switch for measurements: false gives the dense kernel everywhere).
-inline constexpr bool kArrowheadSolve = true;
+/// Whether the solve uses the arrowhead factorisation where the model has the structure.
+/// Off: on the sample car the dense search takes a car-body row as some truck pivot in
+/// most blocks, so most blocks factorise twice and the kernel was slower (BM_kernel_variant,
+/// docs/performance.md); a variant that keeps body pivots out (multipliers up to 64) was
+/// faster but moved run's outputs by up to 1e-9 relative. Tests run it through KernelPlan.
+inline constexpr bool kArrowheadSolve = false;
 
 /// How the kernel runs for one model: what rcond it certifies, whether the arrowhead
 /// factorisation applies (the trucks' coupling blocks of M, C and K exactly zero).
