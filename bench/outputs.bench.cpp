@@ -29,7 +29,7 @@ struct Case {
             study.speeds.clear();
             for (int k = 1; k <= speeds; ++k) study.speeds.push_back(2.0 * k * 0.3048);
         }
-        results = analyse_speeds(study.vehicle, io::track_spectra(study), study.speeds,
+        results = analyse_speeds(study.vehicle, study.track, study.speeds,
                                  study.f_hz, study.analysis);
     }
 };
@@ -45,7 +45,7 @@ const Case& pick_ride(benchmark::State& state) {
 
 void BM_analysis(benchmark::State& state) {
     const Case& c = pick(state);
-    const TrackSpectra spectra = io::track_spectra(c.study);
+    const TrackSpectra& spectra = c.study.track;
     for (auto _ : state) {
         auto r = analyse_speeds(c.study.vehicle, spectra, c.study.speeds, c.study.f_hz,
                                 c.study.analysis);

@@ -37,10 +37,10 @@ void analyse_loop(benchmark::State& state, const std::vector<double>& f, bool ch
     SpeedResult reused;
     for (auto _ : state) {
         if (reuse) {
-            analyse_speed(car, track, kSampleSpeed, f, options, reused);
+            analyse_speed(car, TrackSpectra(track), kSampleSpeed, f, options, reused);
             benchmark::DoNotOptimize(reused.alignment.rms);
         } else {
-            SpeedResult r = analyse_speed(car, track, kSampleSpeed, f, options);
+            SpeedResult r = analyse_speed(car, TrackSpectra(track), kSampleSpeed, f, options);
             benchmark::DoNotOptimize(r.alignment.rms);
         }
     }

@@ -51,7 +51,7 @@ void BM_sweep(benchmark::State& state) {
         const double c0 = process_cpu_seconds();
         const auto t0 = std::chrono::steady_clock::now();
         const SweepSummary s =
-            run_sweep(sample_hopper_car(), sample_track(), f, analysis, sweep, options,
+            run_sweep(sample_hopper_car(), TrackSpectra(sample_track()), f, analysis, sweep, options,
                       [&](const SweepCaseResult& r) { checksum += r.alignment_rms[0]; });
         seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         cpu_seconds += process_cpu_seconds() - c0;

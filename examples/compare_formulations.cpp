@@ -52,7 +52,7 @@ int main() {
             opt.model.formulation = v == 0 ? Formulation::fr9dof : Formulation::corrected;
             opt.model.corrections = variants[v].c;
             opt.check_stability = false;
-            const SpeedResult r = analyse_speed(car, track, speed, grid, opt);
+            const SpeedResult r = analyse_speed(car, TrackSpectra(track), speed, grid, opt);
             const InputResponse& ir = in == TrackInput::alignment ? r.alignment : r.crosslevel;
             std::printf("%-20s", variants[v].name.c_str());
             for (int k = 0; k < 11; ++k) {

@@ -145,7 +145,7 @@ int main(int argc, char** argv) {
         print_vector("omega", omega);
         std::printf("\"models\": [\n");
         for (std::size_t s = 0; s < speeds.size(); ++s) {
-            const fr9dof::SpeedResult r = fr9dof::analyse_speed(car, track, speeds[s], f, options);
+            const fr9dof::SpeedResult r = fr9dof::analyse_speed(car, fr9dof::TrackSpectra(track), speeds[s], f, options);
             const fr9dof::VehicleModel& m = r.model;
             ResponseMatrix r0, r1, r2;
             if (!response_polynomial(m, r0, r1, r2)) {

@@ -110,26 +110,6 @@ void integrate(InputResponse& r, const std::vector<double>& f, const ColumnSums&
                             std::numeric_limits<double>::quiet_NaN()});
 }
 
-// A table must define the spectrum over the band's spatial frequencies 2 pi f / V.
-void check_table_band(const std::optional<PsdTable>& table, const char* field, double speed,
-                      double f1, double fn) {
-    if (!table) return;
-    std::vector<ParameterProblem> problems;
-    for (double f : {f1, fn}) {
-        const double om = 2 * 3.14159265358979323846 * f / speed;
-        if (!table->defined_at(om))
-            problems.push_back(
-                {field, om,
-                 "spatial frequency 2 pi f / V = " + detail::number_text(om) + " rad/m (f = " +
-                     detail::number_text(f) + " Hz at V = " + detail::number_text(speed) +
-                     " m/s) is outside the table [" + detail::number_text(table->omega.front()) +
-                     ", " + detail::number_text(table->omega.back()) +
-                     "] rad/m and its tail rule there is error: widen the table or give a "
-                     "power-law tail"});
-    }
-    if (!problems.empty()) throw InvalidParameter(std::move(problems));
-}
-
 }  // namespace
 
 SpeedResult analyse_speed(const VehicleParams& car, const TrackSpectra& track, double speed,
@@ -146,9 +126,24 @@ void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double s
         if (!problems.empty()) throw InvalidParameter(std::move(problems));
     }
     validate_grid(f);
-    if (track.tabulated() && std::isfinite(speed) && speed > 0) {
-        check_table_band(track.alignment, "track/alignment_table", speed, f.front(), f.back());
-        check_table_band(track.crosslevel, "track/crosslevel_table", speed, f.front(), f.back());
+    // A table must define the spectrum over the band's spatial frequencies 2 pi f / V.
+    for (const bool crosslevel : {false, true}) {  // the alignment table's problems first
+        if (!(std::isfinite(speed) && speed > 0)) break;  // build_model reports the speed
+        std::vector<ParameterProblem> problems;
+        for (const TableGap& g : table_coverage_gaps(track, {speed}, f))
+            if (g.crosslevel == crosslevel) {
+                const PsdTable& table = crosslevel ? *track.crosslevel : *track.alignment;
+                problems.push_back(
+                    {g.table(), g.omega,
+                     "spatial frequency 2 pi f / V = " + detail::number_text(g.omega) +
+                         " rad/m (f = " + detail::number_text(g.f_hz) + " Hz at V = " +
+                         detail::number_text(speed) + " m/s) is outside the table [" +
+                         detail::number_text(table.omega.front()) + ", " +
+                         detail::number_text(table.omega.back()) +
+                         "] rad/m and its tail rule there is error: widen the table or give a "
+                         "power-law tail"});
+            }
+        if (!problems.empty()) throw InvalidParameter(std::move(problems));
     }
     r.speed = speed;
     r.model = build_model(car, speed, opt.model);  // validates car and speed

@@ -229,37 +229,6 @@ struct JoinAll {
     }
 };
 
-/// Every sweep speed's band 2 pi f_1 / V .. 2 pi f_n / V must lie where the tables define
-/// the spectrum (the check analyse_speed makes per case, made once for all of them before
-/// any runs, with the same arithmetic). @throws InvalidParameter naming each speed
-void table_coverage(const TrackSpectra& track, const std::vector<double>& speeds,
-                    const std::vector<double>& f_hz) {
-    if (!track.tabulated() || f_hz.empty()) return;
-    constexpr double kPi = 3.14159265358979323846;
-    std::vector<ParameterProblem> problems;
-    for (auto [table, field] : {std::pair{&track.alignment, "track/alignment_table"},
-                                {&track.crosslevel, "track/crosslevel_table"}}) {
-        if (!*table) continue;
-        const PsdTable& t = **table;
-        for (std::size_t i = 0; i < speeds.size() && problems.size() < kMaxProblems; ++i) {
-            const double v = speeds[i];
-            for (double f : {f_hz.front(), f_hz.back()}) {
-                const double om = 2 * kPi * f / v;
-                if (t.defined_at(om)) continue;
-                problems.push_back(
-                    {"speeds[" + std::to_string(i) + "]", v,
-                     "[m/s]: its band needs the spectrum at 2 pi f / V = " +
-                         detail::number_text(om) + " rad/m (f = " + detail::number_text(f) +
-                         " Hz), outside " + field + " [" + detail::number_text(t.omega.front()) +
-                         ", " + detail::number_text(t.omega.back()) +
-                         "] rad/m whose tail rule there is error: widen the table or give a "
-                         "power-law tail"});
-            }
-        }
-    }
-    if (!problems.empty()) throw InvalidParameter(std::move(problems));
-}
-
 }  // namespace
 
 SweepAxis scale_axis(const std::string& path, std::vector<double> factors) {
@@ -456,7 +425,10 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& ba
         if (!problems.empty()) throw InvalidParameter(std::move(problems));
     }
     validate_grid(f_hz);
-    table_coverage(base_track, sweep.speeds, f_hz);
+    // Every sweep speed's band inside the tables, checked once for all cases before any runs.
+    if (auto gaps = table_coverage_problems(base_track, sweep.speeds, f_hz, kMaxProblems);
+        !gaps.empty())
+        throw InvalidParameter(std::move(gaps));
 
     SweepSummary summary;
     summary.cases_total = case_count(sweep);

@@ -111,6 +111,52 @@ std::string tables_replacing(const TrackSpectra& t, std::string_view path) {
     return {};
 }
 
+std::vector<TableGap> table_coverage_gaps(const TrackSpectra& t, const std::vector<double>& speeds,
+                                          const std::vector<double>& f_hz) {
+    std::vector<TableGap> gaps;
+    if (!t.tabulated() || f_hz.empty()) return gaps;
+    for (const bool crosslevel : {false, true}) {
+        const std::optional<PsdTable>& table = crosslevel ? t.crosslevel : t.alignment;
+        if (!table) continue;
+        for (std::size_t i = 0; i < speeds.size(); ++i) {
+            const double v = speeds[i];
+            for (const bool lowest : {true, false}) {
+                const double f = lowest ? f_hz.front() : f_hz.back();
+                const double om = 2 * kPi * f / v;  // the analysis' arithmetic
+                if (!table->defined_at(om)) gaps.push_back({crosslevel, i, v, lowest, f, om});
+            }
+        }
+    }
+    return gaps;
+}
+
+std::vector<ParameterProblem> table_coverage_problems(const TrackSpectra& t,
+                                                      const std::vector<double>& speeds,
+                                                      const std::vector<double>& f_hz,
+                                                      std::size_t max_problems) {
+    std::vector<ParameterProblem> problems;
+    bool listing = true;  // whether the current speed's gaps are listed
+    const TableGap* previous = nullptr;
+    const auto gaps = table_coverage_gaps(t, speeds, f_hz);
+    for (const TableGap& g : gaps) {
+        if (previous == nullptr || previous->crosslevel != g.crosslevel ||
+            previous->speed_index != g.speed_index)
+            listing = problems.size() < max_problems;  // checked once per table and speed
+        previous = &g;
+        if (!listing) continue;
+        const PsdTable& table = g.crosslevel ? *t.crosslevel : *t.alignment;
+        problems.push_back(
+            {"speeds[" + std::to_string(g.speed_index) + "]", g.speed,
+             "[m/s]: its band needs the spectrum at 2 pi f / V = " + detail::number_text(g.omega) +
+                 " rad/m (f = " + detail::number_text(g.f_hz) + " Hz), outside " + g.table() +
+                 " [" + detail::number_text(table.omega.front()) + ", " +
+                 detail::number_text(table.omega.back()) +
+                 "] rad/m whose tail rule there is error: widen the table or give a "
+                 "power-law tail"});
+    }
+    return problems;
+}
+
 PsdTable sample_table(double (*spatial_psd)(const TrackPsdParams&, double),
                       const TrackPsdParams& constants, double omega_min, double omega_max,
                       std::size_t points) {

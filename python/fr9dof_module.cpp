@@ -233,7 +233,7 @@ void check_study(const io::Study& s, const std::vector<double>& speeds_si,
     std::vector<io::IoError> errors;
     const std::string src = source_name(s);
     std::vector<ParameterProblem> problems = s.vehicle.problems();
-    for (auto& p : s.track.problems()) problems.push_back(std::move(p));
+    for (auto& p : s.track.constants.problems()) problems.push_back(std::move(p));
     for (const auto& p : problems) {
         const io::ParameterLeaf* leaf = io::find_parameter(p.field);
         if (leaf != nullptr) {
@@ -300,7 +300,7 @@ io::Study new_study(const std::optional<py::dict>& car, const std::optional<py::
     s.label = label;
     s.unit_system = parse_unit_system(unit_system);
     s.vehicle = sample_hopper_car();
-    s.track = sample_track();
+    s.track = TrackSpectra(sample_track());
     if (formulation != "fr9dof" && formulation != "corrected")
         throw py::value_error("formulation \"" + formulation + "\": expected \"fr9dof\" or \"corrected\"");
     s.analysis.model = ModelOptions::for_formulation(
@@ -330,7 +330,7 @@ io::Study new_study(const std::optional<py::dict>& car, const std::optional<py::
 py::dict params_dict(const VehicleParams* v, const TrackPsdParams* t, UnitSystem us) {
     io::Study s;
     if (v) s.vehicle = *v;
-    if (t) s.track = *t;
+    if (t) s.track.constants = *t;
     py::dict out;
     for (const auto& leaf : io::parameter_leaves()) {
         if ((leaf.vehicle != nullptr && v) || (leaf.track != nullptr && t))
@@ -532,7 +532,7 @@ PYBIND11_MODULE(fr9dof, m) {
             "Sets a parameter in study units; checked when the study is computed (InputError).")
         .def(
             "parameters",
-            [](const io::Study& s) { return params_dict(&s.vehicle, &s.track, s.unit_system); },
+            [](const io::Study& s) { return params_dict(&s.vehicle, &s.track.constants, s.unit_system); },
             "Every parameter as {JSON pointer: value} in study units.")
         .def_property(
             "speeds",
@@ -768,7 +768,7 @@ PYBIND11_MODULE(fr9dof, m) {
             for (auto& r : out) r = std::make_shared<SpeedResult>();
             // Copies (small structs): another Python thread may change the study meanwhile.
             const VehicleParams car = s.vehicle;
-            const TrackSpectra track = io::track_spectra(s);  // eqs. 15-16 or the tables
+            const TrackSpectra& track = s.track;  // eqs. 15-16 or the tables
             {
                 py::gil_scoped_release release;
                 parallel_for(v.size(), threads, [&](std::size_t i) {
@@ -999,7 +999,7 @@ PYBIND11_MODULE(fr9dof, m) {
             {
                 py::gil_scoped_release release;
                 out->summary = run_sweep(  // on the copy: `s` may change meanwhile
-                    out->study.vehicle, io::track_spectra(out->study), out->study.f_hz,
+                    out->study.vehicle, out->study.track, out->study.f_hz,
                     out->study.analysis,
                     out->definition, options,
                     [&](const SweepCaseResult& r) {

@@ -49,14 +49,14 @@ TEST_CASE("analyse_speeds on threads gives the sequential results bit for bit, i
     std::vector<double> speeds;  // 10 .. 130 ft/s: stable and unstable speeds (87.8 ft/s)
     for (int k = 1; k <= 13; ++k) speeds.push_back(k * 10 * 0.3048);
     const AnalysisOptions options;
-    const auto sequential = analyse_speeds(car, track, speeds, f, options);
+    const auto sequential = analyse_speeds(car, TrackSpectra(track), speeds, f, options);
     for (unsigned threads : {1u, 2u, 3u, 8u, 0u}) {
         INFO("threads " << threads);
-        const auto parallel = analyse_speeds(car, track, speeds, f, options, threads);
+        const auto parallel = analyse_speeds(car, TrackSpectra(track), speeds, f, options, threads);
         REQUIRE(parallel.size() == speeds.size());
         for (std::size_t k = 0; k < speeds.size(); ++k) check_same(parallel[k], sequential[k]);
     }
-    CHECK(analyse_speeds(car, track, {}, f, options, 4).empty());
+    CHECK(analyse_speeds(car, TrackSpectra(track), {}, f, options, 4).empty());
 }
 
 TEST_CASE("analyse_speeds on threads throws the error of the first failing speed in list order",
@@ -70,9 +70,9 @@ TEST_CASE("analyse_speeds on threads throws the error of the first failing speed
     auto message = [&](unsigned threads) {
         try {
             if (threads == 1000)
-                (void)analyse_speeds(car, track, speeds, f, AnalysisOptions{});
+                (void)analyse_speeds(car, TrackSpectra(track), speeds, f, AnalysisOptions{});
             else
-                (void)analyse_speeds(car, track, speeds, f, AnalysisOptions{}, threads);
+                (void)analyse_speeds(car, TrackSpectra(track), speeds, f, AnalysisOptions{}, threads);
         } catch (const std::exception& e) {
             return std::string(e.what());
         }

@@ -110,7 +110,7 @@ TEST_CASE("the sample car: deck and configs load to the same parameters", "[cli_
     // And the library's own sample car.
     Study library;
     library.vehicle = sample_hopper_car();
-    library.track = sample_track();
+    library.track = TrackSpectra(sample_track());
     CHECK(same_parameters(library, us, 1e-12));
 
     const double v40 = to_si(40.0, Dimension::speed, UnitSystem::US);
@@ -307,10 +307,10 @@ TEST_CASE("configs: band_cutoff_warning is a share in [0, 1]", "[cli_input][json
     // The sample car warns of its alignment band at the default 0.5, not at 1.
     j["band_cutoff_warning"] = 1;
     AnalysisOptions opt = load_text(j.dump(), "b.json").analysis;
-    const SpeedResult quiet = analyse_speed(sample_hopper_car(), sample_track(), 12.192,
+    const SpeedResult quiet = analyse_speed(sample_hopper_car(), TrackSpectra(sample_track()), 12.192,
                                             fr9dof_grid(0.1, 40, 20), opt);
     opt.band_cutoff_warning = 0.5;
-    const SpeedResult loud = analyse_speed(sample_hopper_car(), sample_track(), 12.192,
+    const SpeedResult loud = analyse_speed(sample_hopper_car(), TrackSpectra(sample_track()), 12.192,
                                            fr9dof_grid(0.1, 40, 20), opt);
     auto has_band_warning = [](const SpeedResult& r) {
         for (const Warning& w : r.warnings)

@@ -204,11 +204,11 @@ TEST_CASE("Kalker for the manual's wheel and rail reproduces eqs. 9-12", "[creep
 TEST_CASE("config: the manual's form at the static wheel load; the sample is 50 % of it",
           "[creep][config]") {
     const auto s = hopper_with({{"from", "manual"}, {"wheel_load", "static"}, {"factor", 0.5}});
-    REQUIRE(s.creep_source);
-    CHECK(s.creep_source->from == "manual");
-    CHECK(s.creep_source->static_wheel_load);
+    REQUIRE(s.creep_form);
+    CHECK(s.creep_form->theory == fr9dof::CreepForm::Theory::manual);
+    CHECK(s.creep_form->static_wheel_load);
     const double P = fr9dof::static_wheel_load(s.vehicle, s.analysis.model.gravity);
-    CHECK(s.creep_source->wheel_load == P);
+    CHECK(s.creep_form->wheel_load == P);
     const auto m = fr9dof::manual_creep_coefficients(P, 0.5);
     CHECK(s.vehicle.creep.lateral == m.lateral);
     CHECK(s.vehicle.creep.spin == m.spin);
@@ -221,7 +221,7 @@ TEST_CASE("config: the manual's form at the static wheel load; the sample is 50 
     // A given wheel load in lb.
     const auto g = hopper_with({{"from", "manual"}, {"wheel_load", 8000}, {"factor", 1}});
     CHECK(within_rel(g.vehicle.creep.lateral / kLbf, 1420800, 1e-13, 0));
-    CHECK_FALSE(g.creep_source->static_wheel_load);
+    CHECK_FALSE(g.creep_form->static_wheel_load);
 }
 
 TEST_CASE("config: the Kalker form gives the same physics in US and SI", "[creep][config]") {
@@ -230,9 +230,9 @@ TEST_CASE("config: the Kalker form gives the same physics in US and SI", "[creep
     si["rail_crown_radius"] = 10 * kIn;
     si["youngs_modulus"] = 30e6 * kPsi;
     const auto s = hopper_with(si, "examples/hopper_si.json", "si.json");
-    REQUIRE(us.creep_source);
-    REQUIRE(us.creep_source->kalker);
-    REQUIRE(s.creep_source);
+    REQUIRE(us.creep_form);
+    REQUIRE(us.creep_form->theory == fr9dof::CreepForm::Theory::kalker);
+    REQUIRE(s.creep_form);
     CHECK(within_rel(s.vehicle.creep.lateral, us.vehicle.creep.lateral, 1e-12, 0));
     CHECK(within_rel(s.vehicle.creep.lateral_spin, us.vehicle.creep.lateral_spin, 1e-12, 0));
     CHECK(within_rel(s.vehicle.creep.spin, us.vehicle.creep.spin, 1e-12, 0));
@@ -291,7 +291,7 @@ TEST_CASE("a run with the creep form equals a run with the derived numbers typed
         const auto j = nlohmann::json::parse(fr9dof::io::creep_json(a));
         CHECK(j["from"] == form["from"]);
         const auto b = hopper_with({{"f11", j["f11"]}, {"f12", j["f12"]}, {"f22", j["f22"]}, {"f33", j["f33"]}});
-        CHECK_FALSE(b.creep_source);
+        CHECK_FALSE(b.creep_form);
         const auto grid = a.f_hz;
         const double v = a.speeds.front();
         const auto ra = fr9dof::analyse_speed(a.vehicle, a.track, v, grid, a.analysis);

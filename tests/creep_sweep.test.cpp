@@ -99,7 +99,7 @@ io::Study typed_in(const nlohmann::ordered_json& config_with_form) {
     j["creep"] = {{"f11", derived["f11"]}, {"f12", derived["f12"]}, {"f22", derived["f22"]},
                   {"f33", derived["f33"]}};
     const io::Study s = load(j);
-    REQUIRE_FALSE(s.creep_source);
+    REQUIRE_FALSE(s.creep_form);
     return s;
 }
 
@@ -183,7 +183,7 @@ TEST_CASE("a sweep over creep/wheel_load derives eqs. 9-12 at each load", "[cree
     for (std::size_t i = 0; i < loads_lb.size(); ++i) {
         INFO("Kalker, P = " << loads_lb[i] << " lb");
         const SweepCase c = sweep_case(k.vehicle, k.track, k.sweep->definition, i * 2);
-        WheelRailContact w = k.creep_source->contact.value();
+        WheelRailContact w = k.creep_form.value().contact;
         const auto direct = kalker_creep(w, loads_lb[i] * kLbf, 1.0);
         CHECK(within_rel(c.vehicle.creep.lateral, direct.creep.lateral, 1e-14, 0));
         CHECK(within_rel(c.vehicle.creep.spin, direct.creep.spin, 1e-14, 0));
@@ -224,7 +224,7 @@ TEST_CASE("with a creep form, every case derives F11..F33 from its own car", "[c
     const io::Study radius = load(config_with(
         kKalkerUs, {{"parameters", {{{"path", "wheelset/rolling_radius"}, {"values", {14.0 / 12, 19.0 / 12}}}}}}));
     const SweepCase small = sweep_case(radius.vehicle, radius.track, radius.sweep->definition, 0);
-    WheelRailContact w = radius.creep_source->contact.value();
+    WheelRailContact w = radius.creep_form.value().contact;
     w.wheel_rolling_radius = 14.0 / 12 * kFt;
     const double P = static_wheel_load(radius.vehicle, radius.analysis.model.gravity);
     CHECK(within_rel(small.vehicle.creep.lateral, kalker_creep(w, P, 1.0).creep.lateral, 1e-14, 0));
@@ -269,17 +269,17 @@ TEST_CASE("axes on creep inputs: located errors where the form does not fit", "[
     SweepDefinition def;
     def.speeds = {20};
     def.axes = {value_axis("creep/factor", {0.5})};
-    const auto problems = sweep_problems(sample_hopper_car(), sample_track(), def);
+    const auto problems = sweep_problems(sample_hopper_car(), TrackSpectra(sample_track()), def);
     REQUIRE(problems.size() == 1);
     CHECK_THAT(problems[0].rule, Catch::Contains("is an input of a creep form"));
     def.creep = CreepForm{};
     def.creep->gravity = ModelOptions{}.gravity;
-    CHECK(sweep_problems(sample_hopper_car(), sample_track(), def).empty());
+    CHECK(sweep_problems(sample_hopper_car(), TrackSpectra(sample_track()), def).empty());
     def.axes = {value_axis("creep/youngs_modulus", {2e11})};
-    CHECK_THAT(sweep_problems(sample_hopper_car(), sample_track(), def).at(0).rule,
+    CHECK_THAT(sweep_problems(sample_hopper_car(), TrackSpectra(sample_track()), def).at(0).rule,
                Catch::Contains("Kalker creep form only"));
     def.axes = {value_axis("creep/f22", {20})};
-    CHECK_THAT(sweep_problems(sample_hopper_car(), sample_track(), def).at(0).rule,
+    CHECK_THAT(sweep_problems(sample_hopper_car(), TrackSpectra(sample_track()), def).at(0).rule,
                Catch::Contains("is derived by the creep form"));
 }
 
@@ -326,7 +326,7 @@ TEST_CASE("write_config keeps the creep form, so a sweep over its inputs convert
     CHECK(within_rel(j["creep"]["rail_crown_radius"].get<double>(), 10 * 0.0254, 1e-15, 0));
     CHECK(within_rel(j["sweep"]["parameters"][0]["values"][1].get<double>(), 9000 * kLbf, 1e-15, 0));
     const io::Study si = io::parse_config(text, "si.json");
-    REQUIRE(si.creep_source);
+    REQUIRE(si.creep_form);
     CHECK(si.vehicle.creep.lateral == us.vehicle.creep.lateral);
     CHECK(si.vehicle.creep.spin == us.vehicle.creep.spin);
     // The SI copy runs the same cases.

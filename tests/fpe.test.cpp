@@ -33,7 +33,7 @@ TEST_CASE("no invalid operation or division by zero in an analysis", "[fpe]") {
             SpeedResult r;
             {
                 TrapGuard guard;
-                r = analyse_speed(sample_hopper_car(), sample_track(), v_ft_s * us::foot_m, grid,
+                r = analyse_speed(sample_hopper_car(), TrackSpectra(sample_track()), v_ft_s * us::foot_m, grid,
                                   opt);
             }
             CHECK(std::fetestexcept(FE_INVALID | FE_DIVBYZERO) == 0);

@@ -320,13 +320,13 @@ TEST_CASE("analyse_speed into a reused result equals a fresh one, whatever it he
     fr9dof_opt.check_stability = false;
 
     SpeedResult reused;
-    analyse_speed(car, track, 40.0, big, unstable_big, reused);
+    analyse_speed(car, TrackSpectra(track), 40.0, big, unstable_big, reused);
     REQUIRE_FALSE(reused.stability.stable);
-    require_identical(reused, analyse_speed(car, track, 40.0, big, unstable_big));
+    require_identical(reused, analyse_speed(car, TrackSpectra(track), 40.0, big, unstable_big));
     // Smaller grid, other formulation, no stability check, into the big unstable result.
-    analyse_speed(car, track, 12.192, small, fr9dof_opt, reused);
-    require_identical(reused, analyse_speed(car, track, 12.192, small, fr9dof_opt));
+    analyse_speed(car, TrackSpectra(track), 12.192, small, fr9dof_opt, reused);
+    require_identical(reused, analyse_speed(car, TrackSpectra(track), 12.192, small, fr9dof_opt));
     // And back to a bigger grid.
-    analyse_speed(car, track, 20.0, big, AnalysisOptions{}, reused);
-    require_identical(reused, analyse_speed(car, track, 20.0, big, AnalysisOptions{}));
+    analyse_speed(car, TrackSpectra(track), 20.0, big, AnalysisOptions{}, reused);
+    require_identical(reused, analyse_speed(car, TrackSpectra(track), 20.0, big, AnalysisOptions{}));
 }

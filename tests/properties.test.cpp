@@ -83,10 +83,10 @@ TEST_CASE("response PSDs are linear in the track constants", "[properties][linea
     AnalysisOptions opt;
     opt.check_stability = false;
     TrackPsdParams t = sample_track();
-    const SpeedResult a = analyse_speed(sample_hopper_car(), t, kV, grid, opt);
+    const SpeedResult a = analyse_speed(sample_hopper_car(), TrackSpectra(t), kV, grid, opt);
     t.alignment_constant *= 3.0;
     t.crosslevel_constant *= 0.25;
-    const SpeedResult b = analyse_speed(sample_hopper_car(), t, kV, grid, opt);
+    const SpeedResult b = analyse_speed(sample_hopper_car(), TrackSpectra(t), kV, grid, opt);
     CHECK_THAT(Eigen::MatrixXd(as_eigen(b.alignment.psd)), IsCloseTo(Eigen::MatrixXd(3.0 * as_eigen(a.alignment.psd)), 1e-13, 0.0));
     CHECK_THAT(Eigen::MatrixXd(as_eigen(b.crosslevel.psd)), IsCloseTo(Eigen::MatrixXd(0.25 * as_eigen(a.crosslevel.psd)), 1e-13, 0.0));
     for (int q = 0; q < kSpectra; ++q) {

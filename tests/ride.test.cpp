@@ -120,7 +120,7 @@ TEST_CASE("extended responses: derivatives, body points and combined inputs", "[
     AnalysisOptions opt;
     opt.check_stability = false;
     const std::vector<double> f = log_grid(0.2, 40.0, 600);
-    const SpeedResult r = analyse_speed(car, sample_track(), 25.0, f, opt);
+    const SpeedResult r = analyse_speed(car, TrackSpectra(sample_track()), 25.0, f, opt);
     ExtendedOptions eo;
     eo.coherence = 0.5;
     eo.body_points = {{"p", 3.0, 1.2}};
@@ -186,7 +186,7 @@ TEST_CASE("extended responses: gamma = 0 adds, gamma = -1 is the difference", "[
     const std::vector<double> f = log_grid(0.5, 20.0, 200);
     AnalysisOptions opt;
     opt.check_stability = false;
-    const SpeedResult r = analyse_speed(sample_hopper_car(), sample_track(), 30.0, f, opt);
+    const SpeedResult r = analyse_speed(sample_hopper_car(), TrackSpectra(sample_track()), 30.0, f, opt);
     ExtendedOptions eo;
     eo.peak_distance = 1000.0;
     const ExtendedResponses x0 = extended_responses(r, eo);

@@ -45,7 +45,7 @@ struct Run {
 
 Run analyse(const std::string& text) {
     Run r{io::parse_config(text, "car.json"), {}};
-    r.results = analyse_speeds(r.study.vehicle, io::track_spectra(r.study), r.study.speeds,
+    r.results = analyse_speeds(r.study.vehicle, r.study.track, r.study.speeds,
                                r.study.f_hz, r.study.analysis);
     return r;
 }
@@ -167,7 +167,7 @@ TEST_CASE("results.json without a ride object has no extended keys, with --outpu
     CHECK(stripped == nlohmann::json::parse(plain));
     // Lean rule: more than 3 speeds give the statistics without the per-frequency columns.
     run.study.speeds = {run.study.speeds.front(), 15.0, 20.0, 25.0};
-    run.results = analyse_speeds(run.study.vehicle, io::track_spectra(run.study), run.study.speeds,
+    run.results = analyse_speeds(run.study.vehicle, run.study.track, run.study.speeds,
                                  run.study.f_hz, run.study.analysis);
     const auto lean = nlohmann::json::parse(io::results_json(run.study, run.results));
     CHECK(lean["contents"]["extended"]["tables"] == false);

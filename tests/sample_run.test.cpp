@@ -30,7 +30,7 @@ const Sample& sample() {
         AnalysisOptions opt;
         opt.model = ModelOptions::for_formulation(Formulation::fr9dof);
         opt.check_stability = false;
-        out.result = analyse_speed(sample_hopper_car(), sample_track(),
+        out.result = analyse_speed(sample_hopper_car(), TrackSpectra(sample_track()),
                                    to_si(kSpeedUs, Dimension::speed, UnitSystem::US), out.grid, opt);
         return out;
     }();

@@ -79,7 +79,7 @@ TEST_CASE("the sample car: crossing rate of the front truck's lateral displaceme
     // A property on the real model: nu0 between the grid's ends, and k sigma above sigma.
     const auto grid = fr9dof_grid(0.1, 40, 20.0);
     const SpeedResult r =
-        analyse_speed(sample_hopper_car(), sample_track(), 12.192, grid, AnalysisOptions{});
+        analyse_speed(sample_hopper_car(), TrackSpectra(sample_track()), 12.192, grid, AnalysisOptions{});
     const SpectralMoments m = spectral_moments(r.f_hz, r.alignment.psd.col(0).data());
     CHECK(within_rel(std::sqrt(m.m0), r.alignment.rms[0], 1e-12, 0.0));  // the same trapezoid
     const PeakStatistics p = peak_statistics(m, 3600.0);

@@ -63,7 +63,7 @@ struct Fixture {
         options.shard_count = shard_count;
         options.max_pending = max_pending;
         std::vector<SweepCaseResult> out;
-        run_sweep(car, track, f, analysis, sweep, options,
+        run_sweep(car, TrackSpectra(track), f, analysis, sweep, options,
                   [&](const SweepCaseResult& r) { out.push_back(r); });
         return out;
     }
@@ -134,7 +134,7 @@ TEST_CASE("sweep cases are numbered with the speed fastest and the first axis sl
     const Fixture fx;
     REQUIRE(case_count(fx.sweep) == 12);
     // index = (i_stiffness * 2 + i_creep) * 3 + i_speed
-    const SweepCase c = sweep_case(fx.car, fx.track, fx.sweep, 7);  // (1*2 + 0)*3 + 1
+    const SweepCase c = sweep_case(fx.car, TrackSpectra(fx.track), fx.sweep, 7);  // (1*2 + 0)*3 + 1
     CHECK(c.speed == 20.0);
     CHECK(c.value_index == std::vector<std::size_t>{1, 0});
     CHECK(c.axis_values == std::vector<double>{2.0, 0.5});
@@ -144,7 +144,7 @@ TEST_CASE("sweep cases are numbered with the speed fastest and the first axis sl
     CHECK(c.vehicle.creep.lateral_spin == 0.5 * fx.car.creep.lateral_spin);
     CHECK(c.vehicle.creep.spin == 0.5 * fx.car.creep.spin);
     CHECK(c.vehicle.creep.longitudinal == 0.5 * fx.car.creep.longitudinal);
-    CHECK_THROWS_AS(sweep_case(fx.car, fx.track, fx.sweep, 12), InvalidParameter);
+    CHECK_THROWS_AS(sweep_case(fx.car, TrackSpectra(fx.track), fx.sweep, 12), InvalidParameter);
 
     SweepDefinition plain;
     plain.speeds = {10, 20};
@@ -155,7 +155,7 @@ TEST_CASE("a value axis sets the field; the creep axis changes the four coeffici
           "[sweep]") {
     Fixture fx;
     fx.sweep.axes = {value_axis(Fixture::front_lateral_stiffness_path(), {1.0e6, 3.0e6})};
-    const SweepCase c = sweep_case(fx.car, fx.track, fx.sweep, 3);  // value 1, speed 0
+    const SweepCase c = sweep_case(fx.car, TrackSpectra(fx.track), fx.sweep, 3);  // value 1, speed 0
     CHECK(c.vehicle.front.lateral_stiffness == 3.0e6);
     const SweepAxis creep = creep_scale_axis({0.3});
     CHECK(creep.name == "creep_scale");
@@ -168,7 +168,7 @@ TEST_CASE("sweep_problems reports every broken rule before a case runs", "[sweep
     fx.sweep.speeds = {12.192, -1.0};
     fx.sweep.axes.push_back(scale_axis("no/such/parameter", {1.0}));
     fx.sweep.axes.push_back(creep_scale_axis({}));
-    const auto problems = sweep_problems(fx.car, fx.track, fx.sweep);
+    const auto problems = sweep_problems(fx.car, TrackSpectra(fx.track), fx.sweep);
     const auto has = [&](const std::string& text) {
         return std::any_of(problems.begin(), problems.end(), [&](const ParameterProblem& p) {
             return p.field.find(text) != std::string::npos;
@@ -178,7 +178,7 @@ TEST_CASE("sweep_problems reports every broken rule before a case runs", "[sweep
     CHECK(has("no/such/parameter"));
     CHECK(has("creep_scale"));
     bool ran = false;
-    CHECK_THROWS_AS(run_sweep(fx.car, fx.track, fx.f, fx.analysis, fx.sweep, SweepOptions{},
+    CHECK_THROWS_AS(run_sweep(fx.car, TrackSpectra(fx.track), fx.f, fx.analysis, fx.sweep, SweepOptions{},
                               [&](const SweepCaseResult&) { ran = true; }),
                     InvalidParameter);
     CHECK_FALSE(ran);
@@ -186,7 +186,7 @@ TEST_CASE("sweep_problems reports every broken rule before a case runs", "[sweep
     // A variant that breaks a parameter rule is named with its axis value.
     Fixture neg;
     neg.sweep.axes = {scale_axis(Fixture::front_lateral_stiffness_path(), {1.0, -1.0})};
-    const auto variant_problems = sweep_problems(neg.car, neg.track, neg.sweep);
+    const auto variant_problems = sweep_problems(neg.car, TrackSpectra(neg.track), neg.sweep);
     REQUIRE_FALSE(variant_problems.empty());
     CHECK(variant_problems.front().field.find("=-1") != std::string::npos);
 
@@ -194,7 +194,7 @@ TEST_CASE("sweep_problems reports every broken rule before a case runs", "[sweep
     bad_shard.shard_index = 2;
     bad_shard.shard_count = 2;
     CHECK_THROWS_AS(
-        run_sweep(fx.car, fx.track, fx.f, fx.analysis, Fixture{}.sweep, bad_shard, nullptr),
+        run_sweep(fx.car, TrackSpectra(fx.track), fx.f, fx.analysis, Fixture{}.sweep, bad_shard, nullptr),
         InvalidParameter);
 }
 
@@ -245,7 +245,7 @@ TEST_CASE("a case at creep_scale 1 equals analyse_speed exactly", "[sweep]") {
     REQUIRE(results.size() == 6);
     for (const auto& r : results) {
         if (r.axis_values[0] != 1.0) continue;
-        const SpeedResult direct = analyse_speed(fx.car, fx.track, r.speed, fx.f, fx.analysis);
+        const SpeedResult direct = analyse_speed(fx.car, TrackSpectra(fx.track), r.speed, fx.f, fx.analysis);
         INFO("speed " << r.speed);
         CHECK(same_bits(r.alignment_rms, direct.alignment.rms));
         CHECK(same_bits(r.crosslevel_rms, direct.crosslevel.rms));
@@ -267,7 +267,7 @@ TEST_CASE("a case at creep_scale 1 equals analyse_speed exactly", "[sweep]") {
     lit.analysis.model = ModelOptions::for_formulation(Formulation::fr9dof);
     lit.sweep.axes.clear();
     for (const auto& r : lit.run(2)) {
-        const SpeedResult direct = analyse_speed(lit.car, lit.track, r.speed, lit.f, lit.analysis);
+        const SpeedResult direct = analyse_speed(lit.car, TrackSpectra(lit.track), r.speed, lit.f, lit.analysis);
         INFO("fr9dof formulation, speed " << r.speed);
         CHECK(same_bits(r.alignment_rms, direct.alignment.rms));
         CHECK(same_bits(r.crosslevel_rms, direct.crosslevel.rms));
@@ -301,7 +301,7 @@ TEST_CASE("a sweep's ride values are extended_responses() of each case's paramet
         for (const auto& r : results) {
             INFO("defaults " << defaults << ", case " << r.index);
             REQUIRE(r.error.empty());
-            const SweepCase c = sweep_case(fx.car, fx.track, fx.sweep, r.index);
+            const SweepCase c = sweep_case(fx.car, TrackSpectra(fx.track), fx.sweep, r.index);
             const SpeedResult direct = analyse_speed(c.vehicle, c.track, c.speed, fx.f, fx.analysis);
             const ExtendedResponses x = extended_responses(direct, *fx.ride);
             REQUIRE(r.ride.size() == x.body_points.size());
@@ -379,7 +379,7 @@ TEST_CASE("bad ride options stop a sweep before any case runs", "[sweep][ride]")
     SweepOptions options;
     options.ride = fx.ride;
     try {
-        run_sweep(fx.car, fx.track, fx.f, fx.analysis, fx.sweep, options,
+        run_sweep(fx.car, TrackSpectra(fx.track), fx.f, fx.analysis, fx.sweep, options,
                   [&](const SweepCaseResult&) { ++delivered; });
         FAIL("no exception");
     } catch (const InvalidParameter& e) {
@@ -425,7 +425,7 @@ TEST_CASE("a callback exception stops the sweep and reaches the caller", "[sweep
         SweepOptions options;
         options.threads = threads;
         std::size_t delivered = 0;
-        CHECK_THROWS_WITH(run_sweep(fx.car, fx.track, fx.f, fx.analysis, fx.sweep, options,
+        CHECK_THROWS_WITH(run_sweep(fx.car, TrackSpectra(fx.track), fx.f, fx.analysis, fx.sweep, options,
                                     [&](const SweepCaseResult&) {
                                         if (++delivered == 3) throw std::runtime_error("stop here");
                                     }),

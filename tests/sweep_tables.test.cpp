@@ -156,7 +156,7 @@ TEST_CASE("a sweep over tables sampled densely from eqs. 15-16 agrees with the s
         AnalysisOptions analysis;
         analysis.model = ModelOptions::for_formulation(form);
         const auto on_tables = run(tab, f, analysis, sweep, 2);
-        const auto on_constants = run(constants, f, analysis, sweep, 2);
+        const auto on_constants = run(TrackSpectra(constants), f, analysis, sweep, 2);
         REQUIRE(on_tables.size() == 12);
         REQUIRE(on_constants.size() == 12);
         double worst = 0;
@@ -208,7 +208,7 @@ TEST_CASE("sweep_problems: an axis on a constant the tables replace; run_sweep: 
                       "track/crosslevel_rolloff_frequency: track/crosslevel_rolloff_frequency",
                       "track/crosslevel_table replace"));
     // The same axes on eqs. 15-16 are fine.
-    CHECK(sweep_problems(car, sample_track(), sweep).empty());
+    CHECK(sweep_problems(car, TrackSpectra(sample_track()), sweep).empty());
     // A bad table is reported once, not per variant.
     TrackSpectra bad = align_only;
     bad.alignment->psd[3] = -1.0;
@@ -363,7 +363,7 @@ TEST_CASE("fr9dof sweep on a tabulated track: the rms of analyse_speed per case,
     // Case by case, the rms of analyse_speed on the config's spectra with the case's car,
     // as cases.jsonl writes them (US units, shortest round-trip text): 1e-12.
     const io::Study s = io::load_study(cfg);
-    const TrackSpectra spectra = io::track_spectra(s);
+    const TrackSpectra spectra = s.track;
     std::istringstream lines(read_text(tmp / "out" / "cases.jsonl"));
     std::string line;
     std::size_t n = 0;

@@ -138,7 +138,7 @@ TEST_CASE("a synthesized random track: the time-domain mean square over one peri
         const std::vector<double> grid = log_grid(f_lo, f_hi, 400);
         AnalysisOptions a;
         a.check_stability = false;
-        const SpeedResult fd = analyse_speed(car, track, v, grid, a);
+        const SpeedResult fd = analyse_speed(car, TrackSpectra(track), v, grid, a);
         const double rms_fd = fd.alignment.rms[std::size_t(i)];
         INFO("quadrature error of the synthesis " << quadrature << ", RMS " << rms_fd);
         CHECK(within_rel(std::sqrt(ms_time), rms_fd, 0.006, 2 * quadrature));

@@ -88,7 +88,7 @@ TEST_CASE("a table sampled densely from eqs. 15-16 gives the analytic rms", "[tr
     for (const Formulation form : {Formulation::fr9dof, Formulation::corrected}) {
         AnalysisOptions opt;
         opt.model = ModelOptions::for_formulation(form);
-        const SpeedResult a = analyse_speed(car, analytic, v, f, opt);
+        const SpeedResult a = analyse_speed(car, TrackSpectra(analytic), v, f, opt);
         const SpeedResult t = analyse_speed(car, tab, v, f, opt);
         for (int q = 0; q < kSpectra; ++q) {
             INFO("column " << q);
@@ -158,9 +158,9 @@ TEST_CASE("tables in US and SI configs, per rad, per cycle or by wavelength, giv
     std::vector<SpeedResult> r;
     for (const char* name : {"us1.json", "us2.json", "si1.json"}) {
         const io::Study s = io::load_study(tmp / name);
-        REQUIRE(s.alignment_table);
-        REQUIRE(s.crosslevel_table);
-        r.push_back(analyse_speed(s.vehicle, io::track_spectra(s), s.speeds.at(0), s.f_hz,
+        REQUIRE(s.track.alignment);
+        REQUIRE(s.track.crosslevel);
+        r.push_back(analyse_speed(s.vehicle, s.track, s.speeds.at(0), s.f_hz,
                                   s.analysis));
     }
     for (std::size_t k = 1; k < r.size(); ++k)

@@ -59,8 +59,8 @@ TEST_CASE("the same car in SI and US units gives the same physics", "[vehicle][u
     AnalysisOptions opt;
     opt.check_stability = false;
     const auto grid = fr9dof_grid(0.1, 10, 20);
-    const SpeedResult a = analyse_speed(si, sample_track(), 12.0, grid, opt);
-    const SpeedResult b = analyse_speed(si2, sample_track(), 12.0, grid, opt);
+    const SpeedResult a = analyse_speed(si, TrackSpectra(sample_track()), 12.0, grid, opt);
+    const SpeedResult b = analyse_speed(si2, TrackSpectra(sample_track()), 12.0, grid, opt);
     for (int q = 0; q < kSpectra; ++q) {
         CHECK(within_rel(a.alignment.rms[q], b.alignment.rms[q], 1e-12, 0.0));
         CHECK(within_rel(a.crosslevel.rms[q], b.crosslevel.rms[q], 1e-12, 0.0));

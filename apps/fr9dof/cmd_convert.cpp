@@ -85,7 +85,7 @@ void convert(const ConvertOptions& o) {
     if (format == "json") {
         text = io::write_config(cfg);
     } else {
-        if (cfg.alignment_table || cfg.crosslevel_table)
+        if (cfg.track.tabulated())
             throw CliError(data_error, o.input,
                            "a deck cannot hold the tabulated track spectra of "
                            "/track/alignment_table or /track/crosslevel_table: convert to a "

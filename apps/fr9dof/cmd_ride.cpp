@@ -34,7 +34,7 @@ void run_ride(const RideOptions& o) {
     if (speeds.empty()) throw CliError(data_error, o.config, "no speed to compute: give --speed");
     if (!quiet()) print_input_warnings(study);
     const std::vector<SpeedResult> results =
-        analyse_speeds(study.vehicle, io::track_spectra(study), speeds, study.f_hz,
+        analyse_speeds(study.vehicle, study.track, speeds, study.f_hz,
                        study.analysis, usable_cpus());
     const std::vector<ExtendedResponses> extended = io::compute_extended(study, results);
     if (!quiet()) {

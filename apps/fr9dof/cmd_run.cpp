@@ -163,7 +163,7 @@ void run(const RunOptions& o) {
     // 4. The computation, with a progress line on a terminal when the run is long.
     const auto started_at = std::chrono::steady_clock::now();
     std::vector<SpeedResult> results;
-    const TrackSpectra spectra = io::track_spectra(config);  // eqs. 15-16 or the tables
+    const TrackSpectra& spectra = config.track;  // eqs. 15-16 or the tables
     const std::size_t n = config.speeds.size();
     const bool progress = n > 3 && !quiet() && ::isatty(STDERR_FILENO) == 1;
     const unsigned cpus = usable_cpus();

@@ -101,7 +101,7 @@ void run_simulate(const SimulateOptions& o) {
         const double ds = V * o.step;
         std::size_t n = 16;
         while (double(n) * ds < V * o.duration + 2 * longest) n *= 2;
-        const TrackSpectra spectra = io::track_spectra(config);
+        const TrackSpectra& spectra = config.track;
         const double wmin = 6.283185307179586 / (double(n) * ds), wmax = 3.141592653589793 / ds;
         prof.alignment = synthesize_sampled_profile(&alignment_spatial_psd, spectra, ds, n, wmin,
                                                     wmax, o.seed);

@@ -141,7 +141,7 @@ void run_sweep_command(const SweepArgs& args) {
     std::size_t done = 0;
     auto last_progress = t0 - std::chrono::seconds(1);
     const SweepSummary summary =
-        run_sweep(config.vehicle, io::track_spectra(config), config.f_hz, config.analysis, def,
+        run_sweep(config.vehicle, config.track, config.f_hz, config.analysis, def,
                   options,
                   [&](const SweepCaseResult& r) {
                       if (progress) {

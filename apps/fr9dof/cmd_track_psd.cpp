@@ -55,7 +55,7 @@ void run_synthesize(const TrackPsdOptions& o) {
         throw CliError(usage, "", "--synthesize needs --step DS > 0 and --length L > DS (config units)");
     const double ds = to_si(o.step, Dimension::length, s);
     const std::size_t n = next_power_of_two(o.length / o.step);
-    const TrackSpectra spectra = io::track_spectra(config);
+    const TrackSpectra& spectra = config.track;
     // The band: the profile's own, from its fundamental 2 pi / (N ds) to Nyquist pi / ds.
     const double wmin = 6.283185307179586 / (double(n) * ds), wmax = 3.141592653589793 / ds;
     io::TrackProfileData p;

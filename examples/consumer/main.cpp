@@ -72,7 +72,7 @@ std::vector<Line> compute() {
     {
         // The sample run on the heap, destroyed here (Eigen's aligned free crashed on it).
         auto r = std::make_unique<SpeedResult>(
-            analyse_speed(car, sample_track(), 12.192, grid, AnalysisOptions{}));
+            analyse_speed(car, TrackSpectra(sample_track()), 12.192, grid, AnalysisOptions{}));
         add(out, "alignment.rms", to_vector(r->alignment.rms));
         add(out, "crosslevel.rms", to_vector(r->crosslevel.rms));
         add(out, "alignment.cutoff_share", to_vector(r->alignment.cutoff_share));
@@ -126,7 +126,7 @@ std::vector<Line> compute() {
         study.unit_system = UnitSystem::US;
         study.label = "consumer";
         study.vehicle = car;
-        study.track = sample_track();
+        study.track = TrackSpectra(sample_track());
         study.speeds = {12.192};
         study.f_hz = grid;
         const std::string config = io::write_config(study);

@@ -12,6 +12,7 @@
 /// crosslevel c is the analysis' factor (2, or FR9DOF's 1.28: docs/model.md D8).
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -55,8 +56,9 @@ struct TrackSpectra {
     std::optional<PsdTable> crosslevel;    ///< replaces eq. (16) when set
 
     TrackSpectra() = default;
-    /// @brief The analytic spectra of eqs. (15)-(16) (implicit: a TrackPsdParams is a TrackSpectra).
-    TrackSpectra(const TrackPsdParams& p) : constants(p) {}  // NOLINT(google-explicit-constructor)
+    /// @brief The analytic spectra of eqs. (15)-(16). Explicit, so that the constants of a
+    /// study with tables (io::Study::track.constants) cannot stand in for its spectra.
+    explicit TrackSpectra(const TrackPsdParams& p) : constants(p) {}
 
     /// @brief Whether any input uses a table.
     bool tabulated() const noexcept { return alignment.has_value() || crosslevel.has_value(); }
@@ -84,6 +86,40 @@ double crosslevel_temporal_psd(const TrackSpectra& t, double speed, double f_hz,
 ///         "" when the constant still enters an equation of `t` (an input without a table)
 ///         or `path` is not a track constant
 std::string tables_replacing(const TrackSpectra& t, std::string_view path);
+
+/// @brief One band edge at which an analysis needs a table's spectrum and the table has none:
+/// the spatial frequency Omega = 2 pi f / V of the grid's lowest or highest frequency f at
+/// speed V lies outside the table, where its tail rule is `error`.
+struct TableGap {
+    bool crosslevel = false;      ///< the crosslevel table (else the alignment table)
+    std::size_t speed_index = 0;  ///< position of the speed in the speeds checked
+    double speed = 0;             ///< V [m/s]
+    bool lowest = true;           ///< f is the grid's lowest frequency (else its highest)
+    double f_hz = 0;              ///< f [Hz]
+    double omega = 0;             ///< 2 pi f / V [rad/m]
+
+    /// @brief "track/alignment_table" or "track/crosslevel_table".
+    const char* table() const noexcept {
+        return crosslevel ? "track/crosslevel_table" : "track/alignment_table";
+    }
+};
+
+/// @brief The single coverage check of the tables: for each table of `t` (alignment, then
+/// crosslevel), each speed in order and the grid's lowest then highest frequency, the band
+/// edges where the table does not define the spectrum. Empty when `t` has no table or
+/// `f_hz` is empty. Every speed is checked as given (a speed <= 0 or NaN needs a spectrum
+/// at a spatial frequency no table defines unless a power-law tail covers it).
+/// @param[in] speeds [m/s] @param[in] f_hz the grid [Hz], increasing
+std::vector<TableGap> table_coverage_gaps(const TrackSpectra& t, const std::vector<double>& speeds,
+                                          const std::vector<double>& f_hz);
+
+/// @brief The gaps of table_coverage_gaps() as problems naming each speed ("speeds[i]", its
+/// value [m/s], the spatial frequency it needs and the table's range), at most about
+/// `max_problems` of them (the speeds of one table are cut once that many are listed).
+std::vector<ParameterProblem> table_coverage_problems(const TrackSpectra& t,
+                                                      const std::vector<double>& speeds,
+                                                      const std::vector<double>& f_hz,
+                                                      std::size_t max_problems = 200);
 
 /// @brief A table that samples a function at `points` log-spaced Omega in [omega_min,
 /// omega_max] [rad/m] (e.g. eq. 15 to check the interpolation), with `error` tails.

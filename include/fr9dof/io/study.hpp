@@ -17,7 +17,7 @@
 #include "fr9dof/analysis.hpp"
 #include "fr9dof/extended_response.hpp"
 #include "fr9dof/frequency_grid.hpp"
-#include "fr9dof/io/creep.hpp"
+#include "fr9dof/creep.hpp"
 #include "fr9dof/sweep.hpp"
 #include "fr9dof/track_psd.hpp"
 #include "fr9dof/track_table.hpp"
@@ -105,11 +105,11 @@ struct Study {
     std::string label;                 ///< FR9DOF card 4 / "label"
     UnitSystem unit_system = UnitSystem::US;  ///< of the input; outputs use it too
     VehicleParams vehicle{};           ///< [SI]
-    TrackPsdParams track{};            ///< [SI]
-    /// "/track/alignment_table": replaces eq. (15) in the analysis when set [SI]
-    /// (io::track_spectra(study) gives what analyse_speed takes; docs/config.md).
-    std::optional<PsdTable> alignment_table;
-    std::optional<PsdTable> crosslevel_table;  ///< "/track/crosslevel_table": replaces eq. (16)
+    /// The track spectra as the analysis takes them [SI]: the constants of eqs. (15)-(16)
+    /// ("/track"), and the tables that replace an equation when the config gives
+    /// "/track/alignment_table" or "/track/crosslevel_table" (docs/config.md). Pass it
+    /// whole to analyse_speed: `track.constants` alone drops the tables.
+    TrackSpectra track{};
     /// Where each table came from, as outputs name it (sweep.json, summary.csv): the
     /// table's "file" as the config writes it (relative to the config's folder), or empty
     /// for an inline table (or one a program set).
@@ -125,7 +125,12 @@ struct Study {
     /// When set, `run` also writes the extended responses (io/ride.hpp).
     std::optional<ExtendedOptions> ride;
     std::string deck_axle_layout;      ///< decks only: "per_axle" | "per_coefficient"
-    std::optional<CreepSource> creep_source;  ///< the "creep" form, if F11..F33 were derived
+    /// The config's "creep" form ("from": "manual" | "kalker"), when F11..F33 were derived
+    /// from it rather than given as four numbers: vehicle.creep holds what it gave, and a
+    /// sweep derives each case's coefficients with it (SweepDefinition::creep). Its
+    /// gravity is the study's (analysis.model.gravity) and its contact's rolling radius
+    /// the car's (vehicle.wheel_radius) when read.
+    std::optional<CreepForm> creep_form;
     /// Located warnings of the input, e.g. "FILE: /car_body/mass: ... looks like SI but
     /// unit_system is US".
     std::vector<std::string> warnings;

@@ -20,9 +20,6 @@
 
 namespace fr9dof::io {
 
-/// @brief The track spectra of a study: its constants and its tables (if any).
-TrackSpectra track_spectra(const Study& study);
-
 /// @brief Parses a PSD table CSV for one input into SI (tails `error`; one-sided as written).
 /// @param[in] text the file's text @param[in] name the file name for messages
 /// @throws IoErrors (65) with FILE:LINE:COL, the value as written and the rule broken

@@ -322,7 +322,7 @@ const LeafIndex& leaf_index();
 }  // namespace detail
 
 double ParameterLeaf::get(const Study& c) const {
-    return vehicle != nullptr ? vehicle->get(c.vehicle) : track->get(c.track);
+    return vehicle != nullptr ? vehicle->get(c.vehicle) : track->get(c.track.constants);
 }
 
 
@@ -330,14 +330,14 @@ void ParameterLeaf::set(Study& c, double value_si) const {
     if (vehicle != nullptr) {
         vehicle->ref(c.vehicle) = value_si;
     } else {
-        track->ref(c.track) = value_si;
+        track->ref(c.track.constants) = value_si;
     }
 }
 
 
 const double* ParameterLeaf::address(const Study& c) const {
     auto& m = const_cast<Study&>(c);
-    return vehicle != nullptr ? &vehicle->ref(m.vehicle) : &track->ref(m.track);
+    return vehicle != nullptr ? &vehicle->ref(m.vehicle) : &track->ref(m.track.constants);
 }
 
 
@@ -1377,10 +1377,10 @@ private:
         auto loc = [this](const IoError& e) { errors_.push_back(e); };
         if (v.contains("alignment_table"))
             detail::read_track_table(v["alignment_table"], "/track/alignment_table",
-                                     TrackInput::alignment, dir, err, loc, cfg.alignment_table);
+                                     TrackInput::alignment, dir, err, loc, cfg.track.alignment);
         if (v.contains("crosslevel_table"))
             detail::read_track_table(v["crosslevel_table"], "/track/crosslevel_table",
-                                     TrackInput::crosslevel, dir, err, loc, cfg.crosslevel_table);
+                                     TrackInput::crosslevel, dir, err, loc, cfg.track.crosslevel);
         // The file a table names, as written (outputs say where the spectrum came from).
         for (auto [key, file] : {std::pair{"alignment_table", &cfg.alignment_table_file},
                                  {"crosslevel_table", &cfg.crosslevel_table_file}})
@@ -1394,28 +1394,30 @@ private:
     void check_table_coverage(const Study& cfg) {
         if (cfg.speeds.empty() || cfg.f_hz.empty()) return;
         const auto [vmin, vmax] = std::minmax_element(cfg.speeds.begin(), cfg.speeds.end());
-        constexpr double kPi = 3.14159265358979323846;
-        const double om_lo = 2 * kPi * cfg.f_hz.front() / *vmax;
-        const double om_hi = 2 * kPi * cfg.f_hz.back() / *vmin;
-        for (auto [table, ptr] : {std::pair{&cfg.alignment_table, "/track/alignment_table"},
-                                  {&cfg.crosslevel_table, "/track/crosslevel_table"}}) {
-            if (!*table) continue;
-            const PsdTable& t = **table;
-            const double l = to_si(1.0, Dimension::length, cfg.unit_system);
-            for (auto [om, side] : {std::pair{om_lo, "below"}, {om_hi, "above"}})
-                if (!t.defined_at(om))
-                    error(ptr, fmt::format(
-                                   "the runs need the spectrum at {} rad/{} (2 pi f / V for the "
-                                   "grid's {} frequency and the {} speed) but the table covers "
-                                   "{} .. {} rad/{} and its \"{}\" rule is \"error\": widen the "
-                                   "table or give \"{}\": {{\"power_law_exponent\": p}}",
-                                   format_number(om * l), unit_system_length(cfg.unit_system),
-                                   side == std::string("below") ? "lowest" : "highest",
-                                   side == std::string("below") ? "highest" : "lowest",
-                                   format_number(t.omega.front() * l),
-                                   format_number(t.omega.back() * l),
-                                   unit_system_length(cfg.unit_system), side, side));
-        }
+        // The band's extremes: the lowest frequency at the highest speed, the highest at the
+        // lowest speed (fr9dof::table_coverage_gaps, the analysis' own check).
+        const std::vector<TableGap> gaps =
+            table_coverage_gaps(cfg.track, {*vmax, *vmin}, {cfg.f_hz.front(), cfg.f_hz.back()});
+        const double l = to_si(1.0, Dimension::length, cfg.unit_system);
+        for (const bool crosslevel : {false, true})
+            for (const bool below : {true, false})
+                for (const TableGap& g : gaps) {
+                    if (g.crosslevel != crosslevel || g.lowest != below ||
+                        g.speed_index != (below ? 0u : 1u))
+                        continue;
+                    const PsdTable& t = crosslevel ? *cfg.track.crosslevel : *cfg.track.alignment;
+                    const char* side = below ? "below" : "above";
+                    error(std::string("/") + g.table(),
+                          fmt::format(
+                              "the runs need the spectrum at {} rad/{} (2 pi f / V for the "
+                              "grid's {} frequency and the {} speed) but the table covers "
+                              "{} .. {} rad/{} and its \"{}\" rule is \"error\": widen the "
+                              "table or give \"{}\": {{\"power_law_exponent\": p}}",
+                              format_number(g.omega * l), unit_system_length(cfg.unit_system),
+                              below ? "lowest" : "highest", below ? "highest" : "lowest",
+                              format_number(t.omega.front() * l), format_number(t.omega.back() * l),
+                              unit_system_length(cfg.unit_system), side, side));
+                }
     }
     static const char* unit_system_length(UnitSystem s) { return s == UnitSystem::US ? "ft" : "m"; }
 
@@ -1428,7 +1430,6 @@ private:
             !sweep.contains("speeds"))
             return;  // the config's speeds: check_table_coverage did them
         const auto [vmin, vmax] = std::minmax_element(speeds.begin(), speeds.end());
-        constexpr double kPi = 3.14159265358979323846;
         // Spatial frequencies in the config's units to 6 digits: what a reader compares, and
         // no conversion noise (3.048e-05 rad/ft, not 3.0480000000000006e-05).
         auto clean = [&](double om_si) {
@@ -1438,37 +1439,39 @@ private:
         const char* len = unit_system_length(cfg.unit_system);
         const std::string vunit(unit_label(Dimension::speed, cfg.unit_system));
         const bool listed = sweep.at("speeds").is_array();
-        for (auto [table, ptr] : {std::pair{&cfg.alignment_table, "/track/alignment_table"},
-                                  {&cfg.crosslevel_table, "/track/crosslevel_table"}}) {
-            if (!*table) continue;
-            const PsdTable& t = **table;
+        // fr9dof::table_coverage_gaps: the analysis' own check, at every sweep speed.
+        const std::vector<TableGap> gaps = table_coverage_gaps(cfg.track, speeds, cfg.f_hz);
+        for (const bool crosslevel : {false, true}) {
             for (auto [v, side] : {std::pair{vmax, "below"}, {vmin, "above"}}) {
                 const bool below = side == std::string("below");
-                // The same arithmetic as the analysis: 2 pi f / V.
-                const double om = 2 * kPi * (below ? cfg.f_hz.front() : cfg.f_hz.back()) / *v;
-                if (t.defined_at(om)) continue;
-                std::size_t outside = 0;
-                for (double w : speeds)
-                    if (!t.defined_at(2 * kPi * (below ? cfg.f_hz.front() : cfg.f_hz.back()) / w))
-                        ++outside;
                 const auto i = static_cast<std::size_t>(v - speeds.begin());
+                std::size_t outside = 0;
+                const TableGap* gap = nullptr;
+                for (const TableGap& g : gaps)
+                    if (g.crosslevel == crosslevel && g.lowest == below) {
+                        ++outside;
+                        if (g.speed_index == i) gap = &g;
+                    }
+                if (gap == nullptr) continue;
+                const PsdTable& t = crosslevel ? *cfg.track.crosslevel : *cfg.track.alignment;
                 error(listed ? fmt::format("/sweep/speeds/{}", i) : std::string("/sweep/speeds"),
                       fmt::format(
-                          "sweep speed {} {} needs the spectrum of {} at {} rad/{} (2 pi f / V "
+                          "sweep speed {} {} needs the spectrum of /{} at {} rad/{} (2 pi f / V "
                           "for the grid's {} frequency) but the table covers {} .. {} rad/{} "
                           "and its \"{}\" rule is \"error\" ({} of the {} sweep speeds): widen "
                           "the table, give \"{}\": {{\"power_law_exponent\": p}} or change the "
                           "sweep's speeds",
-                          format_number(speed_in_units(*v, cfg.unit_system)), vunit, ptr,
-                          clean(om), len, below ? "lowest" : "highest", clean(t.omega.front()),
-                          clean(t.omega.back()), len, side, outside, speeds.size(), side));
+                          format_number(speed_in_units(*v, cfg.unit_system)), vunit, gap->table(),
+                          clean(gap->omega), len, below ? "lowest" : "highest",
+                          clean(t.omega.front()), clean(t.omega.back()), len, side, outside,
+                          speeds.size(), side));
             }
         }
     }
 
     void check_problems(Study& cfg, UnitSystem us) {
         std::vector<ParameterProblem> problems = cfg.vehicle.problems();
-        for (auto& p : cfg.track.problems()) problems.push_back(std::move(p));
+        for (auto& p : cfg.track.constants.problems()) problems.push_back(std::move(p));
         for (const auto& p : problems) {
             const ParameterLeaf* l = find_leaf_for_problem(p.field);
             if (l != nullptr) {
@@ -2024,12 +2027,12 @@ nlohmann::json to_json_config(const Study& config) {
             r["peak_duration_s"] = json_number(o.peak_duration_s);
         j["ride"] = r;
     }
-    if (config.alignment_table)
+    if (config.track.alignment)
         j["track"]["alignment_table"] = nlohmann::json::parse(
-            track_table_to_json(*config.alignment_table, TrackInput::alignment, us).dump());
-    if (config.crosslevel_table)
+            track_table_to_json(*config.track.alignment, TrackInput::alignment, us).dump());
+    if (config.track.crosslevel)
         j["track"]["crosslevel_table"] = nlohmann::json::parse(
-            track_table_to_json(*config.crosslevel_table, TrackInput::crosslevel, us).dump());
+            track_table_to_json(*config.track.crosslevel, TrackInput::crosslevel, us).dump());
     if (config.sweep) j["sweep"] = sweep_to_json(*config.sweep, us);
     return j;
 }

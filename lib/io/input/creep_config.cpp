@@ -61,8 +61,9 @@ public:
                       fmt::format("unknown key '{}' of the \"{}\" creep form{}",
                                   printable(item.key()), *from, did_you_mean(item.key(), known)));
 
-        CreepSource src;
-        src.from = *from;
+        CreepForm form;
+        form.theory = *from == "kalker" ? CreepForm::Theory::kalker : CreepForm::Theory::manual;
+        form.gravity = s_.analysis.model.gravity;
 
         // wheel_load: "static" or a load on one wheel.
         double load = std::numeric_limits<double>::quiet_NaN();  // [N]; NaN: not known
@@ -72,7 +73,7 @@ public:
                                               unit_label(Dimension::force, us_)));
         } else if (const auto& w = v_["wheel_load"]; w.is_string()) {
             if (w.get<std::string>() == "static") {
-                src.static_wheel_load = true;
+                form.static_wheel_load = true;
                 load = static_wheel_load(s_.vehicle, s_.analysis.model.gravity);
                 if (!(std::isfinite(load) && load > 0))
                     load = std::numeric_limits<double>::quiet_NaN();  // a bad mass reports itself
@@ -83,7 +84,7 @@ public:
                                   unit_label(Dimension::force, us_)));
             }
         } else if (auto x = number("wheel_load", Dimension::force)) {
-            src.static_wheel_load = false;
+            form.static_wheel_load = false;
             if (*x > 0)
                 load = to_si(*x, Dimension::force, us_);
             else
@@ -107,25 +108,25 @@ public:
         if (*from == "kalker") contact = read_contact();
 
         if (errors_.size() != errors_before || std::isnan(load) || !factor) return;
-        src.wheel_load = load;
-        src.factor = *factor;
+        form.wheel_load = load;
+        form.factor = *factor;
+        CreepCoefficients creep{};
         if (*from == "manual") {
-            src.creep = manual_creep_coefficients(load, *factor);
+            creep = manual_creep_coefficients(load, *factor);
         } else {
             if (!contact) return;
-            src.contact = contact;
+            form.contact = *contact;
             try {
-                src.kalker = kalker_creep(*contact, load, *factor);
+                creep = kalker_creep(*contact, load, *factor).creep;
             } catch (const InvalidParameter& e) {
                 for (const auto& p : e.problems())
                     error("/creep", fmt::format("the contact ellipse: {} {} {}", p.field,
                                                 format_number(p.value), p.rule));
                 return;
             }
-            src.creep = src.kalker->creep;
         }
-        s_.vehicle.creep = src.creep;
-        s_.creep_source = std::move(src);
+        s_.vehicle.creep = creep;
+        s_.creep_form = form;
     }
 
 private:
@@ -251,6 +252,10 @@ private:
 
 }  // namespace
 
+std::string_view creep_theory_name(CreepForm::Theory theory) {
+    return theory == CreepForm::Theory::kalker ? "kalker" : "manual";
+}
+
 bool is_creep_form(const ojson& creep) { return creep.is_object() && creep.contains("from"); }
 
 void read_creep_form(const ojson& creep, const std::string& file, Study& study,
@@ -259,7 +264,7 @@ void read_creep_form(const ojson& creep, const std::string& file, Study& study,
 }
 
 std::optional<nlohmann::json> creep_form_json(const Study& s) {
-    const auto form = creep_form(s);
+    const auto& form = s.creep_form;
     if (!form) return std::nullopt;
     try {
         const CreepCoefficients c = derive_creep(*form, s.vehicle);
@@ -271,13 +276,12 @@ std::optional<nlohmann::json> creep_form_json(const Study& s) {
         return std::nullopt;
     }
     const UnitSystem us = s.unit_system;
-    const CreepSource& src = *s.creep_source;
     nlohmann::json j = nlohmann::json::object();
-    j["from"] = src.from;
-    j["wheel_load"] = src.static_wheel_load
+    j["from"] = creep_theory_name(form->theory);
+    j["wheel_load"] = form->static_wheel_load
                           ? nlohmann::json("static")
-                          : json_number(clean_from_si(src.wheel_load, Dimension::force, us));
-    j["factor"] = json_number(src.factor);
+                          : json_number(clean_from_si(form->wheel_load, Dimension::force, us));
+    j["factor"] = json_number(form->factor);
     if (form->theory == CreepForm::Theory::kalker) {
         const WheelRailContact& w = form->contact;
         j["rail_crown_radius"] = json_number(clean_from_si(w.rail_crown_radius, Dimension::length, us));
@@ -311,25 +315,38 @@ constexpr Coef kCoefs[] = {
 };
 
 std::string from_text(const Study& s) {
-    if (!s.creep_source) return "the four numbers of the input (JSON f11..f33 or deck card 15)";
-    if (s.creep_source->from == "manual")
+    if (!s.creep_form) return "the four numbers of the input (JSON f11..f33 or deck card 15)";
+    if (s.creep_form->theory == CreepForm::Theory::manual)
         return "the manual's eqs. 9-12 (33-inch AAR 1/20 wheel, 10-inch rail crown)";
     return "Kalker's linear theory on the Hertz contact ellipse";
 }
 
 }  // namespace
 
-std::optional<CreepForm> creep_form(const Study& s) {
-    if (!s.creep_source) return std::nullopt;
-    const CreepSource& c = *s.creep_source;
-    CreepForm f;
-    f.theory = c.from == "kalker" ? CreepForm::Theory::kalker : CreepForm::Theory::manual;
-    f.static_wheel_load = c.static_wheel_load;
-    f.wheel_load = c.wheel_load;
-    f.factor = c.factor;
-    f.gravity = s.analysis.model.gravity;
-    if (c.contact) f.contact = *c.contact;
-    return f;
+/// What the study's creep form gave, recomputed as the reader did: the load on one wheel
+/// [N] and, for "kalker", the contact (the car's rolling radius) and Kalker's results.
+struct FormOutcome {
+    double wheel_load = 0;
+    std::optional<WheelRailContact> contact;
+    std::optional<KalkerCreep> kalker;
+};
+
+std::optional<FormOutcome> form_outcome(const Study& s) {
+    if (!s.creep_form) return std::nullopt;
+    const CreepForm& f = *s.creep_form;
+    FormOutcome o;
+    o.wheel_load = creep_form_wheel_load(f, s.vehicle);
+    if (f.theory == CreepForm::Theory::kalker) {
+        WheelRailContact c = f.contact;
+        c.wheel_rolling_radius = s.vehicle.wheel_radius;
+        o.contact = c;
+        try {
+            o.kalker = kalker_creep(c, o.wheel_load, f.factor);
+        } catch (const InvalidParameter&) {  // a study changed after reading: no ellipse
+            o.kalker.reset();
+        }
+    }
+    return o;
 }
 
 std::string creep_text(const Study& s) {
@@ -341,15 +358,15 @@ std::string creep_text(const Study& s) {
     out += fmt::format("creep coefficients of {} ({} units)\n", s.source.string(), to_string(u));
     out += fmt::format("from: {}\n", from_text(s));
     const double static_load = static_wheel_load(s.vehicle, s.analysis.model.gravity);
-    if (s.creep_source) {
-        const auto& c = *s.creep_source;
-        out += fmt::format("wheel load P = {}{}\n", q(c.wheel_load, Dimension::force),
+    if (const auto o = form_outcome(s)) {
+        const CreepForm& c = *s.creep_form;
+        out += fmt::format("wheel load P = {}{}\n", q(o->wheel_load, Dimension::force),
                            c.static_wheel_load ? " (static: (4 XMW + 4 XMS + XMC + 2 XMB) g / 8)"
                                                : "");
         out += fmt::format("factor = {}\n", format_number(c.factor));
-        if (c.kalker) {
-            const auto& k = *c.kalker;
-            const auto& w = *c.contact;
+        if (o->kalker) {
+            const auto& k = *o->kalker;
+            const auto& w = *o->contact;
             out += "contact:\n";
             out += fmt::format("  wheel rolling radius      = {}\n", q(w.wheel_rolling_radius, Dimension::length));
             out += fmt::format("  wheel profile radius      = {}\n",
@@ -395,26 +412,28 @@ std::string creep_json(const Study& s) {
     nlohmann::ordered_json j;
     j["file"] = s.source.string();
     j["unit_system"] = std::string(to_string(u));
-    j["from"] = s.creep_source ? s.creep_source->from : std::string("numbers");
+    const auto o = form_outcome(s);
+    j["from"] = s.creep_form ? std::string(detail::creep_theory_name(s.creep_form->theory))
+                             : std::string("numbers");
     nlohmann::ordered_json units;
     for (const auto& c : kCoefs) units[c.key] = std::string(unit_label(c.dim, u));
     units["length"] = std::string(unit_label(Dimension::length, u));
     units["force"] = std::string(unit_label(Dimension::force, u));
     units["pressure"] = std::string(unit_label(Dimension::pressure, u));
     j["units"] = units;
-    if (s.creep_source) {
-        j["wheel_load"] = from_si(s.creep_source->wheel_load, Dimension::force, u);
-        j["wheel_load_static"] = s.creep_source->static_wheel_load;
-        j["factor"] = s.creep_source->factor;
+    if (o) {
+        j["wheel_load"] = from_si(o->wheel_load, Dimension::force, u);
+        j["wheel_load_static"] = s.creep_form->static_wheel_load;
+        j["factor"] = s.creep_form->factor;
     } else {
         j["wheel_load"] = nullptr;
         j["wheel_load_static"] = nullptr;
         j["factor"] = nullptr;
     }
     for (const auto& c : kCoefs) j[c.key] = from_si(s.vehicle.creep.*c.member, c.dim, u);
-    if (s.creep_source && s.creep_source->kalker) {
-        const auto& k = *s.creep_source->kalker;
-        const auto& w = *s.creep_source->contact;
+    if (o && o->kalker) {
+        const auto& k = *o->kalker;
+        const auto& w = *o->contact;
         nlohmann::ordered_json ct;
         ct["a"] = from_si(k.contact.a, Dimension::length, u);
         ct["b"] = from_si(k.contact.b, Dimension::length, u);

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fr9dof/io/error.hpp"
@@ -12,12 +13,15 @@
 
 namespace fr9dof::io::detail {
 
+/// "manual" | "kalker", as a config names the theory.
+std::string_view creep_theory_name(CreepForm::Theory theory);
+
 /// True when a config's "creep" value is a form ({"from": ...}), not the four numbers.
 bool is_creep_form(const nlohmann::ordered_json& creep);
 
 /// Reads the form at /creep of the config `file` in the study's unit system; the other
 /// parameters of the car (masses, wheelset/rolling_radius) must have been read. Sets
-/// study.vehicle.creep and study.creep_source, or appends located errors (FILE: /creep/KEY).
+/// study.vehicle.creep and study.creep_form, or appends located errors (FILE: /creep/KEY).
 /// When a parameter it needs (a mass, the rolling radius) is not a valid number, it derives
 /// nothing and reports nothing: that parameter's own error is reported.
 void read_creep_form(const nlohmann::ordered_json& creep, const std::string& file, Study& study,

@@ -165,7 +165,7 @@ const ParameterLeaf* leaf_of(const DeckItem& item) {
     static Study probe;
     const double* address = nullptr;
     if (item.slot == Slot::vehicle) address = &item.vref(probe.vehicle);
-    if (item.slot == Slot::track) address = &item.tref(probe.track);
+    if (item.slot == Slot::track) address = &item.tref(probe.track.constants);
     if (address == nullptr) return nullptr;
     for (const auto& l : parameter_leaves())
         if (l.address(probe) == address) return &l;
@@ -889,7 +889,7 @@ private:
         std::vector<ParameterProblem> problems;
         if (check_rules) {
             problems = cfg.vehicle.problems();
-            for (auto& p : cfg.track.problems()) problems.push_back(std::move(p));
+            for (auto& p : cfg.track.constants.problems()) problems.push_back(std::move(p));
         }
         for (const auto& p : problems) {
             const ParameterLeaf* leaf = find_leaf_for_problem(p.field);

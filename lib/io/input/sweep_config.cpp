@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../detail.hpp"
+#include "creep_config.hpp"
 #include "fr9dof/creep.hpp"
 #include "fr9dof/io/track.hpp"
 #include "fr9dof/track_table.hpp"
@@ -60,7 +61,7 @@ public:
         }
         if (def.speeds.empty()) fail("/sweep/speeds", "no speeds: give sweep.speeds or speeds");
         // A creep form: each case derives F11..F33 again from its car and its form inputs.
-        def.creep = creep_form(config_);
+        def.creep = config_.creep_form;
 
         if (s.contains("parameters")) {
             const auto& p = s.at("parameters");
@@ -304,7 +305,7 @@ private:
     /// An axis on a creep form's input needs that form; an axis on F11..F33 that the form
     /// derives may scale them (the case's derived values), not set them.
     void check_creep_path(const std::string& path, bool values, const std::string& where) const {
-        const auto& src = config_.creep_source;
+        const auto& src = config_.creep_form;
         if (const CreepFormField* f = find_creep_form_field(path)) {
             if (!src)
                 fail(where, fmt::format("\"{}\" is an input of a creep form, but the config's "
@@ -312,10 +313,10 @@ private:
                                         "\"creep\": {{\"from\": \"manual\" | \"kalker\", ...}} "
                                         "to vary it, or sweep creep/f11.. or creep_scale",
                                         path));
-            if (f->kalker_only && src->from != "kalker")
+            if (f->kalker_only && src->theory != CreepForm::Theory::kalker)
                 fail(where, fmt::format("\"{}\" is an input of the \"kalker\" creep form only; "
                                         "the config's creep form is \"{}\"",
-                                        path, src->from));
+                                        path, creep_theory_name(src->theory)));
             return;
         }
         if (src && values && path.rfind("creep/f", 0) == 0)
@@ -323,7 +324,7 @@ private:
                                     "\"values\" would contradict it; sweep the form's inputs "
                                     "(creep/wheel_load, creep/factor, ...) or \"scale\" the "
                                     "derived coefficients",
-                                    path, src->from));
+                                    path, creep_theory_name(src->theory)));
     }
 
     /// An axis on a track constant that the config's tables replace in every equation it
@@ -331,8 +332,8 @@ private:
     /// both) would change nothing (fr9dof::tables_replacing, sweep.hpp).
     void check_table_path(const std::string& axis, const std::string& path,
                           const std::string& where) const {
-        if (!config_.alignment_table && !config_.crosslevel_table) return;
-        std::string tables = tables_replacing(track_spectra(config_), path);
+        if (!config_.track.tabulated()) return;
+        std::string tables = tables_replacing(config_.track, path);
         if (tables.empty()) return;
         for (std::size_t at = 0; (at = tables.find("track/", at)) != std::string::npos; at += 7)
             tables.insert(at, "/");  // JSON pointers
@@ -423,7 +424,7 @@ std::vector<IoError> sweep_errors(const Study& study, const std::string& name) {
         }
         return text;
     };
-    for (const auto& p : sweep_problems(study.vehicle, track_spectra(study), def)) {
+    for (const auto& p : sweep_problems(study.vehicle, study.track, def)) {
         std::string value = format_number(p.value);
         const auto colon = p.field.rfind(": ");
         const std::string field = colon == std::string::npos ? p.field : p.field.substr(colon + 2);

@@ -482,13 +482,6 @@ std::string render_profile_csv(const TrackProfileData& p, UnitSystem system) {
 // ------------------------------------------------------------------------------------------
 // The config's table objects.
 
-TrackSpectra track_spectra(const Study& study) {
-    TrackSpectra t(study.track);
-    t.alignment = study.alignment_table;
-    t.crosslevel = study.crosslevel_table;
-    return t;
-}
-
 namespace detail {
 
 void read_track_table(const nlohmann::ordered_json& v, const std::string& ptr, TrackInput input,

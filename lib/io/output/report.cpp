@@ -202,7 +202,7 @@ private:
         line("{:25}TRACK PROPERTIES", "");
         blank(2);
         for (const auto& f : track_fields())
-            param_line(f.symbol, f.description, from_si(f.get(c_.track), f.dimension, s_),
+            param_line(f.symbol, f.description, from_si(f.get(c_.track.constants), f.dimension, s_),
                        f.dimension);
         blank(2);
     }

@@ -60,7 +60,7 @@ std::string axis_unit(const SweepAxis& axis, UnitSystem us) {
 /// ("table:inline" for a table written in the config).
 std::string spectrum_of(const Study& s, TrackInput input) {
     const bool alignment = input == TrackInput::alignment;
-    if (!(alignment ? s.alignment_table : s.crosslevel_table)) return alignment ? "eq15" : "eq16";
+    if (!(alignment ? s.track.alignment : s.track.crosslevel)) return alignment ? "eq15" : "eq16";
     const std::string& file = alignment ? s.alignment_table_file : s.crosslevel_table_file;
     return "table:" + (file.empty() ? std::string("inline") : file);
 }
@@ -73,7 +73,7 @@ ojson track_description(const Study& s) {
     ojson j;
     for (const auto input : {TrackInput::alignment, TrackInput::crosslevel}) {
         const bool alignment = input == TrackInput::alignment;
-        const auto& table = alignment ? s.alignment_table : s.crosslevel_table;
+        const auto& table = alignment ? s.track.alignment : s.track.crosslevel;
         ojson d;
         if (!table) {
             d["spectrum"] = alignment ? "eq15" : "eq16";
@@ -176,7 +176,7 @@ std::string csv_header(const Study& study, const SweepDefinition& def, UnitSyste
     for (const auto& a : def.axes)
         h += "," + csv_field(fmt::format("{} [{}]", a.name, axis_unit(a, us)));
     // Only with a table (the columns of a sweep on eqs. 15-16 stay as they were).
-    if (study.alignment_table || study.crosslevel_table)
+    if (study.track.tabulated())
         h += ",alignment_spectrum,crosslevel_spectrum";
     h += ",stable,max_real_part [1/s]";
     for (const auto input : {TrackInput::alignment, TrackInput::crosslevel})
@@ -202,7 +202,7 @@ std::string csv_row(const Study& study, const SweepCaseResult& r, const SweepDef
     std::string row = fmt::format("{},{}", r.index, num(speed_out(r.speed, us)));
     for (std::size_t k = 0; k < def.axes.size(); ++k)
         row += "," + num(axis_value_out(def.axes[k], r.axis_values[k], us));
-    if (study.alignment_table || study.crosslevel_table)
+    if (study.track.tabulated())
         row += "," + csv_field(spectrum_of(study, TrackInput::alignment)) + "," +
                csv_field(spectrum_of(study, TrackInput::crosslevel));
     row += r.stability.checked ? (r.stability.stable ? ",true," : ",false,") : ",,";
@@ -255,7 +255,7 @@ ojson describe(const Study& config, const SweepDefinition& def, const SweepSumma
     j["grid"] = {{"points", config.f_hz.size()},
                  {"fstart_hz", config.f_hz.empty() ? 0.0 : config.f_hz.front()},
                  {"fstop_hz", config.f_hz.empty() ? 0.0 : config.f_hz.back()}};
-    if (config.alignment_table || config.crosslevel_table)  // absent on eqs. 15-16 (as before)
+    if (config.track.tabulated())  // absent on eqs. 15-16 (as before)
         j["track"] = track_description(config);
     ojson speeds = ojson::array();
     for (double v : def.speeds) speeds.push_back(speed_out(v, us));
