@@ -6,7 +6,7 @@
 # themselves, with the fuzzer's instrumentation.
 option(FR9DOF_FUZZ "Build the libFuzzer targets of the deck and config parsers (clang only)" OFF)
 
-set(FR9DOF_INPUT_DIR "${PROJECT_SOURCE_DIR}/lib/io")
+set(FR9DOF_INPUT_DIR "${PROJECT_SOURCE_DIR}/lib/io/input")  # the input wing's input.hpp
 
 # fr9dof_add_input_target(NAME [INSTRUMENTED] SOURCES...): a target of the config and deck
 # readers; INSTRUMENTED compiles the I/O library's sources into it instead of linking it.

@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "detail.hpp"
+#include "input.hpp"  // lib/io/input: the readers under test
 
 namespace fr9dof::fuzz {
 

@@ -1,4 +1,4 @@
-// libFuzzer target: the JSON config loader (lib/io/config.cpp) on arbitrary bytes.
+// libFuzzer target: the JSON config loader (lib/io/input/config_reader.cpp, json_reader.cpp) on arbitrary bytes.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>

@@ -1,4 +1,4 @@
-// libFuzzer target: the FR9DOF deck reader (lib/io/deck.cpp) on arbitrary bytes.
+// libFuzzer target: the FR9DOF deck reader (lib/io/input/deck_reader.cpp) on arbitrary bytes.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>

@@ -1,5 +1,5 @@
 // The "creep" forms of a JSON config (docs/config.md, "Creep coefficients from the contact"):
-// private to the I/O library, used by the config reader (config.cpp).
+// private to the I/O library, used by the config reader (config_reader.cpp) and writer.
 #pragma once
 
 #include <nlohmann/json.hpp>
