@@ -78,9 +78,10 @@ void outside_variance(const TransferSolver& solver, const ResponseEvaluator& res
 
 /// RMS and cutoff shares (integrator.hpp) from the trapezoid sums over the band's valid
 /// frequencies and over the ranges outside it.
-void integrate(InputResponse& r, const std::vector<double>& f, const ColumnSums& band,
-               const ColumnSums& outside, const std::string& input_name,
-               const AnalysisOptions& opt, std::vector<Warning>& warnings) {
+void integrate(InputResponse& r, double speed, const std::vector<double>& f,
+               const ColumnSums& band, const ColumnSums& outside, const AnalysisOptions& opt,
+               std::vector<Warning>& warnings) {
+    const std::string input_name = r.input == TrackInput::alignment ? "alignment" : "crosslevel";
     for (int q = 0; q < kSpectra; ++q) {
         if (band.points() < 2) {
             r.rms[q] = std::numeric_limits<double>::quiet_NaN();
@@ -107,10 +108,25 @@ void integrate(InputResponse& r, const std::vector<double>& f, const ColumnSums&
                                 fmt_g(f.front() / 100) + " and " + fmt_g(10 * f.back()) +
                                 " Hz lies outside the band " + fmt_g(f.front()) + "-" +
                                 fmt_g(f.back()) + " Hz: their rms values are band values",
-                            std::numeric_limits<double>::quiet_NaN()});
+                            std::numeric_limits<double>::quiet_NaN(), r.input, speed});
 }
 
 }  // namespace
+
+std::vector<ParameterProblem> AnalysisOptions::problems() const {
+    std::vector<ParameterProblem> problems;
+    if (!(band_cutoff_warning >= 0 && band_cutoff_warning <= 1))
+        problems.push_back({"band_cutoff_warning", band_cutoff_warning,
+                            "must be a share between 0 and 1 (1: never warn)"});
+    if (!(ill_conditioned_rcond >= 0 && ill_conditioned_rcond <= 1))
+        problems.push_back({"ill_conditioned_rcond", ill_conditioned_rcond,
+                            "must be a reciprocal condition between 0 and 1"});
+    for (auto& p : model.problems()) {
+        p.field = "model." + p.field;
+        problems.push_back(std::move(p));
+    }
+    return problems;
+}
 
 SpeedResult analyse_speed(const VehicleParams& car, const TrackSpectra& track, double speed,
                           const std::vector<double>& f, const AnalysisOptions& opt) {
@@ -123,6 +139,7 @@ void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double s
                    const std::vector<double>& f, const AnalysisOptions& opt, SpeedResult& r) {
     {
         auto problems = track.problems();
+        for (auto& p : opt.problems()) problems.push_back(std::move(p));
         if (!problems.empty()) throw InvalidParameter(std::move(problems));
     }
     validate_grid(f);
@@ -185,7 +202,7 @@ void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double s
                                   "system matrix singular at " + fmt_g(fk) +
                                       " Hz (reciprocal condition " + fmt_g(tp.rcond) +
                                       "): point left out of the psd tables and rms",
-                                  fk});
+                                  fk, std::nullopt, speed});
             const double nan = std::numeric_limits<double>::quiet_NaN();
             for (InputResponse* ir : {&r.alignment, &r.crosslevel}) {
                 as_eigen(ir->transfer).row(k).setConstant({nan, nan});
@@ -211,12 +228,12 @@ void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double s
         r.warnings.push_back({"ill_conditioned",
                               "system matrix badly conditioned at " + fmt_g(worst_f) +
                                   " Hz (reciprocal condition " + fmt_g(worst_rcond) + ")",
-                              worst_f});
+                              worst_f, std::nullopt, speed});
     ColumnSums out_a, out_c;
     outside_variance(solver, response, track, speed, cross_factor, f.front(), f.back(), out_a,
                      out_c);
-    integrate(r.alignment, f, band_a, out_a, "alignment", opt, r.warnings);
-    integrate(r.crosslevel, f, band_c, out_c, "crosslevel", opt, r.warnings);
+    integrate(r.alignment, speed, f, band_a, out_a, opt, r.warnings);
+    integrate(r.crosslevel, speed, f, band_c, out_c, opt, r.warnings);
 
     if (opt.check_stability) {
         r.stability = stability_flag(r.model);
@@ -229,7 +246,7 @@ void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double s
                                       fmt_g(r.stability.max_real_part) +
                                       " 1/s): the forced response is not valid" +
                                       (modes.empty() ? "" : ": " + modes),
-                                  std::numeric_limits<double>::quiet_NaN()});
+                                  std::numeric_limits<double>::quiet_NaN(), std::nullopt, speed});
         }
     }
 }

@@ -26,6 +26,8 @@
 #include <thread>
 #include <vector>
 
+#include "../lib/detail/parallel.hpp"  // the library's one thread pool (header only)
+
 namespace py = pybind11;
 using namespace fr9dof;
 
@@ -357,31 +359,9 @@ py::array rms_multipliers(TrackInput input, UnitSystem us, int power) {
     return owned_array(std::move(k), {kSpectra});
 }
 
-/// Runs fn(i) for i in [0, n) on `threads` threads (0 = all cores), GIL released.
-template <class Fn>
-void parallel_for(std::size_t n, unsigned threads, Fn fn) {
-    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-    threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(n, 1)));
-    std::atomic<std::size_t> next{0};
-    std::exception_ptr failure;
-    std::mutex mutex;
-    auto work = [&] {
-        for (std::size_t i; (i = next++) < n;) {
-            try {
-                fn(i);
-            } catch (...) {
-                std::lock_guard<std::mutex> lock(mutex);
-                if (!failure) failure = std::current_exception();
-                next = n;
-            }
-        }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
-}
+/// Runs fn(i) for i in [0, n) on `threads` threads (0 = all cores): the library's one
+/// parallel primitive (lib/detail/parallel.hpp); callers release the GIL.
+using fr9dof::detail::parallel_for;
 
 // ---------------------------------------------------------------------------------------
 // Sweeps
@@ -884,12 +864,14 @@ PYBIND11_MODULE(fr9dof, m) {
            std::optional<std::string> formulation) {
             const UnitSystem us = s.unit_system;
             check_study(s, s.speeds.empty() ? std::vector<double>{1.0} : s.speeds, s.f_hz);
-            const ModelOptions options = analysis_options(s, formulation).model;
+            CriticalSpeedOptions options;
+            options.model = analysis_options(s, formulation).model;
+            options.tolerance_m_per_s = to_si(tolerance, Dimension::speed, us);
+            options.coarse_steps = steps;
             const VehicleParams car = s.vehicle;
             py::gil_scoped_release release;
-            return critical_speed(car, options, to_si(v_from, Dimension::speed, us),
-                                  to_si(v_to, Dimension::speed, us),
-                                  to_si(tolerance, Dimension::speed, us), steps);
+            return critical_speed(car, to_si(v_from, Dimension::speed, us),
+                                  to_si(v_to, Dimension::speed, us), options);
         },
         py::arg("study"), py::arg("v_from"), py::arg("v_to"), py::arg("tolerance") = 0.01,
         py::arg("steps") = 100, py::kw_only(), py::arg("formulation") = py::none(),
@@ -962,6 +944,7 @@ PYBIND11_MODULE(fr9dof, m) {
             check_study(s, s.sweep->definition.speeds, s.f_hz);
             SweepOptions options;
             options.threads = threads;
+            options.analysis = s.analysis;
             options.ride = s.ride;  // the config's "ride" object: ride values per case
             if (shard) {
                 if (shard->size() != 2) throw py::value_error("shard: expected (index, count)");
@@ -1000,7 +983,6 @@ PYBIND11_MODULE(fr9dof, m) {
                 py::gil_scoped_release release;
                 out->summary = run_sweep(  // on the copy: `s` may change meanwhile
                     out->study.vehicle, out->study.track, out->study.f_hz,
-                    out->study.analysis,
                     out->definition, options,
                     [&](const SweepCaseResult& r) {
                         index.push_back(r.index);

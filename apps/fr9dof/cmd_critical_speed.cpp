@@ -24,7 +24,6 @@
 
 #include "cli.hpp"
 #include "fr9dof/stability.hpp"
-#include "output_dir.hpp"
 
 namespace fr9dof::cli {
 namespace fs = std::filesystem;
@@ -272,7 +271,7 @@ void run_critical_speed(const CriticalOptions& o) {
         throw CliError(usage, "--to", m);
     if (!o.plot.empty()) {
         // Before the computation: never over an input, and into a folder that exists.
-        detail::refuse_output_is_input(o.plot, {fs::path(o.config), config.source});
+        io::refuse_output_is_input(o.plot, {fs::path(o.config), config.source});
         std::error_code ec;
         const fs::path dir = fs::path(o.plot).parent_path();
         if (!dir.empty() && !fs::is_directory(dir, ec))
@@ -298,10 +297,13 @@ void run_critical_speed(const CriticalOptions& o) {
             std::fflush(stderr);
         };
     }
-    const CriticalSpeedResult r = critical_speed(
-        config.vehicle, options, to_si(o.from, Dimension::speed, units),
-        to_si(o.to, Dimension::speed, units), to_si(o.tol, Dimension::speed, units), o.steps,
-        progress);
+    CriticalSpeedOptions search;
+    search.model = options;
+    search.tolerance_m_per_s = to_si(o.tol, Dimension::speed, units);
+    search.coarse_steps = o.steps;
+    search.progress = progress;
+    const CriticalSpeedResult r = critical_speed(config.vehicle, to_si(o.from, Dimension::speed, units),
+                                                 to_si(o.to, Dimension::speed, units), search);
     if (show_progress) fmt::print(stderr, "\r\x1b[K");
 
     const std::string formulation(to_string(options.formulation));
@@ -310,7 +312,7 @@ void run_critical_speed(const CriticalOptions& o) {
         const std::string title =
             fmt::format("{}{}modes against speed, formulation {}", config.label,
                         config.label.empty() ? "" : ": ", formulation);
-        write_file_atomically(
+        write_output_file(
             o.plot, render_plot(plot_curves(r, units), o.from, o.to, v_crit, unit, title));
     }
 
