@@ -157,7 +157,7 @@ TEST_CASE("a sweep over tables sampled densely from eqs. 15-16 agrees with the s
         AnalysisOptions analysis;
         analysis.model = ModelOptions::for_formulation(form);
         const auto on_tables = run(tab, f, analysis, sweep, 2);
-        const auto on_constants = run(constants, f, analysis, sweep, 2);
+        const auto on_constants = run(TrackSpectra(constants), f, analysis, sweep, 2);
         REQUIRE(on_tables.size() == 12);
         REQUIRE(on_constants.size() == 12);
         double worst = 0;
