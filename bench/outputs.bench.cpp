@@ -79,7 +79,7 @@ void BM_input_csv(benchmark::State& state) {
     for (auto _ : state)
         for (const auto& r : c.results)
             for (TrackInput in : {TrackInput::alignment, TrackInput::crosslevel})
-                benchmark::DoNotOptimize(io::render_input_csv(c.study, r, in, true).size());
+                benchmark::DoNotOptimize(io::render_input_csv(c.study, r, in).size());
 }
 void BM_plots(benchmark::State& state) {
     const Case& c = pick(state);

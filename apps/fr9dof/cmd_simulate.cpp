@@ -19,6 +19,7 @@
 #include "cli.hpp"
 #include "fr9dof/io/time_history.hpp"
 #include "fr9dof/io/track.hpp"
+#include "fr9dof/io/track_profile.hpp"
 #include "fr9dof/time_domain.hpp"
 #include "fr9dof/track_estimate.hpp"
 #include "output_dir.hpp"
@@ -43,23 +44,6 @@ struct SimulateOptions {
     std::string formulation;
     bool force = false;
 };
-
-/// A sampled profile, linear between its samples and zero outside them (the car starts on
-/// perfect track).
-struct Sampled {
-    double s0 = 0, ds = 1;
-    const std::vector<double>* y = nullptr;
-    double operator()(double s) const {
-        const double x = (s - s0) / ds;
-        if (!(x >= 0) || x > double(y->size() - 1)) return 0.0;
-        const auto i = std::min<std::size_t>(std::size_t(x), y->size() - 2);
-        const double f = x - double(i);
-        return (*y)[i] * (1 - f) + (*y)[i + 1] * f;
-    }
-};
-
-/// The unit of quantity q in the CSV headers: the dimensionless ones are the angles, in rad.
-std::string csv_unit(int q, UnitSystem s) { return io::time_history_unit(q, s); }
 
 void run_simulate(const SimulateOptions& o) {
     const io::Study config = io::load_study(o.config);
@@ -99,18 +83,15 @@ void run_simulate(const SimulateOptions& o) {
                                        unit_label(Dimension::length, s)));
     } else {
         const double ds = V * o.step;
-        std::size_t n = 16;
-        while (double(n) * ds < V * o.duration + 2 * longest) n *= 2;
-        const TrackSpectra spectra = io::track_spectra(config);
-        const double wmin = 6.283185307179586 / (double(n) * ds), wmax = 3.141592653589793 / ds;
-        prof.alignment = synthesize_sampled_profile(&alignment_spatial_psd, spectra, ds, n, wmin,
-                                                    wmax, o.seed);
-        prof.crosslevel = synthesize_sampled_profile(&crosslevel_spatial_psd, spectra, ds, n,
-                                                     wmin, wmax, o.seed ^ 0x9E3779B97F4A7C15ull);
-        for (std::size_t i = 0; i < n; ++i) prof.distance.push_back(double(i) * ds - longest);
+        io::ProfileSynthesis synthesis;
+        synthesis.step_m = ds;
+        synthesis.samples = 16;
+        while (double(synthesis.samples) * ds < V * o.duration + 2 * longest) synthesis.samples *= 2;
+        synthesis.start_m = -longest;
+        synthesis.seed = o.seed;
+        prof = io::synthesize_track_profile(io::track_spectra(config), synthesis);
     }
-    const double s0 = prof.distance.front(), ds = prof.distance[1] - prof.distance[0];
-    const Sampled ya{s0, ds, &prof.alignment}, yc{s0, ds, &prof.crosslevel};
+    const io::SampledProfile ya = io::alignment_of(prof), yc = io::crosslevel_of(prof);
 
     const fs::path outdir = o.output.empty() ? fs::path("simulate") : fs::path(o.output);
     std::vector<fs::path> inputs{fs::path(o.config)};
@@ -136,27 +117,6 @@ void run_simulate(const SimulateOptions& o) {
         track_a[k] = ya(V * ra.t[k]);
         track_c[k] = yc(V * ra.t[k]);
     }
-    // time_history.svg: the track at axle 1 and a few responses, at the written samples.
-    const std::array<int, 4> plotted{kDofs - 3, kDofs - 1, kAxleForce0, kCenterplateForce};
-    std::vector<double> plot_t;
-    std::vector<io::TimePanel> panels(2 + plotted.size());
-    panels[0].title = "Alignment at axle 1";
-    panels[0].y_label = fmt::format("[{}]", unit_label(Dimension::length, s));
-    panels[1].title = "Crosslevel at axle 1";
-    panels[1].y_label = "[rad]";
-    for (std::size_t i = 0; i < plotted.size(); ++i) {
-        panels[2 + i].title = io::quantity_title(quantity_names()[std::size_t(plotted[i])]);
-        panels[2 + i].y_label = fmt::format("[{}]", csv_unit(plotted[i], s));
-    }
-    for (std::size_t k = 0; k < rows; k += o.every) {
-        plot_t.push_back(ra.t[k]);
-        panels[0].y.push_back(from_si(track_a[k], Dimension::length, s));
-        panels[1].y.push_back(track_c[k]);
-        for (std::size_t i = 0; i < plotted.size(); ++i) {
-            const int q = plotted[i];
-            panels[2 + i].y.push_back(from_si(q_sum(Index(k), q), quantity_dimension(q), s));
-        }
-    }
     // The rms after the transient, with batch-means errors.
     io::TimeHistoryRms stats;
     try {
@@ -166,27 +126,20 @@ void run_simulate(const SimulateOptions& o) {
     }
     const std::string csv = io::render_time_history_csv(ra.t, q_sum, track_a, track_c, s, o.every);
     const std::string rms = io::render_simulate_rms_csv(stats, s);
-    std::string text = fmt::format(
-        "fr9dof simulate: {} at {:g} {}, {} formulation, {:g} s at step {:g} s ({}), rms over "
-        "t >= {:g} s; standard error by batch means ({} batches)\n",
-        o.config, io::speed_in_units(V, s), unit_label(Dimension::speed, s),
-        to_string(mo.formulation), o.duration, o.step,
-        o.profile.empty() ? fmt::format("synthesized track, seed {}", o.seed) : "profile " + o.profile,
-        t0, kBatches);
-    for (int q = 0; q < kQuantities; ++q) {
-        const Dimension d = quantity_dimension(q);
-        text += fmt::format("  {:<36} {:>12.5g} +- {:<10.3g} {}\n", quantity_names()[std::size_t(q)],
-                            from_si(stats.rms[std::size_t(q)], d, s),
-                            from_si(stats.standard_error[std::size_t(q)], d, s), csv_unit(q, s));
-    }
-    const std::string svg = io::render_time_history_svg(
-        "Time histories: alignment and crosslevel together",
-        fmt::format("{}  |  {:g} {}, {} formulation, step {:g} s, {}", config.label,
-                    io::speed_in_units(V, s), unit_label(Dimension::speed, s),
-                    to_string(mo.formulation), o.step,
-                    o.profile.empty() ? fmt::format("synthesized track, seed {}", o.seed)
-                                      : "profile " + fs::path(o.profile).filename().string()),
-        "simulate", plot_t, panels, t0);
+    io::SimulateDescription run;
+    run.config = o.config;
+    run.label = config.label;
+    run.unit_system = s;
+    run.formulation = std::string(to_string(mo.formulation));
+    run.speed_m_per_s = V;
+    run.duration_s = o.duration;
+    run.step_s = o.step;
+    run.transient_s = t0;
+    run.profile = o.profile;
+    run.seed = o.seed;
+    run.batches = kBatches;
+    const std::string text = io::render_simulate_summary(run, stats);
+    const std::string svg = io::render_simulate_svg(run, ra.t, q_sum, track_a, track_c, o.every);
     folder.write({{"time_history.csv", csv}, {"simulate_rms.csv", rms}, {"time_history.svg", svg}});
     folder.commit();
     fmt::print("{}", text);

@@ -13,12 +13,14 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "cli.hpp"
 #include "fr9dof/io/track.hpp"
+#include "fr9dof/io/track_profile.hpp"
 #include "fr9dof/track_estimate.hpp"
 #include "output_dir.hpp"
 
@@ -26,6 +28,7 @@ namespace fr9dof::cli {
 namespace {
 
 namespace fs = std::filesystem;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct TrackPsdOptions {
     std::string profile;
@@ -55,14 +58,11 @@ void run_synthesize(const TrackPsdOptions& o) {
         throw CliError(usage, "", "--synthesize needs --step DS > 0 and --length L > DS (config units)");
     const double ds = to_si(o.step, Dimension::length, s);
     const std::size_t n = next_power_of_two(o.length / o.step);
-    const TrackSpectra spectra = io::track_spectra(config);
-    // The band: the profile's own, from its fundamental 2 pi / (N ds) to Nyquist pi / ds.
-    const double wmin = 6.283185307179586 / (double(n) * ds), wmax = 3.141592653589793 / ds;
-    io::TrackProfileData p;
-    p.alignment = synthesize_sampled_profile(&alignment_spatial_psd, spectra, ds, n, wmin, wmax, o.seed);
-    p.crosslevel = synthesize_sampled_profile(&crosslevel_spatial_psd, spectra, ds, n, wmin, wmax,
-                                              o.seed ^ 0x9E3779B97F4A7C15ull);
-    for (std::size_t i = 0; i < n; ++i) p.distance.push_back(double(i) * ds);
+    io::ProfileSynthesis synthesis;
+    synthesis.step_m = ds;
+    synthesis.samples = n;
+    synthesis.seed = o.seed;
+    const io::TrackProfileData p = io::synthesize_track_profile(io::track_spectra(config), synthesis);
     write_file_atomically(o.output, io::render_profile_csv(p, s));
     if (!quiet())
         fmt::print(stderr,
@@ -76,81 +76,27 @@ void run_synthesize(const TrackPsdOptions& o) {
 void run_estimate(const TrackPsdOptions& o) {
     const io::TrackProfileData p = io::read_profile_csv(o.profile);
     const UnitSystem s = p.unit_system;
-    const double ds = p.distance[1] - p.distance[0];
     const double l = to_si(1.0, Dimension::length, s);
     const std::string lu(unit_label(Dimension::length, s));
     WelchOptions w;
     w.segment_length = o.segment;
     w.overlap = o.overlap;
-    const PsdEstimate ea = welch_psd(p.alignment, ds, w);
-    const PsdEstimate ec = welch_psd(p.crosslevel, ds, w);
-    // Fit band: from the 4th ordinate (the linear detrend and the window take the lowest
-    // bins) to half the Nyquist frequency, unless --fit-band [rad/length unit].
-    double lo = ea.omega.at(std::min<std::size_t>(3, ea.omega.size() - 1));
-    double hi = 0.5 * 3.141592653589793 / ds;
+    double lo = kNaN, hi = kNaN;  // the library's default band [rad/m]
     if (!o.fit_band_texts.empty()) {
         const auto b = parse_number_list("--fit-band", o.fit_band_texts);
         if (b.size() != 2 || !(b[0] > 0) || !(b[1] > b[0]))
             throw CliError(usage, "", "--fit-band needs LO,HI with 0 < LO < HI [rad/" + lu + "]");
         lo = b[0] / l, hi = b[1] / l;
     }
-    const SpectrumFit fa = fit_alignment(ea, lo, hi);
-    const SpectrumFit fc = fit_crosslevel(ec, fa.rolloff, lo, hi, fa.rolloff_rel_error);
+    const io::TrackPsdAnalysis analysis = io::analyse_track_profile(p, w, lo, hi);
 
     const fs::path outdir = o.output.empty() ? fs::path("track_psd") : fs::path(o.output);
     detail::OutputFolder folder(outdir, {fs::path(o.profile)}, o.force, detail::Keep::foreign);
 
-    auto pct = [](double e) { return fmt::format("{:.2g} %", 100 * e); };
-    std::string text = fmt::format(
-        "fr9dof track-psd: {}\n"
-        "profile: {} samples, step {:g} {}, length {:g} {}\n"
-        "welch: Hann window, segment {} samples ({:g} {}), overlap {:g} %, linear detrend per "
-        "segment, {} segments; relative standard error of an ordinate {:.3g} (nu = {:.0f} "
-        "degrees of freedom, a Gaussian track's)\n"
-        "fit of eqs. 15-16 by least squares of ln S over {:.4g} .. {:.4g} rad/{} ({} ordinates); "
-        "standard errors from the ordinates' log-chi^2 scatter and their neighbour correlation\n"
-        "  AX   = {:.5g} {}  (standard error {})\n"
-        "  OMGC = {:.5g} {}  (standard error {})\n"
-        "  APHI = {:.5g} {}  (standard error {}, with OMGC's)\n"
-        "  OMGS = {:.5g} {}  (standard error {})\n"
-        "fit error (rms of ln S_estimate - ln S_fit): alignment {:.3g}, crosslevel {:.3g}\n",
-        o.profile, p.distance.size(), from_si(ds, Dimension::length, s), lu,
-        from_si(ds * double(p.distance.size()), Dimension::length, s), lu, ea.segment_length,
-        from_si(ds * double(ea.segment_length), Dimension::length, s), lu, 100 * o.overlap,
-        ea.segments, ea.relative_error, 2 / (ea.relative_error * ea.relative_error), lo * l, hi * l,
-        lu, fa.points,
-        from_si(fa.constant, Dimension::alignment_psd_constant, s),
-        unit_label(Dimension::alignment_psd_constant, s), pct(fa.constant_rel_error),
-        from_si(fa.rolloff, Dimension::spatial_frequency, s),
-        unit_label(Dimension::spatial_frequency, s), pct(fa.rolloff_rel_error),
-        from_si(fc.constant, Dimension::crosslevel_psd_constant, s),
-        unit_label(Dimension::crosslevel_psd_constant, s), pct(fc.constant_rel_error),
-        from_si(fc.rolloff, Dimension::spatial_frequency, s),
-        unit_label(Dimension::spatial_frequency, s), pct(fc.rolloff_rel_error),
-        fa.rms_log_residual, fc.rms_log_residual);
-
-    TrackPsdParams fit{fa.constant, fc.constant, fa.rolloff, fc.rolloff};
-    std::vector<double> sa_fit, sc_fit;
-    for (double om : ea.omega) {
-        sa_fit.push_back(alignment_spatial_psd(fit, om));
-        sc_fit.push_back(crosslevel_spatial_psd(fit, om));
-    }
-    const std::vector<io::TrackCurve> ca = {{"Welch estimate", ea.omega, ea.psd, "#1f77b4", ""},
-                                            {"eq. 15 fit", ea.omega, sa_fit, "#d62728", "6 4"}};
-    const std::vector<io::TrackCurve> cc = {{"Welch estimate", ec.omega, ec.psd, "#1f77b4", ""},
-                                            {"eq. 16 fit", ec.omega, sc_fit, "#d62728", "6 4"}};
-    // The table from the 4th ordinate on: the linear detrend and the window's leakage bias
-    // the lowest bins of a segment (docs/model.md section 15).
-    const std::size_t first = std::min<std::size_t>(3, ea.omega.size() - 2);
-    auto from = [first](const std::vector<double>& v) {
-        return std::vector<double>(v.begin() + std::ptrdiff_t(first), v.end());
-    };
-    folder.write({{"track_psd.csv",
-                   io::render_psd_table_csv(from(ea.omega), from(ea.psd), from(ec.psd), s)},
-                  {"track_psd.svg", io::render_track_psd_svg("track-psd: " + o.profile, ca, cc, s)},
-                  {"fit.txt", text}});
+    const std::vector<io::OutputFile> files = io::render_track_psd_outputs(o.profile, p, analysis);
+    folder.write(files);
     folder.commit();
-    fmt::print("{}", text);
+    fmt::print("{}", io::render_track_fit_text(o.profile, p, analysis));  // fit.txt
     if (!quiet()) fmt::print(stderr, "fr9dof: track-psd: written to {}\n", outdir.string());
 }
 

@@ -45,13 +45,14 @@ std::string results_json(const Study& study, const std::vector<SpeedResult>& res
 /// @brief report.txt, laid out like the FR9DOF listing.
 std::string render_report(const Study& study, const std::vector<SpeedResult>& results);
 
-/// @brief The per-speed, per-input CSV table (RFC 4180, CRLF line ends), with the transfer
-/// columns.
-std::string render_input_csv(const Study& study, const SpeedResult& result, TrackInput input);
+/// @brief Whether a table of responses per frequency has the transfer magnitude and phase
+/// columns (a run writes them for as many speeds as StudyOutputs::transfer_for says).
+enum class TransferColumns { included, left_out };
 
-/// @brief The same, with the transfer magnitude and phase columns only when `transfer`.
+/// @brief The per-speed, per-input CSV table (RFC 4180, CRLF line ends): the PSDs, and
+/// the transfer magnitude and phase columns unless `transfer` leaves them out.
 std::string render_input_csv(const Study& study, const SpeedResult& result, TrackInput input,
-                             bool transfer);
+                             TransferColumns transfer = TransferColumns::included);
 
 /// @brief rms.csv: one row per speed and input.
 std::string render_rms_csv(const Study& study, const std::vector<SpeedResult>& results);

@@ -63,11 +63,11 @@ std::string render_extended_rms_csv(const Study& study,
 /// @brief extended_psd_v<tag>.csv of one speed (CRLF): frequency_hz, then per input
 /// (alignment, crosslevel, combined) and extended quantity beyond FR9DOF's 15 (DOF
 /// velocities and accelerations, suspension deflections, body points)
-/// `<input>/<quantity>_psd [unit^2/Hz]` in the config's units; with `transfer` also
-/// `<input>/<quantity>_transfer_magnitude [unit/input unit]` and `_transfer_phase [deg]`
-/// of the alignment and crosslevel inputs.
+/// `<input>/<quantity>_psd [unit^2/Hz]` in the config's units; with the transfer columns
+/// included also `<input>/<quantity>_transfer_magnitude [unit/input unit]` and
+/// `_transfer_phase [deg]` of the alignment and crosslevel inputs.
 std::string render_extended_psd_csv(const Study& study, const ExtendedResponses& extended,
-                                    bool transfer);
+                                    TransferColumns transfer);
 
 /// @brief The extended outputs of a run as files: ride.json, ride.csv, extended_rms.csv
 /// and one plot ride_psd_v<tag>.svg per speed (the body-point acceleration PSDs).

@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,34 @@ std::string render_time_history_csv(const std::vector<double>& t_s,
 /// @param[in] rms the statistics [SI], e.g. from time_history_rms()
 /// @param[in] system the unit system of the file
 std::string render_simulate_rms_csv(const TimeHistoryRms& rms, UnitSystem system);
+
+/// @brief What a `fr9dof simulate` run was: for its printed summary and its plot.
+struct SimulateDescription {
+    std::string config;          ///< the config as given (the summary's first line)
+    std::string label;           ///< the study's label (the plot's subtitle)
+    UnitSystem unit_system = UnitSystem::SI;  ///< of the study: the units printed
+    std::string formulation;     ///< "fr9dof" | "corrected"
+    double speed_m_per_s = 0;    ///< V [m/s]
+    double duration_s = 0;       ///< T [s]
+    double step_s = 0;           ///< H [s]
+    double transient_s = 0;      ///< t0 [s]: the rms over t >= t0
+    std::string profile;         ///< the profile CSV as given; "" for a synthesized track
+    std::uint64_t seed = 1;      ///< the synthesized track's seed
+    int batches = kSimulateRmsBatches;  ///< of the standard error
+};
+
+/// @brief What `fr9dof simulate` prints: the run in one line, then per quantity its rms and
+/// standard error (5 and 3 significant digits) in the study's units.
+std::string render_simulate_summary(const SimulateDescription& run, const TimeHistoryRms& rms);
+
+/// @brief time_history.svg: the alignment and crosslevel under axle 1 and the rear truck
+/// lateral, car body roll, axle 1 lateral force and centerplate force responses, at every
+/// `every`-th sample (io/plot.hpp's render_time_history_svg, the transient shaded).
+/// @param[in] t_s, quantities, alignment_m, crosslevel_rad as render_time_history_csv's
+std::string render_simulate_svg(const SimulateDescription& run, const std::vector<double>& t_s,
+                                const Table<double, kQuantities>& quantities,
+                                const std::vector<double>& alignment_m,
+                                const std::vector<double>& crosslevel_rad, std::size_t every);
 
 /// @brief The unit of quantity q in these files: "rad" for the angles (dimensionless
 /// quantities), else the unit label of its dimension in `system` ("ft", "lb", "m", "N").

@@ -227,11 +227,6 @@ std::string printable(std::string_view token) {
 
 }  // namespace detail
 
-std::string format_number(double v) {
-    if (v == 0) return "0";  // no "-0"
-    return fmt::format("{}", v);
-}
-
 namespace detail {
 
 double clean_from_si(double si, Dimension dim, UnitSystem system) {
@@ -249,10 +244,6 @@ double clean_from_si(double si, Dimension dim, UnitSystem system) {
 }
 
 }  // namespace detail
-
-std::string describe_unit_system(UnitSystem s) {
-    return s == UnitSystem::US ? "US (slug, ft, lb, s, rad)" : "SI (kg, m, N, s, rad)";
-}
 
 namespace detail {
 
@@ -1743,11 +1734,6 @@ private:
 // ---------------------------------------------------------------------------- JSON writing
 
 }  // namespace
-
-nlohmann::json json_number(double v) {
-    if (v == std::floor(v) && std::abs(v) < 1e15) return static_cast<std::int64_t>(v);
-    return v;
-}
 
 namespace {
 

@@ -53,12 +53,9 @@ std::string csv_field(std::string_view text) {
 
 }  // namespace detail
 
-std::string render_input_csv(const Study& config, const SpeedResult& r, TrackInput input) {
-    return render_input_csv(config, r, input, true);
-}
-
 std::string render_input_csv(const Study& config, const SpeedResult& r, TrackInput input,
-                             bool transfer) {
+                             TransferColumns columns) {
+    const bool transfer = columns == TransferColumns::included;
     const UnitSystem s = config.unit_system;
     const InputResponse& resp = input == TrackInput::alignment ? r.alignment : r.crosslevel;
     const auto& names = quantity_names();

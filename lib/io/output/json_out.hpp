@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "number_text.hpp"
+
 namespace fr9dof::io::detail {
 
 /// A JSON text written straight into one string (no DOM, no repeated concatenation):
@@ -111,9 +113,7 @@ private:
             out_ += "null";
             return false;
         }
-        if (v == 0) v = 0;  // no "-0"
-        char buf[32];
-        out_.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);  // shortest round trip
+        append_shortest(out_, v);  // shortest round trip, no "-0"
         return true;
     }
     void string_literal(std::string_view t) {

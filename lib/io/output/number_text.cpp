@@ -156,6 +156,23 @@ void append_csv_number(std::string& out, double v) {
     append_general(out, v, 10);
 }
 
+void append_shortest(std::string& out, double v) {
+    if (v == 0) v = 0;  // no "-0"
+    char buf[32];
+    out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+std::string shortest(double v) {
+    std::string out;
+    if (std::isfinite(v)) {
+        append_shortest(out, v);
+    } else {
+        char buf[32];
+        out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+    }
+    return out;
+}
+
 std::string csv_number(double v) {
     std::string s;
     append_csv_number(s, v);

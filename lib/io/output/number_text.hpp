@@ -26,4 +26,13 @@ void append_csv_number(std::string& out, double v);
 /// append_csv_number as a string.
 std::string csv_number(double v);
 
+/// Appends the shortest decimal that round-trips, std::to_chars's choice of fixed or
+/// exponent form ("1102", "1e+15"), "0" for -0: the numbers of results.json and every JSON
+/// fr9dof streams. (format_number, fmt's "{}", writes integers from 1e16 on in exponent
+/// form, 1e15 in full: the text of messages and configs; the two differ there only.) v finite.
+void append_shortest(std::string& out, double v);
+
+/// append_shortest as a string; non-finite values as "nan", "inf", "-inf".
+std::string shortest(double v);
+
 }  // namespace fr9dof::io::detail

@@ -22,36 +22,6 @@
 namespace fr9dof::io {
 using namespace detail;  // this file implements both
 
-std::string fortran_e(double value, int digits) {
-    if (std::isnan(value)) return "NaN";
-    if (std::isinf(value)) return value > 0 ? "Inf" : "-Inf";
-    if (value == 0.0) return "0.0";
-    digits = std::clamp(digits, 1, 30);
-    // d.ddde+xx -> 0.dddd E+xx+1, in fixed buffers (no allocation for the usual widths).
-    char sci[64];
-    const auto res = std::to_chars(sci, sci + sizeof sci, std::fabs(value),
-                                   std::chars_format::scientific, digits - 1);
-    const std::string_view t(sci, static_cast<std::size_t>(res.ptr - sci));
-    const auto e = t.find('e');
-    char out[80];
-    std::size_t k = 0;
-    if (value < 0) out[k++] = '-';
-    out[k++] = '0';
-    out[k++] = '.';
-    for (std::size_t i = 0; i < e; ++i)
-        if (t[i] != '.') out[k++] = t[i];
-    int exponent = 0;
-    const bool negative = t[e + 1] == '-';
-    for (std::size_t i = e + 2; i < t.size(); ++i) exponent = exponent * 10 + (t[i] - '0');
-    exponent = (negative ? -exponent : exponent) + 1;
-    out[k++] = 'E';
-    out[k++] = exponent < 0 ? '-' : '+';
-    exponent = std::abs(exponent);
-    if (exponent < 10) out[k++] = '0';
-    k = static_cast<std::size_t>(std::to_chars(out + k, out + sizeof out, exponent).ptr - out);
-    return std::string(out, k);
-}
-
 namespace detail {
 
 namespace {

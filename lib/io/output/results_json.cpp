@@ -1,4 +1,4 @@
-// results.json of a run, and the unit bookkeeping that every output shares.
+// results.json of a run (the units of every output: units.cpp).
 //
 // Everything in results.json is in the config's unit system (unit_system), with the unit
 // of each number in "units". Non-finite numbers are written as null, each array or value
@@ -27,108 +27,8 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// A unit label for a dimension; angles (dimensionless here) are "rad".
-std::string base_unit(Dimension d, UnitSystem s) {
-    if (d == Dimension::dimensionless) return "rad";
-    return std::string(unit_label(d, s));
-}
-
-/// "ft" -> "ft^2", "lb ft" -> "(lb ft)^2".
-std::string squared(const std::string& u) {
-    if (u.find_first_of(" /*") != std::string::npos) return "(" + u + ")^2";
-    return u + "^2";
-}
-
-Dimension track_dimension(TrackInput input) {
-    return input == TrackInput::alignment ? Dimension::length : Dimension::dimensionless;
-}
-
-bool is_lateral(int dof) { return dof_dimension(dof) == Dimension::length; }
-
-/// The generalised force of the equation of DOF i: a force or a moment.
-Dimension equation_dimension(int dof) {
-    return is_lateral(dof) ? Dimension::force : Dimension::force_length;
-}
-
 }  // namespace
-
-std::string quantity_unit(int q, UnitSystem system) {
-    return base_unit(quantity_dimension(q), system);
-}
-std::string quantity_psd_unit(int q, UnitSystem system) {
-    return squared(quantity_unit(q, system)) + "/Hz";
-}
-std::string track_input_unit(TrackInput input, UnitSystem system) {
-    return base_unit(track_dimension(input), system);
-}
-std::string track_input_psd_unit(TrackInput input, UnitSystem system) {
-    return squared(track_input_unit(input, system)) + "/Hz";
-}
-std::string transfer_unit(int q, TrackInput input, UnitSystem system) {
-    return quantity_unit(q, system) + "/" + track_input_unit(input, system);
-}
-
-double psd_from_si_multiplier(Dimension dim, UnitSystem system) {
-    const double f = si_factor(dim, system);
-    return 1.0 / (f * f);
-}
-double spectrum_from_si_multiplier(int column, TrackInput input, UnitSystem system) {
-    const Dimension d =
-        column == kTrackInputColumn ? track_dimension(input) : quantity_dimension(column);
-    return psd_from_si_multiplier(d, system);
-}
-double rms_from_si_multiplier(int column, TrackInput input, UnitSystem system) {
-    const Dimension d =
-        column == kTrackInputColumn ? track_dimension(input) : quantity_dimension(column);
-    return 1.0 / si_factor(d, system);
-}
-double transfer_from_si_multiplier(int q, TrackInput input, UnitSystem system) {
-    return si_factor(track_dimension(input), system) / si_factor(quantity_dimension(q), system);
-}
-
-double matrix_from_si_multiplier(int row, int col, UnitSystem system) {
-    return si_factor(dof_dimension(col), system) / si_factor(equation_dimension(row), system);
-}
-
-std::string matrix_unit(MatrixKind kind, int row, int col, UnitSystem s) {
-    const bool lr = is_lateral(row), lc = is_lateral(col);
-    const std::string force(unit_label(Dimension::force, s));
-    switch (kind) {
-        case MatrixKind::stiffness:
-            if (lr && lc) return std::string(unit_label(Dimension::linear_stiffness, s));
-            if (lr) return force + "/rad";
-            if (lc) return force;
-            return std::string(unit_label(Dimension::angular_stiffness, s));
-        case MatrixKind::damping:
-            if (lr && lc) return std::string(unit_label(Dimension::linear_damping, s));
-            if (lr) return force + " s/rad";
-            if (lc) return force + " s";
-            return std::string(unit_label(Dimension::angular_damping, s));
-        case MatrixKind::mass:
-            if (lr && lc) return std::string(unit_label(Dimension::mass, s));
-            if (lr || lc)
-                return std::string(unit_label(Dimension::mass, s)) + " " +
-                       std::string(unit_label(Dimension::length, s));
-            return std::string(unit_label(Dimension::inertia, s));
-    }
-    return "";
-}
-
-Matrix9 matrix_in_units(const Matrix9& m_si, UnitSystem system) {
-    Matrix9 m;
-    for (int i = 0; i < kDofs; ++i)
-        for (int j = 0; j < kDofs; ++j)
-            m(i, j) = m_si(i, j) * matrix_from_si_multiplier(i, j, system);
-    return m;
-}
-
 }  // namespace detail
-
-double speed_in_units(double speed_m_per_s, UnitSystem system) {
-    const double v = from_si(speed_m_per_s, Dimension::speed, system);
-    if (!std::isfinite(v)) return v;
-    return std::stod(fmt::format("{:.12g}", v));
-}
 
 namespace detail {
 
@@ -374,7 +274,7 @@ void extended_units_out(JsonOut& o, const ExtendedResponses& x, UnitSystem s, bo
         for (const auto& q : x.quantities) {
             if (q.group == "fr9dof") continue;
             o.key(q.name);
-            o.value(squared(extended_unit(q, s)) + "/Hz");
+            o.value(squared_unit(extended_unit(q, s)) + "/Hz");
         }
         o.end_object();
     }
@@ -466,7 +366,7 @@ void extended_out(JsonOut& o, const Study& config, const ExtendedResponses& x,
             o.end_object();
         }
         if (transfer && input != ExtendedInput::combined && in.transfer.size() == nq * n) {
-            const double k_in = si_factor(track_dimension(input == ExtendedInput::alignment
+            const double k_in = si_factor(track_input_dimension(input == ExtendedInput::alignment
                                                               ? TrackInput::alignment
                                                               : TrackInput::crosslevel),
                                           s);

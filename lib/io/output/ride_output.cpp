@@ -347,7 +347,8 @@ std::string render_extended_rms_csv(const Study& study, const std::vector<Extend
 }
 
 std::string render_extended_psd_csv(const Study& study, const ExtendedResponses& x,
-                                    bool transfer) {
+                                    TransferColumns columns) {
+    const bool transfer = columns == TransferColumns::included;
     const UnitSystem us = study.unit_system;
     const std::size_t n = x.frequencies;
     std::vector<std::size_t> cols;  // the quantities beyond FR9DOF's 15 (those are in <input>_v)

@@ -13,17 +13,12 @@
 
 namespace fr9dof::io {
 
-std::string dependency_versions() {
-    return fmt::format("fmt {}.{}.{}, nlohmann_json {}.{}.{}", FMT_VERSION / 10000,
-                       FMT_VERSION / 100 % 100, FMT_VERSION % 100, NLOHMANN_JSON_VERSION_MAJOR,
-                       NLOHMANN_JSON_VERSION_MINOR, NLOHMANN_JSON_VERSION_PATCH);
-}
-
 RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>& results) {
     RunOutputs out;
     std::vector<OutputFile>& files = out.files;
     const auto tags = speed_tags(study, results);
     const bool transfer = study.outputs.transfer_for(results.size());
+    const TransferColumns columns = transfer ? TransferColumns::included : TransferColumns::left_out;
     // The report and the plots are rendered on threads of their own while this one writes
     // the tables and results.json (the sample run: 1.3, 1.7 and 2.8 ms of CPU, 6 ms on one
     // thread; bench/outputs.bench.cpp): the files and their order do not depend on it.
@@ -35,7 +30,7 @@ RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>
         for (std::size_t k = 0; k < results.size(); ++k) {
             for (TrackInput input : {TrackInput::alignment, TrackInput::crosslevel}) {
                 files.push_back({fmt::format("{}_v{}.csv", input_name(input), tags[k]),
-                                 render_input_csv(study, results[k], input, transfer)});
+                                 render_input_csv(study, results[k], input, columns)});
             }
         }
     }
@@ -67,7 +62,7 @@ RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>
     if (extended_outputs(study) && study.outputs.csv && study.outputs.tables_for(results.size())) {
         for (std::size_t k = 0; k < results.size(); ++k)
             files.push_back({fmt::format("extended_psd_v{}.csv", tags[k]),
-                             render_extended_psd_csv(study, extended[k], transfer)});
+                             render_extended_psd_csv(study, extended[k], columns)});
     }
     if (study.outputs.results_json) {
         // Non-finite numbers became null in results.json: say so, never silently.

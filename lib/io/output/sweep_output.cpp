@@ -25,8 +25,7 @@ constexpr const char* kTrackInputName = "track_input";
 
 /// The unit label of an RMS column, as results.json and rms.csv write it ("rad" for angles).
 std::string rms_unit(TrackInput input, int column, UnitSystem us) {
-    return column == kTrackInputColumn ? detail::track_input_unit(input, us)
-                                       : detail::quantity_unit(column, us);
+    return spectrum_column_unit(column, input, us);
 }
 
 /// The speed as the grid defines it (12 significant digits, no conversion noise).

@@ -1,20 +1,91 @@
-// The files of `fr9dof simulate`: time_history.csv and simulate_rms.csv (io/time_history.hpp).
+// The files of `fr9dof simulate`: time_history.csv, simulate_rms.csv, time_history.svg and
+// the printed summary (io/time_history.hpp).
 #include "fr9dof/io/time_history.hpp"
 
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <filesystem>
 
 #include "fr9dof/error.hpp"
 #include "fr9dof/io/format.hpp"
+#include "fr9dof/io/plot.hpp"
+#include "fr9dof/io/study.hpp"
+#include "fr9dof/io/units.hpp"
 #include "number_text.hpp"
 
 namespace fr9dof::io {
 
-std::string time_history_unit(int q, UnitSystem s) {
-    const Dimension d = quantity_dimension(q);
-    return d == Dimension::dimensionless ? std::string("rad") : std::string(unit_label(d, s));
+std::string time_history_unit(int q, UnitSystem s) { return quantity_unit(q, s); }
+
+namespace {
+
+std::string track_text(const SimulateDescription& run, bool file_name_only) {
+    if (run.profile.empty()) return fmt::format("synthesized track, seed {}", run.seed);
+    return "profile " +
+           (file_name_only ? std::filesystem::path(run.profile).filename().string() : run.profile);
+}
+
+}  // namespace
+
+std::string render_simulate_summary(const SimulateDescription& run, const TimeHistoryRms& stats) {
+    const UnitSystem s = run.unit_system;
+    std::string text = fmt::format(
+        "fr9dof simulate: {} at {:g} {}, {} formulation, {:g} s at step {:g} s ({}), rms over "
+        "t >= {:g} s; standard error by batch means ({} batches)\n",
+        run.config, speed_in_units(run.speed_m_per_s, s), unit_label(Dimension::speed, s),
+        run.formulation, run.duration_s, run.step_s, track_text(run, false), run.transient_s,
+        run.batches);
+    for (int q = 0; q < kQuantities; ++q) {
+        const Dimension d = quantity_dimension(q);
+        text += fmt::format("  {:<36} {:>12.5g} +- {:<10.3g} {}\n", quantity_names()[std::size_t(q)],
+                            from_si(stats.rms[std::size_t(q)], d, s),
+                            from_si(stats.standard_error[std::size_t(q)], d, s),
+                            time_history_unit(q, s));
+    }
+    return text;
+}
+
+std::string render_simulate_svg(const SimulateDescription& run, const std::vector<double>& t_s,
+                                const Table<double, kQuantities>& q_sum,
+                                const std::vector<double>& track_a,
+                                const std::vector<double>& track_c, std::size_t every) {
+    const UnitSystem s = run.unit_system;
+    const std::size_t rows = t_s.size();
+    if (q_sum.rows() != Index(rows) || track_a.size() != rows || track_c.size() != rows ||
+        every == 0)
+        throw InvalidParameter({{"time_history", double(rows),
+                                 "needs quantities, alignment and crosslevel at every sample "
+                                 "time and every >= 1"}});
+    // The track at axle 1 and a few responses, at the written samples.
+    const std::array<int, 4> plotted{kDofs - 3, kDofs - 1, kAxleForce0, kCenterplateForce};
+    std::vector<double> plot_t;
+    std::vector<TimePanel> panels(2 + plotted.size());
+    panels[0].title = "Alignment at axle 1";
+    panels[0].y_label = fmt::format("[{}]", unit_label(Dimension::length, s));
+    panels[1].title = "Crosslevel at axle 1";
+    panels[1].y_label = "[rad]";
+    for (std::size_t i = 0; i < plotted.size(); ++i) {
+        panels[2 + i].title = quantity_title(quantity_names()[std::size_t(plotted[i])]);
+        panels[2 + i].y_label = fmt::format("[{}]", time_history_unit(plotted[i], s));
+    }
+    for (std::size_t k = 0; k < rows; k += every) {
+        plot_t.push_back(t_s[k]);
+        panels[0].y.push_back(from_si(track_a[k], Dimension::length, s));
+        panels[1].y.push_back(track_c[k]);
+        for (std::size_t i = 0; i < plotted.size(); ++i) {
+            const int q = plotted[i];
+            panels[2 + i].y.push_back(from_si(q_sum(Index(k), q), quantity_dimension(q), s));
+        }
+    }
+    return render_time_history_svg(
+        "Time histories: alignment and crosslevel together",
+        fmt::format("{}  |  {:g} {}, {} formulation, step {:g} s, {}", run.label,
+                    speed_in_units(run.speed_m_per_s, s), unit_label(Dimension::speed, s),
+                    run.formulation, run.step_s, track_text(run, true)),
+        "simulate", plot_t, panels, run.transient_s);
 }
 
 TimeHistoryRms time_history_rms(const std::vector<double>& t_s,

@@ -1,4 +1,5 @@
-// The track-psd plot: two log-log panels (include/fr9dof/io/track.hpp).
+// The track-psd plot (io/plot.hpp): two log-log panels with decade grids, a recipe over
+// the SVG engine (svg.hpp).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -7,11 +8,14 @@
 #include <string>
 
 #include "fr9dof/io/format.hpp"
-#include "fr9dof/io/track.hpp"
+#include "fr9dof/io/plot.hpp"
+#include "svg.hpp"
 
 namespace fr9dof::io {
 
 namespace {
+
+using detail::append_point;
 
 std::string panel(const std::string& title, const std::string& ylabel,
                   const std::vector<TrackCurve>& curves, double xs, double ys, double x0,
@@ -59,8 +63,10 @@ std::string panel(const std::string& title, const std::string& ylabel,
     for (const auto& c : curves) {
         std::string pts;
         for (std::size_t i = 0; i < c.x.size(); ++i)
-            if (c.x[i] > 0 && c.y[i] > 0 && std::isfinite(c.y[i]))
-                pts += fmt::format("{:.1f},{:.1f} ", px(c.x[i] * xs), py(c.y[i] * ys));
+            if (c.x[i] > 0 && c.y[i] > 0 && std::isfinite(c.y[i])) {
+                append_point(pts, px(c.x[i] * xs), py(c.y[i] * ys), 1);
+                pts += ' ';
+            }
         o += fmt::format("<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"{} points=\"{}\"/>\n",
                          c.color, c.dash.empty() ? "" : " stroke-dasharray=\"" + c.dash + "\"", pts);
         o += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\" font-size=\"12\" fill=\"{}\">{}</text>\n",
@@ -77,17 +83,15 @@ std::string render_track_psd_svg(const std::string& title, const std::vector<Tra
     const double l = to_si(1.0, Dimension::length, system);  // [m] per length unit
     const char* u = system == UnitSystem::US ? "ft" : "m";
     const double w = 1040, h = 520;
-    std::string o = fmt::format(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
-        "width=\"{0:.0f}\" height=\"{1:.0f}\" viewBox=\"0 0 {0:.0f} {1:.0f}\" font-family=\"DejaVu "
-        "Sans, Arial, Helvetica, sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-        "<text x=\"{2:.1f}\" y=\"18\" text-anchor=\"middle\" font-size=\"13\" fill=\"#444\">{3}</text>\n",
-        w, h, w / 2, xml_escape(title));
+    std::string o = detail::svg_open(w, h);
+    o += fmt::format(
+        "<text x=\"{:.1f}\" y=\"18\" text-anchor=\"middle\" font-size=\"13\" fill=\"#444\">{}</text>\n",
+        w / 2, xml_escape(title));
     o += panel("alignment", fmt::format("PSD [{0}^2/(rad/{0})], one-sided", u), alignment, l,
                1 / (l * l * l), 0, 20, w / 2, h - 20);
     o += panel("crosslevel", fmt::format("PSD [rad^2/(rad/{})], one-sided", u), crosslevel, l,
                1 / l, w / 2, 20, w / 2, h - 20);
-    o += "</svg>\n";
+    o += detail::kSvgClose;
     return o;
 }
 
