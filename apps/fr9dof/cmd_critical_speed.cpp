@@ -25,7 +25,6 @@
 #include "cli.hpp"
 #include "fr9dof/io/plot.hpp"
 #include "fr9dof/stability.hpp"
-#include "output_dir.hpp"
 
 namespace fr9dof::cli {
 namespace fs = std::filesystem;
@@ -74,7 +73,7 @@ void run_critical_speed(const CriticalOptions& o) {
         throw CliError(usage, "--to", m);
     if (!o.plot.empty()) {
         // Before the computation: never over an input, and into a folder that exists.
-        detail::refuse_output_is_input(o.plot, {fs::path(o.config), config.source});
+        io::refuse_output_is_input(o.plot, {fs::path(o.config), config.source});
         std::error_code ec;
         const fs::path dir = fs::path(o.plot).parent_path();
         if (!dir.empty() && !fs::is_directory(dir, ec))
@@ -100,10 +99,13 @@ void run_critical_speed(const CriticalOptions& o) {
             std::fflush(stderr);
         };
     }
-    const CriticalSpeedResult r = critical_speed(
-        config.vehicle, options, to_si(o.from, Dimension::speed, units),
-        to_si(o.to, Dimension::speed, units), to_si(o.tol, Dimension::speed, units), o.steps,
-        progress);
+    CriticalSpeedOptions search;
+    search.model = options;
+    search.tolerance_m_per_s = to_si(o.tol, Dimension::speed, units);
+    search.coarse_steps = o.steps;
+    search.progress = progress;
+    const CriticalSpeedResult r = critical_speed(config.vehicle, to_si(o.from, Dimension::speed, units),
+                                                 to_si(o.to, Dimension::speed, units), search);
     if (show_progress) fmt::print(stderr, "\r\x1b[K");
 
     const std::string formulation(to_string(options.formulation));
@@ -114,7 +116,8 @@ void run_critical_speed(const CriticalOptions& o) {
     request.steps = o.steps;
     request.loci = o.loci;
     if (!o.plot.empty())
-        write_file_atomically(o.plot, io::render_critical_speed_svg(config, options, r, request));
+        write_output_file(o.plot, io::render_critical_speed_svg(config, options, r, request));
+
     if (o.json) {
         fmt::print("{}", io::critical_speed_json(config, options, r, request));
     } else {

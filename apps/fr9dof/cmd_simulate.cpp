@@ -22,7 +22,6 @@
 #include "fr9dof/io/track_profile.hpp"
 #include "fr9dof/time_domain.hpp"
 #include "fr9dof/track_estimate.hpp"
-#include "output_dir.hpp"
 
 namespace fr9dof::cli {
 namespace {
@@ -89,14 +88,14 @@ void run_simulate(const SimulateOptions& o) {
         while (double(synthesis.samples) * ds < V * o.duration + 2 * longest) synthesis.samples *= 2;
         synthesis.start_m = -longest;
         synthesis.seed = o.seed;
-        prof = io::synthesize_track_profile(io::track_spectra(config), synthesis);
+        prof = io::synthesize_track_profile(config.track, synthesis);
     }
     const io::SampledProfile ya = io::alignment_of(prof), yc = io::crosslevel_of(prof);
 
     const fs::path outdir = o.output.empty() ? fs::path("simulate") : fs::path(o.output);
     std::vector<fs::path> inputs{fs::path(o.config)};
     if (!o.profile.empty()) inputs.emplace_back(o.profile);
-    detail::OutputFolder folder(outdir, inputs, o.force, detail::Keep::foreign);
+    io::OutputFolder folder = output_folder(outdir, inputs, o.force);
 
     SimulationOptions so;
     so.time_step = o.step;

@@ -22,7 +22,6 @@
 #include "fr9dof/io/track.hpp"
 #include "fr9dof/io/track_profile.hpp"
 #include "fr9dof/track_estimate.hpp"
-#include "output_dir.hpp"
 
 namespace fr9dof::cli {
 namespace {
@@ -62,8 +61,8 @@ void run_synthesize(const TrackPsdOptions& o) {
     synthesis.step_m = ds;
     synthesis.samples = n;
     synthesis.seed = o.seed;
-    const io::TrackProfileData p = io::synthesize_track_profile(io::track_spectra(config), synthesis);
-    write_file_atomically(o.output, io::render_profile_csv(p, s));
+    const io::TrackProfileData p = io::synthesize_track_profile(config.track, synthesis);
+    write_output_file(o.output, io::render_profile_csv(p, s));
     if (!quiet())
         fmt::print(stderr,
                    "fr9dof: track-psd: {} samples at {:g} {} ({:g} {}, the next power of 2 of "
@@ -91,7 +90,7 @@ void run_estimate(const TrackPsdOptions& o) {
     const io::TrackPsdAnalysis analysis = io::analyse_track_profile(p, w, lo, hi);
 
     const fs::path outdir = o.output.empty() ? fs::path("track_psd") : fs::path(o.output);
-    detail::OutputFolder folder(outdir, {fs::path(o.profile)}, o.force, detail::Keep::foreign);
+    io::OutputFolder folder = output_folder(outdir, {fs::path(o.profile)}, o.force);
 
     const std::vector<io::OutputFile> files = io::render_track_psd_outputs(o.profile, p, analysis);
     folder.write(files);

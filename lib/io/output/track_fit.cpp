@@ -19,12 +19,12 @@ TrackProfileData synthesize_track_profile(const TrackSpectra& spectra, const Pro
     const double ds = o.step_m;
     const std::size_t n = o.samples;
     // The band: the profile's own, from its fundamental 2 pi / (N ds) to Nyquist pi / ds.
-    const double wmin = 6.283185307179586 / (double(n) * ds), wmax = 3.141592653589793 / ds;
+    const double wmin = 2 * kPi / (double(n) * ds), wmax = kPi / ds;
     TrackProfileData p;
-    p.alignment =
-        synthesize_sampled_profile(&alignment_spatial_psd, spectra, ds, n, wmin, wmax, o.seed);
-    p.crosslevel = synthesize_sampled_profile(&crosslevel_spatial_psd, spectra, ds, n, wmin, wmax,
-                                              o.seed ^ 0x9E3779B97F4A7C15ull);
+    p.alignment = synthesize_sampled_profile(&alignment_spatial_psd, spectra,
+                                             {ds, n, wmin, wmax, o.seed});
+    p.crosslevel = synthesize_sampled_profile(&crosslevel_spatial_psd, spectra,
+                                              {ds, n, wmin, wmax, o.seed ^ 0x9E3779B97F4A7C15ull});
     p.distance.reserve(n);
     for (std::size_t i = 0; i < n; ++i) p.distance.push_back(double(i) * ds + o.start_m);
     return p;
@@ -58,7 +58,7 @@ TrackPsdAnalysis analyse_track_profile(const TrackProfileData& p, const WelchOpt
     a.fit_low = std::isnan(fit_low)
                     ? a.alignment.omega.at(std::min<std::size_t>(3, a.alignment.omega.size() - 1))
                     : fit_low;
-    a.fit_high = std::isnan(fit_high) ? 0.5 * 3.141592653589793 / ds : fit_high;
+    a.fit_high = std::isnan(fit_high) ? 0.5 * kPi / ds : fit_high;
     a.alignment_fit = fit_alignment(a.alignment, a.fit_low, a.fit_high);
     a.crosslevel_fit = fit_crosslevel(a.crosslevel, a.alignment_fit.rolloff, a.fit_low,
                                       a.fit_high, a.alignment_fit.rolloff_rel_error);
