@@ -90,7 +90,7 @@ struct SimulateDescription {
 /// standard error (5 and 3 significant digits) in the study's units.
 std::string render_simulate_summary(const SimulateDescription& run, const TimeHistoryRms& rms);
 
-/// @brief time_history.svg: the alignment and crosslevel under axle 1 and the rear truck
+/// @brief time_history.svg: the alignment and crosslevel under axle 1 and the car body
 /// lateral, car body roll, axle 1 lateral force and centerplate force responses, at every
 /// `every`-th sample (io/plot.hpp's render_time_history_svg, the transient shaded).
 /// @param[in] t_s, quantities, alignment_m, crosslevel_rad as render_time_history_csv's
