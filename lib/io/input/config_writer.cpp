@@ -23,11 +23,6 @@ namespace fr9dof::io {
 
 namespace detail {
 
-nlohmann::json json_number(double v) {
-    if (v == std::floor(v) && std::abs(v) < 1e15) return static_cast<std::int64_t>(v);
-    return v;
-}
-
 namespace {
 
 void put_at(nlohmann::json& root, const std::vector<std::string>& segments, nlohmann::json value) {
