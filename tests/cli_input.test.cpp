@@ -8,7 +8,9 @@
 #include <catch2/catch.hpp>
 
 #include "support/approx.hpp"
+#include "support/cli.hpp"
 #include "support/files.hpp"
+#include "support/temp_dir.hpp"
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -35,22 +37,7 @@ const fs::path kBadInputs = fs::path(FR9DOF_TEST_DATA_DIR) / "bad_inputs";
 
 using fr9dof::test::read_text;
 using fr9dof::test::write_text;
-
-/// A fresh folder under the system's temporary folder, removed at the end.
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "fr9dof-cli-input-XXXXXX").string();
-        REQUIRE(::mkdtemp(pattern.data()) != nullptr);
-        path = pattern;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-};
+using TempDir = fr9dof::test::TempDir;
 
 Study load_text(const std::string& text, const std::string& name) {
     return io::load_study_from_string(text, name, io::input_kind_for(name));
@@ -443,25 +430,7 @@ TEST_CASE("the schema and docs/config.md name every parameter", "[cli_input][sch
 
 namespace {
 
-struct CliRun {
-    int code = -1;
-    std::string out, err;
-};
-
-using fr9dof::test::shell_quote;
-
-CliRun run_cli(const std::vector<std::string>& args, const fs::path& dir) {
-    std::string cmd = shell_quote(FR9DOF_CLI_PATH);
-    for (const auto& a : args) cmd += " " + shell_quote(a);
-    cmd +=
-        " >" + shell_quote((dir / "stdout.txt").string()) + " 2>" + shell_quote((dir / "stderr.txt").string());
-    const int status = std::system(cmd.c_str());
-    CliRun r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = read_text(dir / "stdout.txt");
-    r.err = read_text(dir / "stderr.txt");
-    return r;
-}
+using fr9dof::test::run_cli_captured;
 
 struct BadInput {
     const char* file;                   // in tests/data/bad_inputs/
@@ -578,9 +547,9 @@ const std::vector<BadInput> kBadInputTable = {
 TEST_CASE("validate: the examples are fine", "[cli_input][cli]") {
     TempDir tmp;
     const auto r =
-        run_cli({"validate", (kExamples / "hopper.json").string(),
+        run_cli_captured({"validate", (kExamples / "hopper.json").string(),
                  (kExamples / "hopper.deck").string(), (kExamples / "hopper_si.json").string()},
-                tmp.path);
+                tmp.path());
     CHECK(r.code == 0);
     CHECK(r.err.empty());
     CHECK(r.out.find("hopper.json: ok (1 speeds, 146 frequencies, formulation fr9dof)\n") !=
@@ -599,12 +568,12 @@ TEST_CASE("bad inputs: a located message, the exit code and no output",
             const fs::path file = kBadInputs / c.file;
             if (c.code == 65) REQUIRE(fs::exists(file));
             TempDir tmp;
-            const fs::path outdir = tmp.path / "out";
+            const fs::path outdir = tmp.path() / "out";
             for (const std::string command : {"validate", "run"}) {
                 INFO(command << " " << file);
                 std::vector<std::string> args = {command, file.string()};
                 if (command == "run") args.insert(args.end(), {"-o", outdir.string()});
-                const auto r = run_cli(args, tmp.path);
+                const auto r = run_cli_captured(args, tmp.path());
                 INFO(r.err);
                 CHECK(r.code == c.code);
                 for (const auto& m : c.messages)
@@ -626,10 +595,10 @@ TEST_CASE("bad inputs: a located message, the exit code and no output",
 
 TEST_CASE("validate: all files are checked, 65 wins over 66", "[cli_input][cli]") {
     TempDir tmp;
-    const auto r = run_cli(
+    const auto r = run_cli_captured(
         {"validate", (kBadInputs / "no_such_config.json").string(),
          (kExamples / "hopper.json").string(), (kBadInputs / "negative_mass.json").string()},
-        tmp.path);
+        tmp.path());
     CHECK(r.code == 65);
     CHECK(r.out.find("hopper.json: ok (") != std::string::npos);
     CHECK(r.err.find("no_such_config.json: cannot open") != std::string::npos);
@@ -641,9 +610,9 @@ TEST_CASE("validate: warnings do not fail", "[cli_input][cli]") {
     TempDir tmp;
     nlohmann::json us = nlohmann::json::parse(read_text(kExamples / "hopper.json"));
     us["car_body"]["mass"] = 16082;
-    const fs::path file = tmp.path / "kg.json";
+    const fs::path file = tmp.path() / "kg.json";
     write_text(file, us.dump(2));
-    const auto r = run_cli({"validate", file.string()}, tmp.path);
+    const auto r = run_cli_captured({"validate", file.string()}, tmp.path());
     CHECK(r.code == 0);
     CHECK(r.err.find("fr9dof: warning: " + file.string() +
                      ": /car_body/mass: XMC = 16082 slug looks like a value in SI units") !=
@@ -652,13 +621,13 @@ TEST_CASE("validate: warnings do not fail", "[cli_input][cli]") {
 
 TEST_CASE("convert: deck to JSON and back through the CLI", "[cli_input][cli][convert]") {
     TempDir tmp;
-    const fs::path json = tmp.path / "car.json", deck = tmp.path / "car.deck",
-                   si = tmp.path / "car_si.json";
-    CHECK(run_cli({"convert", (kExamples / "hopper.deck").string(), "-o", json.string()}, tmp.path)
+    const fs::path json = tmp.path() / "car.json", deck = tmp.path() / "car.deck",
+                   si = tmp.path() / "car_si.json";
+    CHECK(run_cli_captured({"convert", (kExamples / "hopper.deck").string(), "-o", json.string()}, tmp.path())
               .code == 0);
-    CHECK(run_cli({"convert", json.string(), "-o", si.string(), "--unit-system", "SI"}, tmp.path)
+    CHECK(run_cli_captured({"convert", json.string(), "-o", si.string(), "--unit-system", "SI"}, tmp.path())
               .code == 0);
-    CHECK(run_cli({"convert", si.string(), "-o", deck.string()}, tmp.path).code == 0);
+    CHECK(run_cli_captured({"convert", si.string(), "-o", deck.string()}, tmp.path()).code == 0);
     CHECK(read_text(deck) == read_text(kExamples / "hopper.deck"));
     nlohmann::json si_example = nlohmann::json::parse(read_text(kExamples / "hopper_si.json"));
     si_example.erase("$schema");
@@ -666,7 +635,7 @@ TEST_CASE("convert: deck to JSON and back through the CLI", "[cli_input][cli][co
 
     SECTION("never over the input") {
         const std::string before = read_text(json);
-        const auto r = run_cli({"convert", json.string(), "-o", json.string()}, tmp.path);
+        const auto r = run_cli_captured({"convert", json.string(), "-o", json.string()}, tmp.path());
         CHECK(r.code == 64);
         CHECK(r.err.find("refusing to overwrite the input") != std::string::npos);
         CHECK(read_text(json) == before);
@@ -675,17 +644,17 @@ TEST_CASE("convert: deck to JSON and back through the CLI", "[cli_input][cli][co
         nlohmann::json j = nlohmann::json::parse(read_text(json));
         j["frequency_grid"] = {{"kind", "list"}, {"f_hz", {1, 2, 3}}};
         write_text(json, j.dump());
-        const fs::path out = tmp.path / "list.deck";
-        const auto r = run_cli({"convert", json.string(), "-o", out.string()}, tmp.path);
+        const fs::path out = tmp.path() / "list.deck";
+        const auto r = run_cli_captured({"convert", json.string(), "-o", out.string()}, tmp.path());
         CHECK(r.code == 65);
         CHECK(r.err.find("a \"list\" frequency grid cannot be written to a deck") !=
               std::string::npos);
         CHECK_FALSE(fs::exists(out));
     }
     SECTION("a bad input writes nothing") {
-        const fs::path out = tmp.path / "bad.json";
-        const auto r = run_cli(
-            {"convert", (kBadInputs / "deck_nan.deck").string(), "-o", out.string()}, tmp.path);
+        const fs::path out = tmp.path() / "bad.json";
+        const auto r = run_cli_captured(
+            {"convert", (kBadInputs / "deck_nan.deck").string(), "-o", out.string()}, tmp.path());
         CHECK(r.code == 65);
         CHECK_FALSE(fs::exists(out));
     }

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "support/approx.hpp"
+#include "support/cli.hpp"
 #include "support/files.hpp"
 #include "support/temp_dir.hpp"
 #include "support/csv.hpp"
@@ -33,18 +34,11 @@ namespace {
 using fr9dof::test::read_text;
 using fr9dof::test::shell_quote;
 using fr9dof::test::write_text;
-std::string slurp(const fs::path& p) { return read_text(p); }
-/// Runs the CLI with `args`; stdout and stderr go to `log`. @return its exit code
-int run_cli(const std::vector<std::string>& args, const fs::path& log) {
-    return fr9dof::test::run_program(FR9DOF_CLI_PATH, args, log);
-}
+using fr9dof::test::run_cli;
 
 const fs::path kSampleConfig = fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.json";
 
-/// A fresh folder under the system's temporary folder, removed at scope exit.
-struct TempDir : fr9dof::test::TempDir {
-    TempDir() : fr9dof::test::TempDir("fr9dof_cli_output") {}
-};
+using fr9dof::test::TempDir;
 
 std::set<std::string> entries(const fs::path& dir) {
     std::set<std::string> names;
@@ -98,7 +92,7 @@ TEST_CASE("run writes every output file of the sample car", "[cli][output]") {
     TempDir tmp;
     const fs::path out = tmp / "out";
     REQUIRE(run_sample(tmp, out) == 0);
-    INFO(slurp(tmp / "run.log"));
+    INFO(read_text(tmp / "run.log"));
 
     std::vector<std::string> expected = {"report.txt", "results.json", "rms.csv",
                                          "alignment_v40.csv", "crosslevel_v40.csv"};
@@ -111,7 +105,7 @@ TEST_CASE("run writes every output file of the sample car", "[cli][output]") {
     // Nothing else: no temporary left behind.
     CHECK(entries(out).size() == expected.size());
     for (const auto& name : kPlotFiles) {
-        const std::string svg = slurp(out / name);
+        const std::string svg = read_text(out / name);
         INFO(name);
         CHECK(svg.rfind("<?xml", 0) == 0);
         CHECK(svg.find("<svg xmlns=\"http://www.w3.org/2000/svg\"") != std::string::npos);
@@ -127,7 +121,7 @@ TEST_CASE("results.json of the sample car holds the documented keys and the prin
     TempDir tmp;
     const fs::path out = tmp / "out";
     REQUIRE(run_sample(tmp, out) == 0);
-    const json j = json::parse(slurp(out / "results.json"));
+    const json j = json::parse(read_text(out / "results.json"));
 
     for (const char* key : {"fr9dof_version", "transfer_kernel", "formulation", "corrections", "unit_system", "units",
                             "label", "runs", "warnings"}) {
@@ -195,7 +189,7 @@ TEST_CASE("report.txt and the CSV tables of the sample car", "[cli][output]") {
     TempDir tmp;
     const fs::path out = tmp / "out";
     REQUIRE(run_sample(tmp, out) == 0);
-    const std::string report = slurp(out / "report.txt");
+    const std::string report = read_text(out / "report.txt");
     for (const char* text : {"MASS PROPERTIES",
                              "STIFFNESS PROPERTIES",
                              "DAMPING PROPERTIES",
@@ -250,14 +244,14 @@ TEST_CASE("a failing run leaves nothing behind", "[cli][output]") {
         const fs::path file = tmp / "a_file";
         std::ofstream(file) << "keep me\n";
         CHECK(run_sample(tmp, file) == 73);
-        CHECK(slurp(file) == "keep me\n");
+        CHECK(read_text(file) == "keep me\n");
         CHECK(entries(tmp.path()) == std::set<std::string>{"a_file", "run.log"});
     }
     SECTION("OUTDIR below a file: exit 73") {
         const fs::path file = tmp / "a_file";
         std::ofstream(file) << "keep me\n";
         CHECK(run_sample(tmp, file / "sub") == 73);
-        CHECK(slurp(file) == "keep me\n");
+        CHECK(read_text(file) == "keep me\n");
     }
     SECTION("a missing config: exit 66, no output folder") {
         CHECK(run_cli({"run", (tmp / "missing.json").string(), "-o", (tmp / "out").string()},
@@ -282,10 +276,10 @@ TEST_CASE("a failing run leaves nothing behind", "[cli][output]") {
         CHECK(run_cli({"run", kSampleConfig.string(), "-o", (tmp / "out").string(), "--speed", many},
                       tmp / "run.log") == 64);
         CHECK_FALSE(fs::exists(tmp / "out"));
-        CHECK(slurp(tmp / "run.log").find("--speed: 10001 speeds, more than the limit of 10000") !=
+        CHECK(read_text(tmp / "run.log").find("--speed: 10001 speeds, more than the limit of 10000") !=
               std::string::npos);
         // The sample car on 1,000 frequencies: 2,001 speeds are 2,001,000 evaluations.
-        nlohmann::json cfg = nlohmann::json::parse(slurp(kSampleConfig));
+        nlohmann::json cfg = nlohmann::json::parse(read_text(kSampleConfig));
         cfg["frequency_grid"] = {{"kind", "log"}, {"from_hz", 0.1}, {"to_hz", 20}, {"points", 1000}};
         {
             std::ofstream(tmp / "fine.json") << cfg.dump(2);
@@ -296,7 +290,7 @@ TEST_CASE("a failing run leaves nothing behind", "[cli][output]") {
                        many},
                       tmp / "run.log") == 64);
         CHECK_FALSE(fs::exists(tmp / "out"));
-        const std::string log = slurp(tmp / "run.log");
+        const std::string log = read_text(tmp / "run.log");
         INFO(log);
         CHECK(log.find("--speed: 2001 speeds x 1000 frequencies = 2001000 evaluations, more than "
                        "the limit of 2000000") != std::string::npos);
@@ -310,17 +304,17 @@ TEST_CASE("run never overwrites its input and asks before writing into a foreign
         const fs::path dir = tmp / "study";
         fs::create_directories(dir);
         fs::copy_file(kSampleConfig, dir / "results.json");
-        const std::string before = slurp(dir / "results.json");
+        const std::string before = read_text(dir / "results.json");
         CHECK(run_cli({"run", (dir / "results.json").string(), "-o", dir.string(), "--force"},
                       tmp / "run.log") == 73);
-        CHECK(slurp(dir / "results.json") == before);
+        CHECK(read_text(dir / "results.json") == before);
         CHECK(entries(dir) == std::set<std::string>{"results.json"});
     }
     SECTION("OUTDIR is the input file") {
-        const std::string before = slurp(kSampleConfig);
+        const std::string before = read_text(kSampleConfig);
         CHECK(run_cli({"run", kSampleConfig.string(), "-o", kSampleConfig.string()},
                       tmp / "run.log") == 73);
-        CHECK(slurp(kSampleConfig) == before);
+        CHECK(read_text(kSampleConfig) == before);
     }
     SECTION("a folder holding other files needs --force") {
         const fs::path dir = tmp / "notes";
@@ -332,7 +326,7 @@ TEST_CASE("run never overwrites its input and asks before writing into a foreign
             run_cli({"run", kSampleConfig.string(), "-o", dir.string(), "--speed", "40", "--force"},
                     tmp / "run.log") == 0);
         CHECK(fs::exists(dir / "results.json"));
-        CHECK(slurp(dir / "notes.txt") == "mine\n");
+        CHECK(read_text(dir / "notes.txt") == "mine\n");
     }
     SECTION("a second run into its own output folder needs no --force") {
         const fs::path out = tmp / "out";
@@ -347,14 +341,14 @@ TEST_CASE("plot re-renders the SVG plots from results.json", "[cli][output]") {
     REQUIRE(run_sample(tmp, out) == 0);
     std::vector<std::string> originals;
     for (const auto& name : kPlotFiles) {
-        originals.push_back(slurp(out / name));
+        originals.push_back(read_text(out / name));
         fs::remove(out / name);
     }
     REQUIRE(run_cli({"plot", (out / "results.json").string()}, tmp / "plot.log") == 0);
     for (std::size_t i = 0; i < kPlotFiles.size(); ++i) {
         INFO(kPlotFiles[i]);
         REQUIRE(fs::exists(out / kPlotFiles[i]));
-        CHECK(slurp(out / kPlotFiles[i]) == originals[i]);  // the same code, the same files
+        CHECK(read_text(out / kPlotFiles[i]) == originals[i]);  // the same code, the same files
     }
     const fs::path other = tmp / "plots";
     REQUIRE(run_cli({"plot", (out / "results.json").string(), "-o", other.string()},
@@ -378,14 +372,14 @@ TEST_CASE("the tool as users meet it: lean many-speed runs, --outputs, -q, usage
 
     SECTION("-q leaves stderr empty on the sample run; the band warning never names the input") {
         REQUIRE(run_cli({"run", kSampleConfig.string(), "-o", (tmp / "s").string()}, log) == 0);
-        const std::string text = slurp(log);
+        const std::string text = read_text(log);
         CHECK(text.find("band values") != std::string::npos);
         CHECK(text.find("track_input") == std::string::npos);
         REQUIRE(run_cli({"-q", "run", kSampleConfig.string(), "-o", (tmp / "q").string()}, log) ==
                 0);
-        CHECK(slurp(log).empty());
+        CHECK(read_text(log).empty());
         // The single-speed sample keeps its transfer tables by default.
-        const json j = json::parse(slurp(tmp / "q" / "results.json"));
+        const json j = json::parse(read_text(tmp / "q" / "results.json"));
         CHECK(j["format_version"] == 2);
         CHECK(j["runs"][0]["unit_system"] == "US");
         CHECK(j["runs"][0]["formulation"] == "fr9dof");
@@ -398,25 +392,25 @@ TEST_CASE("the tool as users meet it: lean many-speed runs, --outputs, -q, usage
         REQUIRE(run_cli({"run", kSampleConfig.string(), "-o", (tmp / "m").string(), "--speed",
                          "20,40,60,80,100,120"},
                         log) == 0);
-        const std::string text = slurp(log);
+        const std::string text = read_text(log);
         std::size_t band_lines = 0;
         for (std::size_t p = 0; (p = text.find("band values", p)) != std::string::npos; ++p)
             ++band_lines;
         CHECK(band_lines == 1);
         CHECK(text.find("speeds 20, 40, 60, 80, 100, 120 ft/s: alignment:") != std::string::npos);
-        const json j = json::parse(slurp(tmp / "m" / "results.json"));
+        const json j = json::parse(read_text(tmp / "m" / "results.json"));
         CHECK(j["contents"]["transfer"] == false);
         CHECK_FALSE(j["runs"][0]["alignment"].contains("transfer"));
         CHECK_FALSE(fs::exists(tmp / "m" / "transfer_alignment.svg"));
         CHECK(fs::exists(tmp / "m" / "rms_vs_speed.svg"));
-        const std::string csv = slurp(tmp / "m" / "alignment_v40.csv");
+        const std::string csv = read_text(tmp / "m" / "alignment_v40.csv");
         CHECK(csv.find("transfer") == std::string::npos);
         // Asked for: the same run with the transfer tables is larger.
         REQUIRE(run_cli({"run", kSampleConfig.string(), "-o", (tmp / "t").string(), "--speed",
                          "20,40,60,80,100,120", "--outputs", "results_json,transfer"},
                         log) == 0);
         CHECK(entries(tmp / "t") == std::set<std::string>{"results.json"});
-        const json t = json::parse(slurp(tmp / "t" / "results.json"));
+        const json t = json::parse(read_text(tmp / "t" / "results.json"));
         CHECK(t["runs"][5]["crosslevel"]["transfer"]["car_body_roll"]["magnitude"].size() ==
               t["runs"][5]["frequencies_hz"].size());
         CHECK(fs::file_size(tmp / "t" / "results.json") > fs::file_size(tmp / "m" / "results.json"));
@@ -427,21 +421,21 @@ TEST_CASE("the tool as users meet it: lean many-speed runs, --outputs, -q, usage
                          "40,100", "--outputs", "rms"},
                         log) == 0);
         CHECK(entries(tmp / "r") == std::set<std::string>{"rms.csv"});
-        const std::string csv = slurp(tmp / "r" / "rms.csv");
+        const std::string csv = read_text(tmp / "r" / "rms.csv");
         CHECK(csv.find("\r\n40,alignment,true,") != std::string::npos);
         CHECK(csv.find("\r\n100,alignment,false,") != std::string::npos);
         CHECK(csv.find("crosslevel/track_input_rms [rad]") != std::string::npos);
         CHECK(run_cli({"run", kSampleConfig.string(), "--outputs", "rms,pdf"}, log) == 64);
-        CHECK(slurp(log).find("unknown output 'pdf'") != std::string::npos);
+        CHECK(read_text(log).find("unknown output 'pdf'") != std::string::npos);
     }
 
     SECTION("usage errors are one line and suggest the name meant") {
         CHECK(run_cli({"runn", kSampleConfig.string()}, log) == 64);
-        CHECK(slurp(log) ==
+        CHECK(read_text(log) ==
               "fr9dof: unknown subcommand 'runn' (did you mean 'run'?); subcommands: run, "
               "validate, convert, plot, modes, critical-speed, sweep, creep, ride, track-psd, simulate; see fr9dof --help\n");
         CHECK(run_cli({"run", kSampleConfig.string(), "--outptus", "rms"}, log) == 64);
-        CHECK(slurp(log) == "fr9dof: run: unknown option '--outptus' (did you mean "
+        CHECK(read_text(log) == "fr9dof: run: unknown option '--outptus' (did you mean "
                             "'--outputs'?); see fr9dof run --help\n");
     }
 
@@ -457,8 +451,8 @@ TEST_CASE("the tool as users meet it: lean many-speed runs, --outputs, -q, usage
         CHECK(entries(tmp / "c") == names);
         for (const auto& n : names) {
             INFO(n);
-            CHECK(slurp(tmp / "b" / n) == slurp(tmp / "a" / n));
-            CHECK(slurp(tmp / "c" / n) == slurp(tmp / "a" / n));
+            CHECK(read_text(tmp / "b" / n) == read_text(tmp / "a" / n));
+            CHECK(read_text(tmp / "c" / n) == read_text(tmp / "a" / n));
         }
     }
 
@@ -466,14 +460,14 @@ TEST_CASE("the tool as users meet it: lean many-speed runs, --outputs, -q, usage
         REQUIRE(run_cli({"run", kSampleConfig.string(), "-o", (tmp / "p").string(), "--outputs",
                          "results_json"},
                         log) == 0);
-        json j = json::parse(slurp(tmp / "p" / "results.json"));
+        json j = json::parse(read_text(tmp / "p" / "results.json"));
         json other = j["runs"][0];
         other["unit_system"] = "SI";
         j["runs"].push_back(other);
         std::ofstream(tmp / "merged.json") << j.dump();
         CHECK(run_cli({"plot", (tmp / "merged.json").string(), "-o", (tmp / "pp").string()}, log) ==
               65);
-        CHECK(slurp(log).find("merged.json: /runs/1/unit_system") != std::string::npos);
+        CHECK(read_text(log).find("merged.json: /runs/1/unit_system") != std::string::npos);
     }
 }
 
@@ -482,7 +476,7 @@ TEST_CASE("the config's outputs.tables: the PSD tables at any number of speeds, 
     TempDir tmp;
     const fs::path log = tmp / "log.txt";
     auto config = [&](const json& outputs) {
-        json j = json::parse(slurp(kSampleConfig));
+        json j = json::parse(read_text(kSampleConfig));
         j.erase("$schema");
         j["outputs"] = outputs;
         const fs::path p = tmp / "car.json";
@@ -495,22 +489,22 @@ TEST_CASE("the config's outputs.tables: the PSD tables at any number of speeds, 
                      "20,40,60,80,100,120"},
                     log) == 0);
     CHECK(fs::exists(tmp / "six" / "alignment_v60.csv"));
-    CHECK(slurp(tmp / "six" / "alignment_v60.csv").find("transfer") == std::string::npos);
-    CHECK(slurp(tmp / "six" / "report.txt").find("PSD(1)") != std::string::npos);  // a table
-    const json j = json::parse(slurp(tmp / "six" / "results.json"));
+    CHECK(read_text(tmp / "six" / "alignment_v60.csv").find("transfer") == std::string::npos);
+    CHECK(read_text(tmp / "six" / "report.txt").find("PSD(1)") != std::string::npos);  // a table
+    const json j = json::parse(read_text(tmp / "six" / "results.json"));
     CHECK(j["contents"]["tables"] == true);
     CHECK(j["contents"]["transfer"] == false);
     // One speed with "tables": false: no per-speed CSV, no PSD tables in the report.
     REQUIRE(run_cli({"run", config({{"tables", false}}), "-o", (tmp / "one").string()}, log) == 0);
     CHECK_FALSE(fs::exists(tmp / "one" / "alignment_v40.csv"));
-    CHECK(slurp(tmp / "one" / "report.txt").find("PSD(1)") == std::string::npos);
+    CHECK(read_text(tmp / "one" / "report.txt").find("PSD(1)") == std::string::npos);
     CHECK(fs::exists(tmp / "one" / "rms.csv"));
     // Not a boolean: 65 at its pointer; convert writes it back.
     CHECK(run_cli({"validate", config({{"tables", 1}})}, log) == 65);
-    CHECK(slurp(log).find("/outputs/tables: expected true or false") != std::string::npos);
+    CHECK(read_text(log).find("/outputs/tables: expected true or false") != std::string::npos);
     REQUIRE(run_cli({"convert", config({{"tables", false}}), "-o", (tmp / "c.json").string()},
                     log) == 0);
-    CHECK(json::parse(slurp(tmp / "c.json"))["outputs"]["tables"] == false);
+    CHECK(json::parse(read_text(tmp / "c.json"))["outputs"]["tables"] == false);
 }
 
 TEST_CASE("sweep files share run's conventions: CRLF, rad, <input>/<quantity>_rms, rounded speeds",
@@ -518,7 +512,7 @@ TEST_CASE("sweep files share run's conventions: CRLF, rad, <input>/<quantity>_rm
     TempDir tmp;
     const fs::path cfg = fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper-sweep.json";
     REQUIRE(run_cli({"sweep", cfg.string(), "--output", (tmp / "sw").string()}, tmp / "log") == 0);
-    const std::string csv = slurp(tmp / "sw" / "summary.csv");
+    const std::string csv = read_text(tmp / "sw" / "summary.csv");
     std::size_t lf = 0, crlf = 0;
     for (std::size_t i = 0; i < csv.size(); ++i)
         if (csv[i] == '\n') (i > 0 && csv[i - 1] == '\r') ? ++crlf : ++lf;
@@ -526,7 +520,7 @@ TEST_CASE("sweep files share run's conventions: CRLF, rad, <input>/<quantity>_rm
     CHECK(crlf == 1 + 21 * 4);  // header + 21 speeds x 4 creep scales
     CHECK(csv.find("alignment/front_truck_yaw_rms [rad]") != std::string::npos);
     CHECK(csv.find("crosslevel/track_input_rms [rad]") != std::string::npos);
-    const json j = json::parse(slurp(tmp / "sw" / "sweep.json"));
+    const json j = json::parse(read_text(tmp / "sw" / "sweep.json"));
     CHECK(j["format_version"] == 2);
     CHECK(j["unit_system"] == "US");
     CHECK(j["units"]["rms"]["alignment"]["car_body_roll"] == "rad");
@@ -535,8 +529,10 @@ TEST_CASE("sweep files share run's conventions: CRLF, rad, <input>/<quantity>_rm
 
 #else
 
-TEST_CASE("cli output tests need the CLI", "[cli][output]") {
-    WARN("fr9dof_cli was not built: the CLI output tests are skipped");
+// Every CLI suite (cli_*.test.cpp and the [cli] cases elsewhere) needs the CLI: without it
+// the suite fails instead of passing without running them.
+TEST_CASE("the CLI is built", "[cli]") {
+    FAIL("fr9dof_cli was not built (no apps/fr9dof?): the CLI tests cannot run");
 }
 
 #endif

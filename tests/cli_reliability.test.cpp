@@ -34,10 +34,7 @@ namespace {
 
 const fs::path kSample = fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.json";
 
-/// A fresh folder under the system's temporary folder, removed at scope exit.
-struct TempDir : fr9dof::test::TempDir {
-    TempDir() : fr9dof::test::TempDir("fr9dof_rel") {}
-};
+using fr9dof::test::TempDir;
 
 using fr9dof::test::read_text;
 

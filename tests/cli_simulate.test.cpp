@@ -22,6 +22,7 @@
 
 #include "support/approx.hpp"
 #include "support/csv.hpp"
+#include "support/cli.hpp"
 #include "support/files.hpp"
 #include "support/temp_dir.hpp"
 
@@ -36,11 +37,7 @@ namespace {
 using fr9dof::test::read_text;
 using fr9dof::test::shell_quote;
 using fr9dof::test::write_text;
-std::string slurp(const fs::path& p) { return read_text(p); }
-/// Runs the CLI with `args`; stdout and stderr go to `log`. @return its exit code
-int run_cli(const std::vector<std::string>& args, const fs::path& log) {
-    return fr9dof::test::run_program(FR9DOF_CLI_PATH, args, log);
-}
+using fr9dof::test::run_cli;
 
 const fs::path kSampleConfig = fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.json";
 constexpr double kPi = 3.141592653589793238462643383279502884;
@@ -78,14 +75,14 @@ std::string fmt_double(double v) {
 #define REQUIRE_CLI_OK(args, log)              \
     do {                                       \
         const int rc_ = run_cli(args, log);    \
-        INFO(slurp(log));                      \
+        INFO(read_text(log));                      \
         REQUIRE(rc_ == 0);                     \
     } while (false)
 
 /// The sample config with the top-level keys of `changes` replaced, written to `path`;
 /// `grid_geometry`: truck centres 16.8 ft, semi-wheelbase 2.8 ft (axle delays 5.6 ft apart).
 void write_config(const fs::path& path, const json& changes, bool grid_geometry = false) {
-    json c = json::parse(slurp(kSampleConfig));
+    json c = json::parse(read_text(kSampleConfig));
     c.erase("$schema");
     for (const auto& [key, value] : changes.items()) c[key] = value;
     if (grid_geometry) {
@@ -161,7 +158,7 @@ TEST_CASE("simulate on a single-wavelength track: amplitude and phase of every q
         REQUIRE_CLI_OK((std::vector<std::string>{"run", cfg.string(), "-o",
                                                  (tmp / (form + "_run")).string()}),
                        tmp / "run.log");
-        const json res = json::parse(slurp(tmp / (form + "_run") / "results.json"));
+        const json res = json::parse(read_text(tmp / (form + "_run") / "results.json"));
         const json& run = res.at("runs").at(0);
         REQUIRE(run.at("frequencies_hz").size() == 2);
         std::vector<std::complex<double>> ha(15), hc(15);
@@ -269,7 +266,7 @@ TEST_CASE("simulate on a synthesized random track: the rms of every quantity is 
                          {"results_json", true}}}});
     REQUIRE_CLI_OK((std::vector<std::string>{"run", cfg.string(), "-o", (tmp / "run").string()}),
                    tmp / "run.log");
-    const json res = json::parse(slurp(tmp / "run" / "results.json"));
+    const json res = json::parse(read_text(tmp / "run" / "results.json"));
     const json& run = res.at("runs").at(0);
     REQUIRE(run.at("frequencies_hz").size() == 20000);
     REQUIRE_CLI_OK((std::vector<std::string>{"simulate", cfg.string(), "--speed", "40",
@@ -278,7 +275,7 @@ TEST_CASE("simulate on a synthesized random track: the rms of every quantity is 
                                              (tmp / "sim").string()}),
                    tmp / "sim.log");
     // The plot: six panels over time, units on the axes.
-    const std::string svg = slurp(tmp / "sim" / "time_history.svg");
+    const std::string svg = read_text(tmp / "sim" / "time_history.svg");
     CHECK(svg.rfind("<?xml", 0) == 0);
     CHECK(svg.find(">time [s]</text>") != std::string::npos);
     CHECK(svg.find(">[lb]</text>") != std::string::npos);

@@ -20,7 +20,9 @@
 #include "fr9dof/fr9dof.hpp"
 #include "fr9dof/io/io.hpp"
 #include "support/approx.hpp"
+#include "support/cli.hpp"
 #include "support/files.hpp"
+#include "support/temp_dir.hpp"
 
 using fr9dof::test::within_rel;
 namespace fs = std::filesystem;
@@ -307,18 +309,14 @@ TEST_CASE("a run with the creep form equals a run with the derived numbers typed
 #ifdef FR9DOF_CLI_PATH
 TEST_CASE("fr9dof creep prints the contact and the coefficients; --json has the keys",
           "[creep][cli]") {
-    const fs::path dir = fs::temp_directory_path() / "fr9dof_creep_test";
-    fs::create_directories(dir);
+    const fr9dof::test::TempDir dir("fr9dof_creep_test");
     nlohmann::ordered_json cfg = nlohmann::ordered_json::parse(read_text(kExamples / "hopper.json"));
     cfg["creep"] = kKalkerUs;
     {
         std::ofstream(dir / "k.json") << cfg.dump(2);
     }
     auto run = [&](const std::string& args) {
-        const std::string cmd = std::string("'") + FR9DOF_CLI_PATH + "' creep " + args + " >'" +
-                                (dir / "out.txt").string() + "' 2>'" + (dir / "err.txt").string() + "'";
-        const int st = std::system(cmd.c_str());
-        return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+        return fr9dof::test::run_cli_line("creep " + args, dir / "out.txt", dir / "err.txt");
     };
     REQUIRE(run("'" + (dir / "k.json").string() + "'") == 0);
     const std::string text = read_text(dir / "out.txt");
@@ -342,6 +340,5 @@ TEST_CASE("fr9dof creep prints the contact and the coefficients; --json has the 
     }
     CHECK(run("'" + (dir / "bad.json").string() + "'") == 65);
     CHECK_THAT(read_text(dir / "err.txt"), Catch::Contains("/creep/poisson_ratio: value 0.5 must be in [0, 0.5)"));
-    fs::remove_all(dir);
 }
 #endif

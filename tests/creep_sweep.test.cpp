@@ -20,6 +20,7 @@
 #include "fr9dof/fr9dof.hpp"
 #include "fr9dof/io/io.hpp"
 #include "support/approx.hpp"
+#include "support/cli.hpp"
 #include "support/files.hpp"
 #include "support/temp_dir.hpp"
 
@@ -33,12 +34,7 @@ constexpr double kLbf = us::pound_force_N;
 constexpr double kFt = us::foot_m;
 constexpr double kSlug = kLbf / kFt;
 
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using fr9dof::test::read_text;
 
 nlohmann::ordered_json hopper() {
     return nlohmann::ordered_json::parse(
@@ -290,8 +286,7 @@ TEST_CASE("fr9dof sweep over creep/wheel_load names the axis with its unit", "[c
                                        {"creep_scale", {0.5, 1}}});
     std::ofstream(dir / "k.json") << cfg.dump(2);
     auto run = [&](const std::string& args) {
-        return fr9dof::test::run_command_line(FR9DOF_CLI_PATH, args, dir / "out.txt",
-                                              dir / "err.txt");
+        return fr9dof::test::run_cli_line(args, dir / "out.txt", dir / "err.txt");
     };
     REQUIRE(run("sweep '" + (dir / "k.json").string() + "' --threads 2 -o '" + (dir / "out").string() + "'") == 0);
     const std::string csv = read_text(dir / "out" / "summary.csv");

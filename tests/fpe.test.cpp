@@ -31,12 +31,14 @@ TEST_CASE("no invalid operation or division by zero in an analysis", "[fpe]") {
             AnalysisOptions opt;
             opt.model = ModelOptions::for_formulation(form);
             SpeedResult r;
+            int raised = 0;  // read before the guard's destructor clears the flags
             {
                 TrapGuard guard;
                 r = analyse_speed(sample_hopper_car(), sample_track(), v_ft_s * us::foot_m, grid,
                                   opt);
+                raised = std::fetestexcept(FE_INVALID | FE_DIVBYZERO);
             }
-            CHECK(std::fetestexcept(FE_INVALID | FE_DIVBYZERO) == 0);
+            CHECK(raised == 0);
             for (int q = 0; q < kSpectra; ++q) {
                 CHECK(std::isfinite(r.alignment.rms[q]));
                 CHECK(std::isfinite(r.crosslevel.rms[q]));
@@ -53,11 +55,14 @@ TEST_CASE("a singular frequency raises no invalid operation or division by zero"
     const TransferSolver s(test::singular_oscillators(f0));
     const std::vector<double> f = {0.3, 0.5, 0.9, f0, 1.6, 2.0, 2.5, 3.0, 3.5, f0};
     std::vector<TransferPoint> out;
+    int raised = 0;  // read before the guard's destructor clears the flags
     {
         TrapGuard guard;
         out = s.solve(f);
+        raised = std::fetestexcept(FE_INVALID | FE_DIVBYZERO);
     }
-    CHECK(std::fetestexcept(FE_INVALID | FE_DIVBYZERO) == 0);
+    CHECK(raised == 0);
+    REQUIRE(out.size() == f.size());
     CHECK(out[3].singular);
     CHECK(out[9].singular);
     CHECK_FALSE(out[4].singular);

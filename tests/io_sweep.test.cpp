@@ -14,6 +14,7 @@
 #include "fr9dof/fr9dof.hpp"
 #include "fr9dof/io/io.hpp"
 #include "support/approx.hpp"
+#include "support/cli.hpp"
 #include "support/files.hpp"
 
 namespace {
@@ -154,9 +155,7 @@ TEST_CASE("a broken sweep does not load: located errors, as the sweep command gi
 #ifdef FR9DOF_CLI_PATH
 namespace {
 
-int run_cli(const std::string& args, const fs::path& log) {
-    return fr9dof::test::run_command_line(FR9DOF_CLI_PATH, args, log);
-}
+using fr9dof::test::run_cli_line;
 
 using fr9dof::test::read_text;
 
@@ -172,26 +171,26 @@ TEST_CASE("fr9dof validate exits 65 on a broken sweep, convert converts a sweep"
     bad["sweep"]["parameters"][0]["values"] = {1000, -5};
     std::ofstream(dir / "bad.json") << bad.dump(2);
 
-    CHECK(run_cli("validate '" + (dir / "good.json").string() + "'", dir / "v1.log") == 0);
+    CHECK(run_cli_line("validate '" + (dir / "good.json").string() + "'", dir / "v1.log") == 0);
     CHECK(read_text(dir / "v1.log").find("sweep of 12 cases") != std::string::npos);
-    CHECK(run_cli("validate '" + (dir / "bad.json").string() + "'", dir / "v2.log") == 65);
+    CHECK(run_cli_line("validate '" + (dir / "bad.json").string() + "'", dir / "v2.log") == 65);
     CHECK(read_text(dir / "v2.log").find("bad.json: /sweep: car_body/mass=") != std::string::npos);
     // The sweep command refuses it the same way, and writes nothing.
-    CHECK(run_cli("sweep '" + (dir / "bad.json").string() + "' -o '" + (dir / "out").string() + "'",
+    CHECK(run_cli_line("sweep '" + (dir / "bad.json").string() + "' -o '" + (dir / "out").string() + "'",
                   dir / "s.log") == 65);
     CHECK_FALSE(fs::exists(dir / "out"));
 
-    REQUIRE(run_cli("convert '" + (dir / "good.json").string() + "' -o '" +
+    REQUIRE(run_cli_line("convert '" + (dir / "good.json").string() + "' -o '" +
                         (dir / "si.json").string() + "' --unit-system SI",
                     dir / "c.log") == 0);
     const auto si = nlohmann::json::parse(read_text(dir / "si.json"));
     const double slug = 4.4482216152605 / 0.3048;
     CHECK(within_rel(si.at("sweep").at("parameters").at(0).at("values").at(1).get<double>(), 1102 * slug, 1e-15, 0.0));
     // The SI sweep runs the same cases as the US one: identical RMS columns.
-    REQUIRE(run_cli("sweep '" + (dir / "good.json").string() + "' --threads 1 -o '" +
+    REQUIRE(run_cli_line("sweep '" + (dir / "good.json").string() + "' --threads 1 -o '" +
                         (dir / "us_out").string() + "'",
                     dir / "s1.log") == 0);
-    REQUIRE(run_cli("sweep '" + (dir / "si.json").string() + "' --threads 1 -o '" +
+    REQUIRE(run_cli_line("sweep '" + (dir / "si.json").string() + "' --threads 1 -o '" +
                         (dir / "si_out").string() + "'",
                     dir / "s2.log") == 0);
     std::ifstream us_cases(dir / "us_out" / "cases.jsonl"), si_cases(dir / "si_out" / "cases.jsonl");

@@ -15,6 +15,7 @@
 #include "fr9dof/fr9dof.hpp"
 #include "fr9dof/io/io.hpp"
 #include "support/approx.hpp"
+#include "support/cli.hpp"
 #include "support/files.hpp"
 #include "support/sample_config.hpp"
 #include "support/temp_dir.hpp"
@@ -25,7 +26,7 @@ using fr9dof::test::within_rel;
 
 namespace {
 
-std::string slurp(const fs::path& p) { return fr9dof::test::read_text(p); }
+using fr9dof::test::read_text;
 
 const fs::path kExample = fr9dof::test::kSampleJson;
 
@@ -102,9 +103,7 @@ TEST_CASE("ride config: body points in the unit system, coherence validated", "[
 
 #ifdef FR9DOF_CLI_PATH
 namespace {
-int run_cli(const std::string& args, const fs::path& out, const fs::path& err) {
-    return fr9dof::test::run_command_line(FR9DOF_CLI_PATH, args, out, err);
-}
+using fr9dof::test::run_cli_line;
 }  // namespace
 
 TEST_CASE("fr9dof ride uses the config's tabulated track spectra", "[ride][cli][track_table]") {
@@ -124,7 +123,7 @@ TEST_CASE("fr9dof ride uses the config's tabulated track spectra", "[ride][cli][
         a["points"].push_back({om * ft, 4 * alignment_spatial_psd(tr, om) / (ft * ft * ft)});
         c["points"].push_back({om * ft, 4 * crosslevel_spatial_psd(tr, om) / ft});
     }
-    nlohmann::ordered_json base = nlohmann::ordered_json::parse(slurp(kExample));
+    nlohmann::ordered_json base = nlohmann::ordered_json::parse(read_text(kExample));
     nlohmann::ordered_json track = base["track"];
     track["alignment_table"] = a;
     track["crosslevel_table"] = c;
@@ -132,11 +131,11 @@ TEST_CASE("fr9dof ride uses the config's tabulated track spectra", "[ride][cli][
     std::ofstream(dir.path() / "tables.json")
         << sample_with({{"ride", nlohmann::ordered_json::object()}, {"track", track}});
     for (const char* name : {"plain", "tables"})
-        REQUIRE(run_cli(std::string("ride '") + (dir.path() / name).string() +
+        REQUIRE(run_cli_line(std::string("ride '") + (dir.path() / name).string() +
                             ".json' --speed 40 --json",
                         dir.path() / (std::string(name) + ".out"), dir.path() / "err.txt") == 0);
-    const auto p = nlohmann::json::parse(slurp(dir.path() / "plain.out"));
-    const auto t = nlohmann::json::parse(slurp(dir.path() / "tables.out"));
+    const auto p = nlohmann::json::parse(read_text(dir.path() / "plain.out"));
+    const auto t = nlohmann::json::parse(read_text(dir.path() / "tables.out"));
     REQUIRE(p["runs"][0]["points"].size() == t["runs"][0]["points"].size());
     REQUIRE(p["runs"][0]["points"].size() == 3);
     for (std::size_t k = 0; k < 3; ++k)
@@ -155,9 +154,9 @@ TEST_CASE("fr9dof ride --json: indices recomputed from the reported PSDs", "[rid
     std::ofstream(cfg) << sample_with(
         {{"frequency_grid", {{"kind", "log"}, {"from_hz", 0.2}, {"to_hz", 100.0}, {"points", 400}}},
          {"ride", {{"coherence", 0.5}}}});
-    REQUIRE(run_cli("ride '" + cfg.string() + "' --speed 40,70 --json", dir.path() / "out.json",
+    REQUIRE(run_cli_line("ride '" + cfg.string() + "' --speed 40,70 --json", dir.path() / "out.json",
                     dir.path() / "err.txt") == 0);
-    const auto j = nlohmann::json::parse(slurp(dir.path() / "out.json"));
+    const auto j = nlohmann::json::parse(read_text(dir.path() / "out.json"));
     CHECK(j["format"] == "fr9dof-ride");
     CHECK(j["units"]["acceleration_psd"] == "(m/s^2)^2/Hz");
     REQUIRE(j["runs"].size() == 2);
@@ -181,9 +180,9 @@ TEST_CASE("fr9dof ride --json: indices recomputed from the reported PSDs", "[rid
             }
     }
     // The table form names every point and input.
-    REQUIRE(run_cli("ride '" + cfg.string() + "' --speed 40", dir.path() / "out.txt",
+    REQUIRE(run_cli_line("ride '" + cfg.string() + "' --speed 40", dir.path() / "out.txt",
                     dir.path() / "err.txt") == 0);
-    const std::string text = slurp(dir.path() / "out.txt");
+    const std::string text = read_text(dir.path() / "out.txt");
     CHECK(text.find("floor_mid") != std::string::npos);
     CHECK(text.find("combined") != std::string::npos);
     CHECK(text.find("Sperling ride quality") != std::string::npos);
@@ -194,20 +193,20 @@ TEST_CASE("fr9dof run writes the ride outputs only when the config has a ride ob
     fr9dof::test::TempDir dir("fr9dof_ride_run");
     const fs::path cfg = dir.path() / "car.json";
     std::ofstream(cfg) << sample_with({{"ride", nlohmann::ordered_json::object()}});
-    REQUIRE(run_cli("run -q '" + cfg.string() + "' -o '" + (dir.path() / "with").string() + "'",
+    REQUIRE(run_cli_line("run -q '" + cfg.string() + "' -o '" + (dir.path() / "with").string() + "'",
                     dir.path() / "o1", dir.path() / "e1") == 0);
     CHECK(fs::exists(dir.path() / "with" / "ride.json"));
     CHECK(fs::exists(dir.path() / "with" / "ride.csv"));
     CHECK(fs::exists(dir.path() / "with" / "extended_rms.csv"));
     CHECK(fs::exists(dir.path() / "with" / "ride_psd_v40.svg"));
-    const std::string report = slurp(dir.path() / "with" / "report.txt");
+    const std::string report = read_text(dir.path() / "with" / "report.txt");
     CHECK(report.find("RIDE AT BODY POINTS") != std::string::npos);
     CHECK(report.find("EXTENDED RESPONSES") != std::string::npos);
     CHECK(report.find("rear_warp_deflection") != std::string::npos);
-    const std::string csv = slurp(dir.path() / "with" / "extended_rms.csv");
+    const std::string csv = read_text(dir.path() / "with" / "extended_rms.csv");
     CHECK(csv.find("front_vertical_left_deflection") != std::string::npos);
     CHECK(csv.find("\r\n") != std::string::npos);
-    REQUIRE(run_cli("run -q '" + kExample.string() + "' -o '" + (dir.path() / "without").string() + "'",
+    REQUIRE(run_cli_line("run -q '" + kExample.string() + "' -o '" + (dir.path() / "without").string() + "'",
                     dir.path() / "o2", dir.path() / "e2") == 0);
     CHECK_FALSE(fs::exists(dir.path() / "without" / "ride.json"));
 }

@@ -22,6 +22,7 @@
 #include "fr9dof/io/track.hpp"
 #include "support/approx.hpp"
 #include "support/csv.hpp"
+#include "support/cli.hpp"
 #include "support/files.hpp"
 #include "support/sample_config.hpp"
 #include "support/temp_dir.hpp"
@@ -32,7 +33,7 @@ using fr9dof::test::within_rel;
 
 namespace {
 
-std::string slurp(const fs::path& p) { return fr9dof::test::read_text(p); }
+using fr9dof::test::read_text;
 
 const fs::path kExample = fr9dof::test::kSampleJson;
 
@@ -179,9 +180,7 @@ TEST_CASE("results.json without a ride object has no extended keys, with --outpu
 
 #ifdef FR9DOF_CLI_PATH
 namespace {
-int run_cli(const std::string& args, const fs::path& out, const fs::path& err) {
-    return fr9dof::test::run_command_line(FR9DOF_CLI_PATH, args, out, err);
-}
+using fr9dof::test::run_cli_line;
 
 // The column of a CSV header that starts with `prefix` (the unit follows).
 std::size_t column_starting(const fr9dof::test::CsvTable& t, const std::string& prefix) {
@@ -197,18 +196,18 @@ TEST_CASE("fr9dof run writes extended_psd_v<tag>.csv: velocity and acceleration 
     const fs::path cfg = dir.path() / "car.json";
     std::ofstream(cfg) << sample_with({{"ride", nlohmann::ordered_json::object()}});
     const fs::path out = dir.path() / "out";
-    REQUIRE(run_cli("run -q '" + cfg.string() + "' -o '" + out.string() + "'", dir.path() / "o",
+    REQUIRE(run_cli_line("run -q '" + cfg.string() + "' -o '" + out.string() + "'", dir.path() / "o",
                     dir.path() / "e") == 0);
     const fs::path csv_path = out / "extended_psd_v40.csv";
     REQUIRE(fs::exists(csv_path));
-    const std::string raw = slurp(csv_path);
+    const std::string raw = read_text(csv_path);
     CHECK(raw.find("\r\n") != std::string::npos);
     CHECK(raw.find("alignment/car_body_roll_velocity_psd [(rad/s)^2/Hz]") != std::string::npos);
     CHECK(raw.find("combined/front_truck_lateral_acceleration_psd [(ft/s^2)^2/Hz]") != std::string::npos);
     CHECK(raw.find("crosslevel/front_warp_deflection_transfer_magnitude [rad/rad]") !=
           std::string::npos);
     const auto t = fr9dof::test::read_csv(csv_path.string());
-    const auto j = nlohmann::json::parse(slurp(out / "results.json"));
+    const auto j = nlohmann::json::parse(read_text(out / "results.json"));
     const auto& run = j["runs"][0];
     const auto f = run["frequencies_hz"].get<std::vector<double>>();
     REQUIRE(t.rows.size() == f.size());
@@ -236,17 +235,17 @@ TEST_CASE("fr9dof run writes extended_psd_v<tag>.csv: velocity and acceleration 
     CHECK(run["extended"]["alignment"]["psd"].contains("floor_mid_body_lateral_acceleration"));
 
     // Without "ride" and without --outputs extended: no extended file, no extended key.
-    REQUIRE(run_cli("run -q '" + kExample.string() + "' -o '" + (dir.path() / "plain").string() + "'",
+    REQUIRE(run_cli_line("run -q '" + kExample.string() + "' -o '" + (dir.path() / "plain").string() + "'",
                     dir.path() / "o", dir.path() / "e") == 0);
     CHECK_FALSE(fs::exists(dir.path() / "plain" / "extended_psd_v40.csv"));
-    CHECK(slurp(dir.path() / "plain" / "results.json").find("\"extended\"") == std::string::npos);
+    CHECK(read_text(dir.path() / "plain" / "results.json").find("\"extended\"") == std::string::npos);
     // --outputs extended asks for them without a ride object (no ride.json then).
-    REQUIRE(run_cli("run -q '" + kExample.string() + "' -o '" + (dir.path() / "asked").string() +
+    REQUIRE(run_cli_line("run -q '" + kExample.string() + "' -o '" + (dir.path() / "asked").string() +
                         "' --outputs results_json,csv,extended",
                     dir.path() / "o", dir.path() / "e") == 0);
     CHECK(fs::exists(dir.path() / "asked" / "extended_psd_v40.csv"));
     CHECK_FALSE(fs::exists(dir.path() / "asked" / "ride.json"));
-    CHECK(nlohmann::json::parse(slurp(dir.path() / "asked" / "results.json"))["runs"][0].contains("extended"));
+    CHECK(nlohmann::json::parse(read_text(dir.path() / "asked" / "results.json"))["runs"][0].contains("extended"));
 }
 #endif
 
@@ -263,7 +262,7 @@ TEST_CASE("extended_rms.csv and ride.csv read back equal extended_responses() to
     const fs::path cfg = dir.path() / "car.json";
     fr9dof::test::write_text(cfg, text);
     const fs::path out = dir.path() / "out";
-    REQUIRE(run_cli("run -q '" + cfg.string() + "' -o '" + out.string() + "'", dir.path() / "o",
+    REQUIRE(run_cli_line("run -q '" + cfg.string() + "' -o '" + out.string() + "'", dir.path() / "o",
                     dir.path() / "e") == 0);
     // The reference: the library on the same config, independently of the file writer.
     const Run run = analyse(text);
@@ -363,14 +362,14 @@ TEST_CASE("the config's outputs.extended: run writes extended_rms.csv and result
     const fs::path cfg = dir.path() / "car.json";
     fr9dof::test::write_text(cfg, sample_with({{"outputs", {{"extended", true}}}}));
     const fs::path out = dir.path() / "out";
-    REQUIRE(run_cli("run -q '" + cfg.string() + "' -o '" + out.string() + "'", dir.path() / "o",
+    REQUIRE(run_cli_line("run -q '" + cfg.string() + "' -o '" + out.string() + "'", dir.path() / "o",
                     dir.path() / "e") == 0);
     REQUIRE(fs::exists(out / "extended_rms.csv"));
     CHECK(fs::exists(out / "extended_psd_v40.csv"));
     CHECK(fs::exists(out / "rms.csv"));            // the other outputs keep their defaults
     CHECK_FALSE(fs::exists(out / "ride.json"));    // no "ride" object: no ride files
     CHECK_FALSE(fs::exists(out / "ride.csv"));
-    const auto j = nlohmann::json::parse(slurp(out / "results.json"));
+    const auto j = nlohmann::json::parse(read_text(out / "results.json"));
     REQUIRE(j["runs"][0].contains("extended"));
     // The table's rms of one extended quantity is results.json's (10 vs 17 digits).
     const auto t = fr9dof::test::read_csv((out / "extended_rms.csv").string());
@@ -387,33 +386,33 @@ TEST_CASE("the config's outputs.extended: run writes extended_rms.csv and result
 
     // Without the key (or false): none of it.
     fr9dof::test::write_text(cfg, sample_with({{"outputs", {{"extended", false}}}}));
-    REQUIRE(run_cli("run -q '" + cfg.string() + "' -o '" + (dir.path() / "off").string() + "'",
+    REQUIRE(run_cli_line("run -q '" + cfg.string() + "' -o '" + (dir.path() / "off").string() + "'",
                     dir.path() / "o", dir.path() / "e") == 0);
     CHECK_FALSE(fs::exists(dir.path() / "off" / "extended_rms.csv"));
-    CHECK(slurp(dir.path() / "off" / "results.json").find("\"extended\"") == std::string::npos);
+    CHECK(read_text(dir.path() / "off" / "results.json").find("\"extended\"") == std::string::npos);
 
     // A value that is not a boolean: a data error at its pointer, naming the value.
     fr9dof::test::write_text(cfg, sample_with({{"outputs", {{"extended", "yes"}}}}));
-    CHECK(run_cli("validate '" + cfg.string() + "'", dir.path() / "o", dir.path() / "e") == 65);
-    const std::string err = slurp(dir.path() / "e");
+    CHECK(run_cli_line("validate '" + cfg.string() + "'", dir.path() / "o", dir.path() / "e") == 65);
+    const std::string err = read_text(dir.path() / "e");
     CHECK(err.find("car.json: /outputs/extended: expected true or false") != std::string::npos);
     CHECK(err.find("\"yes\"") != std::string::npos);
-    CHECK(run_cli("run -q '" + cfg.string() + "' -o '" + (dir.path() / "bad").string() + "'",
+    CHECK(run_cli_line("run -q '" + cfg.string() + "' -o '" + (dir.path() / "bad").string() + "'",
                   dir.path() / "o", dir.path() / "e") == 65);
     CHECK_FALSE(fs::exists(dir.path() / "bad"));
 
     // convert keeps it: true is written back and reloads as true; false is the default.
     fr9dof::test::write_text(cfg, sample_with({{"outputs", {{"extended", true}, {"csv", false}}}}));
     const fs::path conv = dir.path() / "converted.json";
-    REQUIRE(run_cli("convert '" + cfg.string() + "' -o '" + conv.string() + "'", dir.path() / "o",
+    REQUIRE(run_cli_line("convert '" + cfg.string() + "' -o '" + conv.string() + "'", dir.path() / "o",
                     dir.path() / "e") == 0);
-    const auto c = nlohmann::json::parse(slurp(conv));
+    const auto c = nlohmann::json::parse(read_text(conv));
     CHECK(c["outputs"]["extended"] == true);
     CHECK(c["outputs"]["csv"] == false);
     const io::Study back = io::load_study(conv);
     CHECK(back.outputs.extended == std::optional<bool>(true));
     CHECK_FALSE(back.outputs.csv);
-    CHECK(io::write_config(back) == slurp(conv));  // a fixed point
+    CHECK(io::write_config(back) == read_text(conv));  // a fixed point
     const io::Study plain = io::parse_config(sample_with({}), "plain.json");
     CHECK_FALSE(plain.outputs.extended.has_value());  // unset: "when there is a ride object"
     CHECK_FALSE(nlohmann::json::parse(io::write_config(plain))["outputs"].contains("extended"));
@@ -427,7 +426,7 @@ TEST_CASE("a ride object's files follow the output selection: --outputs replaces
     fr9dof::test::write_text(cfg, sample_with({{"ride", nlohmann::ordered_json::object()}}));
     auto files = [&](const std::string& extra, const std::string& name) {
         const fs::path out = dir.path() / name;
-        REQUIRE(run_cli("run -q '" + cfg.string() + "' -o '" + out.string() + "' " + extra,
+        REQUIRE(run_cli_line("run -q '" + cfg.string() + "' -o '" + out.string() + "' " + extra,
                         dir.path() / "o", dir.path() / "e") == 0);
         std::set<std::string> names;
         if (fs::exists(out))
@@ -448,7 +447,7 @@ TEST_CASE("a ride object's files follow the output selection: --outputs replaces
     CHECK(off.count("ride.json") == 0);
     CHECK(off.count("extended_rms.csv") == 0);
     CHECK(off.count("rms.csv") == 1);
-    CHECK(slurp(dir.path() / "off" / "report.txt").find("RIDE AT BODY POINTS") == std::string::npos);
-    CHECK(slurp(dir.path() / "default" / "report.txt").find("RIDE AT BODY POINTS") != std::string::npos);
+    CHECK(read_text(dir.path() / "off" / "report.txt").find("RIDE AT BODY POINTS") == std::string::npos);
+    CHECK(read_text(dir.path() / "default" / "report.txt").find("RIDE AT BODY POINTS") != std::string::npos);
 }
 #endif

@@ -17,7 +17,9 @@
 #include "fr9dof/eigen.hpp"
 #include "fr9dof/fr9dof.hpp"
 #include "support/approx.hpp"
+#include "support/cli.hpp"
 #include "support/files.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace fr9dof;
 using fr9dof::test::IsCloseTo;
@@ -532,37 +534,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-    int code = -1;
-    std::string out;  // stdout
-    std::string err;  // stderr
-};
-
+using fr9dof::test::CliRun;
 using fr9dof::test::read_text;
-using fr9dof::test::shell_quote;
 
-fs::path scratch_dir() {
-    std::random_device rd;
-    const fs::path dir =
-        fs::temp_directory_path() /
-        ("fr9dof_stability_" + std::to_string(::getpid()) + "_" + std::to_string(rd() % 1000000));
-    fs::create_directories(dir);
-    return dir;
-}
-
+/// The CLI's exit code, stdout and stderr (kept in a temporary folder while it runs).
 CliRun run_cli(const std::vector<std::string>& args) {
-    const fs::path dir = scratch_dir();
-    std::string cmd = shell_quote(FR9DOF_CLI_PATH);
-    for (const auto& a : args) cmd += " " + shell_quote(a);
-    cmd += " >" + shell_quote((dir / "out").string()) + " 2>" + shell_quote((dir / "err").string());
-    CliRun r;
-    const int status = std::system(cmd.c_str());
-    if (status != -1 && WIFEXITED(status)) r.code = WEXITSTATUS(status);
-    r.out = read_text(dir / "out");
-    r.err = read_text(dir / "err");
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-    return r;
+    const fr9dof::test::TempDir dir("fr9dof_stability");
+    return fr9dof::test::run_cli_captured(args, dir.path());
 }
 
 std::string example(const std::string& name) {
@@ -642,7 +620,7 @@ TEST_CASE("cli: critical-speed --json: steps as requested, scan_steps and speeds
 }
 
 TEST_CASE("cli: critical-speed with none in the range, plots and errors", "[stability][cli]") {
-    const fs::path dir = scratch_dir();
+    const fr9dof::test::TempDir dir("fr9dof_stability_plot");
     const fs::path svg = dir / "loci.svg";
     const CliRun none =
         run_cli({"critical-speed", example("hopper.json"), "--from", "20", "--to", "60", "--steps",
@@ -664,8 +642,6 @@ TEST_CASE("cli: critical-speed with none in the range, plots and errors", "[stab
     CHECK(plot.find("speed [ft/s]") != std::string::npos);
     CHECK(plot.find("damped frequency [Hz]") != std::string::npos);
     CHECK(plot.find("<polyline") != std::string::npos);
-    std::error_code ec;
-    fs::remove_all(dir, ec);
 
     CHECK(run_cli({"critical-speed", example("hopper.json"), "--from", "60", "--to", "20"}).code ==
           64);

@@ -22,7 +22,9 @@
 
 #include "fr9dof/fr9dof.hpp"
 #include "support/approx.hpp"
+#include "support/cli.hpp"
 #include "support/files.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -266,7 +268,9 @@ TEST_CASE("a case at creep_scale 1 equals analyse_speed exactly", "[sweep]") {
     Fixture lit;
     lit.analysis.model = ModelOptions::for_formulation(Formulation::fr9dof);
     lit.sweep.axes.clear();
-    for (const auto& r : lit.run(2)) {
+    const auto lit_results = lit.run(2);
+    REQUIRE(lit_results.size() == 3);  // the 3 speeds, no axis
+    for (const auto& r : lit_results) {
         const SpeedResult direct = analyse_speed(lit.car, lit.track, r.speed, lit.f, lit.analysis);
         INFO("fr9dof formulation, speed " << r.speed);
         CHECK(same_bits(r.alignment_rms, direct.alignment.rms));
@@ -285,7 +289,9 @@ ExtendedOptions ride_fixture_options() {
 
 TEST_CASE("without SweepOptions::ride a case has no ride values", "[sweep][ride]") {
     const Fixture fx;
-    for (const auto& r : fx.run(2)) CHECK(r.ride.empty());
+    const auto results = fx.run(2);
+    REQUIRE(results.size() == 12);  // 3 speeds x 2 stiffness scales x 2 creep scales
+    for (const auto& r : results) CHECK(r.ride.empty());
 }
 
 TEST_CASE("a sweep's ride values are extended_responses() of each case's parameters",
@@ -364,11 +370,15 @@ TEST_CASE("a sweep's ride values have the same bits with 1, 2 and 4 threads and 
             }
         }
     }
+    std::size_t in_shards = 0;
     for (std::size_t shard = 0; shard < 5; ++shard)
         for (const auto& r : fx.run(4, shard, 5)) {
             INFO("shard " << shard << ", case " << r.index);
+            REQUIRE(r.index < one.size());
             CHECK(identical(r, one[r.index]));
+            ++in_shards;
         }
+    CHECK(in_shards == one.size());
 }
 
 TEST_CASE("bad ride options stop a sweep before any case runs", "[sweep][ride]") {
@@ -443,13 +453,9 @@ using fr9dof::test::read_text;
 TEST_CASE("fr9dof sweep writes identical files with 1, 2 and 4 threads", "[sweep][cli]") {
     namespace fs = std::filesystem;
     const fs::path sample = fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.json";
-    if (!fs::exists(sample)) {
-        WARN("examples/hopper.json missing: CLI sweep test skipped");
-        return;
-    }
-    const fs::path dir = fs::temp_directory_path() / "fr9dof-sweep-test";
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    REQUIRE(fs::exists(sample));
+    const fr9dof::test::TempDir tmp("fr9dof-sweep-test");
+    const fs::path& dir = tmp.path();
     nlohmann::json config;
     {
         std::ifstream in(sample);
@@ -463,11 +469,10 @@ TEST_CASE("fr9dof sweep writes identical files with 1, 2 and 4 threads", "[sweep
     std::ofstream(cfg) << config.dump(2);
 
     auto run = [&](const std::string& args, const fs::path& out) {
-        const std::string cmd = std::string("\"") + FR9DOF_CLI_PATH + "\" sweep \"" + cfg.string() +
-                                "\" " + args + " -o \"" + out.string() + "\" > \"" +
-                                (dir / "stdout.txt").string() + "\" 2>&1";
-        const int status = std::system(cmd.c_str());
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        return fr9dof::test::run_cli_line("sweep " + fr9dof::test::shell_quote(cfg.string()) +
+                                              " " + args + " -o " +
+                                              fr9dof::test::shell_quote(out.string()),
+                                          dir / "stdout.txt");
     };
     REQUIRE(run("--threads 1", dir / "t1") == 0);
     REQUIRE(run("--threads 2", dir / "t2") == 0);
@@ -508,7 +513,6 @@ TEST_CASE("fr9dof sweep writes identical files with 1, 2 and 4 threads", "[sweep
     CHECK(whole == parts);
 
     CHECK(run("--shard 3/2", dir / "bad") == 64);  // EX_USAGE
-    fs::remove_all(dir);
 }
 
 /// Fields of one CSV line (no quoted fields in the lines this test reads), CRLF stripped.
@@ -529,12 +533,9 @@ TEST_CASE("fr9dof sweep with a ride object: cases.jsonl and summary.csv agree, a
           "[sweep][cli][ride]") {
     namespace fs = std::filesystem;
     const fs::path sample = fs::path(FR9DOF_SOURCE_DIR) / "examples" / "hopper.json";
-    if (!fs::exists(sample)) {
-        WARN("examples/hopper.json missing: CLI sweep ride test skipped");
-        return;
-    }
-    const fs::path dir = fs::temp_directory_path() / "fr9dof-sweep-ride-test";
-    fs::remove_all(dir);
+    REQUIRE(fs::exists(sample));
+    const fr9dof::test::TempDir tmp("fr9dof-sweep-ride-test");
+    const fs::path& dir = tmp.path();
     fs::create_directories(dir / "plain");
     fs::create_directories(dir / "ride");
     nlohmann::json config;
@@ -555,11 +556,10 @@ TEST_CASE("fr9dof sweep with a ride object: cases.jsonl and summary.csv agree, a
     std::ofstream(dir / "ride" / "study.json") << config.dump(2);
 
     auto run = [&](const fs::path& cfg, const std::string& args, const fs::path& out) {
-        const std::string cmd = std::string("\"") + FR9DOF_CLI_PATH + "\" sweep \"" + cfg.string() +
-                                "\" " + args + " -o \"" + out.string() + "\" > \"" +
-                                (dir / "stdout.txt").string() + "\" 2>&1";
-        const int status = std::system(cmd.c_str());
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        return fr9dof::test::run_cli_line("sweep " + fr9dof::test::shell_quote(cfg.string()) +
+                                              " " + args + " -o " +
+                                              fr9dof::test::shell_quote(out.string()),
+                                          dir / "stdout.txt");
     };
     REQUIRE(run(dir / "plain" / "study.json", "--threads 2", dir / "plain-out") == 0);
     for (const char* t : {"1", "2", "4"})
@@ -662,6 +662,5 @@ TEST_CASE("fr9dof sweep with a ride object: cases.jsonl and summary.csv agree, a
     meta.erase("config");
     plain_meta.erase("config");
     CHECK(meta == plain_meta);
-    fs::remove_all(dir);
 }
 #endif

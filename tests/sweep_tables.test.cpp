@@ -22,6 +22,7 @@
 #include "fr9dof/io/sweep_output.hpp"
 #include "fr9dof/io/track.hpp"
 #include "support/approx.hpp"
+#include "support/cli.hpp"
 #include "support/files.hpp"
 #include "support/temp_dir.hpp"
 
@@ -340,9 +341,7 @@ TEST_CASE("a config with tables and a sweep loads; bad axes and uncovered speeds
 #ifdef FR9DOF_CLI_PATH
 namespace {
 
-int run_cli(const std::string& args, const fs::path& log) {
-    return fr9dof::test::run_command_line(FR9DOF_CLI_PATH, args, log);
-}
+using fr9dof::test::run_cli_line;
 
 }  // namespace
 
@@ -355,9 +354,9 @@ TEST_CASE("fr9dof sweep on a tabulated track: the rms of analyse_speed per case,
         {{"speeds", {30, 60, 90}},
          {"parameters", {{"front_suspension/lateral_stiffness", {{"scale", {0.5, 1}}}}}},
          {"creep_scale", {0.5, 1}}});
-    REQUIRE(run_cli("validate '" + cfg.string() + "'", tmp / "v.log") == 0);
+    REQUIRE(run_cli_line("validate '" + cfg.string() + "'", tmp / "v.log") == 0);
     CHECK_THAT(read_text(tmp / "v.log"), Catch::Contains("sweep of 12 cases"));
-    REQUIRE(run_cli("sweep '" + cfg.string() + "' --threads 2 -o '" + (tmp / "out").string() + "'",
+    REQUIRE(run_cli_line("sweep '" + cfg.string() + "' --threads 2 -o '" + (tmp / "out").string() + "'",
                     tmp / "s.log") == 0);
 
     // Case by case, the rms of analyse_speed on the config's spectra with the case's car,
@@ -411,16 +410,16 @@ TEST_CASE("fr9dof sweep on a tabulated track: the rms of analyse_speed per case,
     // Bad inputs: 65, located, nothing written.
     const fs::path axis = table_config(
         tmp.path(), "axis.json", {{"parameters", {{"track/crosslevel_constant", {{"scale", {1, 2}}}}}}});
-    CHECK(run_cli("sweep '" + axis.string() + "' -o '" + (tmp / "axis_out").string() + "'",
+    CHECK(run_cli_line("sweep '" + axis.string() + "' -o '" + (tmp / "axis_out").string() + "'",
                   tmp / "a.log") == 65);
     CHECK_THAT(read_text(tmp / "a.log"),
                Catch::Contains("axis.json: /sweep/parameters/track~1crosslevel_constant: "
                                "\"track/crosslevel_constant\" enters only the spectra that "
                                "/track/crosslevel_table replaces"));
     CHECK_FALSE(fs::exists(tmp / "axis_out"));
-    CHECK(run_cli("validate '" + axis.string() + "'", tmp / "av.log") == 65);
+    CHECK(run_cli_line("validate '" + axis.string() + "'", tmp / "av.log") == 65);
     const fs::path slow = table_config(tmp.path(), "slow.json", {{"speeds", {30, 2}}});
-    CHECK(run_cli("sweep '" + slow.string() + "' -o '" + (tmp / "slow_out").string() + "'",
+    CHECK(run_cli_line("sweep '" + slow.string() + "' -o '" + (tmp / "slow_out").string() + "'",
                   tmp / "sl.log") == 65);
     CHECK_THAT(read_text(tmp / "sl.log"),
                Catch::Contains("slow.json: /sweep/speeds/1: sweep speed 2 ft/s needs the "
