@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "fr9dof/io/console.hpp"
 #include "fr9dof/io/track.hpp"
 #include "fr9dof/io/ride.hpp"
 
@@ -37,24 +38,9 @@ void run_ride(const RideOptions& o) {
         analyse_speeds(study.vehicle, io::track_spectra(study), speeds, study.f_hz,
                        study.analysis, usable_cpus());
     const std::vector<ExtendedResponses> extended = io::compute_extended(study, results);
-    if (!quiet()) {
-        for (const SpeedResult& r : results)
-            for (const Warning& w : io::effective_warnings(r))
-                if (w.code == "unstable_speed" || w.code == "singular_frequency")
-                    fmt::print(stderr, "fr9dof: warning: speed {:g} {}: {}\n",
-                               io::speed_in_units(r.speed, units),
-                               unit_label(Dimension::speed, units), w.message);
-        // Once per kind: the ride band warning is the same at every speed.
-        std::vector<std::string> seen;
-        for (const ExtendedResponses& x : extended)
-            for (const Warning& w : x.warnings) {
-                bool dup = false;
-                for (const auto& s : seen) dup = dup || s == w.code;
-                if (dup) continue;
-                seen.push_back(w.code);
-                fmt::print(stderr, "fr9dof: warning: {}\n", w.message);
-            }
-    }
+    if (!quiet())
+        for (const auto& m : io::ride_console_messages(results, extended, units))
+            fmt::print(stderr, "fr9dof: {}\n", m);
     fmt::print("{}", o.json ? io::ride_json(study, extended) : io::render_ride_text(study, extended));
 }
 

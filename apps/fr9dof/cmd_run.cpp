@@ -20,6 +20,7 @@
 #include <memory>
 
 #include "cli.hpp"
+#include "fr9dof/io/console.hpp"
 #include "fr9dof/io/track.hpp"
 
 namespace fr9dof::cli {
@@ -80,59 +81,6 @@ io::OutputSelection outputs_from_list(const std::vector<std::string>& list) {
     return sel;
 }
 
-/// The run's warnings, once per kind (code and input) with the speeds they apply to:
-/// "fr9dof: warning: speeds 20, 40 ft/s: alignment: up to ... (at 20 ft/s; each speed's in
-/// report.txt and results.json)".
-void print_run_warnings(const std::vector<SpeedResult>& results, UnitSystem s) {
-    struct Group {
-        std::string key, first_message;
-        bool same = true;
-        std::vector<double> speeds;  // [config units]
-    };
-    std::vector<Group> groups;
-    std::vector<double> unstable;
-    for (const auto& r : results) {
-        for (const auto& w : io::effective_warnings(r)) {
-            // One group per code, and per input for the input's warnings ("alignment: ...").
-            const std::string head = w.message.substr(0, w.message.find(':'));
-            const std::string key =
-                w.code + "|" + (head == "alignment" || head == "crosslevel" ? head : "");
-            auto g = std::find_if(groups.begin(), groups.end(),
-                                  [&](const Group& x) { return x.key == key; });
-            if (g == groups.end()) {
-                groups.push_back({key, w.message, true, {}});
-                g = std::prev(groups.end());
-            } else if (g->first_message != w.message) {
-                g->same = false;
-            }
-            g->speeds.push_back(io::speed_in_units(r.speed, s));
-        }
-        if (r.stability.checked && !r.stability.stable)
-            unstable.push_back(io::speed_in_units(r.speed, s));
-    }
-    const std::string_view unit = unit_label(Dimension::speed, s);
-    for (const auto& g : groups) {
-        const bool one = g.speeds.size() == 1;
-        std::string where = fmt::format("speed{} {:g} {}", one ? "" : "s",
-                                        fmt::join(g.speeds, ", "), unit);
-        if (one || g.same) {
-            fmt::print(stderr, "fr9dof: warning: {}: {}\n", where, g.first_message);
-        } else {
-            fmt::print(stderr,
-                       "fr9dof: warning: {}: {} (at {:g} {}; the text at each speed is in "
-                       "report.txt and results.json)\n",
-                       where, g.first_message, g.speeds.front(), unit);
-        }
-    }
-    if (!unstable.empty())
-        fmt::print(stderr,
-                   "fr9dof: note: speed{} {:g} {}: the car is unstable; the forced response is "
-                   "written anyway, flagged \"stable\": false in results.json and marked in "
-                   "report.txt, rms.csv and the plots (it is not a stationary response); "
-                   "--no-stability-check skips the check\n",
-                   unstable.size() == 1 ? "" : "s", fmt::join(unstable, ", "), unit);
-}
-
 std::string speed_text(double v_si, UnitSystem s) {
     return fmt::format("{:g} {}", io::speed_in_units(v_si, s), unit_label(Dimension::speed, s));
 }
@@ -188,7 +136,9 @@ void run(const RunOptions& o) {
     }
 
     // 5. What the user must see, then the files.
-    if (!quiet()) print_run_warnings(results, s);
+    if (!quiet())
+        for (const auto& m : io::run_console_messages(results, s))
+            fmt::print(stderr, "fr9dof: {}\n", m);
     const auto rendered_at = std::chrono::steady_clock::now();
     const io::RunOutputs outputs = io::render_run_outputs(config, results);
     if (!quiet())

@@ -1,0 +1,40 @@
+/// @file io/console.hpp
+/// @brief The text the fr9dof commands print besides their files: the run's grouped
+/// warnings and notes (stderr) and the modes table (stdout), in the study's unit system.
+/// Each line is returned without the program's "fr9dof: " prefix and without "\n".
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fr9dof/analysis.hpp"
+#include "fr9dof/extended_response.hpp"
+#include "fr9dof/io/stability_output.hpp"
+#include "fr9dof/io/study.hpp"
+
+namespace fr9dof::io {
+
+/// @brief The warnings of a run once per kind (code, and track input for the input's
+/// warnings) with the speeds they apply to, then one note for the unstable speeds:
+/// "warning: speeds 20, 40 ft/s: alignment: ... (at 20 ft/s; the text at each speed is in
+/// report.txt and results.json)", "note: speeds 90, 100 ft/s: the car is unstable; ...".
+/// @param[in] results the run's speeds, in order @param[in] system the study's unit system
+std::vector<std::string> run_console_messages(const std::vector<SpeedResult>& results,
+                                              UnitSystem system);
+
+/// @brief The warnings of `fr9dof ride`: each speed's unstable_speed and singular_frequency
+/// warnings ("warning: speed 40 ft/s: ..."), then each ride warning once per code.
+std::vector<std::string> ride_console_messages(const std::vector<SpeedResult>& results,
+                                               const std::vector<ExtendedResponses>& extended,
+                                               UnitSystem system);
+
+/// @brief `fr9dof modes`'s table: a header, then per speed its line (stable, max Re(s),
+/// kinematic frequencies) and one row per mode (f_n, f_d, damping, s, stable, description;
+/// with `shapes` the dominant components below each). Ends with "\n".
+std::string modes_table(const Study& study, const ModelOptions& options,
+                        const std::vector<ModesAtSpeed>& speeds, bool shapes);
+
+/// @brief The note of an unstable speed of `fr9dof modes` ("" when it is stable).
+std::string modes_unstable_note(const ModesAtSpeed& speed, UnitSystem system);
+
+}  // namespace fr9dof::io
