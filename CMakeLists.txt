@@ -177,17 +177,20 @@ if(BUILD_TESTING)
         FIXTURES_REQUIRED fr9dof_consumer
         SKIP_REGULAR_EXPRESSION "consumer test skipped")
 
-    # Every example is run. example_embed_config must write what `fr9dof run` writes.
+    # Every example is run. example_embed_config must write what `fr9dof run` writes, on
+    # the sample configs and on one with tabulated track spectra (tests/data).
     if(TARGET fr9dof_cli)
-        foreach(input hopper.json hopper.deck hopper_si.json)
-            add_test(NAME example_embed_config_${input}
+        foreach(input examples/hopper.json examples/hopper.deck examples/hopper_si.json
+                      tests/data/hopper_tables.json)
+            get_filename_component(input_name "${input}" NAME)
+            add_test(NAME example_embed_config_${input_name}
                 COMMAND "${CMAKE_COMMAND}"
                     "-DCLI=$<TARGET_FILE:fr9dof_cli>"
                     "-DEXAMPLE=$<TARGET_FILE:example_embed_config>"
-                    "-DCONFIG=${PROJECT_SOURCE_DIR}/examples/${input}"
-                    "-DWORK_DIR=${PROJECT_BINARY_DIR}/example-embed-${input}"
+                    "-DCONFIG=${PROJECT_SOURCE_DIR}/${input}"
+                    "-DWORK_DIR=${PROJECT_BINARY_DIR}/example-embed-${input_name}"
                     -P "${PROJECT_SOURCE_DIR}/tests/cmake/compare_run_outputs.cmake")
-            set_tests_properties(example_embed_config_${input} PROPERTIES LABELS "example")
+            set_tests_properties(example_embed_config_${input_name} PROPERTIES LABELS "example")
         endforeach()
     endif()
     # Its first row (FR9DOF formulation, alignment) holds the published RMS of the front truck

@@ -1,5 +1,6 @@
-# ctest example_embed_config_* (cmake -P): `fr9dof run CONFIG` and
-# `example_embed_config CONFIG X.json` must write byte-identical results.json.
+# ctest example_embed_config_* (cmake -P): `fr9dof run CONFIG -o run` and
+# `example_embed_config CONFIG embed` (which writes its folder through io::OutputFolder) must
+# write the same files, results.json first, byte for byte.
 # Inputs (-D): CLI, EXAMPLE, CONFIG, WORK_DIR.
 cmake_minimum_required(VERSION 3.20)
 file(REMOVE_RECURSE "${WORK_DIR}")
@@ -9,16 +10,36 @@ execute_process(COMMAND "${CLI}" run "${CONFIG}" -o "${WORK_DIR}/run"
 if(NOT rc_run EQUAL 0)
     message(FATAL_ERROR "fr9dof run ${CONFIG} exited ${rc_run}: ${err_run}")
 endif()
-execute_process(COMMAND "${EXAMPLE}" "${CONFIG}" "${WORK_DIR}/embed.json"
+execute_process(COMMAND "${EXAMPLE}" "${CONFIG}" "${WORK_DIR}/embed"
     RESULT_VARIABLE rc_ex OUTPUT_VARIABLE out_ex ERROR_VARIABLE err_ex)
 message(STATUS "example printed: ${out_ex}")
 if(NOT rc_ex EQUAL 0)
     message(FATAL_ERROR "example_embed_config ${CONFIG} exited ${rc_ex}: ${err_ex}")
 endif()
+if(NOT EXISTS "${WORK_DIR}/embed/results.json")
+    message(FATAL_ERROR "example_embed_config wrote no results.json")
+endif()
 file(SHA256 "${WORK_DIR}/run/results.json" h_run)
-file(SHA256 "${WORK_DIR}/embed.json" h_ex)
-file(SIZE "${WORK_DIR}/embed.json" size)
+file(SHA256 "${WORK_DIR}/embed/results.json" h_ex)
+file(SIZE "${WORK_DIR}/embed/results.json" size)
 if(NOT h_run STREQUAL h_ex)
     message(FATAL_ERROR "results.json of fr9dof run and of example_embed_config differ")
 endif()
-message(STATUS "identical results.json (${size} bytes, sha256 ${h_run})")
+# Every other file too, and no more, no fewer (hidden temporaries included).
+file(GLOB run_files RELATIVE "${WORK_DIR}/run" "${WORK_DIR}/run/*" "${WORK_DIR}/run/.*")
+file(GLOB embed_files RELATIVE "${WORK_DIR}/embed" "${WORK_DIR}/embed/*" "${WORK_DIR}/embed/.*")
+list(SORT run_files)
+list(SORT embed_files)
+if(NOT run_files STREQUAL embed_files)
+    message(FATAL_ERROR "the folders differ: fr9dof run wrote ${run_files}, "
+        "example_embed_config ${embed_files}")
+endif()
+foreach(name IN LISTS run_files)
+    file(SHA256 "${WORK_DIR}/run/${name}" a)
+    file(SHA256 "${WORK_DIR}/embed/${name}" b)
+    if(NOT a STREQUAL b)
+        message(FATAL_ERROR "${name} of fr9dof run and of example_embed_config differ")
+    endif()
+endforeach()
+list(LENGTH run_files count)
+message(STATUS "identical results.json (${size} bytes, sha256 ${h_run}) and ${count} files")
