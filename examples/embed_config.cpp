@@ -13,7 +13,6 @@
 #include <fr9dof/fr9dof.hpp>
 #include <fr9dof/io/io.hpp>
 #include <fr9dof/io/output_folder.hpp>
-#include <fr9dof/io/track.hpp>
 #include <string>
 #include <vector>
 
@@ -34,13 +33,12 @@ int main(int argc, char** argv) {
         options.inputs = {argv[1], study.source};
         io::OutputFolder folder(argv[2], options);
 
-        // 3. Your own loop over the speeds (here: every speed of the config), on the track
-        //    spectra as the analysis takes them (eqs. 15-16, or the config's tables).
-        const fr9dof::TrackSpectra track = io::track_spectra(study);
+        // 3. Your own loop over the speeds (here: every speed of the config), on the study's
+        //    track spectra as the analysis takes them (eqs. 15-16, or the config's tables).
         std::vector<fr9dof::SpeedResult> results;
         for (const double v : study.speeds)
             results.push_back(
-                fr9dof::analyse_speed(study.vehicle, track, v, study.f_hz, study.analysis));
+                fr9dof::analyse_speed(study.vehicle, study.track, v, study.f_hz, study.analysis));
         for (const auto& r : results)
             std::printf("%s: speed %.6g m/s, front truck lateral RMS %.6g m (alignment)%s\n",
                         argv[1], r.speed, r.alignment.rms[0],

@@ -17,12 +17,12 @@
 #include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 #include <utility>
 
 #include "fr9dof/error.hpp"
 #include "fr9dof/frequency_grid.hpp"
 #include "fr9dof/track_table.hpp"
+#include "detail/parallel.hpp"
 #include "detail/text.hpp"
 
 namespace fr9dof {
@@ -220,45 +220,6 @@ void count(SweepSummary& summary, const SweepCaseResult& r) {
     if (r.stability.checked && !r.stability.stable) ++summary.unstable;
 }
 
-/// Joins every thread of the vector when it goes out of scope.
-struct JoinAll {
-    std::vector<std::thread>& threads;
-    ~JoinAll() {
-        for (auto& t : threads)
-            if (t.joinable()) t.join();
-    }
-};
-
-/// Every sweep speed's band 2 pi f_1 / V .. 2 pi f_n / V must lie where the tables define
-/// the spectrum (the check analyse_speed makes per case, made once for all of them before
-/// any runs, with the same arithmetic). @throws InvalidParameter naming each speed
-void table_coverage(const TrackSpectra& track, const std::vector<double>& speeds,
-                    const std::vector<double>& f_hz) {
-    if (!track.tabulated() || f_hz.empty()) return;
-    constexpr double kPi = 3.14159265358979323846;
-    std::vector<ParameterProblem> problems;
-    for (auto [table, field] : {std::pair{&track.alignment, "track/alignment_table"},
-                                {&track.crosslevel, "track/crosslevel_table"}}) {
-        if (!*table) continue;
-        const PsdTable& t = **table;
-        for (std::size_t i = 0; i < speeds.size() && problems.size() < kMaxProblems; ++i) {
-            const double v = speeds[i];
-            for (double f : {f_hz.front(), f_hz.back()}) {
-                const double om = 2 * kPi * f / v;
-                if (t.defined_at(om)) continue;
-                problems.push_back(
-                    {"speeds[" + std::to_string(i) + "]", v,
-                     "[m/s]: its band needs the spectrum at 2 pi f / V = " +
-                         detail::number_text(om) + " rad/m (f = " + detail::number_text(f) +
-                         " Hz), outside " + field + " [" + detail::number_text(t.omega.front()) +
-                         ", " + detail::number_text(t.omega.back()) +
-                         "] rad/m whose tail rule there is error: widen the table or give a "
-                         "power-law tail"});
-            }
-        }
-    }
-    if (!problems.empty()) throw InvalidParameter(std::move(problems));
-}
 
 }  // namespace
 
@@ -437,26 +398,39 @@ std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
     return problems;
 }
 
+std::vector<ParameterProblem> SweepOptions::problems() const {
+    std::vector<ParameterProblem> problems;
+    if (shard_count == 0)
+        problems.push_back({"shard_count", 0.0, "must be >= 1"});
+    else if (shard_index >= shard_count)
+        problems.push_back({"shard_index", double(shard_index),
+                            "must be < shard_count " + std::to_string(shard_count)});
+    for (auto& p : analysis.problems()) {
+        p.field = "analysis." + p.field;
+        problems.push_back(std::move(p));
+    }
+    if (ride)
+        for (auto& p : ride->problems()) {
+            p.field = "ride." + p.field;
+            problems.push_back(std::move(p));
+        }
+    return problems;
+}
+
 SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& base_track,
-                       const std::vector<double>& f_hz, const AnalysisOptions& analysis,
-                       const SweepDefinition& sweep, const SweepOptions& options,
-                       const SweepCallback& on_result) {
+                       const std::vector<double>& f_hz, const SweepDefinition& sweep,
+                       const SweepOptions& options, const SweepCallback& on_result) {
+    const AnalysisOptions& analysis = options.analysis;
     {
         auto problems = sweep_problems(base_vehicle, base_track, sweep);
-        if (options.shard_count == 0)
-            problems.push_back({"shard_count", 0.0, "must be >= 1"});
-        else if (options.shard_index >= options.shard_count)
-            problems.push_back({"shard_index", double(options.shard_index),
-                                "must be < shard_count " + std::to_string(options.shard_count)});
-        if (options.ride)
-            for (auto& p : options.ride->problems()) {
-                p.field = "ride." + p.field;
-                problems.push_back(std::move(p));
-            }
+        for (auto& p : options.problems()) problems.push_back(std::move(p));
         if (!problems.empty()) throw InvalidParameter(std::move(problems));
     }
     validate_grid(f_hz);
-    table_coverage(base_track, sweep.speeds, f_hz);
+    // Every sweep speed's band inside the tables, checked once for all cases before any runs.
+    if (auto gaps = table_coverage_problems(base_track, sweep.speeds, f_hz, kMaxProblems);
+        !gaps.empty())
+        throw InvalidParameter(std::move(gaps));
 
     SweepSummary summary;
     summary.cases_total = case_count(sweep);
@@ -471,8 +445,7 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& ba
                             first + j * stride, scratch);
     };
 
-    unsigned threads = options.threads != 0 ? options.threads : std::thread::hardware_concurrency();
-    threads = std::max(1u, threads);
+    unsigned threads = detail::thread_count(options.threads);
     if (m < threads) threads = static_cast<unsigned>(std::max<std::size_t>(1, m));
     summary.threads = threads;
 
@@ -530,20 +503,19 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& ba
         }
     };
 
-    std::vector<std::thread> pool;
     {
-        JoinAll join{pool};
         auto stop_all = [&] {
             std::lock_guard<std::mutex> lock(mutex);
             stop = true;
             work_cv.notify_all();
         };
+        // threads - 1 workers; the calling thread is the last one: it computes cases
+        // too whenever the next result to deliver is not ready yet, so no thread sits
+        // idle waiting and none is woken per case (a context switch per case otherwise).
+        // The pool joins its workers when it goes out of scope, after stop_all().
+        detail::WorkerThreads pool(threads - 1, worker);
+        summary.threads = pool.size() + 1;
         try {
-            // threads - 1 workers; the calling thread is the last one: it computes cases
-            // too whenever the next result to deliver is not ready yet, so no thread sits
-            // idle waiting and none is woken per case (a context switch per case otherwise).
-            pool.reserve(threads - 1);
-            for (unsigned t = 0; t + 1 < threads; ++t) pool.emplace_back(worker);
             Scratch scratch{SpeedResult{}, base_track};
             while (delivered < m) {
                 std::unique_lock<std::mutex> lock(mutex);
@@ -577,7 +549,7 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& ba
             }
         } catch (...) {
             stop_all();
-            throw;  // JoinAll joins the workers first
+            throw;  // the pool joins the workers first
         }
         stop_all();
     }

@@ -10,12 +10,12 @@
 
 #include "detail/text.hpp"
 #include "fr9dof/error.hpp"
+#include "fr9dof/units.hpp"
 
 namespace fr9dof {
 
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 using cplx = std::complex<double>;
 
 bool power_of_two(std::size_t n) { return n >= 1 && (n & (n - 1)) == 0; }
@@ -30,7 +30,7 @@ void fft(std::vector<cplx>& a) {
         if (i < j) std::swap(a[i], a[j]);
     }
     for (std::size_t len = 2; len <= n; len <<= 1) {
-        const double ang = -kTwoPi / double(len);
+        const double ang = -(2 * kPi) / double(len);
         for (std::size_t i = 0; i < n; i += len)
             for (std::size_t k = 0; k < len / 2; ++k) {
                 const cplx w = std::polar(1.0, ang * double(k));
@@ -43,7 +43,7 @@ void fft(std::vector<cplx>& a) {
 
 std::vector<double> hann(std::size_t L) {
     std::vector<double> w(L);
-    for (std::size_t n = 0; n < L; ++n) w[n] = 0.5 - 0.5 * std::cos(kTwoPi * double(n) / double(L));
+    for (std::size_t n = 0; n < L; ++n) w[n] = 0.5 - 0.5 * std::cos(2 * kPi * double(n) / double(L));
     return w;
 }
 
@@ -143,6 +143,15 @@ double g_crosslevel(double w, double ln_os, double oc) {
 
 }  // namespace
 
+std::vector<ParameterProblem> WelchOptions::problems() const {
+    std::vector<ParameterProblem> problems;
+    if (segment_length != 0 && (!power_of_two(segment_length) || segment_length < 16))
+        problems.push_back({"segment_length", double(segment_length), "must be a power of 2 >= 16"});
+    if (!(overlap >= 0 && overlap < 1))
+        problems.push_back({"overlap", overlap, "must be in [0, 1)"});
+    return problems;
+}
+
 PsdEstimate welch_psd(const std::vector<double>& y, double ds, const WelchOptions& opt) {
     const std::size_t n = y.size();
     std::size_t L = opt.segment_length;
@@ -152,10 +161,7 @@ PsdEstimate welch_psd(const std::vector<double>& y, double ds, const WelchOption
     }
     std::vector<ParameterProblem> problems;
     if (!(std::isfinite(ds) && ds > 0)) problems.push_back({"step", ds, "must be > 0 [m]"});
-    if (!power_of_two(L) || L < 16)
-        problems.push_back({"segment_length", double(L), "must be a power of 2 >= 16"});
-    if (!(opt.overlap >= 0 && opt.overlap < 1))
-        problems.push_back({"overlap", opt.overlap, "must be in [0, 1)"});
+    for (auto& p : opt.problems()) problems.push_back(std::move(p));
     if (problems.empty() && n < L)
         problems.push_back({"samples", double(n),
                             "the record is shorter than one segment of " +
@@ -168,7 +174,7 @@ PsdEstimate welch_psd(const std::vector<double>& y, double ds, const WelchOption
     const std::size_t shift = std::max<std::size_t>(1, L - std::size_t(std::lround(opt.overlap * double(L))));
     PsdEstimate e;
     e.segment_length = L;
-    for (std::size_t k = 1; k < L / 2; ++k) e.omega.push_back(kTwoPi * double(k) / (double(L) * ds));
+    for (std::size_t k = 1; k < L / 2; ++k) e.omega.push_back(2 * kPi * double(k) / (double(L) * ds));
     e.psd.assign(e.omega.size(), 0.0);
     std::vector<cplx> buf(L);
     // Linear detrend: the least-squares line over n = 0 .. L-1.
@@ -187,7 +193,7 @@ PsdEstimate welch_psd(const std::vector<double>& y, double ds, const WelchOption
         for (std::size_t k = 1; k < L / 2; ++k) e.psd[k - 1] += std::norm(buf[k]);
         ++e.segments;
     }
-    const double scale = 2 * ds / sw2 / kTwoPi / double(e.segments);  // one-sided, per rad/m
+    const double scale = 2 * ds / sw2 / (2 * kPi) / double(e.segments);  // one-sided, per rad/m
     for (double& p : e.psd) p *= scale;
     // Welch's variance of the average of K overlapping segments.
     const double K = double(e.segments);
@@ -202,7 +208,7 @@ PsdEstimate welch_psd(const std::vector<double>& y, double ds, const WelchOption
     for (int j = 1; j <= 3; ++j) {
         cplx c = 0;
         for (std::size_t i = 0; i < L; ++i)
-            c += w[i] * w[i] * std::polar(1.0, kTwoPi * j * double(i) / double(L));
+            c += w[i] * w[i] * std::polar(1.0, 2 * kPi * j * double(i) / double(L));
         r += std::norm(c) / (sw2 * sw2);
     }
     e.neighbour_inflation = std::sqrt(1 + 2 * r);
@@ -230,23 +236,30 @@ SpectrumFit fit_crosslevel(const PsdEstimate& e, double oc, double omega_min, do
     return f;
 }
 
-std::vector<double> synthesize_sampled_profile(double (*spatial_psd)(const TrackSpectra&, double),
-                                               const TrackSpectra& spectra, double ds,
-                                               std::size_t N, double omega_min,
-                                               double omega_max, std::uint64_t seed) {
+std::vector<ParameterProblem> SampledProfileOptions::problems() const {
     std::vector<ParameterProblem> problems;
-    if (!(std::isfinite(ds) && ds > 0)) problems.push_back({"step", ds, "must be > 0 [m]"});
-    if (!power_of_two(N) || N < 16)
-        problems.push_back({"samples", double(N), "must be a power of 2 >= 16"});
+    if (!(std::isfinite(step) && step > 0)) problems.push_back({"step", step, "must be > 0 [m]"});
+    if (!power_of_two(samples) || samples < 16)
+        problems.push_back({"samples", double(samples), "must be a power of 2 >= 16"});
     if (!(omega_min > 0 && omega_max > omega_min))
         problems.push_back({"band", omega_min, "needs 0 < omega_min < omega_max [rad/m]"});
-    if (!problems.empty()) throw InvalidParameter(std::move(problems));
-    const double dW = kTwoPi / (double(N) * ds);
+    return problems;
+}
+
+std::vector<double> synthesize_sampled_profile(double (*spatial_psd)(const TrackSpectra&, double),
+                                               const TrackSpectra& spectra,
+                                               const SampledProfileOptions& options) {
+    if (auto problems = options.problems(); !problems.empty())
+        throw InvalidParameter(std::move(problems));
+    const double ds = options.step, omega_min = options.omega_min, omega_max = options.omega_max;
+    const std::size_t N = options.samples;
+    const std::uint64_t seed = options.seed;
+    const double dW = 2 * kPi / (double(N) * ds);
     std::vector<cplx> z(N, 0.0);
     std::mt19937_64 rng(seed);
     std::size_t used = 0;
     for (std::size_t k = 1; k < N / 2; ++k) {
-        const double phase = kTwoPi * double(rng() >> 11) * 0x1.0p-53;  // drawn for every k
+        const double phase = 2 * kPi * double(rng() >> 11) * 0x1.0p-53;  // drawn for every k
         const double W = double(k) * dW;
         if (W < omega_min || W > omega_max) continue;
         const double s = spatial_psd(spectra, W);

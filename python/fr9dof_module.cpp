@@ -26,6 +26,8 @@
 #include <thread>
 #include <vector>
 
+#include "../lib/detail/parallel.hpp"  // the library's one thread pool (header only)
+
 namespace py = pybind11;
 using namespace fr9dof;
 
@@ -233,7 +235,7 @@ void check_study(const io::Study& s, const std::vector<double>& speeds_si,
     std::vector<io::IoError> errors;
     const std::string src = source_name(s);
     std::vector<ParameterProblem> problems = s.vehicle.problems();
-    for (auto& p : s.track.problems()) problems.push_back(std::move(p));
+    for (auto& p : s.track.constants.problems()) problems.push_back(std::move(p));
     for (const auto& p : problems) {
         const io::ParameterLeaf* leaf = io::find_parameter(p.field);
         if (leaf != nullptr) {
@@ -300,7 +302,7 @@ io::Study new_study(const std::optional<py::dict>& car, const std::optional<py::
     s.label = label;
     s.unit_system = parse_unit_system(unit_system);
     s.vehicle = sample_hopper_car();
-    s.track = sample_track();
+    s.track = TrackSpectra(sample_track());
     if (formulation != "fr9dof" && formulation != "corrected")
         throw py::value_error("formulation \"" + formulation + "\": expected \"fr9dof\" or \"corrected\"");
     s.analysis.model = ModelOptions::for_formulation(
@@ -330,7 +332,7 @@ io::Study new_study(const std::optional<py::dict>& car, const std::optional<py::
 py::dict params_dict(const VehicleParams* v, const TrackPsdParams* t, UnitSystem us) {
     io::Study s;
     if (v) s.vehicle = *v;
-    if (t) s.track = *t;
+    if (t) s.track.constants = *t;
     py::dict out;
     for (const auto& leaf : io::parameter_leaves()) {
         if ((leaf.vehicle != nullptr && v) || (leaf.track != nullptr && t))
@@ -357,31 +359,9 @@ py::array rms_multipliers(TrackInput input, UnitSystem us, int power) {
     return owned_array(std::move(k), {kSpectra});
 }
 
-/// Runs fn(i) for i in [0, n) on `threads` threads (0 = all cores), GIL released.
-template <class Fn>
-void parallel_for(std::size_t n, unsigned threads, Fn fn) {
-    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-    threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(n, 1)));
-    std::atomic<std::size_t> next{0};
-    std::exception_ptr failure;
-    std::mutex mutex;
-    auto work = [&] {
-        for (std::size_t i; (i = next++) < n;) {
-            try {
-                fn(i);
-            } catch (...) {
-                std::lock_guard<std::mutex> lock(mutex);
-                if (!failure) failure = std::current_exception();
-                next = n;
-            }
-        }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
-}
+/// Runs fn(i) for i in [0, n) on `threads` threads (0 = all cores): the library's one
+/// parallel primitive (lib/detail/parallel.hpp); callers release the GIL.
+using fr9dof::detail::parallel_for;
 
 // ---------------------------------------------------------------------------------------
 // Sweeps
@@ -532,7 +512,7 @@ PYBIND11_MODULE(fr9dof, m) {
             "Sets a parameter in study units; checked when the study is computed (InputError).")
         .def(
             "parameters",
-            [](const io::Study& s) { return params_dict(&s.vehicle, &s.track, s.unit_system); },
+            [](const io::Study& s) { return params_dict(&s.vehicle, &s.track.constants, s.unit_system); },
             "Every parameter as {JSON pointer: value} in study units.")
         .def_property(
             "speeds",
@@ -768,7 +748,7 @@ PYBIND11_MODULE(fr9dof, m) {
             for (auto& r : out) r = std::make_shared<SpeedResult>();
             // Copies (small structs): another Python thread may change the study meanwhile.
             const VehicleParams car = s.vehicle;
-            const TrackSpectra track = io::track_spectra(s);  // eqs. 15-16 or the tables
+            const TrackSpectra& track = s.track;  // eqs. 15-16 or the tables
             {
                 py::gil_scoped_release release;
                 parallel_for(v.size(), threads, [&](std::size_t i) {
@@ -884,12 +864,14 @@ PYBIND11_MODULE(fr9dof, m) {
            std::optional<std::string> formulation) {
             const UnitSystem us = s.unit_system;
             check_study(s, s.speeds.empty() ? std::vector<double>{1.0} : s.speeds, s.f_hz);
-            const ModelOptions options = analysis_options(s, formulation).model;
+            CriticalSpeedOptions options;
+            options.model = analysis_options(s, formulation).model;
+            options.tolerance_m_per_s = to_si(tolerance, Dimension::speed, us);
+            options.coarse_steps = steps;
             const VehicleParams car = s.vehicle;
             py::gil_scoped_release release;
-            return critical_speed(car, options, to_si(v_from, Dimension::speed, us),
-                                  to_si(v_to, Dimension::speed, us),
-                                  to_si(tolerance, Dimension::speed, us), steps);
+            return critical_speed(car, to_si(v_from, Dimension::speed, us),
+                                  to_si(v_to, Dimension::speed, us), options);
         },
         py::arg("study"), py::arg("v_from"), py::arg("v_to"), py::arg("tolerance") = 0.01,
         py::arg("steps") = 100, py::kw_only(), py::arg("formulation") = py::none(),
@@ -962,6 +944,7 @@ PYBIND11_MODULE(fr9dof, m) {
             check_study(s, s.sweep->definition.speeds, s.f_hz);
             SweepOptions options;
             options.threads = threads;
+            options.analysis = s.analysis;
             options.ride = s.ride;  // the config's "ride" object: ride values per case
             if (shard) {
                 if (shard->size() != 2) throw py::value_error("shard: expected (index, count)");
@@ -999,8 +982,7 @@ PYBIND11_MODULE(fr9dof, m) {
             {
                 py::gil_scoped_release release;
                 out->summary = run_sweep(  // on the copy: `s` may change meanwhile
-                    out->study.vehicle, io::track_spectra(out->study), out->study.f_hz,
-                    out->study.analysis,
+                    out->study.vehicle, out->study.track, out->study.f_hz,
                     out->definition, options,
                     [&](const SweepCaseResult& r) {
                         index.push_back(r.index);

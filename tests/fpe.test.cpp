@@ -34,7 +34,7 @@ TEST_CASE("no invalid operation or division by zero in an analysis", "[fpe]") {
             int raised = 0;  // read before the guard's destructor clears the flags
             {
                 TrapGuard guard;
-                r = analyse_speed(sample_hopper_car(), sample_track(), v_ft_s * us::foot_m, grid,
+                r = analyse_speed(sample_hopper_car(), TrackSpectra(sample_track()), v_ft_s * us::foot_m, grid,
                                   opt);
                 raised = std::fetestexcept(FE_INVALID | FE_DIVBYZERO);
             }

@@ -61,8 +61,9 @@ std::vector<SweepCaseResult> run(const TrackSpectra& track, const std::vector<do
                                  unsigned threads) {
     SweepOptions options;
     options.threads = threads;
+    options.analysis = analysis;
     std::vector<SweepCaseResult> out;
-    run_sweep(sample_hopper_car(), track, f, analysis, sweep, options,
+    run_sweep(sample_hopper_car(), track, f, sweep, options,
               [&](const SweepCaseResult& r) { out.push_back(r); });
     return out;
 }
@@ -209,7 +210,7 @@ TEST_CASE("sweep_problems: an axis on a constant the tables replace; run_sweep: 
                       "track/crosslevel_rolloff_frequency: track/crosslevel_rolloff_frequency",
                       "track/crosslevel_table replace"));
     // The same axes on eqs. 15-16 are fine.
-    CHECK(sweep_problems(car, sample_track(), sweep).empty());
+    CHECK(sweep_problems(car, TrackSpectra(sample_track()), sweep).empty());
     // A bad table is reported once, not per variant.
     TrackSpectra bad = align_only;
     bad.alignment->psd[3] = -1.0;
@@ -223,8 +224,8 @@ TEST_CASE("sweep_problems: an axis on a constant the tables replace; run_sweep: 
     sweep.speeds = {20.0, 1.0};
     bool ran = false;
     try {
-        run_sweep(car, align_only, fr9dof_grid(0.1, 10, 20), AnalysisOptions{}, sweep,
-                  SweepOptions{}, [&](const SweepCaseResult&) { ran = true; });
+        run_sweep(car, align_only, fr9dof_grid(0.1, 10, 20), sweep, SweepOptions{},
+                  [&](const SweepCaseResult&) { ran = true; });
         FAIL("no exception");
     } catch (const InvalidParameter& e) {
         REQUIRE(e.problems().size() == 1);
@@ -362,7 +363,7 @@ TEST_CASE("fr9dof sweep on a tabulated track: the rms of analyse_speed per case,
     // Case by case, the rms of analyse_speed on the config's spectra with the case's car,
     // as cases.jsonl writes them (US units, shortest round-trip text): 1e-12.
     const io::Study s = io::load_study(cfg);
-    const TrackSpectra spectra = io::track_spectra(s);
+    const TrackSpectra spectra = s.track;
     std::istringstream lines(read_text(tmp / "out" / "cases.jsonl"));
     std::string line;
     std::size_t n = 0;

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "fr9dof/export.hpp"
+#include "fr9dof/error.hpp"
 #include "fr9dof/track_psd.hpp"
 #include "fr9dof/track_table.hpp"
 
@@ -17,9 +19,13 @@ namespace fr9dof {
 /// overlap by `overlap` of a segment; each segment's least-squares line removed (linear
 /// detrending), a Hann window w_n = 0.5 - 0.5 cos(2 pi n / L) applied, its periodogram
 /// taken; the periodograms averaged.
-struct WelchOptions {
+struct FR9DOF_API WelchOptions {
     std::size_t segment_length = 0;  ///< L [samples], a power of 2 >= 16; 0: the largest power of 2 <= N / 8 (at least 16)
     double overlap = 0.5;            ///< share of L, in [0, 1)
+
+    /// @brief Every broken rule: segment_length neither 0 nor a power of 2 >= 16, overlap
+    /// outside [0, 1). (That the record holds one segment welch_psd checks.)
+    std::vector<ParameterProblem> problems() const;
 };
 
 /// @brief A one-sided spatial PSD estimate.
@@ -40,7 +46,7 @@ struct PsdEstimate {
 /// @brief Welch's estimate of a profile sampled at `step` [m].
 /// @param[in] y samples [m or rad] @param[in] step ds [m] > 0
 /// @throws InvalidParameter when the record is shorter than one segment or the options are bad
-PsdEstimate welch_psd(const std::vector<double>& y, double step, const WelchOptions& options);
+FR9DOF_API PsdEstimate welch_psd(const std::vector<double>& y, double step, const WelchOptions& options);
 
 /// @brief A least-squares fit in log space of one equation.
 struct SpectrumFit {
@@ -57,14 +63,27 @@ struct SpectrumFit {
 /// (E ln S_hat = ln S + psi(nu/2) - ln(nu/2), nu = 2 / relative_error^2) removed.
 /// Standard errors: psi'(nu/2) (J^T J)^-1 times neighbour_inflation^2, J = d ln S / d(ln AX, ln OMGC).
 /// @throws InvalidParameter when fewer than 3 ordinates lie in the band
-SpectrumFit fit_alignment(const PsdEstimate& e, double omega_min, double omega_max);
+FR9DOF_API SpectrumFit fit_alignment(const PsdEstimate& e, double omega_min, double omega_max);
 /// @brief Fits eq. (16) S = APHI OMGC^2 / ((W^2 + OMGC^2)(W^2 + OMGS^2)) with OMGC given
 /// (from the alignment fit) for APHI and OMGS, as fit_alignment. The standard errors add
 /// the propagated error of OMGC, (d ln APHI / d ln OMGC) rolloff_rel_error (and so for
 /// OMGS; the derivatives by refitting at OMGC e^{+-0.01}), in quadrature.
 /// @param[in] rolloff_rel_error standard error of ln OMGC (0: OMGC exact)
-SpectrumFit fit_crosslevel(const PsdEstimate& e, double rolloff_frequency, double omega_min,
+FR9DOF_API SpectrumFit fit_crosslevel(const PsdEstimate& e, double rolloff_frequency, double omega_min,
                            double omega_max, double rolloff_rel_error = 0);
+
+/// @brief The grid, band and seed of synthesize_sampled_profile().
+struct FR9DOF_API SampledProfileOptions {
+    double step = 0;                 ///< ds [m], > 0
+    std::size_t samples = 0;         ///< N, a power of 2 >= 16
+    double omega_min = 0;            ///< lower end of the band [rad/m], > 0
+    double omega_max = 0;            ///< upper end of the band [rad/m], > omega_min
+    std::uint64_t seed = 0;          ///< of std::mt19937_64 (any)
+
+    /// @brief Every broken rule: "step" <= 0, "samples" not a power of 2 >= 16, "band" not
+    /// 0 < omega_min < omega_max.
+    std::vector<ParameterProblem> problems() const;
+};
 
 /// @brief A sampled profile by the spectral representation method on the DFT grid:
 ///   y(s_n) = sum_k sqrt(2 S(W_k) dW) cos(W_k s_n + phi_k),  s_n = n ds, n = 0 .. N-1,
@@ -72,12 +91,13 @@ SpectrumFit fit_crosslevel(const PsdEstimate& e, double rolloff_frequency, doubl
 /// phases from std::mt19937_64(seed) as 2 pi (r >> 11) 2^-53 (the same on every platform).
 /// Periodic with period N ds, whose mean square is sum_k S(W_k) dW exactly. Evaluated by
 /// an FFT (N a power of 2).
-/// @param[in] spatial_psd one-sided S [unit^2/(rad/m)] @param[in] step ds [m] > 0
-/// @param[in] samples N, a power of 2 >= 16 @param[in] seed any
-/// @throws InvalidParameter on bad arguments or a band without a grid frequency
-std::vector<double> synthesize_sampled_profile(double (*spatial_psd)(const TrackSpectra&, double),
-                                               const TrackSpectra& spectra, double step,
-                                               std::size_t samples, double omega_min,
-                                               double omega_max, std::uint64_t seed);
+/// @param[in] spatial_psd one-sided S [unit^2/(rad/m)] of the spectra (e.g.
+///            alignment_spatial_psd) @param[in] spectra its argument
+/// @param[in] options step ds [m], samples N, band [rad/m], seed
+/// @throws InvalidParameter listing options.problems(), or on a band without a grid
+///         frequency or a spectrum undefined inside it
+FR9DOF_API std::vector<double> synthesize_sampled_profile(double (*spatial_psd)(const TrackSpectra&, double),
+                                               const TrackSpectra& spectra,
+                                               const SampledProfileOptions& options);
 
 }  // namespace fr9dof

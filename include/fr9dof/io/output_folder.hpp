@@ -31,6 +31,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/io/results.hpp"  // OutputFile
 
 namespace fr9dof::io {
@@ -58,7 +59,7 @@ struct WriteOptions {
 
 /// @brief A file streamed into an OutputFolder's temporary folder (a sweep's rows): it gets
 /// its final name when the folder is swapped in. Made by OutputFolder::stream().
-class OutputStream {
+class FR9DOF_IO_API OutputStream {
 public:
     ~OutputStream();
     OutputStream(OutputStream&& other) noexcept;
@@ -83,7 +84,7 @@ private:
 
 /// @brief One output folder being replaced: checked and locked when made (before the
 /// computation), filled with write() or stream(), swapped in by commit().
-class OutputFolder {
+class FR9DOF_IO_API OutputFolder {
 public:
     /// Checks the target (not a file, not a dangling link, no foreign files unless
     /// options.force, no input inside it that the new set would replace or drop), creates
@@ -121,14 +122,14 @@ private:
 
 /// @brief Refuses an output file that is one of the inputs (by file identity; by normalised
 /// name when it does not exist yet). @throws IoError 73
-void refuse_output_is_input(const std::filesystem::path& output,
+FR9DOF_IO_API void refuse_output_is_input(const std::filesystem::path& output,
                             const std::vector<std::filesystem::path>& inputs);
 
 /// @brief Writes `content` to `path` atomically (a temporary beside it, then a rename), after
 /// refuse_output_is_input(path, options.inputs); removes the temporaries of killed runs for
 /// that name. Only a missing name or a regular file is replaced.
 /// @throws IoError 73 when it cannot be created or is not a regular file, 74 on a write error
-void write_output_file(const std::filesystem::path& path, std::string_view content,
+FR9DOF_IO_API void write_output_file(const std::filesystem::path& path, std::string_view content,
                        const WriteOptions& options = {});
 
 /// @brief What abort_output_folders() found.
@@ -144,6 +145,6 @@ struct AbortedOutput {
 /// Every later use of an OutputFolder blocks (the program is about to exit): call it once,
 /// then exit.
 /// @param[in] signal the signal number, recorded so that a swap under way undoes itself
-AbortedOutput abort_output_folders(int signal);
+FR9DOF_IO_API AbortedOutput abort_output_folders(int signal);
 
 }  // namespace fr9dof::io
