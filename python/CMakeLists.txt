@@ -1,7 +1,8 @@
 # The extension module `fr9dof` (docs/python.md); included by cmake/fr9dofPython.cmake.
 # NO_EXTRAS: no LTO and no strip (the libraries are not built with LTO); hidden visibility
 # is set below as pybind11 recommends.
-pybind11_add_module(fr9dof_python MODULE NO_EXTRAS fr9dof_module.cpp)
+pybind11_add_module(fr9dof_python MODULE NO_EXTRAS
+    module.cpp errors.cpp units.cpp parameters.cpp study.cpp analysis.cpp stability.cpp sweep.cpp)
 target_link_libraries(fr9dof_python PRIVATE fr9dof::fr9dof fr9dof::io)
 set_target_properties(fr9dof_python PROPERTIES
     OUTPUT_NAME fr9dof

@@ -1,0 +1,144 @@
+// Private to the Python module `fr9dof` (python/, docs/python.md): what its topic files share.
+//
+// The module is split like the headers it binds; module.cpp's PYBIND11_MODULE calls the
+// bind_* functions below in this order (the order matters: a signature shows a Python class
+// name only for the classes bound before it):
+//   errors.cpp     bind_errors      fr9dof.Error and its subclasses, the exception translator
+//   units.cpp      bind_units       quantities, dofs, rms_units, from_si_factors
+//   parameters.cpp bind_parameters  sample_car, sample_track, parameters, fr9dof_grid
+//   study.cpp      bind_study       Study, load, loads (io/study.hpp, io/config.hpp)
+//   analysis.cpp   bind_analysis    Response, SpeedResult, analyse, results_json (analysis.hpp)
+//   stability.cpp  bind_stability   Mode, Modes, modes, CriticalSpeed, critical_speed, *_json
+//   sweep.cpp      bind_sweep       SweepResult, sweep (sweep.hpp, io/sweep_output.hpp)
+// Results of the core are moved once into a heap object owned by a Python object; their
+// tables are returned as read-only NumPy views of it (no copy). The GIL is released while the
+// library computes. Everything here has hidden visibility (python/CMakeLists.txt).
+#pragma once
+
+#include <pybind11/complex.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cstddef>
+#include <fr9dof/fr9dof.hpp>
+#include <fr9dof/io/io.hpp>
+#include <fr9dof/io/track.hpp>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace fr9dof::python {
+
+namespace py = pybind11;
+
+// ---------------------------------------------------------------------------------------
+// The topics (one file each, called from module.cpp in this order)
+
+void bind_errors(py::module_& m);
+void bind_units(py::module_& m);
+void bind_parameters(py::module_& m);
+void bind_study(py::module_& m);
+void bind_analysis(py::module_& m);
+void bind_stability(py::module_& m);
+void bind_sweep(py::module_& m);
+
+// ---------------------------------------------------------------------------------------
+// Units (units.cpp)
+
+/// Shortest round-trip text of a number (messages and reprs).
+std::string shortest(double v);
+
+/// "SI" or "US" (any case); ValueError otherwise.
+UnitSystem parse_unit_system(const std::string& s);
+/// A `units` argument: "SI", "US" or a Study (its unit system); TypeError otherwise.
+UnitSystem unit_system_of(py::handle h);
+
+/// Unit label of a result column ("rad" for angles, results.json's convention).
+std::string unit_name(Dimension d, UnitSystem us);
+/// Dimension of a track input: length (alignment) or angle (crosslevel).
+Dimension track_dimension(TrackInput input);
+/// Dimension of column c of the 16 RMS/PSD columns for an input.
+Dimension column_dimension(int c, TrackInput input);
+/// "alignment" or "crosslevel"; ValueError otherwise.
+TrackInput parse_input(const std::string& s);
+/// (16,) factors from SI to `us` of the RMS columns, to the power `power` (2 for PSDs).
+py::array rms_multipliers(TrackInput input, UnitSystem us, int power);
+
+// ---------------------------------------------------------------------------------------
+// NumPy views and arrays
+
+template <class T>
+py::array readonly_view(const T* data, std::vector<py::ssize_t> shape,
+                        std::vector<py::ssize_t> strides, py::handle base) {
+    py::array a(py::dtype::of<T>(), std::move(shape), std::move(strides), data, base);
+    a.attr("flags").attr("writeable") = false;
+    return a;
+}
+
+template <class T>
+py::array vector_view(const T* data, std::size_t n, py::handle base) {
+    return readonly_view(data, {py::ssize_t(n)}, {py::ssize_t(sizeof(T))}, base);
+}
+
+/// A column-major Table as an (rows, Cols) array with Fortran strides (no copy).
+template <class T, int Cols>
+py::array table_view(const Table<T, Cols>& t, py::handle base) {
+    return readonly_view(t.data(), {py::ssize_t(t.rows()), py::ssize_t(Cols)},
+                         {py::ssize_t(sizeof(T)), py::ssize_t(sizeof(T) * t.rows())}, base);
+}
+
+/// A std::vector moved into a capsule that owns it: the array's memory, no copy.
+template <class T>
+py::array_t<T> owned_array(std::vector<T>&& v, std::vector<py::ssize_t> shape) {
+    auto* heap = new std::vector<T>(std::move(v));
+    py::capsule owner(heap, [](void* p) { delete static_cast<std::vector<T>*>(p); });
+    return py::array_t<T>(std::move(shape), heap->data(), owner);
+}
+
+template <class T, int R, int C>
+py::array fixed_view(const FixedMatrix<T, R, C>& m, py::handle base) {
+    return readonly_view(m.data.data(), {R, C}, {py::ssize_t(sizeof(T)), py::ssize_t(sizeof(T) * R)},
+                         base);
+}
+
+/// A number or a one-dimensional sequence of numbers as a vector (TypeError, ValueError).
+inline std::vector<double> array_to_vector(py::handle h) {
+    auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(h);
+    if (!a) throw py::type_error("expected a sequence of numbers");
+    if (a.ndim() > 1) throw py::value_error("expected a one-dimensional sequence of numbers");
+    if (a.ndim() == 0) return {a.data()[0]};
+    return std::vector<double>(a.data(), a.data() + a.size());
+}
+
+// ---------------------------------------------------------------------------------------
+// Studies (study.cpp, parameters.cpp)
+
+/// Throws one located data error (InputError in Python).
+[[noreturn]] void input_error(const std::string& where, const std::string& message);
+
+/// The parameter of a JSON pointer (InputError naming fr9dof.parameters() when unknown).
+const io::ParameterLeaf& leaf_of(const std::string& path);
+
+/// The study's source for messages ("<study>" when it has none).
+std::string source_name(const io::Study& s);
+
+/// Every problem of a study's car, track, speeds and grid, located as a config's would be
+/// ("SOURCE: /car_body/mass: value -1 slug must be > 0"); throws io::IoErrors.
+void check_study(const io::Study& s, const std::vector<double>& speeds_si,
+                 const std::vector<double>& f_hz);
+
+/// A `speeds=` argument [study units] in SI; the study's speeds when None.
+std::vector<double> speeds_si_of(const io::Study& s, const std::optional<py::object>& speeds);
+
+/// A `grid=` argument [Hz]; the study's grid when None.
+std::vector<double> grid_of(const io::Study& s, const std::optional<py::object>& grid);
+
+/// The study's analysis options, with a `formulation=` override ("fr9dof" or "corrected").
+AnalysisOptions analysis_options(const io::Study& s, const std::optional<std::string>& formulation);
+
+/// The car's and/or the track's parameters as {JSON pointer: value} in `us`.
+py::dict params_dict(const VehicleParams* v, const TrackPsdParams* t, UnitSystem us);
+
+}  // namespace fr9dof::python

@@ -1,0 +1,25 @@
+// The Python module `fr9dof` (docs/python.md): the core library and the I/O library from
+// NumPy, one file per topic (bindings.hpp lists them). Results of the core are moved once
+// into a heap object owned by a Python object; their tables are returned as read-only NumPy
+// views of it (no copy), so that a SpeedResult's arrays live as long as any view of them.
+// The GIL is released while the library computes. Errors of the libraries become Python
+// exceptions with their places.
+#include "bindings.hpp"
+
+PYBIND11_MODULE(fr9dof, m) {
+    m.doc() =
+        "fr9dof: linear lateral forced response of a rail freight car (9 DOF, successor of "
+        "FRA FR9DOF).\n\nInputs that belong to a study (speeds, parameters) are in the study's "
+        "unit system (study.unit_system, 'US' or 'SI'); every result is SI (m, rad, N, s, Hz) "
+        "with *_in(units) helpers that convert. See docs/python.md.";
+    m.attr("__version__") = fr9dof::version_string();
+
+    // The order matters: a signature names a Python class only when it is bound before it.
+    fr9dof::python::bind_errors(m);
+    fr9dof::python::bind_units(m);
+    fr9dof::python::bind_parameters(m);
+    fr9dof::python::bind_study(m);
+    fr9dof::python::bind_analysis(m);
+    fr9dof::python::bind_stability(m);
+    fr9dof::python::bind_sweep(m);
+}

@@ -1,0 +1,269 @@
+// fr9dof.Study (fr9dof/io/study.hpp): a config's car, track, speeds, grid and sweep, read and
+// written in its unit system and checked, located as a config's problems are, before it is
+// computed; fr9dof.load and fr9dof.loads (fr9dof/io/config.hpp).
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bindings.hpp"
+
+namespace fr9dof::python {
+
+[[noreturn]] void input_error(const std::string& where, const std::string& message) {
+    throw io::IoErrors({io::IoError(io::data_error, where, message)});
+}
+
+const io::ParameterLeaf& leaf_of(const std::string& path) {
+    const io::ParameterLeaf* leaf = io::find_parameter(path);
+    if (leaf == nullptr)
+        input_error(path, "unknown parameter \"" + path +
+                              "\" (the JSON pointers of a config, e.g. /car_body/mass; "
+                              "fr9dof.parameters() lists them)");
+    return *leaf;
+}
+
+std::string source_name(const io::Study& s) {
+    return s.source.empty() ? std::string("<study>") : s.source.string();
+}
+
+void check_study(const io::Study& s, const std::vector<double>& speeds_si,
+                 const std::vector<double>& f_hz) {
+    std::vector<io::IoError> errors;
+    const std::string src = source_name(s);
+    std::vector<ParameterProblem> problems = s.vehicle.problems();
+    for (auto& p : s.track.problems()) problems.push_back(std::move(p));
+    for (const auto& p : problems) {
+        const io::ParameterLeaf* leaf = io::find_parameter(p.field);
+        if (leaf != nullptr) {
+            errors.emplace_back(io::data_error, src + ": " + leaf->pointer,
+                                "value " + shortest(from_si(p.value, leaf->dimension, s.unit_system)) +
+                                    " " + p.rule);
+        } else {
+            errors.emplace_back(io::data_error, src,
+                                p.field + ": value " + shortest(p.value) + " [SI] " + p.rule);
+        }
+    }
+    const std::string unit(unit_label(Dimension::speed, s.unit_system));
+    if (speeds_si.empty()) errors.emplace_back(io::data_error, src + ": /speeds", "no speed to compute");
+    for (std::size_t i = 0; i < speeds_si.size(); ++i)
+        if (!(std::isfinite(speeds_si[i]) && speeds_si[i] > 0))
+            errors.emplace_back(io::data_error, src + ": /speeds/" + std::to_string(i),
+                                "value " + shortest(from_si(speeds_si[i], Dimension::speed, s.unit_system)) +
+                                    " " + unit + " must be > 0");
+    try {
+        validate_grid(f_hz);
+    } catch (const InvalidParameter& e) {
+        for (const auto& p : e.problems())
+            errors.emplace_back(io::data_error, src + ": /frequency_grid",
+                                p.field + ": value " + shortest(p.value) + " Hz " + p.rule);
+    } catch (const Error& e) {
+        errors.emplace_back(io::data_error, src + ": /frequency_grid", e.what());
+    }
+    if (errors.empty()) {
+        const std::string limit = io::check_evaluation_count(speeds_si.size(), f_hz.size());
+        if (!limit.empty()) errors.emplace_back(io::data_error, src, limit);
+    }
+    if (!errors.empty()) throw io::IoErrors(std::move(errors));
+}
+
+std::vector<double> speeds_si_of(const io::Study& s, const std::optional<py::object>& speeds) {
+    if (!speeds || speeds->is_none()) return s.speeds;
+    std::vector<double> v = array_to_vector(*speeds);
+    for (double& x : v) x = to_si(x, Dimension::speed, s.unit_system);
+    return v;
+}
+
+std::vector<double> grid_of(const io::Study& s, const std::optional<py::object>& grid) {
+    if (!grid || grid->is_none()) return s.f_hz;
+    return array_to_vector(*grid);
+}
+
+AnalysisOptions analysis_options(const io::Study& s, const std::optional<std::string>& formulation) {
+    AnalysisOptions a = s.analysis;
+    if (formulation) {
+        if (*formulation != "fr9dof" && *formulation != "corrected")
+            throw py::value_error("formulation \"" + *formulation +
+                                  "\": expected \"fr9dof\" or \"corrected\"");
+        a.model = io::model_options_with_override(s, *formulation);
+    }
+    return a;
+}
+
+namespace {
+
+io::Study new_study(const std::optional<py::dict>& car, const std::optional<py::dict>& track,
+                    const std::string& unit_system, const std::optional<py::object>& speeds,
+                    const std::optional<py::object>& grid, const std::string& formulation,
+                    const std::string& label) {
+    io::Study s;
+    s.source_kind = "python";
+    s.label = label;
+    s.unit_system = parse_unit_system(unit_system);
+    s.vehicle = sample_hopper_car();
+    s.track = sample_track();
+    if (formulation != "fr9dof" && formulation != "corrected")
+        throw py::value_error("formulation \"" + formulation + "\": expected \"fr9dof\" or \"corrected\"");
+    s.analysis.model = ModelOptions::for_formulation(
+        formulation == "fr9dof" ? Formulation::fr9dof : Formulation::corrected);
+    for (const auto* d : {&car, &track}) {
+        if (!*d) continue;
+        for (auto item : **d) {
+            const std::string path = py::str(item.first);
+            const io::ParameterLeaf& leaf = leaf_of(path);
+            if ((d == &car) != (leaf.vehicle != nullptr))
+                input_error(path, d == &car ? "a track parameter in car=" : "a car parameter in track=");
+            leaf.set(s, to_si(item.second.cast<double>(), leaf.dimension, s.unit_system));
+        }
+    }
+    s.speeds = (speeds && !speeds->is_none()) ? speeds_si_of(s, speeds)
+                                              : std::vector<double>{40.0 * us::foot_m};
+    if (grid && !grid->is_none()) {
+        s.f_hz = array_to_vector(*grid);
+        s.grid.kind = "list";
+    } else {
+        s.f_hz = fr9dof_grid(s.grid.fstart_hz, s.grid.points_per_decade, s.grid.fstop_hz);
+    }
+    check_study(s, s.speeds, s.f_hz);
+    return s;
+}
+
+}  // namespace
+
+void bind_study(py::module_& m) {
+    py::class_<io::Study> study(m, "Study",
+                                "A study: car, track, speeds, grid, formulation and an optional "
+                                "sweep. Values are kept in SI; get/set/speeds use the study's unit "
+                                "system. Picklable (as its JSON config).");
+    study
+        .def(py::init(&new_study), py::arg("car") = py::none(), py::arg("track") = py::none(),
+             py::kw_only(), py::arg("unit_system") = "SI", py::arg("speeds") = py::none(),
+             py::arg("grid") = py::none(), py::arg("formulation") = "corrected",
+             py::arg("label") = "",
+             "A study from dicts {JSON pointer: value} in `unit_system` (missing parameters "
+             "are the sample car's and track's), speeds in `unit_system` (default 40 ft/s), "
+             "grid [Hz] (default FR9DOF's 0.1-20 Hz, 40 per decade). Raises InputError.")
+        .def_property_readonly("source", [](const io::Study& s) { return s.source.string(); })
+        .def_property_readonly("source_kind", [](const io::Study& s) { return s.source_kind; })
+        .def_readwrite("label", &io::Study::label)
+        .def_property(
+            "unit_system", [](const io::Study& s) { return std::string(to_string(s.unit_system)); },
+            [](io::Study& s, const std::string& u) { s.unit_system = parse_unit_system(u); },
+            "'US' or 'SI': the units of get/set/speeds and of the CLI outputs. Setting it "
+            "converts nothing stored (values are SI), only how they are read and written.")
+        .def(
+            "unit", [](const io::Study& s, const std::string& path) {
+                return std::string(unit_label(leaf_of(path).dimension, s.unit_system));
+            },
+            py::arg("path"), "Unit label of a parameter in the study's unit system ('-' dimensionless).")
+        .def(
+            "get", [](const io::Study& s, const std::string& path) {
+                const auto& leaf = leaf_of(path);
+                return from_si(leaf.get(s), leaf.dimension, s.unit_system);
+            },
+            py::arg("path"), "The value of a parameter (JSON pointer, e.g. '/car_body/mass') in study units.")
+        .def(
+            "set", [](io::Study& s, const std::string& path, double value) {
+                const auto& leaf = leaf_of(path);
+                leaf.set(s, to_si(value, leaf.dimension, s.unit_system));
+            },
+            py::arg("path"), py::arg("value"),
+            "Sets a parameter in study units; checked when the study is computed (InputError).")
+        .def(
+            "parameters",
+            [](const io::Study& s) { return params_dict(&s.vehicle, &s.track, s.unit_system); },
+            "Every parameter as {JSON pointer: value} in study units.")
+        .def_property(
+            "speeds",
+            [](const io::Study& s) {
+                std::vector<double> v;
+                for (double x : s.speeds) v.push_back(from_si(x, Dimension::speed, s.unit_system));
+                return owned_array(std::move(v), {py::ssize_t(s.speeds.size())});
+            },
+            [](io::Study& s, py::object v) { s.speeds = speeds_si_of(s, v); },
+            "Speeds of the study [ft/s or m/s: study units] (a new array; assign to change).")
+        .def_property(
+            "f_hz",
+            [](const io::Study& s) { return std::vector<double>(s.f_hz); },
+            [](io::Study& s, py::object v) {
+                std::vector<double> f = array_to_vector(v);
+                validate_grid(f);
+                s.f_hz = std::move(f);
+                s.grid.kind = "list";
+            },
+            "The frequency grid [Hz] (assign a strictly increasing sequence to change it).")
+        .def_property(
+            "formulation",
+            [](const io::Study& s) { return std::string(to_string(s.analysis.model.formulation)); },
+            [](io::Study& s, const std::string& f) { s.analysis = analysis_options(s, f); },
+            "'fr9dof' or 'corrected'; setting it takes that formulation's corrections.")
+        .def_property(
+            "check_stability", [](const io::Study& s) { return s.analysis.check_stability; },
+            [](io::Study& s, bool b) { s.analysis.check_stability = b; },
+            "Run the eigenvalue guard at each speed (SpeedResult.stable is None when off).")
+        .def_property_readonly("has_sweep", [](const io::Study& s) { return s.sweep.has_value(); })
+        .def_property_readonly(
+            "sweep_cases",
+            [](const io::Study& s) -> std::optional<std::size_t> {
+                if (!s.sweep) return std::nullopt;
+                return case_count(s.sweep->definition);
+            },
+            "Number of cases of the config's sweep, or None.")
+        .def_property_readonly("warnings", [](const io::Study& s) { return s.warnings; },
+                               "Located warnings of the input (as the CLI prints them).")
+        .def(
+            "validate",
+            [](const io::Study& s) { check_study(s, s.speeds, s.f_hz); },
+            "Raises InputError listing every problem of the car, track, speeds and grid.")
+        .def("to_config", &io::write_config, "The study as a JSON config (text) in its unit system.")
+        .def("copy", [](const io::Study& s) { return io::Study(s); })
+        .def("__copy__", [](const io::Study& s) { return io::Study(s); })
+        .def("__deepcopy__", [](const io::Study& s, py::dict) { return io::Study(s); })
+        .def("__repr__",
+             [](const io::Study& s) {
+                 return "<fr9dof.Study " + source_name(s) + " (" + std::string(to_string(s.unit_system)) +
+                        ", " + std::to_string(s.speeds.size()) + " speeds, " +
+                        std::to_string(s.f_hz.size()) + " frequencies)>";
+             })
+        .def(py::pickle(
+            [](const io::Study& s) {
+                // The config writes tables inline: the files they came from travel apart, so
+                // that a pickled study's sweep outputs name them as the original's do.
+                return py::make_tuple(io::write_config(s), s.source.string(), s.source_kind,
+                                      s.alignment_table_file, s.crosslevel_table_file);
+            },
+            [](py::tuple t) {
+                io::Study s = io::parse_config(t[0].cast<std::string>(), t[1].cast<std::string>());
+                s.source = t[1].cast<std::string>();
+                s.source_kind = t[2].cast<std::string>();
+                if (t.size() >= 5) {
+                    s.alignment_table_file = t[3].cast<std::string>();
+                    s.crosslevel_table_file = t[4].cast<std::string>();
+                }
+                return s;
+            }));
+
+    m.def(
+        "load",
+        [](const std::string& path) {
+            py::gil_scoped_release release;
+            return io::load_study(path);
+        },
+        py::arg("path"),
+        "Reads a JSON config (.json) or an FR9DOF deck (any other name) through the I/O "
+        "library. Raises NoInputError (missing file) or InputError (every problem, located).");
+    m.def(
+        "loads",
+        [](const std::string& text, const std::string& name, const std::string& kind) {
+            if (kind != "json" && kind != "deck")
+                throw py::value_error("kind \"" + kind + "\": expected \"json\" or \"deck\"");
+            io::Study s = io::load_study_from_string(
+                text, name, kind == "json" ? io::InputKind::json : io::InputKind::deck);
+            s.source = name;
+            return s;
+        },
+        py::arg("text"), py::arg("name") = "<string>", py::arg("kind") = "json",
+        "Parses a config or deck from text; `name` is the file name used in messages.");
+}
+
+}  // namespace fr9dof::python

@@ -1,0 +1,197 @@
+// Sweeps (fr9dof/sweep.hpp): fr9dof.sweep runs a config's sweep or a shard of it; its
+// SweepResult holds the cases' arrays and, when asked, summary.csv rows or cases.jsonl lines
+// rendered by the I/O library (fr9dof/io/sweep_output.hpp).
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bindings.hpp"
+
+namespace fr9dof::python {
+
+namespace {
+
+struct SweepResult {
+    io::Study study;
+    SweepDefinition definition;
+    SweepSummary summary;
+    std::size_t shard_index = 0, shard_count = 1;
+    std::vector<std::string> rows;  // summary.csv rows, when asked
+    bool rows_kept = false;
+    py::dict arrays;
+    std::vector<std::string> errors;
+    std::vector<std::vector<std::pair<std::string, std::string>>> warnings;
+};
+
+}  // namespace
+
+void bind_sweep(py::module_& m) {
+    py::class_<SweepResult, std::shared_ptr<SweepResult>>(
+        m, "SweepResult",
+        "The cases of a sweep's shard in increasing case index; arrays (cases, ...) [SI].")
+        .def_property_readonly("cases_total", [](const SweepResult& r) { return r.summary.cases_total; })
+        .def_property_readonly("cases_run", [](const SweepResult& r) { return r.summary.cases_run; })
+        .def_property_readonly("unstable", [](const SweepResult& r) { return r.summary.unstable; })
+        .def_property_readonly("failed", [](const SweepResult& r) { return r.summary.failed; })
+        .def_property_readonly("threads", [](const SweepResult& r) { return r.summary.threads; })
+        .def_property_readonly("shard", [](const SweepResult& r) {
+            return py::make_tuple(r.shard_index, r.shard_count);
+        }, "(index, count), 0-based index")
+        .def_property_readonly("axis_names", [](const SweepResult& r) {
+            std::vector<std::string> v;
+            for (const auto& a : r.definition.axes) v.push_back(a.name);
+            return v;
+        })
+        .def_property_readonly("errors", [](const SweepResult& r) { return r.errors; },
+                               "per case: '' or why it failed")
+        .def_property_readonly("warnings", [](const SweepResult& r) { return r.warnings; },
+                               "per case: list of (code, message)")
+        .def("__getattr__", [](const SweepResult& r, const std::string& name) -> py::object {
+            if (r.arrays.contains(name)) return r.arrays[py::str(name)];
+            throw py::attribute_error("SweepResult has no attribute " + name);
+        })
+        .def_property_readonly("arrays", [](const SweepResult& r) { return r.arrays; },
+                               "the arrays by name (index, speed, axis_values, stable, checked, "
+                               "max_real_part, alignment_rms, crosslevel_rms, "
+                               "alignment_cutoff_share, crosslevel_cutoff_share)")
+        .def_property_readonly("csv_header", [](const SweepResult& r) {
+            return io::sweep_csv_header(r.study, r.definition);
+        }, "summary.csv's header line (fr9dof sweep)")
+        .def_property_readonly("csv_rows", [](const SweepResult& r) -> py::object {
+            if (!r.rows_kept) return py::none();
+            return py::cast(r.rows);
+        }, "summary.csv rows of the cases (with csv_rows=True), each ending with a newline")
+        .def("description_json", [](const SweepResult& r) {
+            return io::sweep_description_json(r.study, r.definition, r.summary, r.shard_index,
+                                              r.shard_count);
+        }, "sweep.json of this shard");
+
+    m.def(
+        "sweep",
+        [](const io::Study& s, std::optional<py::tuple> shard, unsigned threads, bool csv_rows,
+           bool jsonl) {
+            if (!s.sweep)
+                input_error(source_name(s) + ": /sweep",
+                            "no \"sweep\" object in the config (see docs/batch.md)");
+            check_study(s, s.sweep->definition.speeds, s.f_hz);
+            SweepOptions options;
+            options.threads = threads;
+            options.ride = s.ride;  // the config's "ride" object: ride values per case
+            if (shard) {
+                if (shard->size() != 2) throw py::value_error("shard: expected (index, count)");
+                const auto k = (*shard)[0].cast<long long>(), n = (*shard)[1].cast<long long>();
+                if (n < 1 || k < 0 || k >= n)
+                    throw io::IoError(io::usage, "shard",
+                                      "(" + std::to_string(k) + ", " + std::to_string(n) +
+                                          "): expected 0 <= index < count");
+                options.shard_index = std::size_t(k);
+                options.shard_count = std::size_t(n);
+            }
+            auto out = std::make_shared<SweepResult>();
+            out->study = s;
+            out->definition = s.sweep->definition;
+            out->shard_index = options.shard_index;
+            out->shard_count = options.shard_count;
+            out->rows_kept = csv_rows || jsonl;
+            const std::size_t naxes = out->definition.axes.size();
+            std::vector<std::uint64_t> index;
+            std::vector<double> speed, axis_values, max_re, rms_a, rms_c, cut_a, cut_c;
+            std::vector<std::uint8_t> stable, checked;
+            // Ride (with a "ride" object): (cases, points, 3 inputs), NaN / false for a
+            // failed case.
+            std::size_t npoints = 0;
+            std::vector<std::string> point_names;
+            if (out->study.ride) {
+                for (const BodyPoint& p : out->study.ride->body_points.empty()
+                                              ? default_body_points(out->study.vehicle)
+                                              : out->study.ride->body_points)
+                    point_names.push_back(p.name);
+                npoints = point_names.size();
+            }
+            std::vector<double> ride_acc, ride_wz, ride_aw;
+            std::vector<std::uint8_t> ride_wz_complete, ride_aw_complete;
+            {
+                py::gil_scoped_release release;
+                out->summary = run_sweep(  // on the copy: `s` may change meanwhile
+                    out->study.vehicle, io::track_spectra(out->study), out->study.f_hz,
+                    out->study.analysis,
+                    out->definition, options,
+                    [&](const SweepCaseResult& r) {
+                        index.push_back(r.index);
+                        speed.push_back(r.speed);
+                        axis_values.insert(axis_values.end(), r.axis_values.begin(), r.axis_values.end());
+                        max_re.push_back(r.stability.max_real_part);
+                        stable.push_back(r.stability.stable);
+                        checked.push_back(r.stability.checked);
+                        rms_a.insert(rms_a.end(), r.alignment_rms.begin(), r.alignment_rms.end());
+                        rms_c.insert(rms_c.end(), r.crosslevel_rms.begin(), r.crosslevel_rms.end());
+                        cut_a.insert(cut_a.end(), r.alignment_cutoff_share.begin(),
+                                     r.alignment_cutoff_share.end());
+                        cut_c.insert(cut_c.end(), r.crosslevel_cutoff_share.begin(),
+                                     r.crosslevel_cutoff_share.end());
+                        for (std::size_t p = 0; p < npoints; ++p)
+                            for (int i = 0; i < kExtendedInputs; ++i) {
+                                const bool has = p < r.ride.size();
+                                const double nan = std::numeric_limits<double>::quiet_NaN();
+                                ride_acc.push_back(has ? r.ride[p].acceleration_rms[i] : nan);
+                                ride_wz.push_back(has ? r.ride[p].sperling_wz[i].value : nan);
+                                ride_aw.push_back(has ? r.ride[p].iso2631_wd_rms[i].value : nan);
+                                ride_wz_complete.push_back(has && r.ride[p].sperling_wz[i].band_complete);
+                                ride_aw_complete.push_back(has && r.ride[p].iso2631_wd_rms[i].band_complete);
+                            }
+                        out->errors.push_back(r.error);
+                        std::vector<std::pair<std::string, std::string>> w;
+                        for (const auto& x : r.warnings) w.emplace_back(x.code, x.message);
+                        out->warnings.push_back(std::move(w));
+                        if (jsonl)
+                            out->rows.push_back(io::sweep_case_line(out->study, out->definition, r));
+                        else if (csv_rows)
+                            out->rows.push_back(io::sweep_csv_row(out->study, out->definition, r));
+                    });
+            }
+            const auto n = py::ssize_t(index.size());
+            py::dict& a = out->arrays;
+            a["index"] = owned_array(std::move(index), {n});
+            a["speed"] = owned_array(std::move(speed), {n});
+            a["axis_values"] = owned_array(std::move(axis_values), {n, py::ssize_t(naxes)});
+            a["max_real_part"] = owned_array(std::move(max_re), {n});
+            a["stable"] = owned_array(std::move(stable), {n}).attr("astype")("bool");
+            a["checked"] = owned_array(std::move(checked), {n}).attr("astype")("bool");
+            a["alignment_rms"] = owned_array(std::move(rms_a), {n, kSpectra});
+            a["crosslevel_rms"] = owned_array(std::move(rms_c), {n, kSpectra});
+            a["alignment_cutoff_share"] = owned_array(std::move(cut_a), {n, kSpectra});
+            a["crosslevel_cutoff_share"] = owned_array(std::move(cut_c), {n, kSpectra});
+            if (out->study.ride) {
+                const std::vector<py::ssize_t> shape{n, py::ssize_t(npoints), kExtendedInputs};
+                a["ride_points"] = py::cast(point_names);
+                a["ride_acceleration_rms"] = owned_array(std::move(ride_acc), shape);
+                a["ride_sperling_wz"] = owned_array(std::move(ride_wz), shape);
+                a["ride_iso2631_wd_rms"] = owned_array(std::move(ride_aw), shape);
+                a["ride_sperling_band_complete"] =
+                    owned_array(std::move(ride_wz_complete), shape).attr("astype")("bool");
+                a["ride_iso2631_band_complete"] =
+                    owned_array(std::move(ride_aw_complete), shape).attr("astype")("bool");
+            }
+            return out;
+        },
+        py::arg("study"), py::arg("shard") = py::none(), py::kw_only(), py::arg("threads") = 0,
+        py::arg("csv_rows") = false, py::arg("jsonl") = false,
+        "Runs the study's sweep (its config's \"sweep\"), or the shard (index, count) of it "
+        "(cases with case % count == index; the CLI's --shard K/N is (K-1, N)), on `threads` "
+        "threads (0 = all cores), GIL released. csv_rows=True keeps each case's summary.csv "
+        "row (jsonl=True: its cases.jsonl line instead), rendered by the I/O library as "
+        "fr9dof sweep writes them. Arrays: index (cases,) uint64, speed (cases,) [m/s], "
+        "axis_values (cases, axes) [factor or SI], stable/checked (cases,) bool, "
+        "max_real_part (cases,) [1/s], alignment_rms/crosslevel_rms and *_cutoff_share "
+        "(cases, 16) [SI]. With a \"ride\" object in the config also ride_points (names), "
+        "ride_acceleration_rms [m/s^2], ride_sperling_wz [-], ride_iso2631_wd_rms [m/s^2] "
+        "(cases, points, 3: alignment, crosslevel, combined; NaN for a failed case) and "
+        "ride_sperling_band_complete / ride_iso2631_band_complete (same shape, bool).");
+}
+
+}  // namespace fr9dof::python
