@@ -221,3 +221,22 @@ def test_gil_released_during_analyse(examples):
     finally:
         sys.setswitchinterval(old)
     assert state["during"] > 0, state
+
+
+def test_signatures_name_python_types():
+    # python/module.cpp binds the topics in an order where every class comes before the
+    # functions that take or return it: a signature then names the Python class (Study,
+    # SpeedResult, list[Modes], ...), not a C++ type (fr9dof::io::Study).
+    docs = {}
+    for name, value in vars(fr9dof).items():
+        if isinstance(value, type):
+            for member, attr in vars(value).items():
+                if isinstance(attr, property):
+                    attr = attr.fget
+                if callable(attr) and attr.__doc__:
+                    docs[f"{name}.{member}"] = attr.__doc__
+        elif callable(value) and value.__doc__:
+            docs[name] = value.__doc__
+    assert {"load", "analyse", "sweep", "Study.__init__", "SpeedResult.alignment"} <= docs.keys()
+    cxx = {name: doc.splitlines()[0] for name, doc in docs.items() if "::" in doc}
+    assert not cxx, cxx
