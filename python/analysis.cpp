@@ -197,7 +197,7 @@ void bind_analysis(py::module_& m) {
             for (auto& r : out) r = std::make_shared<SpeedResult>();
             // Copies (small structs): another Python thread may change the study meanwhile.
             const VehicleParams car = s.vehicle;
-            const TrackSpectra track = io::track_spectra(s);  // eqs. 15-16 or the tables
+            const TrackSpectra track = s.track;  // eqs. 15-16 or the tables
             {
                 py::gil_scoped_release release;
                 parallel_for(v.size(), threads, [&](std::size_t i) {

@@ -9,7 +9,7 @@ namespace fr9dof::python {
 py::dict params_dict(const VehicleParams* v, const TrackPsdParams* t, UnitSystem us) {
     io::Study s;
     if (v) s.vehicle = *v;
-    if (t) s.track = *t;
+    if (t) s.track.constants = *t;
     py::dict out;
     for (const auto& leaf : io::parameter_leaves()) {
         if ((leaf.vehicle != nullptr && v) || (leaf.track != nullptr && t))

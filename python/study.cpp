@@ -32,7 +32,7 @@ void check_study(const io::Study& s, const std::vector<double>& speeds_si,
     std::vector<io::IoError> errors;
     const std::string src = source_name(s);
     std::vector<ParameterProblem> problems = s.vehicle.problems();
-    for (auto& p : s.track.problems()) problems.push_back(std::move(p));
+    for (auto& p : s.track.constants.problems()) problems.push_back(std::move(p));
     for (const auto& p : problems) {
         const io::ParameterLeaf* leaf = io::find_parameter(p.field);
         if (leaf != nullptr) {
@@ -101,7 +101,7 @@ io::Study new_study(const std::optional<py::dict>& car, const std::optional<py::
     s.label = label;
     s.unit_system = parse_unit_system(unit_system);
     s.vehicle = sample_hopper_car();
-    s.track = sample_track();
+    s.track = TrackSpectra(sample_track());
     if (formulation != "fr9dof" && formulation != "corrected")
         throw py::value_error("formulation \"" + formulation + "\": expected \"fr9dof\" or \"corrected\"");
     s.analysis.model = ModelOptions::for_formulation(
@@ -171,7 +171,7 @@ void bind_study(py::module_& m) {
             "Sets a parameter in study units; checked when the study is computed (InputError).")
         .def(
             "parameters",
-            [](const io::Study& s) { return params_dict(&s.vehicle, &s.track, s.unit_system); },
+            [](const io::Study& s) { return params_dict(&s.vehicle, &s.track.constants, s.unit_system); },
             "Every parameter as {JSON pointer: value} in study units.")
         .def_property(
             "speeds",

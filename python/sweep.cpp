@@ -118,7 +118,7 @@ void bind_sweep(py::module_& m) {
             {
                 py::gil_scoped_release release;
                 out->summary = run_sweep(  // on the copy: `s` may change meanwhile
-                    out->study.vehicle, io::track_spectra(out->study), out->study.f_hz,
+                    out->study.vehicle, out->study.track, out->study.f_hz,
                     out->study.analysis,
                     out->definition, options,
                     [&](const SweepCaseResult& r) {

@@ -85,7 +85,7 @@ void convert(const ConvertOptions& o) {
     if (format == "json") {
         text = io::write_config(cfg);
     } else {
-        if (cfg.alignment_table || cfg.crosslevel_table)
+        if (cfg.track.tabulated())
             throw CliError(data_error, o.input,
                            "a deck cannot hold the tabulated track spectra of "
                            "/track/alignment_table or /track/crosslevel_table: convert to a "
@@ -136,7 +136,7 @@ void convert(const ConvertOptions& o) {
         std::fwrite(text.data(), 1, text.size(), stdout);
         std::fflush(stdout);
     } else {
-        write_file_atomically(o.output, text);
+        write_output_file(o.output, text);
     }
 }
 

@@ -21,7 +21,6 @@
 #include "fr9dof/io/track.hpp"
 #include "fr9dof/time_domain.hpp"
 #include "fr9dof/track_estimate.hpp"
-#include "output_dir.hpp"
 
 namespace fr9dof::cli {
 namespace {
@@ -101,7 +100,7 @@ void run_simulate(const SimulateOptions& o) {
         const double ds = V * o.step;
         std::size_t n = 16;
         while (double(n) * ds < V * o.duration + 2 * longest) n *= 2;
-        const TrackSpectra spectra = io::track_spectra(config);
+        const TrackSpectra& spectra = config.track;
         const double wmin = 6.283185307179586 / (double(n) * ds), wmax = 3.141592653589793 / ds;
         prof.alignment = synthesize_sampled_profile(&alignment_spatial_psd, spectra, ds, n, wmin,
                                                     wmax, o.seed);
@@ -115,7 +114,7 @@ void run_simulate(const SimulateOptions& o) {
     const fs::path outdir = o.output.empty() ? fs::path("simulate") : fs::path(o.output);
     std::vector<fs::path> inputs{fs::path(o.config)};
     if (!o.profile.empty()) inputs.emplace_back(o.profile);
-    detail::OutputFolder folder(outdir, inputs, o.force, detail::Keep::foreign);
+    io::OutputFolder folder = output_folder(outdir, inputs, o.force);
 
     SimulationOptions so;
     so.time_step = o.step;
