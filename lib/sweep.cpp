@@ -17,12 +17,12 @@
 #include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 #include <utility>
 
 #include "fr9dof/error.hpp"
 #include "fr9dof/frequency_grid.hpp"
 #include "fr9dof/track_table.hpp"
+#include "detail/parallel.hpp"
 #include "detail/text.hpp"
 
 namespace fr9dof {
@@ -220,14 +220,6 @@ void count(SweepSummary& summary, const SweepCaseResult& r) {
     if (r.stability.checked && !r.stability.stable) ++summary.unstable;
 }
 
-/// Joins every thread of the vector when it goes out of scope.
-struct JoinAll {
-    std::vector<std::thread>& threads;
-    ~JoinAll() {
-        for (auto& t : threads)
-            if (t.joinable()) t.join();
-    }
-};
 
 }  // namespace
 
@@ -406,22 +398,32 @@ std::vector<ParameterProblem> sweep_problems(const VehicleParams& base_vehicle,
     return problems;
 }
 
+std::vector<ParameterProblem> SweepOptions::problems() const {
+    std::vector<ParameterProblem> problems;
+    if (shard_count == 0)
+        problems.push_back({"shard_count", 0.0, "must be >= 1"});
+    else if (shard_index >= shard_count)
+        problems.push_back({"shard_index", double(shard_index),
+                            "must be < shard_count " + std::to_string(shard_count)});
+    for (auto& p : analysis.problems()) {
+        p.field = "analysis." + p.field;
+        problems.push_back(std::move(p));
+    }
+    if (ride)
+        for (auto& p : ride->problems()) {
+            p.field = "ride." + p.field;
+            problems.push_back(std::move(p));
+        }
+    return problems;
+}
+
 SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& base_track,
-                       const std::vector<double>& f_hz, const AnalysisOptions& analysis,
-                       const SweepDefinition& sweep, const SweepOptions& options,
-                       const SweepCallback& on_result) {
+                       const std::vector<double>& f_hz, const SweepDefinition& sweep,
+                       const SweepOptions& options, const SweepCallback& on_result) {
+    const AnalysisOptions& analysis = options.analysis;
     {
         auto problems = sweep_problems(base_vehicle, base_track, sweep);
-        if (options.shard_count == 0)
-            problems.push_back({"shard_count", 0.0, "must be >= 1"});
-        else if (options.shard_index >= options.shard_count)
-            problems.push_back({"shard_index", double(options.shard_index),
-                                "must be < shard_count " + std::to_string(options.shard_count)});
-        if (options.ride)
-            for (auto& p : options.ride->problems()) {
-                p.field = "ride." + p.field;
-                problems.push_back(std::move(p));
-            }
+        for (auto& p : options.problems()) problems.push_back(std::move(p));
         if (!problems.empty()) throw InvalidParameter(std::move(problems));
     }
     validate_grid(f_hz);
@@ -443,8 +445,7 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& ba
                             first + j * stride, scratch);
     };
 
-    unsigned threads = options.threads != 0 ? options.threads : std::thread::hardware_concurrency();
-    threads = std::max(1u, threads);
+    unsigned threads = detail::thread_count(options.threads);
     if (m < threads) threads = static_cast<unsigned>(std::max<std::size_t>(1, m));
     summary.threads = threads;
 
@@ -502,20 +503,19 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& ba
         }
     };
 
-    std::vector<std::thread> pool;
     {
-        JoinAll join{pool};
         auto stop_all = [&] {
             std::lock_guard<std::mutex> lock(mutex);
             stop = true;
             work_cv.notify_all();
         };
+        // threads - 1 workers; the calling thread is the last one: it computes cases
+        // too whenever the next result to deliver is not ready yet, so no thread sits
+        // idle waiting and none is woken per case (a context switch per case otherwise).
+        // The pool joins its workers when it goes out of scope, after stop_all().
+        detail::WorkerThreads pool(threads - 1, worker);
+        summary.threads = pool.size() + 1;
         try {
-            // threads - 1 workers; the calling thread is the last one: it computes cases
-            // too whenever the next result to deliver is not ready yet, so no thread sits
-            // idle waiting and none is woken per case (a context switch per case otherwise).
-            pool.reserve(threads - 1);
-            for (unsigned t = 0; t + 1 < threads; ++t) pool.emplace_back(worker);
             Scratch scratch{SpeedResult{}, base_track};
             while (delivered < m) {
                 std::unique_lock<std::mutex> lock(mutex);
@@ -549,7 +549,7 @@ SweepSummary run_sweep(const VehicleParams& base_vehicle, const TrackSpectra& ba
             }
         } catch (...) {
             stop_all();
-            throw;  // JoinAll joins the workers first
+            throw;  // the pool joins the workers first
         }
         stop_all();
     }

@@ -1,7 +1,7 @@
 // Transfer functions, eqs. (18)-(27): one LU factorisation per frequency, two solves, the
 // condition estimate; kTransferBlock frequencies at a time in SIMD lanes (lib/detail/lane_lu.hpp).
 #include "fr9dof/transfer.hpp"
-#include "fr9dof/detail/kernel.hpp"
+#include "detail/kernel.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -32,7 +32,7 @@
 namespace fr9dof {
 
 namespace {
-constexpr double kTwoPi = 6.28318530717958647692;
+constexpr double kTwoPi = 2 * kPi;  // fr9dof/units.hpp
 using Vector8c = Eigen::Matrix<std::complex<double>, 8, 1>;
 using Vector4c = Eigen::Matrix<std::complex<double>, 4, 1>;
 

@@ -81,6 +81,7 @@ void bind_sweep(py::module_& m) {
             check_study(s, s.sweep->definition.speeds, s.f_hz);
             SweepOptions options;
             options.threads = threads;
+            options.analysis = s.analysis;
             options.ride = s.ride;  // the config's "ride" object: ride values per case
             if (shard) {
                 if (shard->size() != 2) throw py::value_error("shard: expected (index, count)");
@@ -119,7 +120,6 @@ void bind_sweep(py::module_& m) {
                 py::gil_scoped_release release;
                 out->summary = run_sweep(  // on the copy: `s` may change meanwhile
                     out->study.vehicle, out->study.track, out->study.f_hz,
-                    out->study.analysis,
                     out->definition, options,
                     [&](const SweepCaseResult& r) {
                         index.push_back(r.index);

@@ -10,9 +10,11 @@
 #include <array>
 #include <complex>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/matrix.hpp"
 #include "fr9dof/response.hpp"
 #include "fr9dof/stability.hpp"
@@ -27,11 +29,17 @@ namespace fr9dof {
 inline constexpr int kSpectra = kQuantities + 1;
 inline constexpr int kTrackInputColumn = kQuantities;
 
-/// @brief A condition of a result that the user must see (not an error).
+/// @brief A condition of a result that the user must see (not an error), as data: a caller
+/// groups or filters warnings by code, input and speed without parsing the message.
 struct Warning {
     std::string code;     ///< "singular_frequency", "ill_conditioned", "band_cutoff", "unstable_speed"
     std::string message;  ///< one line, lower case, no final period
     double frequency_hz = std::numeric_limits<double>::quiet_NaN();  ///< where it applies, or NaN
+    /// The track input it concerns ("band_cutoff": the input whose rms values it names), or
+    /// empty when it concerns the model at that speed (singular_frequency, ill_conditioned,
+    /// unstable_speed).
+    std::optional<TrackInput> input;
+    double speed = std::numeric_limits<double>::quiet_NaN();  ///< V of its result [m/s]
 };
 
 /// @brief Response to one input at one speed.
@@ -62,11 +70,17 @@ struct SpeedResult {
 };
 
 /// @brief Options of an analysis.
-struct AnalysisOptions {
+struct FR9DOF_API AnalysisOptions {
     ModelOptions model;                 ///< formulation, corrections, gravity
-    bool check_stability = true;        ///< run the eigenvalue guard at each speed
-    double band_cutoff_warning = 0.5;   ///< warn when a column's cutoff_share exceeds this ("most")
-    double ill_conditioned_rcond = 1e-10;  ///< warn when rcond falls below this (not singular)
+    /// Run the eigenvalue guard at each speed; an unstable speed adds the one
+    /// "unstable_speed" warning of the result.
+    bool check_stability = true;
+    double band_cutoff_warning = 0.5;   ///< warn when a column's cutoff_share exceeds this ("most") [-], in [0, 1]
+    double ill_conditioned_rcond = 1e-10;  ///< warn when rcond falls below this (not singular) [-], in [0, 1]
+
+    /// @brief Every broken rule: band_cutoff_warning or ill_conditioned_rcond outside
+    /// [0, 1], and the model's (ModelOptions::problems(), field prefixed "model.").
+    std::vector<ParameterProblem> problems() const;
 };
 
 /// @brief The forced response at one speed.
@@ -75,21 +89,21 @@ struct AnalysisOptions {
 /// 2 pi f / speed or have power-law tails; outside a table with an `error` tail the variance
 /// outside the band (cutoff_share) counts as zero @param[in] speed [m/s] > 0
 /// @param[in] f_hz grid [Hz] (validate_grid) @param[in] options see AnalysisOptions
-/// @throws InvalidParameter on bad inputs
-SpeedResult analyse_speed(const VehicleParams& car, const TrackSpectra& track, double speed,
+/// @throws InvalidParameter on bad inputs (every problem of the track and the options at once)
+FR9DOF_API SpeedResult analyse_speed(const VehicleParams& car, const TrackSpectra& track, double speed,
                           const std::vector<double>& f_hz, const AnalysisOptions& options);
 
 /// @brief analyse_speed into `out`, reusing the storage of an earlier result (its tables,
 /// grid and vectors): the form for loops over many cases, which then allocate nothing
 /// large. Every field of `out` is overwritten. On an exception `out` is valid but its
 /// contents are unspecified.
-void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double speed,
+FR9DOF_API void analyse_speed(const VehicleParams& car, const TrackSpectra& track, double speed,
                    const std::vector<double>& f_hz, const AnalysisOptions& options,
                    SpeedResult& out);
 
 /// @brief The forced response at each speed of a list [m/s], on the calling thread
 /// (see sweep.hpp for parameter sweeps).
-std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackSpectra& track,
+FR9DOF_API std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackSpectra& track,
                                         const std::vector<double>& speeds,
                                         const std::vector<double>& f_hz,
                                         const AnalysisOptions& options);
@@ -99,7 +113,7 @@ std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackSpe
 /// computed by the same code whatever thread runs it: the results are bit for bit those
 /// of the sequential overload, in the order of `speeds`.
 /// @throws what analyse_speed throws, for the first speed (in list order) that fails
-std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackSpectra& track,
+FR9DOF_API std::vector<SpeedResult> analyse_speeds(const VehicleParams& car, const TrackSpectra& track,
                                         const std::vector<double>& speeds,
                                         const std::vector<double>& f_hz,
                                         const AnalysisOptions& options, unsigned threads);

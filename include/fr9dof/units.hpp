@@ -9,7 +9,14 @@
 
 #include <string_view>
 
+#include "fr9dof/export.hpp"
+
 namespace fr9dof {
+
+/// pi, the library's one definition (C++17 has no std::numbers) [-]. FR9DOF's own 6.2832
+/// (w = 6.2832 f, defect D7) is physics of that formulation, not this constant.
+/// Write 2 pi as 2 * kPi: doubling is exact, the product the same bits as a 2 pi literal.
+inline constexpr double kPi = 3.14159265358979323846;
 
 /// @brief The unit system a config, a deck or an output uses.
 enum class UnitSystem {
@@ -51,7 +58,7 @@ inline constexpr double slug_kg = pound_force_N / foot_m;    ///< [kg]
 }  // namespace us
 
 /// @brief Multiplier that converts a value of `dim` from `system` to SI.
-double si_factor(Dimension dim, UnitSystem system) noexcept;
+FR9DOF_API double si_factor(Dimension dim, UnitSystem system) noexcept;
 
 /// @brief value [system units] -> value [SI units].
 inline double to_si(double value, Dimension dim, UnitSystem system) noexcept {
@@ -63,9 +70,9 @@ inline double from_si(double value, Dimension dim, UnitSystem system) noexcept {
 }
 
 /// @brief Unit label of `dim` in `system`, e.g. "lb/ft" or "N/m" (ASCII).
-std::string_view unit_label(Dimension dim, UnitSystem system) noexcept;
+FR9DOF_API std::string_view unit_label(Dimension dim, UnitSystem system) noexcept;
 
 /// @brief "SI" or "US".
-std::string_view to_string(UnitSystem system) noexcept;
+FR9DOF_API std::string_view to_string(UnitSystem system) noexcept;
 
 }  // namespace fr9dof
