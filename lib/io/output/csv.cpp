@@ -16,6 +16,7 @@
 #include <cmath>
 #include <iterator>
 
+#include "fr9dof/units.hpp"
 #include "../detail.hpp"
 #include "number_text.hpp"
 
@@ -93,7 +94,7 @@ std::string render_input_csv(const Study& config, const SpeedResult& r, TrackInp
                 const auto t = resp.transfer(ri, q);
                 number(out, std::abs(t) * k_tf[q]);
                 out += ',';
-                number(out, std::arg(t) * 180.0 / 3.14159265358979323846);
+                number(out, std::arg(t) * 180.0 / kPi);
             }
         }
         out += kEol;

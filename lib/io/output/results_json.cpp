@@ -16,6 +16,7 @@
 #include <utility>
 #include <stdexcept>
 
+#include "fr9dof/units.hpp"
 #include "../detail.hpp"
 #include "json_out.hpp"
 #include "fr9dof/io/ride.hpp"
@@ -69,7 +70,7 @@ namespace detail {
 
 namespace {
 
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
+constexpr double kDeg = 180.0 / kPi;  // fr9dof/units.hpp
 
 
 std::string non_finite_message(const std::string& where, int n) {

@@ -1,4 +1,5 @@
 // The extended responses and ride indices as text, CSV, JSON and plots (io/ride.hpp).
+#include "fr9dof/units.hpp"
 #include "fr9dof/io/ride.hpp"
 
 #include <fmt/core.h>
@@ -410,7 +411,7 @@ std::string render_extended_psd_csv(const Study& study, const ExtendedResponses&
                     const std::complex<double> h = r.transfer[q * n + k];
                     number(std::abs(h) * extended_si_to(x.quantities[q], us) * k_in);
                     t += ',';
-                    number(std::arg(h) * 180.0 / 3.14159265358979323846);
+                    number(std::arg(h) * 180.0 / kPi);
                 }
             }
         t += kEol;
