@@ -110,9 +110,9 @@ set_target_properties(fr9dof_io PROPERTIES
     VERSION ${PROJECT_VERSION}
     SOVERSION ${PROJECT_VERSION_MAJOR})
 fr9dof_set_warnings(fr9dof_io)
-# Its headers are not annotated with FR9DOF_IO_API yet (they are being rewritten): until
-# they are, the I/O library keeps default visibility; then
-#   fr9dof_hide_symbols(fr9dof_io FR9DOF_IO_SHARED FR9DOF_BUILDING_IO)
+# Hidden visibility as the core: a shared libfr9dof_io exports what include/fr9dof/io marks
+# FR9DOF_IO_API, nothing of lib/io/*/detail.hpp.
+fr9dof_hide_symbols(fr9dof_io FR9DOF_IO_SHARED FR9DOF_BUILDING_IO)
 
 # ---------------------------------------------------------------------------------------------
 # CLI (target fr9dof_cli, program "fr9dof"); the subdirectory skips itself without sources.

@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/io/error.hpp"
 #include "fr9dof/io/study.hpp"
 
@@ -20,38 +21,39 @@ namespace fr9dof::io {
 enum class InputKind { json, deck };
 
 /// @brief .json (any case) -> json, anything else -> deck.
-InputKind input_kind_for(const std::filesystem::path& file);
+FR9DOF_IO_API InputKind input_kind_for(const std::filesystem::path& file);
 
 /// @brief Reads a whole input file of at most `max_bytes` bytes (configs and decks:
 /// kMaxInputBytes; results.json for plots: kMaxResultsBytes).
 /// @throws IoError 66 (missing, unreadable, a folder), 65 (too large)
-std::string read_input_file(const std::filesystem::path& file,
-                            std::size_t max_bytes = kMaxInputBytes);
+FR9DOF_IO_API std::string read_input_file(const std::filesystem::path& file,
+                                          std::size_t max_bytes = kMaxInputBytes);
 
 /// @brief Reads a JSON config (.json) or an FR9DOF deck (any other name).
 /// @throws IoError (66 no input, 65 data) or IoErrors (65, every problem found)
-Study load_study(const std::filesystem::path& file);
+FR9DOF_IO_API Study load_study(const std::filesystem::path& file);
 
 /// @brief Parses the bytes of a config or deck; `name` is the file name used in messages.
 /// @throws IoErrors (65) listing every problem found
-Study load_study_from_string(std::string_view text, const std::string& name, InputKind kind);
+FR9DOF_IO_API Study load_study_from_string(std::string_view text, const std::string& name,
+                                           InputKind kind);
 
 /// @brief Parses a JSON config (docs/config.md), its "sweep" object included: a sweep is
 /// read, converted to SI and checked against every variant's parameters here, so that a
 /// study that loads is a study that runs. @throws IoErrors (65)
-Study parse_config(std::string_view text, const std::string& name);
+FR9DOF_IO_API Study parse_config(std::string_view text, const std::string& name);
 
 /// @brief Parses an FR9DOF deck (19 cards, US units, manual Table 2). @throws IoErrors (65)
-Study parse_deck(std::string_view text, const std::string& name);
+FR9DOF_IO_API Study parse_deck(std::string_view text, const std::string& name);
 
 /// @brief The study as a JSON config in `study.unit_system` (set it to convert), with its
 /// sweep; fixed key order, numbers as the shortest decimals that read back to the same SI
 /// values. Ends with a newline.
-std::string write_config(const Study& study);
+FR9DOF_IO_API std::string write_config(const Study& study);
 
 /// @brief The study as an FR9DOF deck (19 cards, US units). A deck has no place for the
 /// outputs, the stability check, the band warning threshold and the sweep.
 /// @throws IoError (65) when a value does not fit its card field
-std::string write_deck(const Study& study);
+FR9DOF_IO_API std::string write_deck(const Study& study);
 
 }  // namespace fr9dof::io

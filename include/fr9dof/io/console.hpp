@@ -21,19 +21,19 @@ namespace fr9dof::io {
 /// report.txt and results.json)", "note: speeds 90, 100 ft/s: the car is unstable; ...".
 /// @param[in] results the run's speeds, in order @param[in] system the study's unit system
 FR9DOF_IO_API std::vector<std::string> run_console_messages(const std::vector<SpeedResult>& results,
-                                              UnitSystem system);
+                                                            UnitSystem system);
 
 /// @brief The warnings of `fr9dof ride`: each speed's unstable_speed and singular_frequency
 /// warnings ("warning: speed 40 ft/s: ..."), then each ride warning once per code.
-FR9DOF_IO_API std::vector<std::string> ride_console_messages(const std::vector<SpeedResult>& results,
-                                               const std::vector<ExtendedResponses>& extended,
-                                               UnitSystem system);
+FR9DOF_IO_API std::vector<std::string> ride_console_messages(
+    const std::vector<SpeedResult>& results, const std::vector<ExtendedResponses>& extended,
+    UnitSystem system);
 
 /// @brief `fr9dof modes`'s table: a header, then per speed its line (stable, max Re(s),
 /// kinematic frequencies) and one row per mode (f_n, f_d, damping, s, stable, description;
 /// with `shapes` the dominant components below each). Ends with "\n".
 FR9DOF_IO_API std::string modes_table(const Study& study, const ModelOptions& options,
-                        const std::vector<ModesAtSpeed>& speeds, bool shapes);
+                                      const std::vector<ModesAtSpeed>& speeds, bool shapes);
 
 /// @brief The note of an unstable speed of `fr9dof modes` ("" when it is stable).
 FR9DOF_IO_API std::string modes_unstable_note(const ModesAtSpeed& speed, UnitSystem system);

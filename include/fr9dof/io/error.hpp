@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "fr9dof/error.hpp"
+#include "fr9dof/export.hpp"
 
 namespace fr9dof::io {
 
@@ -27,7 +28,7 @@ enum ExitCode : int {
 };
 
 /// @brief One located error: "<where>: <message>", with the exit code it maps to.
-class IoError : public Error {
+class FR9DOF_IO_API IoError : public Error {
 public:
     /// @param[in] code sysexits code @param[in] where "FILE:LINE:COL", "FILE: /pointer",
     /// "FILE" or "" @param[in] message lower case, no final period: the parameter, its value
@@ -47,7 +48,7 @@ private:
 
 /// @brief Every data error found in one input at once (code 65): a config or deck reports
 /// all its problems together, each located.
-class IoErrors : public Error {
+class FR9DOF_IO_API IoErrors : public Error {
 public:
     explicit IoErrors(std::vector<IoError> errors)
         : Error(errors.empty() ? std::string("invalid input") : errors.front().located()),

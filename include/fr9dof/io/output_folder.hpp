@@ -123,14 +123,14 @@ private:
 /// @brief Refuses an output file that is one of the inputs (by file identity; by normalised
 /// name when it does not exist yet). @throws IoError 73
 FR9DOF_IO_API void refuse_output_is_input(const std::filesystem::path& output,
-                            const std::vector<std::filesystem::path>& inputs);
+                                          const std::vector<std::filesystem::path>& inputs);
 
 /// @brief Writes `content` to `path` atomically (a temporary beside it, then a rename), after
 /// refuse_output_is_input(path, options.inputs); removes the temporaries of killed runs for
 /// that name. Only a missing name or a regular file is replaced.
 /// @throws IoError 73 when it cannot be created or is not a regular file, 74 on a write error
 FR9DOF_IO_API void write_output_file(const std::filesystem::path& path, std::string_view content,
-                       const WriteOptions& options = {});
+                                     const WriteOptions& options = {});
 
 /// @brief What abort_output_folders() found.
 struct AbortedOutput {

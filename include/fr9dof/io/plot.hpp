@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/io/stability_output.hpp"
 #include "fr9dof/io/study.hpp"
 #include "fr9dof/stability.hpp"
@@ -30,13 +31,13 @@ struct TimePanel {
 /// `transient_s` > 0 [s] the start t < transient_s is shaded and labelled "start-up
 /// transient", and each panel's scale is set by the samples after it (the transient's
 /// larger values run off the panel's edge instead of flattening the rest).
-std::string render_time_history_svg(const std::string& title, const std::string& subtitle,
-                                    const std::string& curve_label, const std::vector<double>& t_s,
-                                    const std::vector<TimePanel>& panels, double transient_s = 0);
+FR9DOF_IO_API std::string render_time_history_svg(
+    const std::string& title, const std::string& subtitle, const std::string& curve_label,
+    const std::vector<double>& t_s, const std::vector<TimePanel>& panels, double transient_s = 0);
 
 /// @brief The title of a response quantity in plots: "Car body lateral displacement" for
 /// car_body_lateral, "Lateral contact force, axle 1" for axle_1_lateral_force.
-std::string quantity_title(std::string_view quantity_name);
+FR9DOF_IO_API std::string quantity_title(std::string_view quantity_name);
 
 /// @brief One curve of a track plot: x [rad/m], y [SI], a label and a dash (SVG
 /// stroke-dasharray, "" solid).
@@ -49,8 +50,10 @@ struct TrackCurve {
 
 /// @brief A log-log SVG of the alignment and crosslevel spatial PSDs (two panels), x in
 /// rad per length unit of `system`, y in the PSD unit of `system`.
-std::string render_track_psd_svg(const std::string& title, const std::vector<TrackCurve>& alignment,
-                                 const std::vector<TrackCurve>& crosslevel, UnitSystem system);
+FR9DOF_IO_API std::string render_track_psd_svg(const std::string& title,
+                                               const std::vector<TrackCurve>& alignment,
+                                               const std::vector<TrackCurve>& crosslevel,
+                                               UnitSystem system);
 
 /// @brief The plot of `fr9dof critical-speed --plot`: two panels sharing the speed axis
 /// (request.from .. request.to, study units), the damping ratio [-] and the damped
@@ -58,8 +61,8 @@ std::string render_track_psd_svg(const std::string& title, const std::vector<Tra
 /// the range, the one that goes unstable heavier and first in the legend; the zero-damping
 /// line and the critical speed (dashed) when one was found. Titled with the study's label
 /// and the formulation of `options`.
-std::string render_critical_speed_svg(const Study& study, const ModelOptions& options,
-                                      const CriticalSpeedResult& result,
-                                      const CriticalSpeedRequest& request);
+FR9DOF_IO_API std::string render_critical_speed_svg(const Study& study, const ModelOptions& options,
+                                                    const CriticalSpeedResult& result,
+                                                    const CriticalSpeedRequest& request);
 
 }  // namespace fr9dof::io

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "fr9dof/analysis.hpp"
+#include "fr9dof/export.hpp"
 #include "fr9dof/io/study.hpp"
 
 namespace fr9dof::io {
@@ -36,14 +37,16 @@ struct RunOutputs {
 
 /// @brief The files `fr9dof run` writes for `results` (one per speed of the run, in its
 /// order), as selected by study.outputs.
-RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>& results);
+FR9DOF_IO_API RunOutputs render_run_outputs(const Study& study,
+                                            const std::vector<SpeedResult>& results);
 
 /// @brief results.json: every speed's matrices, transfer functions, PSDs, RMS values,
 /// warnings and stability flag, in the study's units (units named in the file).
-std::string results_json(const Study& study, const std::vector<SpeedResult>& results);
+FR9DOF_IO_API std::string results_json(const Study& study, const std::vector<SpeedResult>& results);
 
 /// @brief report.txt, laid out like the FR9DOF listing.
-std::string render_report(const Study& study, const std::vector<SpeedResult>& results);
+FR9DOF_IO_API std::string render_report(const Study& study,
+                                        const std::vector<SpeedResult>& results);
 
 /// @brief Whether a table of responses per frequency has the transfer magnitude and phase
 /// columns (a run writes them for as many speeds as StudyOutputs::transfer_for says).
@@ -51,26 +54,30 @@ enum class TransferColumns { included, left_out };
 
 /// @brief The per-speed, per-input CSV table (RFC 4180, CRLF line ends): the PSDs, and
 /// the transfer magnitude and phase columns unless `transfer` leaves them out.
-std::string render_input_csv(const Study& study, const SpeedResult& result, TrackInput input,
-                             TransferColumns transfer = TransferColumns::included);
+FR9DOF_IO_API std::string render_input_csv(const Study& study, const SpeedResult& result,
+                                           TrackInput input,
+                                           TransferColumns transfer = TransferColumns::included);
 
 /// @brief rms.csv: one row per speed and input.
-std::string render_rms_csv(const Study& study, const std::vector<SpeedResult>& results);
+FR9DOF_IO_API std::string render_rms_csv(const Study& study,
+                                         const std::vector<SpeedResult>& results);
 
 /// @brief Every SVG plot of a results.json text (as results_json() writes it).
 /// @param[in] text the file's bytes @param[in] name the file name for messages
 /// @throws IoError (65) located in the file when it is not a results.json of fr9dof
-std::vector<OutputFile> render_plots_from_results(std::string_view text, const std::string& name);
+FR9DOF_IO_API std::vector<OutputFile> render_plots_from_results(std::string_view text,
+                                                                const std::string& name);
 
 /// @brief The tag of each result's speed in file names ("40", "40.5"; a second speed
 /// printing as "40" gets "40_2"), in the study's units.
-std::vector<std::string> speed_tags(const Study& study, const std::vector<SpeedResult>& results);
+FR9DOF_IO_API std::vector<std::string> speed_tags(const Study& study,
+                                                  const std::vector<SpeedResult>& results);
 
 /// @brief "alignment" | "crosslevel".
-std::string_view input_name(TrackInput input);
+FR9DOF_IO_API std::string_view input_name(TrackInput input);
 
 /// @brief The warnings of a result (SpeedResult::warnings: analyse_speed adds the
 /// "unstable_speed" warning of an unstable speed once, with the others).
-std::vector<Warning> effective_warnings(const SpeedResult& result);
+FR9DOF_IO_API std::vector<Warning> effective_warnings(const SpeedResult& result);
 
 }  // namespace fr9dof::io

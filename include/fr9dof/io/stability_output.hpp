@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/io/study.hpp"
 #include "fr9dof/stability.hpp"
 
@@ -24,11 +25,12 @@ struct ModesAtSpeed {
 
 /// @brief Builds the model of the study's car at `speed` [m/s] with `options` and computes
 /// its modes. @throws fr9dof::Error as build_model() and modes()
-ModesAtSpeed modes_at_speed(const Study& study, const ModelOptions& options, double speed);
+FR9DOF_IO_API ModesAtSpeed modes_at_speed(const Study& study, const ModelOptions& options,
+                                          double speed);
 
 /// @brief The document of `fr9dof modes --json` (ends with "\n").
-std::string modes_json(const Study& study, const ModelOptions& options,
-                       const std::vector<ModesAtSpeed>& speeds);
+FR9DOF_IO_API std::string modes_json(const Study& study, const ModelOptions& options,
+                                     const std::vector<ModesAtSpeed>& speeds);
 
 /// @brief What a critical-speed search was asked for, in the study's units.
 struct CriticalSpeedRequest {
@@ -43,8 +45,8 @@ struct CriticalSpeedRequest {
 /// result, "steps" (request.steps), "scan_steps" (critical_speed_scan_steps() of the
 /// request), "speeds_evaluated" (result.speeds.size(): the scan's speeds, refinements
 /// included) and "evaluations" (result.evaluations: those plus the bisection's).
-std::string critical_speed_json(const Study& study, const ModelOptions& options,
-                                const CriticalSpeedResult& result,
-                                const CriticalSpeedRequest& request);
+FR9DOF_IO_API std::string critical_speed_json(const Study& study, const ModelOptions& options,
+                                              const CriticalSpeedResult& result,
+                                              const CriticalSpeedRequest& request);
 
 }  // namespace fr9dof::io

@@ -18,6 +18,7 @@
 #include "fr9dof/extended_response.hpp"
 #include "fr9dof/frequency_grid.hpp"
 #include "fr9dof/creep.hpp"
+#include "fr9dof/export.hpp"
 #include "fr9dof/sweep.hpp"
 #include "fr9dof/track_psd.hpp"
 #include "fr9dof/track_table.hpp"
@@ -138,7 +139,7 @@ struct Study {
 
 /// @brief One scalar parameter of a study as files name it: the vehicle fields
 /// (parameter_fields()) and the track fields (track_fields()) under their JSON pointers.
-struct ParameterLeaf {
+struct FR9DOF_IO_API ParameterLeaf {
     std::string pointer;                ///< JSON pointer, e.g. "/wheel_rail/axles/0/conicity"
     std::vector<std::string> segments;  ///< pointer segments (array positions 0-based)
     std::string_view symbol;            ///< FR9DOF symbol, e.g. "ALAM11"
@@ -156,28 +157,29 @@ struct ParameterLeaf {
 };
 
 /// @brief Vehicle leaves (parameter_fields() order) then track leaves (track_fields() order).
-const std::vector<ParameterLeaf>& parameter_leaves();
+FR9DOF_IO_API const std::vector<ParameterLeaf>& parameter_leaves();
 
 /// @brief The leaf of a JSON pointer ("/car_body/mass") or of a library path
 /// ("car_body/mass"), or nullptr.
-const ParameterLeaf* find_parameter(std::string_view pointer_or_path);
+FR9DOF_IO_API const ParameterLeaf* find_parameter(std::string_view pointer_or_path);
 
 /// @brief The model options of a study, or with `formulation` ("fr9dof" | "corrected") that
 /// formulation's defaults keeping the study's gravity (a property of the study, not of the
 /// formulation). An empty name keeps the study's options.
-ModelOptions model_options_with_override(const Study& study, const std::string& formulation);
+FR9DOF_IO_API ModelOptions model_options_with_override(const Study& study,
+                                                       const std::string& formulation);
 
 /// @brief The limits on speeds x frequencies (kMaxEvaluations, and the memory estimate
 /// kRunBytesPerPoint against kMaxRunBytes) as a message, or "" when `speeds` speeds on a
 /// grid of `frequencies` points are within them.
-std::string check_evaluation_count(std::size_t speeds, std::size_t frequencies);
+FR9DOF_IO_API std::string check_evaluation_count(std::size_t speeds, std::size_t frequencies);
 
 /// @brief The plausible speed range (kMinSpeed .. kMaxSpeed) as a message naming the value
 /// and the range in the study's units, or "" when `speed_m_per_s` lies within it.
-std::string check_speed_range(double speed_m_per_s, UnitSystem system);
+FR9DOF_IO_API std::string check_speed_range(double speed_m_per_s, UnitSystem system);
 
 /// @brief The speed [m/s] in the study's unit system, rounded to 12 significant digits (no
 /// conversion noise): 12.192 m/s -> 40 ft/s.
-double speed_in_units(double speed_m_per_s, UnitSystem system);
+FR9DOF_IO_API double speed_in_units(double speed_m_per_s, UnitSystem system);
 
 }  // namespace fr9dof::io

@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <string>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/io/study.hpp"
 #include "fr9dof/sweep.hpp"
 
@@ -30,20 +31,20 @@ namespace fr9dof::io {
 inline constexpr int kSweepFormatVersion = 2;
 
 /// @brief One line of cases.jsonl for a case result (ends with "\n").
-std::string sweep_case_line(const Study& study, const SweepDefinition& sweep,
-                            const SweepCaseResult& result);
+FR9DOF_IO_API std::string sweep_case_line(const Study& study, const SweepDefinition& sweep,
+                                          const SweepCaseResult& result);
 
 /// @brief The header row of summary.csv (RFC 4180: ends with "\r\n").
-std::string sweep_csv_header(const Study& study, const SweepDefinition& sweep);
+FR9DOF_IO_API std::string sweep_csv_header(const Study& study, const SweepDefinition& sweep);
 
 /// @brief The summary.csv row of a case result (ends with "\r\n").
-std::string sweep_csv_row(const Study& study, const SweepDefinition& sweep,
-                          const SweepCaseResult& result);
+FR9DOF_IO_API std::string sweep_csv_row(const Study& study, const SweepDefinition& sweep,
+                                        const SweepCaseResult& result);
 
 /// @brief sweep.json: the sweep, its shard (0-based index of shard_count), the counts of the
 /// finished run and the units of every column (ends with "\n").
-std::string sweep_description_json(const Study& study, const SweepDefinition& sweep,
-                                   const SweepSummary& summary, std::size_t shard_index,
-                                   std::size_t shard_count);
+FR9DOF_IO_API std::string sweep_description_json(const Study& study, const SweepDefinition& sweep,
+                                                 const SweepSummary& summary,
+                                                 std::size_t shard_index, std::size_t shard_count);
 
 }  // namespace fr9dof::io

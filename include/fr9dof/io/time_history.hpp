@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/matrix.hpp"
 #include "fr9dof/response.hpp"
 #include "fr9dof/units.hpp"
@@ -47,9 +48,10 @@ struct TimeHistoryRms {
 /// @param[in] batches B >= 2
 /// @throws InvalidParameter when t_s and quantities differ in size, B < 2, or fewer than
 /// 10 B samples lie at t >= t0
-TimeHistoryRms time_history_rms(const std::vector<double>& t_s,
-                                const Table<double, kQuantities>& quantities, double transient_s,
-                                int batches = kSimulateRmsBatches);
+FR9DOF_IO_API TimeHistoryRms time_history_rms(const std::vector<double>& t_s,
+                                              const Table<double, kQuantities>& quantities,
+                                              double transient_s,
+                                              int batches = kSimulateRmsBatches);
 
 /// @brief time_history.csv: every `every`-th sample (0, every, 2 every, ...) of the
 /// time histories, in `system`.
@@ -60,16 +62,16 @@ TimeHistoryRms time_history_rms(const std::vector<double>& t_s,
 /// @param[in] system the unit system of the file (ft and lb, or m and N)
 /// @param[in] every >= 1: write every n-th sample [-]
 /// @throws InvalidParameter when the sizes differ or every is 0
-std::string render_time_history_csv(const std::vector<double>& t_s,
-                                    const Table<double, kQuantities>& quantities,
-                                    const std::vector<double>& alignment_m,
-                                    const std::vector<double>& crosslevel_rad,
-                                    UnitSystem system, std::size_t every = 1);
+FR9DOF_IO_API std::string render_time_history_csv(const std::vector<double>& t_s,
+                                                  const Table<double, kQuantities>& quantities,
+                                                  const std::vector<double>& alignment_m,
+                                                  const std::vector<double>& crosslevel_rad,
+                                                  UnitSystem system, std::size_t every = 1);
 
 /// @brief simulate_rms.csv: per quantity its rms and standard error, in `system`.
 /// @param[in] rms the statistics [SI], e.g. from time_history_rms()
 /// @param[in] system the unit system of the file
-std::string render_simulate_rms_csv(const TimeHistoryRms& rms, UnitSystem system);
+FR9DOF_IO_API std::string render_simulate_rms_csv(const TimeHistoryRms& rms, UnitSystem system);
 
 /// @brief What a `fr9dof simulate` run was: for its printed summary and its plot.
 struct SimulateDescription {
@@ -88,19 +90,22 @@ struct SimulateDescription {
 
 /// @brief What `fr9dof simulate` prints: the run in one line, then per quantity its rms and
 /// standard error (5 and 3 significant digits) in the study's units.
-std::string render_simulate_summary(const SimulateDescription& run, const TimeHistoryRms& rms);
+FR9DOF_IO_API std::string render_simulate_summary(const SimulateDescription& run,
+                                                  const TimeHistoryRms& rms);
 
 /// @brief time_history.svg: the alignment and crosslevel under axle 1 and the car body
 /// lateral, car body roll, axle 1 lateral force and centerplate force responses, at every
 /// `every`-th sample (io/plot.hpp's render_time_history_svg, the transient shaded).
 /// @param[in] t_s, quantities, alignment_m, crosslevel_rad as render_time_history_csv's
-std::string render_simulate_svg(const SimulateDescription& run, const std::vector<double>& t_s,
-                                const Table<double, kQuantities>& quantities,
-                                const std::vector<double>& alignment_m,
-                                const std::vector<double>& crosslevel_rad, std::size_t every);
+FR9DOF_IO_API std::string render_simulate_svg(const SimulateDescription& run,
+                                              const std::vector<double>& t_s,
+                                              const Table<double, kQuantities>& quantities,
+                                              const std::vector<double>& alignment_m,
+                                              const std::vector<double>& crosslevel_rad,
+                                              std::size_t every);
 
 /// @brief The unit of quantity q in these files: "rad" for the angles (dimensionless
 /// quantities), else the unit label of its dimension in `system` ("ft", "lb", "m", "N").
-std::string time_history_unit(int quantity, UnitSystem system);
+FR9DOF_IO_API std::string time_history_unit(int quantity, UnitSystem system);
 
 }  // namespace fr9dof::io

@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/io/plot.hpp"  // the track and time-history plots
 #include "fr9dof/io/study.hpp"
 #include "fr9dof/track_table.hpp"
@@ -24,16 +25,18 @@ namespace fr9dof::io {
 /// @brief Parses a PSD table CSV for one input into SI (tails `error`; one-sided as written).
 /// @param[in] text the file's text @param[in] name the file name for messages
 /// @throws IoErrors (65) with FILE:LINE:COL, the value as written and the rule broken
-PsdTable parse_psd_table_csv(std::string_view text, const std::string& name, TrackInput input);
+FR9DOF_IO_API PsdTable parse_psd_table_csv(std::string_view text, const std::string& name,
+                                           TrackInput input);
 /// @brief Reads and parses a PSD table CSV (IoError 66 when it cannot be read).
-PsdTable read_psd_table_csv(const std::filesystem::path& file, TrackInput input);
+FR9DOF_IO_API PsdTable read_psd_table_csv(const std::filesystem::path& file, TrackInput input);
 
 /// @brief A PSD table CSV: `spatial_frequency [rad/m|rad/ft]`, `alignment_psd [...]`,
 /// `crosslevel_psd [...]` in `system`, CRLF line ends. @param[in] omega [rad/m]
 /// @param[in] alignment [m^2/(rad/m)] @param[in] crosslevel [rad^2/(rad/m)], same size
-std::string render_psd_table_csv(const std::vector<double>& omega,
-                                 const std::vector<double>& alignment,
-                                 const std::vector<double>& crosslevel, UnitSystem system);
+FR9DOF_IO_API std::string render_psd_table_csv(const std::vector<double>& omega,
+                                               const std::vector<double>& alignment,
+                                               const std::vector<double>& crosslevel,
+                                               UnitSystem system);
 
 /// @brief A track profile: alignment and crosslevel along the track, SI.
 struct TrackProfileData {
@@ -46,10 +49,10 @@ struct TrackProfileData {
 /// @brief Parses a profile CSV: header `distance [m|ft]`, `alignment [m|ft|in|mm]`,
 /// `crosslevel [rad]`, one row per sample, evenly spaced (relative 1e-6 of the step).
 /// @throws IoErrors (65) located FILE:LINE:COL
-TrackProfileData parse_profile_csv(std::string_view text, const std::string& name);
+FR9DOF_IO_API TrackProfileData parse_profile_csv(std::string_view text, const std::string& name);
 /// @brief Reads and parses a profile CSV (IoError 66 when it cannot be read).
-TrackProfileData read_profile_csv(const std::filesystem::path& file);
+FR9DOF_IO_API TrackProfileData read_profile_csv(const std::filesystem::path& file);
 /// @brief The profile as CSV in `system` (distance and alignment in m or ft), CRLF.
-std::string render_profile_csv(const TrackProfileData& profile, UnitSystem system);
+FR9DOF_IO_API std::string render_profile_csv(const TrackProfileData& profile, UnitSystem system);
 
 }  // namespace fr9dof::io

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/io/results.hpp"
 #include "fr9dof/io/track.hpp"
 #include "fr9dof/track_estimate.hpp"
@@ -34,12 +35,12 @@ struct ProfileSynthesis {
 /// @brief A profile synthesized from the spectra (the file header's recipe): distance
 /// start_m + i ds, alignment [m], crosslevel [rad]; unit_system SI.
 /// @throws InvalidParameter when step or samples break synthesize_sampled_profile's rules
-TrackProfileData synthesize_track_profile(const TrackSpectra& spectra,
-                                          const ProfileSynthesis& synthesis);
+FR9DOF_IO_API TrackProfileData synthesize_track_profile(const TrackSpectra& spectra,
+                                                        const ProfileSynthesis& synthesis);
 
 /// @brief One channel of a sampled profile as a function of distance: linear between its
 /// samples, zero outside them (the car starts on perfect track).
-class SampledProfile {
+class FR9DOF_IO_API SampledProfile {
 public:
     /// @param[in] start_m distance of the first sample [m] @param[in] step_m [m], > 0
     /// @param[in] values the samples (at least 2), kept by reference: they must outlive this
@@ -54,8 +55,8 @@ private:
 };
 
 /// @brief The alignment (or crosslevel) channel of a profile as a function of distance.
-SampledProfile alignment_of(const TrackProfileData& profile);
-SampledProfile crosslevel_of(const TrackProfileData& profile);
+FR9DOF_IO_API SampledProfile alignment_of(const TrackProfileData& profile);
+FR9DOF_IO_API SampledProfile crosslevel_of(const TrackProfileData& profile);
 
 /// @brief Welch's PSDs of a profile and the fit of eqs. 15-16.
 struct TrackPsdAnalysis {
@@ -71,20 +72,22 @@ struct TrackPsdAnalysis {
 /// @brief The PSDs and the fit of a profile. Without a band (NaN) the fit runs from the 4th
 /// ordinate (the linear detrend and the window take the lowest bins) to half the Nyquist
 /// frequency. @param[in] fit_low, fit_high [rad/m] @throws InvalidParameter as welch_psd
-TrackPsdAnalysis analyse_track_profile(const TrackProfileData& profile, const WelchOptions& welch,
-                                       double fit_low = std::numeric_limits<double>::quiet_NaN(),
-                                       double fit_high = std::numeric_limits<double>::quiet_NaN());
+FR9DOF_IO_API TrackPsdAnalysis
+analyse_track_profile(const TrackProfileData& profile, const WelchOptions& welch,
+                      double fit_low = std::numeric_limits<double>::quiet_NaN(),
+                      double fit_high = std::numeric_limits<double>::quiet_NaN());
 
 /// @brief fit.txt (and what `fr9dof track-psd` prints): the profile, the estimator, and
 /// AX, OMGC, APHI, OMGS with their standard errors in the profile's unit system.
 /// @param[in] source the profile's name as given
-std::string render_track_fit_text(const std::string& source, const TrackProfileData& profile,
-                                  const TrackPsdAnalysis& analysis);
+FR9DOF_IO_API std::string render_track_fit_text(const std::string& source,
+                                                const TrackProfileData& profile,
+                                                const TrackPsdAnalysis& analysis);
 
 /// @brief The files of `fr9dof track-psd`: track_psd.csv (the estimates from the 4th
 /// ordinate on, a table a config can name), track_psd.svg (estimates and fits) and fit.txt.
-std::vector<OutputFile> render_track_psd_outputs(const std::string& source,
-                                                 const TrackProfileData& profile,
-                                                 const TrackPsdAnalysis& analysis);
+FR9DOF_IO_API std::vector<OutputFile> render_track_psd_outputs(const std::string& source,
+                                                               const TrackProfileData& profile,
+                                                               const TrackPsdAnalysis& analysis);
 
 }  // namespace fr9dof::io
