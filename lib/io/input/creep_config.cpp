@@ -11,6 +11,7 @@
 
 #include "../detail.hpp"
 #include "fr9dof/creep.hpp"
+#include "fr9dof/io/creep.hpp"  // FR9DOF_IO_API on creep_text, creep_json
 
 namespace fr9dof::io::detail {
 
