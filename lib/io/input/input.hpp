@@ -184,7 +184,19 @@ std::optional<Formulation> parse_formulation(std::string_view name);
 // ------------------------------------------------------------------------------------------
 // The deck (deck_reader.cpp, deck_writer.cpp) has no other entry than fr9dof/io/config.hpp.
 
-/// Parses a JSON text, locating a syntax error as FILE:LINE:COL. @throws IoError 65
-nlohmann::json parse_json_text(std::string_view text, const std::string& name);
+// ------------------------------------------------------------------------------------------
+// results.json for `fr9dof plot` (results_reader.cpp): read by the one JSON reader, what the
+// plot wing draws (PlotData: plot/plot_detail.hpp).
+
+struct PlotData;
+
+/// The plot data of the results.json text of file `name`. Each run's unit system and
+/// formulation (its own, or the file's for a results.json before format version 2) must be
+/// the same: a file merged from runs in US and SI units, or of both formulations, is
+/// refused, not drawn on wrong axes.
+/// @throws IoError (65) located FILE:LINE:COL for a syntax error (the parser's words),
+/// FILE: /pointer when a key the plots need is missing or wrong; IoErrors for several
+/// problems (duplicate keys)
+PlotData read_results_json(std::string_view text, const std::string& name);
 
 }  // namespace fr9dof::io::detail

@@ -193,21 +193,12 @@ bool is_word_char(char c) {
 /// The reader of one document's text: its errors go to `errors`.
 class DocumentReader {
 public:
-    DocumentReader(std::string_view text, const std::string& name, std::vector<IoError>& errors)
-        : text_(text), name_(name), errors_(errors) {}
+    DocumentReader(std::string_view text, const std::string& name, std::vector<IoError>& errors,
+                   JsonSyntaxWords words)
+        : text_(text), name_(name), errors_(errors), words_(words) {}
 
     std::optional<JsonDocument> read() {
-        if (const auto bad = find_invalid_utf8(text_); bad != std::string_view::npos) {
-            located_error(bad,
-                          fmt::format("invalid UTF-8 byte 0x{:02x}: a config must be UTF-8 text",
-                                      static_cast<unsigned char>(text_[bad])));
-            return std::nullopt;
-        }
-        if (text_.find_first_not_of(" \t\r\n") == std::string_view::npos ||
-            text_ == "\xEF\xBB\xBF") {
-            errors_.emplace_back(data_error, name_, "the file is empty: expected a JSON object");
-            return std::nullopt;
-        }
+        if (words_ == JsonSyntaxWords::explained && !check_text()) return std::nullopt;
 
         ojson root;
         DomBuilder builder(root);
@@ -215,7 +206,10 @@ public:
         for (const auto& d : builder.duplicates())
             error(d, "duplicate key: the key appears more than once in its object");
         if (builder.failed()) {
-            report_parse_failure(builder.failure());
+            if (words_ == JsonSyntaxWords::explained || !builder.failure().syntax)
+                report_parse_failure(builder.failure());
+            else
+                report_parser_words(builder.failure());
             return std::nullopt;
         }
         JsonDocument doc;
@@ -225,6 +219,32 @@ public:
     }
 
 private:
+    /// Invalid UTF-8 and an empty file, named before the parser words them its way.
+    bool check_text() {
+        if (const auto bad = find_invalid_utf8(text_); bad != std::string_view::npos) {
+            located_error(bad,
+                          fmt::format("invalid UTF-8 byte 0x{:02x}: a config must be UTF-8 text",
+                                      static_cast<unsigned char>(text_[bad])));
+            return false;
+        }
+        if (text_.find_first_not_of(" \t\r\n") == std::string_view::npos ||
+            text_ == "\xEF\xBB\xBF") {
+            errors_.emplace_back(data_error, name_, "the file is empty: expected a JSON object");
+            return false;
+        }
+        return true;
+    }
+
+    /// A syntax error in the parser's words, at the character it failed on.
+    void report_parser_words(const DomBuilder::Failure& f) {
+        // nlohmann: "[json.exception.parse_error.101] parse error at line 1, column 1: syntax
+        // error while parsing value - ..."; keep what follows the location.
+        std::string what = f.message;
+        const auto at = what.find(": ", what.find("parse error"));
+        if (at != std::string::npos) what = what.substr(at + 2);
+        located_error(f.position == 0 ? 0 : f.position - 1, what);
+    }
+
     void error(const std::string& pointer, const std::string& message) {
         errors_.emplace_back(data_error, pointer.empty() ? name_ : name_ + ": " + pointer, message);
     }
@@ -286,6 +306,7 @@ private:
     std::string_view text_;
     const std::string& name_;
     std::vector<IoError>& errors_;
+    JsonSyntaxWords words_;
 };
 
 }  // namespace
@@ -310,8 +331,9 @@ std::string describe_json(const ojson& v) {
 }
 
 std::optional<JsonDocument> read_json_document(std::string_view text, const std::string& name,
-                                               std::vector<IoError>& errors) {
-    return DocumentReader(text, name, errors).read();
+                                               std::vector<IoError>& errors,
+                                               JsonSyntaxWords words) {
+    return DocumentReader(text, name, errors, words).read();
 }
 
 }  // namespace fr9dof::io::detail

@@ -3,7 +3,6 @@
 #include <fmt/core.h>
 
 #include <future>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -91,29 +90,8 @@ RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>
     return out;
 }
 
-namespace detail {
-
-nlohmann::json parse_json_text(std::string_view text, const std::string& name) {
-    try {
-        return nlohmann::json::parse(text.begin(), text.end());
-    } catch (const nlohmann::json::parse_error& e) {
-        const TextPosition p = position_of(text, e.byte == 0 ? 0 : e.byte - 1);
-        // nlohmann's text: "[json.exception.parse_error.101] parse error at line 1, column 1:
-        // syntax error while parsing value - ..."; keep what follows the location.
-        std::string what = e.what();
-        const auto at = what.find(": ", what.find("parse error"));
-        if (at != std::string::npos) what = what.substr(at + 2);
-        throw IoError(data_error, fmt::format("{}:{}:{}", name, p.line, p.column), what);
-    }
-}
-
-}  // namespace detail
-
 std::vector<OutputFile> render_plots_from_results(std::string_view text, const std::string& name) {
-    const nlohmann::json j = detail::parse_json_text(text, name);
-    if (!j.is_object() || !j.contains("runs"))
-        throw IoError(data_error, name + ": /runs", "not a results.json of fr9dof run");
-    return detail::render_plots(detail::plot_data(j, name));
+    return detail::render_plots(detail::read_results_json(text, name));
 }
 
 }  // namespace fr9dof::io

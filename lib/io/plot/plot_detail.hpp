@@ -1,10 +1,8 @@
-// Internals of the plot wing (lib/io/plot/*.cpp, and the results.json reader that
-// `fr9dof plot` uses). Not installed; nlohmann::json appears here only in plot_data's
-// signature. The public side: fr9dof/io/plot.hpp.
+// Internals of the plot wing (lib/io/plot/*.cpp; the input wing's results.json reader fills
+// PlotData for `fr9dof plot`). Not installed. The public side: fr9dof/io/plot.hpp.
 #pragma once
 
 #include <array>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -50,14 +48,8 @@ struct PlotData {
 /// The plot data of a run's results, straight from the results (what `run` draws).
 PlotData plot_data(const Study& config, const std::vector<SpeedResult>& results);
 
-/// The plot data of a results.json value (what `plot` draws). Each run's unit system and
-/// formulation (its own, or the file's for a results.json before format version 2) must be
-/// the same: a file merged from runs in US and SI units, or of both formulations, is
-/// refused, not drawn on wrong axes.
-/// @throws IoError (65) with a JSON pointer when a key the plots need is missing or wrong
-PlotData plot_data(const nlohmann::json& results, const std::string& source);
-
-
+// The plot data of a results.json text (what `plot` draws): the input wing's
+// detail::read_results_json (input/input.hpp).
 
 /// Every SVG plot of a run: rms_vs_speed.svg for several speeds, the 12 PSD plots, and the
 /// transfer plots when every run has transfer magnitudes.

@@ -1,18 +1,22 @@
-// The results.json reader of `fr9dof plot`: PlotData from a results.json value (the plots
-// themselves: run_plots.cpp over the SVG engine svg.hpp).
+// The results.json reader of `fr9dof plot`: the text read by the one JSON reader
+// (json_reader.hpp), then PlotData from its values (the plots themselves: the plot wing,
+// run_plots.cpp over the SVG engine svg.hpp).
 #include <fmt/core.h>
 
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
-#include "../detail.hpp"
+#include "../plot/plot_detail.hpp"
+#include "json_reader.hpp"
 
 namespace fr9dof::io::detail {
 
 namespace {
 
-using nlohmann::json;
+using json = nlohmann::ordered_json;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -71,9 +75,8 @@ private:
 
 constexpr const char* kInputKeys[] = {"alignment", "crosslevel"};
 
-}  // namespace
-
-PlotData plot_data(const json& results, const std::string& source) {
+/// PlotData of a results.json value; `source` names the file in messages.
+PlotData plot_data_of(const json& results, const std::string& source) {
     const Reader rd(results, source);
     const json& runs = rd.at("/runs");
     if (!runs.is_array()) throw IoError(data_error, source + ": /runs", "expected an array");
@@ -153,4 +156,18 @@ PlotData plot_data(const json& results, const std::string& source) {
     }
     return d;
 }
+
+}  // namespace
+
+PlotData read_results_json(std::string_view text, const std::string& name) {
+    std::vector<IoError> errors;
+    auto doc = read_json_document(text, name, errors, JsonSyntaxWords::parser);
+    if (errors.size() == 1) throw IoError(errors.front());
+    if (!errors.empty()) throw IoErrors(std::move(errors));
+    const json& j = doc->root;
+    if (!j.is_object() || !j.contains("runs"))
+        throw IoError(data_error, name + ": /runs", "not a results.json of fr9dof run");
+    return plot_data_of(j, name);
+}
+
 }  // namespace fr9dof::io::detail
