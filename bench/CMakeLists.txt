@@ -13,6 +13,6 @@ foreach(bench_source IN LISTS FR9DOF_BENCH_SOURCES)
 endforeach()
 
 # bench_outputs times the I/O library's renderers one by one, so it also reads its private
-# header (lib/io/detail.hpp, which names nlohmann_json) and the shipped examples/hopper.json.
+# headers (lib/io/plot/plot_detail.hpp) and the shipped examples/hopper.json.
 target_link_libraries(bench_outputs PRIVATE fr9dof::io fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_definitions(bench_outputs PRIVATE FR9DOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "../lib/io/detail.hpp"
+#include "../lib/io/plot/plot_detail.hpp"
 #include "fr9dof/fr9dof.hpp"
 #include "fr9dof/io/config.hpp"
 #include "fr9dof/io/results.hpp"

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "../lib/io/detail.hpp"  // the I/O library's internals: JSON forms, leaf lookup
+#include "../lib/io/input/input.hpp"  // the input wing's internals: JSON forms, leaf lookup
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include <limits>
 #include <optional>
 
-#include "../detail.hpp"
+#include "input.hpp"
 #include "fr9dof/creep.hpp"
 
 namespace fr9dof::io::detail {

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "../detail.hpp"
+#include "input.hpp"
 #include "creep_config.hpp"
 #include "fr9dof/creep.hpp"
 #include "fr9dof/io/track.hpp"

@@ -11,7 +11,7 @@
 #include <string>
 #include <utility>
 
-#include "../detail.hpp"
+#include "input.hpp"
 #include "fr9dof/io/config.hpp"
 #include "fr9dof/io/format.hpp"
 #include "fr9dof/io/track.hpp"

@@ -16,7 +16,7 @@
 #include <cmath>
 #include <iterator>
 
-#include "../detail.hpp"
+#include "output_detail.hpp"
 #include "number_text.hpp"
 
 namespace fr9dof::io {

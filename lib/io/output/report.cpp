@@ -17,7 +17,8 @@
 #include <iterator>
 #include <string>
 
-#include "../detail.hpp"
+#include "../input/input.hpp"  // upper
+#include "output_detail.hpp"
 
 namespace fr9dof::io {
 using namespace detail;  // this file implements both

@@ -16,7 +16,8 @@
 #include <utility>
 #include <stdexcept>
 
-#include "../detail.hpp"
+#include "../input/input.hpp"  // the parameter tree
+#include "output_detail.hpp"
 #include "json_out.hpp"
 #include "fr9dof/io/ride.hpp"
 

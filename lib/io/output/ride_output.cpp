@@ -9,7 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "../detail.hpp"
+#include "../plot/plot_detail.hpp"  // render_curves_svg
+#include "output_detail.hpp"
 #include "number_text.hpp"
 #include "json_out.hpp"
 #include "../../detail/parallel.hpp"

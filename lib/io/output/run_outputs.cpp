@@ -7,7 +7,9 @@
 #include <utility>
 #include <vector>
 
-#include "../detail.hpp"
+#include "../input/input.hpp"  // read_results_json
+#include "../plot/plot_detail.hpp"
+#include "output_detail.hpp"
 #include "fr9dof/io/ride.hpp"
 
 namespace fr9dof::io {

@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "../detail.hpp"
+#include <nlohmann/json.hpp>
+
+#include "output_detail.hpp"
 
 namespace fr9dof::io {
 namespace {

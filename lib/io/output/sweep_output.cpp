@@ -11,7 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "../detail.hpp"
+#include <nlohmann/json.hpp>
+
+#include "../input/input.hpp"  // clean_from_si, parameter_dimension
+#include "output_detail.hpp"
 #include "number_text.hpp"
 
 namespace fr9dof::io {

@@ -17,7 +17,8 @@
 #include <limits>
 #include <string>
 
-#include "../detail.hpp"
+#include "fr9dof/io/format.hpp"
+#include "fr9dof/io/units.hpp"
 #include "plot_detail.hpp"
 #include "svg.hpp"
 
