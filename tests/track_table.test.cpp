@@ -226,6 +226,40 @@ TEST_CASE("bad tables get located errors", "[track_table]") {
               "strictly down the table (previous 1)");
 }
 
+TEST_CASE("CSV numbers follow the config's rule: decimal JSON numbers, no hex, '+' or inf",
+          "[track_table]") {
+    const std::string h = "spatial_frequency [rad/m],alignment_psd [m^2/(rad/m)]\n";
+    auto psd = [&](const std::string& cell) {
+        return first_error([&] {
+            io::parse_psd_table_csv(h + "0.1,1e-6\n" + cell + ",1e-7\n", "t.csv",
+                                    TrackInput::alignment);
+        });
+    };
+    const std::string decimal = "is not a decimal number: numbers are written as in JSON "
+                                "(-12.5, 3e-4; no '+', hex or leading zeros)";
+    CHECK(psd("0x10") == "t.csv:3:1: '0x10' " + decimal);  // strtod read it as 16
+    CHECK(psd("+0.2") == "t.csv:3:1: '+0.2' " + decimal);
+    CHECK(psd("0.2e+1") == "no error");
+    CHECK(psd("02") == "t.csv:3:1: '02' " + decimal);
+    CHECK(psd(".2") == "t.csv:3:1: '.2' " + decimal);
+    CHECK(psd("2.") == "t.csv:3:1: '2.' " + decimal);
+    CHECK(psd("0x1p-2") == "t.csv:3:1: '0x1p-2' " + decimal);
+    for (const char* cell : {"inf", "-inf", "nan", "infinity", "1e", "1e400", "0x"}) {
+        INFO(cell);
+        CHECK(psd(cell) == std::string("t.csv:3:1: '") + cell + "' is not a finite number");
+    }
+    // A profile: every cell by the same rule, each problem located.
+    const std::string ph = "distance [m],alignment [m],crosslevel [rad]\n";
+    CHECK(first_error([&] { io::parse_profile_csv(ph + "0,0,0\n1,0x1,0\n", "p.csv"); }) ==
+          "p.csv:3:3: '0x1' " + decimal);
+    CHECK(first_error([&] { io::parse_profile_csv(ph + "0,0,0\n+1,0,0\n", "p.csv"); }) ==
+          "p.csv:3:1: '+1' " + decimal);
+    CHECK(first_error([&] { io::parse_profile_csv(ph + "0,0,0\n1,0,nan\n", "p.csv"); }) ==
+          "p.csv:3:5: 'nan' is not a finite number");
+    CHECK(first_error([&] { io::parse_profile_csv(ph + "0,0,0\n1,-0.5e-3,0\n2,0,0\n", "p.csv"); }) ==
+          "no error");
+}
+
 #ifdef FR9DOF_CLI_PATH
 TEST_CASE("a bad table: the CLI exits 65 and writes nothing", "[track_table][cli]") {
     test::TempDir tmp("fr9dof_track_table_cli");

@@ -93,6 +93,11 @@ bool is_continuation_byte(unsigned char c);
 /// Whether `s` is a non-empty run of decimal digits (an array position of a pointer).
 bool all_digits(std::string_view s);
 
+/// Whether `s` is, whole, a number in JSON's form (RFC 8259: an optional '-', digits without
+/// a leading zero, an optional fraction and exponent): the one rule of numbers in CSV
+/// tables, as in configs.
+bool is_json_number(std::string_view s);
+
 /// The segments of a path or pointer split at '/', '.', '[' and ']'.
 std::vector<std::string> split_path(std::string_view path);
 

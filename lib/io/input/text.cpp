@@ -233,6 +233,29 @@ double clean_from_si(double si, Dimension dim, UnitSystem system) {
 
 namespace detail {
 
+bool is_json_number(std::string_view s) {
+    std::size_t i = 0;
+    auto digits = [&] {
+        const std::size_t from = i;
+        while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])) != 0) ++i;
+        return i - from;
+    };
+    if (i < s.size() && s[i] == '-') ++i;
+    const std::size_t int_from = i;
+    const std::size_t int_digits = digits();
+    if (int_digits == 0 || (int_digits > 1 && s[int_from] == '0')) return false;
+    if (i < s.size() && s[i] == '.') {
+        ++i;
+        if (digits() == 0) return false;
+    }
+    if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+        ++i;
+        if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+        if (digits() == 0) return false;
+    }
+    return i == s.size();
+}
+
 bool all_digits(std::string_view s) {
     return !s.empty() &&
            std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c) != 0; });

@@ -121,8 +121,8 @@ std::string psd_unit_label(TrackInput input, UnitSystem s) {
                                           : fmt::format("rad^2/(rad/{})", l);
 }
 
-/// A number as written (the whole cell), or nothing.
-std::optional<double> parse_number(std::string_view cell) {
+/// The number of a cell, the whole cell as written, or nothing.
+std::optional<double> read_number(std::string_view cell) {
     std::string s(cell);
     if (s.empty()) return std::nullopt;
     char* end = nullptr;
@@ -130,6 +130,26 @@ std::optional<double> parse_number(std::string_view cell) {
     const double x = std::strtod(s.c_str(), &end);
     if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(x)) return std::nullopt;
     return x;
+}
+
+/// Why a cell is not a number (the message, without location), or "" when it is one. The
+/// rule is the config's: a JSON number (an optional '-', digits without leading zeros, an
+/// optional fraction and exponent), finite; strtod's other forms (hex, a leading '+',
+/// "inf", "nan") are refused.
+std::string number_problem(std::string_view cell) {
+    if (!read_number(cell))
+        return fmt::format("'{}' is not a finite number", detail::printable(cell));
+    if (!detail::is_json_number(cell))
+        return fmt::format("'{}' is not a decimal number: numbers are written as in JSON "
+                           "(-12.5, 3e-4; no '+', hex or leading zeros)",
+                           detail::printable(cell));
+    return {};
+}
+
+/// A cell's number, or nothing (number_problem says why).
+std::optional<double> parse_number(std::string_view cell) {
+    if (!number_problem(cell).empty()) return std::nullopt;
+    return read_number(cell);
 }
 
 // ------------------------------------------------------------------------------------------
@@ -304,8 +324,7 @@ PsdTable parse_psd_table_csv(std::string_view text, const std::string& name, Tra
         const auto sv = parse_number(row.cells[col].text);
         bool ok = true;
         if (!xv) {
-            errors.at(row.cells[0].offset, fmt::format("'{}' is not a finite number",
-                                                       detail::printable(row.cells[0].text)));
+            errors.at(row.cells[0].offset, number_problem(row.cells[0].text));
             ok = false;
         } else if (!(*xv > 0)) {
             errors.at(row.cells[0].offset,
@@ -313,8 +332,7 @@ PsdTable parse_psd_table_csv(std::string_view text, const std::string& name, Tra
             ok = false;
         }
         if (!sv) {
-            errors.at(row.cells[col].offset, fmt::format("'{}' is not a finite number",
-                                                         detail::printable(row.cells[col].text)));
+            errors.at(row.cells[col].offset, number_problem(row.cells[col].text));
             ok = false;
         } else if (!(*sv > 0)) {
             errors.at(row.cells[col].offset,
@@ -426,8 +444,7 @@ TrackProfileData parse_profile_csv(std::string_view text, const std::string& nam
             const Cell& cell = row.cells[std::size_t(cols[k])];
             auto x = parse_number(cell.text);
             if (!x) {
-                errors.at(cell.offset, fmt::format("'{}' is not a finite number",
-                                                   detail::printable(cell.text)));
+                errors.at(cell.offset, number_problem(cell.text));
                 ok = false;
             } else
                 v[k] = *x;
