@@ -150,6 +150,20 @@ TEST_CASE("a broken sweep does not load: located errors, as the sweep command gi
         j["sweep"]["creep_scale"] = {0.3, "x"};
         CHECK(contains(errors_of(j), "bad.json: /sweep/creep_scale/1: must be a number"));
     }
+    SECTION("every problem at once, each as it is alone, in the order of the sweep") {
+        auto j = us_sweep_config();
+        j["sweep"]["speed"] = {40};
+        j["sweep"]["speeds"] = {40, -5, 60};
+        j["sweep"]["parameters"][0]["path"] = "car_body/mas";
+        j["sweep"]["creep_scale"] = {0.3, "x"};
+        const auto e = errors_of(j);
+        REQUIRE(e.size() == 4);
+        CHECK(e[0].find("bad.json: /sweep/speed: unknown key") == 0);
+        CHECK(e[1].find("bad.json: /sweep/speeds/1: value -5 ft/s must be > 0") == 0);
+        CHECK(e[2].find("bad.json: /sweep/parameters/0: \"car_body/mas\" is not a parameter "
+                        "path") == 0);
+        CHECK(e[3] == "bad.json: /sweep/creep_scale/1: must be a number");
+    }
 }
 
 #ifdef FR9DOF_CLI_PATH

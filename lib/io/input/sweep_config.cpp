@@ -25,41 +25,58 @@ class SweepReader {
 public:
     SweepReader(const Study& config, std::string name) : config_(config), name_(std::move(name)) {}
 
+    /// The sweep in SI. Every problem is collected, one per item (an unknown key, a speed, an
+    /// axis, creep_scale): @throws IoError for one problem, IoErrors for several.
     SweepSpec read(const nlohmann::json& s) {
+        SweepSpec spec;
+        read_into(s, spec);
+        if (errors_.size() == 1) throw IoError(errors_.front());
+        if (!errors_.empty()) throw IoErrors(std::move(errors_));
+        return spec;
+    }
+
+private:
+    void read_into(const nlohmann::json& s, SweepSpec& spec) {
         if (!s.is_object()) fail("/sweep", "must be an object");
         for (const auto& [key, value] : s.items()) {
             (void)value;
             if (key != "speeds" && key != "parameters" && key != "creep_scale")
-                fail("/sweep/" + key,
+                note("/sweep/" + key,
                      "unknown key (expected \"speeds\", \"parameters\", \"creep_scale\")");
         }
 
-        refuse_too_many_cases(s);
+        // Nothing is expanded beyond the case limit.
+        if (!attempt([&] { refuse_too_many_cases(s); })) return;
 
-        SweepSpec spec;
         SweepDefinition& def = spec.definition;
         spec.speeds_given = s.contains("speeds");
         if (s.contains("speeds")) {
             // Checked here, in the config's units and at the value's pointer (the library
             // would say it in m/s at "/sweep").
             const auto& speeds = s.at("speeds");
-            const std::vector<double> listed = number_list(speeds, "/sweep/speeds");
+            std::vector<double> listed;
+            bool speeds_ok = attempt([&] { listed = number_list(speeds, "/sweep/speeds"); });
             const std::string unit(unit_label(Dimension::speed, config_.unit_system));
             for (std::size_t i = 0; i < listed.size(); ++i) {
-                const std::string where =
-                    speeds.is_array() ? fmt::format("/sweep/speeds/{}", i) : "/sweep/speeds";
-                const double v = listed[i];
-                if (!(v > 0.0))
-                    fail(where, fmt::format("value {} {} must be > 0", format_number(v), unit));
-                const double si = to_si(v, Dimension::speed, config_.unit_system);
-                if (const std::string m = check_speed_range(si, config_.unit_system); !m.empty())
-                    fail(where, m);
-                def.speeds.push_back(si);
+                speeds_ok &= attempt([&] {
+                    const std::string where =
+                        speeds.is_array() ? fmt::format("/sweep/speeds/{}", i) : "/sweep/speeds";
+                    const double v = listed[i];
+                    if (!(v > 0.0))
+                        fail(where, fmt::format("value {} {} must be > 0", format_number(v), unit));
+                    const double si = to_si(v, Dimension::speed, config_.unit_system);
+                    if (const std::string m = check_speed_range(si, config_.unit_system);
+                        !m.empty())
+                        fail(where, m);
+                    def.speeds.push_back(si);
+                });
             }
+            if (speeds_ok && def.speeds.empty())
+                note("/sweep/speeds", "no speeds: give sweep.speeds or speeds");
         } else {
             def.speeds = config_.speeds;
+            if (def.speeds.empty()) note("/sweep/speeds", "no speeds: give sweep.speeds or speeds");
         }
-        if (def.speeds.empty()) fail("/sweep/speeds", "no speeds: give sweep.speeds or speeds");
         // A creep form: each case derives F11..F33 again from its car and its form inputs.
         def.creep = config_.creep_form;
 
@@ -67,38 +84,59 @@ public:
             const auto& p = s.at("parameters");
             if (p.is_object()) {
                 // Object form: axes in the order of their names (JSON objects are unordered).
-                for (const auto& [name, spec] : p.items())
-                    def.axes.push_back(axis(name, spec, "/sweep/parameters/" + escape(name)));
+                for (const auto& [name, spec_of_axis] : p.items())
+                    attempt([&, &name = name, &axis_spec = spec_of_axis] {
+                        def.axes.push_back(
+                            axis(name, axis_spec, "/sweep/parameters/" + escape(name)));
+                    });
             } else if (p.is_array()) {
                 // Array form: axes in the given order; each entry names "path" or "name"+"paths".
                 for (std::size_t i = 0; i < p.size(); ++i) {
-                    const std::string ptr = fmt::format("/sweep/parameters/{}", i);
-                    const auto& spec = p[i];
-                    if (!spec.is_object()) fail(ptr, "must be an object");
-                    std::string name;
-                    if (spec.contains("name") && spec.at("name").is_string())
-                        name = spec.at("name").get<std::string>();
-                    else if (spec.contains("path") && spec.at("path").is_string())
-                        name = spec.at("path").get<std::string>();
-                    else
-                        fail(ptr, "needs \"path\" (or \"name\" with \"paths\")");
-                    def.axes.push_back(axis(name, spec, ptr));
+                    attempt([&] {
+                        const std::string ptr = fmt::format("/sweep/parameters/{}", i);
+                        const auto& axis_spec = p[i];
+                        if (!axis_spec.is_object()) fail(ptr, "must be an object");
+                        std::string name;
+                        if (axis_spec.contains("name") && axis_spec.at("name").is_string())
+                            name = axis_spec.at("name").get<std::string>();
+                        else if (axis_spec.contains("path") && axis_spec.at("path").is_string())
+                            name = axis_spec.at("path").get<std::string>();
+                        else
+                            fail(ptr, "needs \"path\" (or \"name\" with \"paths\")");
+                        def.axes.push_back(axis(name, axis_spec, ptr));
+                    });
                 }
             } else {
-                fail("/sweep/parameters", "must be an object or an array");
+                note("/sweep/parameters", "must be an object or an array");
             }
         }
         if (s.contains("creep_scale")) {
-            for (const auto& a : def.axes)
-                if (a.name == "creep_scale")
-                    fail("/sweep/creep_scale", "creep_scale is given twice (also in parameters)");
-            def.axes.push_back(
-                creep_scale_axis(number_list(s.at("creep_scale"), "/sweep/creep_scale")));
+            attempt([&] {
+                for (const auto& a : def.axes)
+                    if (a.name == "creep_scale")
+                        fail("/sweep/creep_scale",
+                             "creep_scale is given twice (also in parameters)");
+                def.axes.push_back(
+                    creep_scale_axis(number_list(s.at("creep_scale"), "/sweep/creep_scale")));
+            });
         }
-        return spec;
     }
 
-private:
+    /// Runs one item's reading; its problem (the first) is kept and false returned.
+    template <class F>
+    bool attempt(F&& read_item) {
+        try {
+            read_item();
+            return true;
+        } catch (const IoError& e) {
+            errors_.push_back(e);
+            return false;
+        }
+    }
+    void note(const std::string& pointer, const std::string& message) {
+        errors_.emplace_back(data_error, fmt::format("{}: {}", name_, pointer), message);
+    }
+
     /// The number of values a list or range gives, from its form alone (nothing expanded);
     /// 1 for a malformed one (number_list() reports it).
     static double list_size(const nlohmann::json& j) {
@@ -347,6 +385,7 @@ private:
 
     const Study& config_;
     std::string name_;
+    std::vector<IoError> errors_;
 };
 
 
