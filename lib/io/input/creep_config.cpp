@@ -9,7 +9,7 @@
 #include <limits>
 #include <optional>
 
-#include "../detail.hpp"
+#include "input.hpp"
 #include "fr9dof/creep.hpp"
 #include "fr9dof/io/creep.hpp"  // FR9DOF_IO_API on creep_text, creep_json
 

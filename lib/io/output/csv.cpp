@@ -17,7 +17,7 @@
 #include <iterator>
 
 #include "fr9dof/units.hpp"
-#include "../detail.hpp"
+#include "output_detail.hpp"
 #include "number_text.hpp"
 
 namespace fr9dof::io {

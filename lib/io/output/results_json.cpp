@@ -17,7 +17,8 @@
 #include <stdexcept>
 
 #include "fr9dof/units.hpp"
-#include "../detail.hpp"
+#include "../input/input.hpp"  // the parameter tree
+#include "output_detail.hpp"
 #include "json_out.hpp"
 #include "fr9dof/io/ride.hpp"
 
