@@ -7,12 +7,9 @@
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <optional>
 #include <string>
 
 #include "cli.hpp"
@@ -35,30 +32,6 @@ bool same_file(const fs::path& a, const fs::path& b) {
     const auto na = fs::weakly_canonical(fs::absolute(a, ec), ec);
     const auto nb = fs::weakly_canonical(fs::absolute(b, ec), ec);
     return na == nb;
-}
-
-bool same_value(double a, double b, bool exact) {
-    return exact ? a == b : std::abs(a - b) <= 1e-15 * std::max(std::abs(a), std::abs(b));
-}
-
-/// The same sweep, values compared as the parameters are (exactly, or to the last bits).
-bool same_sweep(const std::optional<io::SweepSpec>& a, const std::optional<io::SweepSpec>& b,
-                bool exact) {
-    if (a.has_value() != b.has_value()) return false;
-    if (!a) return true;
-    const SweepDefinition &x = a->definition, &y = b->definition;
-    if (x.speeds.size() != y.speeds.size() || x.axes.size() != y.axes.size()) return false;
-    for (std::size_t i = 0; i < x.speeds.size(); ++i)
-        if (!same_value(x.speeds[i], y.speeds[i], exact)) return false;
-    for (std::size_t k = 0; k < x.axes.size(); ++k) {
-        const SweepAxis &p = x.axes[k], &q = y.axes[k];
-        if (p.name != q.name || p.paths != q.paths || p.kind != q.kind ||
-            p.values.size() != q.values.size())
-            return false;
-        for (std::size_t i = 0; i < p.values.size(); ++i)
-            if (!same_value(p.values[i], q.values[i], exact)) return false;
-    }
-    return true;
 }
 
 void convert(const ConvertOptions& o) {
@@ -92,45 +65,16 @@ void convert(const ConvertOptions& o) {
                            ".json config");
         cfg.unit_system = UnitSystem::US;
         text = io::write_deck(cfg);
-        const io::OutputSelection all;
-        if (!cfg.analysis.check_stability || cfg.outputs.report != all.report ||
-            cfg.outputs.csv != all.csv || cfg.outputs.plots != all.plots ||
-            cfg.outputs.results_json != all.results_json || cfg.outputs.rms != all.rms ||
-            cfg.outputs.transfer.has_value() ||
-            cfg.analysis.band_cutoff_warning != AnalysisOptions{}.band_cutoff_warning)
-            fmt::print(stderr,
-                       "fr9dof: warning: {}: a deck has no place for \"outputs\", "
-                       "\"stability_check\" and \"band_cutoff_warning\": they were dropped\n",
-                       name);
-        if (cfg.sweep)
-            fmt::print(stderr,
-                       "fr9dof: warning: {}: a deck has no place for \"sweep\": it was "
-                       "dropped\n",
-                       name);
-        if (cfg.ride)
-            fmt::print(stderr,
-                       "fr9dof: warning: {}: a deck has no place for \"ride\": it was "
-                       "dropped\n",
-                       name);
+        for (const auto& dropped : io::deck_dropped_parts(cfg))
+            fmt::print(stderr, "fr9dof: warning: {}: {}\n", name, dropped);
     }
 
     // Read the output back: it must hold the very same study. In the input's unit system
     // (or from US to SI, where the factor is exact) the values are bit-identical; from SI to
     // US a decimal may not reach every double, so the last bits may differ.
-    const io::Study back = io::load_study_from_string(
-        text, name, format == "json" ? io::InputKind::json : io::InputKind::deck);
     const bool exact = !(input_units == UnitSystem::SI && cfg.unit_system == UnitSystem::US);
-    for (const auto& leaf : io::parameter_leaves()) {
-        const double a = leaf.get(back), b = leaf.get(cfg);
-        if (!same_value(a, b, exact))
-            throw CliError(software, name,
-                           fmt::format("internal error: {} reads back as {} instead of {}",
-                                       leaf.pointer, leaf.get(back), leaf.get(cfg)));
-    }
-    if (back.speeds.size() != cfg.speeds.size() || back.f_hz.size() != cfg.f_hz.size())
-        throw CliError(software, name, "internal error: speeds or grid do not read back");
-    if (format == "json" && !same_sweep(back.sweep, cfg.sweep, exact))
-        throw CliError(software, name, "internal error: the sweep does not read back");
+    io::check_reads_back(cfg, text, name, format == "json" ? io::InputKind::json : io::InputKind::deck,
+                         exact);
 
     if (to_stdout) {
         std::fwrite(text.data(), 1, text.size(), stdout);

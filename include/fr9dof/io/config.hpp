@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/io/error.hpp"
 #include "fr9dof/io/study.hpp"
 
@@ -53,5 +55,21 @@ std::string write_config(const Study& study);
 /// outputs, the stability check, the band warning threshold and the sweep.
 /// @throws IoError (65) when a value does not fit its card field
 std::string write_deck(const Study& study);
+
+/// @brief What `write_deck` leaves out of `study`, one text per part ("a deck has no place
+/// for \"sweep\": it was dropped"): the outputs, stability check and band warning threshold
+/// when they differ from the defaults, the sweep, the ride object. Empty when nothing is lost.
+FR9DOF_IO_API std::vector<std::string> deck_dropped_parts(const Study& study);
+
+/// @brief Reads `text`, written from `study` by write_config() or write_deck(), back and
+/// checks that it holds the very same study: every parameter leaf, the speed and frequency
+/// counts and (json) the sweep. With `exact` the values must be bit-identical (a write in
+/// the input's unit system, or US to SI where the factor is exact); else they may differ in
+/// the last bits (relative 1e-15: a decimal in US units may not reach every SI double).
+/// @param[in] name the output's name in messages
+/// @throws IoError (70, "internal error: ...") when something does not read back,
+/// IoErrors (65) when the text does not read at all
+FR9DOF_IO_API void check_reads_back(const Study& study, std::string_view text,
+                                    const std::string& name, InputKind kind, bool exact);
 
 }  // namespace fr9dof::io
