@@ -70,6 +70,22 @@ std::string check_number_text(const std::string& text);
 std::vector<double> parse_number_list(const std::string& option,
                                       const std::vector<std::string>& texts);
 
+/// The options several commands share, each added the one way. CONFIG: the required
+/// positional config or deck.
+void add_config_argument(CLI::App& cmd, std::string& config);
+/// --formulation fr9dof|corrected (io::model_options_with_override).
+void add_formulation_option(
+    CLI::App& cmd, std::string& formulation,
+    const std::string& help =
+        "override the config's formulation (resets the corrections to its defaults)");
+/// --speed, repeatable and comma-separated, one value per --speed token; the callback
+/// parses the texts (parse_number_list) so that "40,,60" and "0x10" exit 64.
+void add_speeds_option(CLI::App& cmd, std::vector<std::string>& texts,
+                       const std::string& help =
+                           "speed in the config's unit system (ft/s for US, m/s for SI); "
+                           "repeat it or give a comma-separated list; replaces the config's "
+                           "speeds");
+
 /// Prints each of the input's warnings as "fr9dof: warning: ..." on stderr.
 void print_input_warnings(const io::Study& study);
 

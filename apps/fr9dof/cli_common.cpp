@@ -1,6 +1,8 @@
 // Command-line values shared by run, modes and critical-speed (cli.hpp).
 #include <fmt/core.h>
 
+#include <CLI/CLI.hpp>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -12,26 +14,7 @@ namespace fr9dof::cli {
 
 std::vector<double> command_line_speeds(const std::vector<double>& speeds, UnitSystem system,
                                         std::size_t frequencies) {
-    if (speeds.size() > io::kMaxSpeeds)
-        throw CliError(usage, "--speed",
-                       fmt::format("{} speeds, more than the limit of {}", speeds.size(),
-                                   io::kMaxSpeeds));
-    if (frequencies > 0)
-        if (auto m = io::check_evaluation_count(speeds.size(), frequencies); !m.empty())
-            throw CliError(usage, "--speed", m);
-    std::vector<double> out;
-    out.reserve(speeds.size());
-    for (double v : speeds) {
-        if (!std::isfinite(v) || v <= 0)
-            throw CliError(usage, "--speed",
-                           fmt::format("speed {:g} {} must be > 0", v,
-                                       unit_label(Dimension::speed, system)));
-        const double si = to_si(v, Dimension::speed, system);
-        if (auto m = io::check_speed_range(si, system); !m.empty())
-            throw CliError(usage, "--speed", m);
-        out.push_back(si);
-    }
-    return out;
+    return io::speeds_to_si(speeds, system, frequencies, "--speed");
 }
 
 std::string check_number_text(const std::string& text) {
@@ -83,6 +66,19 @@ std::vector<double> parse_number_list(const std::string& option,
         }
     }
     return out;
+}
+
+void add_config_argument(CLI::App& cmd, std::string& config) {
+    cmd.add_option("CONFIG", config, "JSON config (.json) or FR9DOF card deck")->required();
+}
+
+void add_formulation_option(CLI::App& cmd, std::string& formulation, const std::string& help) {
+    cmd.add_option("--formulation", formulation, help)
+        ->check(CLI::IsMember({"fr9dof", "corrected"}));
+}
+
+void add_speeds_option(CLI::App& cmd, std::vector<std::string>& texts, const std::string& help) {
+    cmd.add_option("--speed", texts, help)->allow_extra_args(false);
 }
 
 void print_input_warnings(const io::Study& study) {

@@ -20,7 +20,7 @@ void register_creep_command(CLI::App& app) {
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand(
         "creep", "Show the creep coefficients of a config and the wheel/rail contact they come from");
-    cmd->add_option("CONFIG", o->config, "JSON config (.json) or FR9DOF card deck")->required();
+    add_config_argument(*cmd, o->config);
     cmd->add_flag("--json", o->json, "print one JSON object on stdout");
     cmd->callback([o] {
         const io::Study study = io::load_study(o->config);

@@ -65,14 +65,9 @@ void register_modes_command(CLI::App& app) {
         "modes",
         "Eigenvalues and modes of the car at each speed: natural and damped frequency, damping\n"
         "ratio, stability and a description of each mode (docs/stability.md)");
-    cmd->add_option("CONFIG", o->config, "JSON config (.json) or FR9DOF card deck")->required();
-    cmd->add_option("--speed", *speed_texts,
-                    "speed in the config's unit system (ft/s for US, m/s for SI); repeat it or "
-                    "give a comma-separated list; replaces the config's speeds")
-        ->allow_extra_args(false);
-    cmd->add_option("--formulation", o->formulation,
-                    "override the config's formulation (resets the corrections to its defaults)")
-        ->check(CLI::IsMember({"fr9dof", "corrected"}));
+    add_config_argument(*cmd, o->config);
+    add_speeds_option(*cmd, *speed_texts);
+    add_formulation_option(*cmd, o->formulation);
     cmd->add_flag("--json", o->json, "print one JSON object instead of the table");
     cmd->add_flag("--shapes", o->shapes,
                   "print the dominant components of each mode shape under its row");

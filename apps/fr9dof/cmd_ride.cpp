@@ -53,11 +53,8 @@ void register_ride_command(CLI::App& app) {
         "ride",
         "Ride at the car body points: lateral acceleration RMS, Sperling's Wz and the ISO\n"
         "2631-1 Wd-weighted RMS for alignment, crosslevel and combined (docs/cli.md)");
-    cmd->add_option("CONFIG", o->config, "JSON config (.json) or FR9DOF card deck")->required();
-    cmd->add_option("--speed", *speed_texts,
-                    "speed in the config's unit system (ft/s for US, m/s for SI); repeat it or "
-                    "give a comma-separated list; replaces the config's speeds")
-        ->allow_extra_args(false);
+    add_config_argument(*cmd, o->config);
+    add_speeds_option(*cmd, *speed_texts);
     cmd->add_flag("--json", o->json,
                   "print the ride document (per speed, point and input: f_hz, acceleration_psd, "
                   "acceleration_rms, sperling_wz, iso2631_wd_rms; units stated)");

@@ -9,13 +9,9 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
-#include <fmt/format.h>
-
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
-#include <iterator>
-#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -38,53 +34,6 @@ struct RunOptions {
     std::vector<std::string> outputs;  // --outputs LIST
 };
 
-const char* const kOutputNames[] = {"report", "csv",      "rms",   "plots",
-                                    "results_json", "transfer", "tables", "extended"};
-
-/// --outputs LIST: exactly the outputs named ("all", "none", or names of kOutputNames);
-/// "transfer" asks for the per-frequency transfer tables at any number of speeds.
-io::OutputSelection outputs_from_list(const std::vector<std::string>& list) {
-    io::OutputSelection sel;
-    sel.report = sel.csv = sel.rms = sel.plots = sel.results_json = false;
-    sel.transfer = false;
-    sel.extended = false;  // a list replaces the selection: no ride files unless named
-    for (const auto& name : list) {
-        if (name == "all") {
-            sel.report = sel.csv = sel.rms = sel.plots = sel.results_json = true;
-            sel.transfer = true;
-            sel.tables = true;
-            sel.extended = true;
-        } else if (name == "none") {
-        } else if (name == "report") {
-            sel.report = true;
-        } else if (name == "csv") {
-            sel.csv = true;
-            sel.tables = true;  // asked for per-speed tables: at any number of speeds
-        } else if (name == "tables") {
-            sel.tables = true;
-        } else if (name == "rms") {
-            sel.rms = true;
-        } else if (name == "plots") {
-            sel.plots = true;
-        } else if (name == "results_json") {
-            sel.results_json = true;
-        } else if (name == "transfer") {
-            sel.transfer = true;
-        } else if (name == "extended") {
-            sel.extended = true;  // the extended responses even without a "ride" object
-        } else {
-            throw CliError(usage, "--outputs",
-                           fmt::format("unknown output '{}': the outputs are {}, all, none", name,
-                                       fmt::join(kOutputNames, ", ")));
-        }
-    }
-    return sel;
-}
-
-std::string speed_text(double v_si, UnitSystem s) {
-    return fmt::format("{:g} {}", io::speed_in_units(v_si, s), unit_label(Dimension::speed, s));
-}
-
 void run(const RunOptions& o) {
     // 1. The config, before anything else (its errors leave nothing behind).
     io::Study config = io::load_study(o.config);
@@ -94,7 +43,7 @@ void run(const RunOptions& o) {
     config.analysis.model = io::model_options_with_override(config, o.formulation);
     if (!o.speeds.empty()) config.speeds = command_line_speeds(o.speeds, s, config.f_hz.size());
     if (o.no_stability_check) config.analysis.check_stability = false;
-    if (!o.outputs.empty()) config.outputs = outputs_from_list(o.outputs);
+    if (!o.outputs.empty()) config.outputs = io::output_selection_from_names(o.outputs);
     if (config.speeds.empty()) throw CliError(data_error, o.config, "no speed to compute");
 
     // 3. The output folder, checked before the (possibly long) computation.
@@ -121,7 +70,7 @@ void run(const RunOptions& o) {
         for (std::size_t i = 0; i < n; i += chunk) {
             const std::size_t end = std::min(n, i + chunk);
             fmt::print(stderr, "\rspeed {}/{}: {}\x1b[K", end, n,
-                       speed_text(config.speeds[end - 1], s));
+                       io::speed_text(config.speeds[end - 1], s));
             std::fflush(stderr);
             const std::vector<double> part(config.speeds.begin() + std::ptrdiff_t(i),
                                            config.speeds.begin() + std::ptrdiff_t(end));
@@ -154,12 +103,11 @@ void run(const RunOptions& o) {
         auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
         std::size_t bytes = 0;
         for (const auto& f : outputs.files) bytes += f.content.size();
-        fmt::print(stderr,
-                   "fr9dof: timing: analysis {:.1f} ms ({} speeds x {} frequencies, transfer "
-                   "kernel {}), rendering {:.1f} ms, writing {} files ({:.1f} MB) {:.1f} ms\n",
-                   ms(started_at, rendered_at), results.size(), config.f_hz.size(),
-                   transfer_kernel_version(), ms(rendered_at, writing_at), outputs.files.size(),
-                   static_cast<double>(bytes) / 1e6, ms(writing_at, done_at));
+        const io::RunTiming timing{ms(started_at, rendered_at), results.size(),
+                                   config.f_hz.size(),          ms(rendered_at, writing_at),
+                                   outputs.files.size(),        bytes,
+                                   ms(writing_at, done_at)};
+        fmt::print(stderr, "fr9dof: {}\n", io::run_timing_text(timing));
     }
 }
 
@@ -172,16 +120,13 @@ void register_run_command(CLI::App& app) {
         "run",
         "Compute the forced response at every speed of a config or deck and write report.txt,\n"
         "CSV tables, results.json and SVG plots into OUTDIR");
-    cmd->add_option("CONFIG", o->config, "JSON config (.json) or FR9DOF card deck")->required();
+    add_config_argument(*cmd, o->config);
     cmd->add_option("-o,--output", o->outdir,
                     "output folder (created if needed; default out/<config stem>)");
-    cmd->add_option("--formulation", o->formulation,
-                    "override the config's formulation (resets the corrections to its defaults)")
-        ->check(CLI::IsMember({"fr9dof", "corrected"}));
-    cmd->add_option("--speed", *speed_texts,
-                    "speed in the config's unit system (ft/s for US, m/s for SI); repeat it or "
-                    "give a comma-separated list for several; replaces the config's speeds")
-        ->allow_extra_args(false);
+    add_formulation_option(*cmd, o->formulation);
+    add_speeds_option(*cmd, *speed_texts,
+                      "speed in the config's unit system (ft/s for US, m/s for SI); repeat it or "
+                      "give a comma-separated list for several; replaces the config's speeds");
     cmd->add_option("--outputs", o->outputs,
                     "write exactly these outputs (comma-separated): report, csv (per-speed "
                     "tables), rms (rms.csv), plots, results_json, transfer (per-frequency "

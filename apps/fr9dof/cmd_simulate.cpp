@@ -6,12 +6,9 @@
 // (fr9dof/io/time_history.hpp); this file picks the profile and writes the files through
 // the atomic output folder.
 #include <fmt/core.h>
-#include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <array>
-#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -59,10 +56,7 @@ void run_simulate(const SimulateOptions& o) {
     const StabilityFlag st = stability_flag(model);
     if (!st.stable)
         throw CliError(data_error, o.config,
-                       fmt::format("the car is unstable at {:g} {} (max Re(s) = {:.4g} 1/s): a time "
-                                   "history grows without bound and is no result; nothing written",
-                                   io::speed_in_units(V, s), unit_label(Dimension::speed, s),
-                                   st.max_real_part));
+                       io::simulate_unstable_problem(V, st.max_real_part, s));
 
     // The track: a profile CSV, or one synthesized at ds = V h.
     io::TrackProfileData prof;
@@ -70,25 +64,11 @@ void run_simulate(const SimulateOptions& o) {
                                              model.axle_delay_distance.end());
     if (!o.profile.empty()) {
         prof = io::read_profile_csv(o.profile);
-        const double need = V * o.duration + longest;
-        if (prof.distance.back() - prof.distance.front() < need)
-            throw CliError(data_error, o.profile,
-                           fmt::format("the profile is {:g} {} long; the run needs {:g} {} (V T "
-                                       "plus the axle spread)",
-                                       from_si(prof.distance.back() - prof.distance.front(),
-                                               Dimension::length, s),
-                                       unit_label(Dimension::length, s),
-                                       from_si(need, Dimension::length, s),
-                                       unit_label(Dimension::length, s)));
+        if (auto m = io::profile_length_problem(prof, V * o.duration + longest, s); !m.empty())
+            throw CliError(data_error, o.profile, m);
     } else {
-        const double ds = V * o.step;
-        io::ProfileSynthesis synthesis;
-        synthesis.step_m = ds;
-        synthesis.samples = 16;
-        while (double(synthesis.samples) * ds < V * o.duration + 2 * longest) synthesis.samples *= 2;
-        synthesis.start_m = -longest;
-        synthesis.seed = o.seed;
-        prof = io::synthesize_track_profile(config.track, synthesis);
+        prof = io::synthesize_track_profile(
+            config.track, io::simulate_synthesis(V, o.duration, o.step, longest, o.seed));
     }
     const io::SampledProfile ya = io::alignment_of(prof), yc = io::crosslevel_of(prof);
 
@@ -105,25 +85,16 @@ void run_simulate(const SimulateOptions& o) {
     const auto qa = response_histories(model, TrackInput::alignment, ya, ra);
     const auto qc = response_histories(model, TrackInput::crosslevel, yc, rc);
 
-    // The responses to both inputs together and the track under axle 1 at every sample.
     const double t0 = o.transient >= 0 ? o.transient : o.duration / 5;
-    const std::size_t rows = ra.t.size();
-    Table<double, kQuantities> q_sum{Index(rows)};
-    std::vector<double> track_a(rows), track_c(rows);
-    for (std::size_t k = 0; k < rows; ++k) {
-        for (int q = 0; q < kQuantities; ++q)
-            q_sum(Index(k), q) = qa(Index(k), q) + qc(Index(k), q);
-        track_a[k] = ya(V * ra.t[k]);
-        track_c[k] = yc(V * ra.t[k]);
-    }
+    const io::CombinedHistories h = io::combine_histories(ra.t, V, qa, qc, ya, yc);
     // The rms after the transient, with batch-means errors.
     io::TimeHistoryRms stats;
     try {
-        stats = io::time_history_rms(ra.t, q_sum, t0, kBatches);
+        stats = io::time_history_rms(ra.t, h.quantities, t0, kBatches);
     } catch (const InvalidParameter&) {
         throw CliError(usage, "", "--transient leaves fewer than 100 samples for the rms");
     }
-    const std::string csv = io::render_time_history_csv(ra.t, q_sum, track_a, track_c, s, o.every);
+    const std::string csv = io::render_time_history_csv(ra.t, h.quantities, h.alignment_m, h.crosslevel_rad, s, o.every);
     const std::string rms = io::render_simulate_rms_csv(stats, s);
     io::SimulateDescription run;
     run.config = o.config;
@@ -138,7 +109,7 @@ void run_simulate(const SimulateOptions& o) {
     run.seed = o.seed;
     run.batches = kBatches;
     const std::string text = io::render_simulate_summary(run, stats);
-    const std::string svg = io::render_simulate_svg(run, ra.t, q_sum, track_a, track_c, o.every);
+    const std::string svg = io::render_simulate_svg(run, ra.t, h.quantities, h.alignment_m, h.crosslevel_rad, o.every);
     folder.write({{"time_history.csv", csv}, {"simulate_rms.csv", rms}, {"time_history.svg", svg}});
     folder.commit();
     fmt::print("{}", text);
@@ -153,7 +124,7 @@ void register_simulate_command(CLI::App& app) {
         "simulate",
         "Time histories of the same linear equations on a synthesized or measured track: DOFs,\n"
         "axle forces, centerplate quantities and their rms (docs/cli.md)");
-    cmd->add_option("CONFIG", o->config, "JSON config (.json) or FR9DOF card deck")->required();
+    add_config_argument(*cmd, o->config);
     cmd->add_option("--speed", o->speed_texts, "speed in the config's unit system")->required();
     cmd->add_option("--duration", o->duration, "simulated time T [s]")->required();
     cmd->add_option("--step", o->step, "time step H [s] (0.002)");
@@ -163,8 +134,7 @@ void register_simulate_command(CLI::App& app) {
         ->check(CLI::Range(std::size_t(1), std::size_t(1000000000)));
     auto* seed = cmd->add_option("--seed", o->seed, "synthesize the track with this seed (1)");
     cmd->add_option("--profile", o->profile, "track profile CSV (docs/cli.md track-psd)");
-    cmd->add_option("--formulation", o->formulation, "override the config's formulation")
-        ->check(CLI::IsMember({"fr9dof", "corrected"}));
+    add_formulation_option(*cmd, o->formulation, "override the config's formulation");
     cmd->add_option("-o,--output", o->output, "output folder (default simulate)");
     cmd->add_flag("--force", o->force, "replace an output folder holding other files");
     cmd->callback([o, seed] {

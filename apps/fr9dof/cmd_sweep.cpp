@@ -5,18 +5,13 @@
 // object in the config, each case's ride indices too. The I/O library
 // reads the sweep and renders every line; this file streams them into files.
 #include <fmt/core.h>
-#include <sched.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <algorithm>
 #include <chrono>
-#include <thread>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <optional>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -104,10 +99,7 @@ void run_sweep_command(const SweepArgs& args) {
     const auto t0 = std::chrono::steady_clock::now();
     // Progress on a terminal: cases done of this shard's, at most 5 updates a second.
     const bool progress = !quiet() && ::isatty(STDERR_FILENO) == 1;
-    std::size_t total_cases = def.speeds.size();
-    for (const auto& a : def.axes) total_cases *= a.values.size();
-    const std::size_t to_run =
-        total_cases / shard_count + (shard_index < total_cases % shard_count ? 1 : 0);
+    const std::size_t to_run = io::shard_case_count(def, shard_index, shard_count);
     std::size_t done = 0;
     auto last_progress = t0 - std::chrono::seconds(1);
     const SweepSummary summary =
@@ -136,12 +128,8 @@ void run_sweep_command(const SweepArgs& args) {
                                                             shard_count)}});
     folder.commit();
 
-    fmt::print(
-        "sweep: {} of {} cases (shard {}/{}), {} frequencies, {} thread{}, {:.2f} s, "
-        "{} unstable, {} failed -> {}\n",
-        summary.cases_run, summary.cases_total, shard_index + 1, shard_count, config.f_hz.size(),
-        summary.threads, summary.threads == 1 ? "" : "s", seconds, summary.unstable,
-        summary.failed, outdir.string());
+    fmt::print("{}", io::sweep_summary_line(config, summary, shard_index, shard_count, seconds,
+                                            outdir.string()));
 }
 
 }  // namespace

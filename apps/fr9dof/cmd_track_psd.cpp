@@ -6,11 +6,8 @@
 // profile from the config's track spectra (eqs. 15-16 or its tables), seeded.
 // docs/cli.md "track-psd"; the estimator is fr9dof/track_estimate.hpp, the files fr9dof/io/track.hpp.
 #include <fmt/core.h>
-#include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
-#include <algorithm>
-#include <cmath>
 #include <cstddef>
 #include <cstdio>
 #include <limits>
@@ -43,33 +40,19 @@ struct TrackPsdOptions {
     std::uint64_t seed = 1;
 };
 
-std::size_t next_power_of_two(double n) {
-    std::size_t p = 16;
-    while (double(p) < n) p *= 2;
-    return p;
-}
-
 void run_synthesize(const TrackPsdOptions& o) {
     const io::Study config = io::load_study(o.synthesize);
     const UnitSystem s = config.unit_system;
     if (o.output.empty()) throw CliError(usage, "", "--synthesize needs -o PROFILE.csv");
     if (!(o.step > 0) || !(o.length > o.step))
         throw CliError(usage, "", "--synthesize needs --step DS > 0 and --length L > DS (config units)");
-    const double ds = to_si(o.step, Dimension::length, s);
-    const std::size_t n = next_power_of_two(o.length / o.step);
     io::ProfileSynthesis synthesis;
-    synthesis.step_m = ds;
-    synthesis.samples = n;
+    synthesis.step_m = to_si(o.step, Dimension::length, s);
+    synthesis.samples = io::synthesis_samples(o.length, o.step);
     synthesis.seed = o.seed;
     const io::TrackProfileData p = io::synthesize_track_profile(config.track, synthesis);
     write_output_file(o.output, io::render_profile_csv(p, s));
-    if (!quiet())
-        fmt::print(stderr,
-                   "fr9dof: track-psd: {} samples at {:g} {} ({:g} {}, the next power of 2 of "
-                   "--length / --step), seed {}, written to {}\n",
-                   n, o.step, unit_label(Dimension::length, s),
-                   from_si(double(n) * ds, Dimension::length, s),
-                   unit_label(Dimension::length, s), o.seed, o.output);
+    if (!quiet()) fmt::print(stderr, "fr9dof: {}\n", io::synthesis_note(synthesis, o.step, s, o.output));
 }
 
 void run_estimate(const TrackPsdOptions& o) {

@@ -25,16 +25,7 @@ void validate(const std::vector<std::string>& files) {
         try {
             const io::Study cfg = io::load_study(file);
             print_input_warnings(cfg);
-            std::string extra;
-            if (cfg.source_kind == "deck")
-                extra = fmt::format(", deck layout {}", cfg.deck_axle_layout);
-            if (cfg.sweep)
-                extra += fmt::format(", sweep of {} cases", case_count(cfg.sweep->definition));
-            fmt::print(
-                stdout, "{}: ok ({} speeds, {} frequencies, formulation {}{})\n", file,
-                cfg.speeds.size(), cfg.f_hz.size(),
-                cfg.analysis.model.formulation == Formulation::fr9dof ? "fr9dof" : "corrected",
-                extra);
+            fmt::print(stdout, "{}: {}\n", file, io::validate_summary(cfg));
             std::fflush(stdout);
         } catch (const CliErrors& e) {
             for (const auto& err : e.errors()) print_error(err);

@@ -35,6 +35,25 @@ FR9DOF_IO_API std::vector<std::string> ride_console_messages(const std::vector<S
 FR9DOF_IO_API std::string modes_table(const Study& study, const ModelOptions& options,
                         const std::vector<ModesAtSpeed>& speeds, bool shapes);
 
+/// @brief What `fr9dof validate` says of a study that loads: "ok (3 speeds, 400
+/// frequencies, formulation fr9dof, deck layout ..., sweep of 12 cases)" (without "\n").
+FR9DOF_IO_API std::string validate_summary(const Study& study);
+
+/// @brief Where the time of a `fr9dof run` went (-v/--verbose).
+struct RunTiming {
+    double analysis_ms = 0;      ///< the speeds' analysis [ms]
+    std::size_t speeds = 0;      ///< speeds computed [-]
+    std::size_t frequencies = 0; ///< frequencies per speed [-]
+    double rendering_ms = 0;     ///< rendering every file in memory [ms]
+    std::size_t files = 0;       ///< files written [-]
+    std::size_t bytes = 0;       ///< their total size [B]
+    double writing_ms = 0;       ///< writing and swapping in the folder [ms]
+};
+
+/// @brief "timing: analysis 12.3 ms (3 speeds x 400 frequencies, transfer kernel K),
+/// rendering ... ms, writing N files (1.2 MB) ... ms" (without "fr9dof: " and "\n").
+FR9DOF_IO_API std::string run_timing_text(const RunTiming& timing);
+
 /// @brief The note of an unstable speed of `fr9dof modes` ("" when it is stable).
 FR9DOF_IO_API std::string modes_unstable_note(const ModesAtSpeed& speed, UnitSystem system);
 

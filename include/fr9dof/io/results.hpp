@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "fr9dof/analysis.hpp"
+#include "fr9dof/export.hpp"
 #include "fr9dof/io/study.hpp"
 
 namespace fr9dof::io {
@@ -37,6 +38,13 @@ struct RunOutputs {
 /// @brief The files `fr9dof run` writes for `results` (one per speed of the run, in its
 /// order), as selected by study.outputs.
 RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>& results);
+
+/// @brief The selection of `fr9dof run --outputs LIST`: exactly the outputs named ("report",
+/// "csv" (with the per-speed tables), "rms", "plots", "results_json", "transfer", "tables",
+/// "extended", or "all", "none"); a list replaces the config's selection, so no ride files
+/// unless "extended" or "all" is named.
+/// @throws IoError (64, "--outputs") for an unknown name
+FR9DOF_IO_API OutputSelection output_selection_from_names(const std::vector<std::string>& names);
 
 /// @brief results.json: every speed's matrices, transfer functions, PSDs, RMS values,
 /// warnings and stability flag, in the study's units (units named in the file).

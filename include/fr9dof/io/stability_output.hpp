@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/io/study.hpp"
 #include "fr9dof/stability.hpp"
 
@@ -46,5 +47,32 @@ struct CriticalSpeedRequest {
 std::string critical_speed_json(const Study& study, const ModelOptions& options,
                                 const CriticalSpeedResult& result,
                                 const CriticalSpeedRequest& request);
+
+/// @brief Checks a request against the rules of `fr9dof critical-speed`: from > 0, to >
+/// from, tolerance > 0, steps in 1 .. 100000, both ends within the plausible speed range
+/// (check_speed_range: it bounds the coarse scan's step and keeps the eigenvalue problem
+/// within the model's validity). @param[in] system the unit system of the request's speeds
+/// @throws IoError (64) naming the option (--from, --to, --tol, --steps) of the first broken rule
+FR9DOF_IO_API void check_critical_speed_request(const CriticalSpeedRequest& request,
+                                                UnitSystem system);
+
+/// @brief The summary `fr9dof critical-speed` prints without --json (ends with "\n"): the
+/// request, the critical speed and its bracket (or why there is none), the unstable or least
+/// damped mode, the evaluations and the worst tracking MAC.
+FR9DOF_IO_API std::string critical_speed_text(const Study& study, const ModelOptions& options,
+                                              const CriticalSpeedResult& result,
+                                              const CriticalSpeedRequest& request);
+
+/// @brief The progress line of the scan ("critical-speed: scan at 61.2 of 40 .. 200 ft/s,
+/// 57 eigenvalue problems"), without "\r" or "\n". @param[in] speed scan speed [m/s]
+FR9DOF_IO_API std::string critical_speed_progress(double speed,
+                                                  const CriticalSpeedRequest& request,
+                                                  UnitSystem system, int evaluations);
+
+/// @brief "note: the car is already unstable at --from ...; lower --from ..." when the
+/// result is unstable_at_start, else "" (without "fr9dof: " and "\n").
+FR9DOF_IO_API std::string critical_speed_note(const CriticalSpeedResult& result,
+                                              const CriticalSpeedRequest& request,
+                                              UnitSystem system);
 
 }  // namespace fr9dof::io

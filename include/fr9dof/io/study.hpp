@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "fr9dof/analysis.hpp"
+#include "fr9dof/export.hpp"
 #include "fr9dof/extended_response.hpp"
 #include "fr9dof/frequency_grid.hpp"
 #include "fr9dof/creep.hpp"
@@ -175,6 +176,14 @@ std::string check_evaluation_count(std::size_t speeds, std::size_t frequencies);
 /// @brief The plausible speed range (kMinSpeed .. kMaxSpeed) as a message naming the value
 /// and the range in the study's units, or "" when `speed_m_per_s` lies within it.
 std::string check_speed_range(double speed_m_per_s, UnitSystem system);
+
+/// @brief Speeds given in `system`'s unit (a command line's --speed) -> [m/s], checked as a
+/// config's: each > 0 and within check_speed_range, at most kMaxSpeeds of them and, with
+/// `frequencies` > 0 (the run's grid), within check_evaluation_count.
+/// @throws IoError (64) located at `where` (e.g. "--speed") for the first broken rule
+FR9DOF_IO_API std::vector<double> speeds_to_si(const std::vector<double>& speeds,
+                                               UnitSystem system, std::size_t frequencies,
+                                               const std::string& where);
 
 /// @brief The speed [m/s] in the study's unit system, rounded to 12 significant digits (no
 /// conversion noise): 12.192 m/s -> 40 ft/s.

@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <string>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/io/study.hpp"
 #include "fr9dof/sweep.hpp"
 
@@ -45,5 +46,17 @@ std::string sweep_csv_row(const Study& study, const SweepDefinition& sweep,
 std::string sweep_description_json(const Study& study, const SweepDefinition& sweep,
                                    const SweepSummary& summary, std::size_t shard_index,
                                    std::size_t shard_count);
+
+/// @brief The cases of one shard (index % shard_count == shard_index) of a sweep's
+/// case_count(): what `fr9dof sweep`'s progress counts to.
+FR9DOF_IO_API std::size_t shard_case_count(const SweepDefinition& sweep, std::size_t shard_index,
+                                           std::size_t shard_count);
+
+/// @brief The line `fr9dof sweep` prints when it is done (ends with "\n"): "sweep: 12 of 12
+/// cases (shard 1/1), 400 frequencies, 2 threads, 1.25 s, 0 unstable, 0 failed -> OUTDIR".
+/// @param[in] seconds the wall time of the run [s] @param[in] outdir the folder as given
+FR9DOF_IO_API std::string sweep_summary_line(const Study& study, const SweepSummary& summary,
+                                             std::size_t shard_index, std::size_t shard_count,
+                                             double seconds, const std::string& outdir);
 
 }  // namespace fr9dof::io

@@ -22,8 +22,10 @@
 #include <string>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/matrix.hpp"
 #include "fr9dof/response.hpp"
+#include "fr9dof/time_domain.hpp"
 #include "fr9dof/units.hpp"
 
 namespace fr9dof::io {
@@ -70,6 +72,31 @@ std::string render_time_history_csv(const std::vector<double>& t_s,
 /// @param[in] rms the statistics [SI], e.g. from time_history_rms()
 /// @param[in] system the unit system of the file
 std::string render_simulate_rms_csv(const TimeHistoryRms& rms, UnitSystem system);
+
+/// @brief What `fr9dof simulate` writes and plots: the responses to alignment and crosslevel
+/// together (the equations are linear) and the track under axle 1 at every sample.
+struct CombinedHistories {
+    Table<double, kQuantities> quantities;  ///< per sample the sum of both responses [SI]
+    std::vector<double> alignment_m;        ///< y_a(V t) [m]
+    std::vector<double> crosslevel_rad;     ///< y_c(V t) [rad]
+};
+
+/// @brief Adds the responses to each input and samples the track under axle 1.
+/// @param[in] t_s the samples' times [s] (N) @param[in] speed_m_per_s V [m/s]
+/// @param[in] alignment, crosslevel the responses to each input (N rows) [SI]
+/// @param[in] alignment_track, crosslevel_track the inputs as functions of distance [m], [rad]
+FR9DOF_IO_API CombinedHistories combine_histories(const std::vector<double>& t_s,
+                                                  double speed_m_per_s,
+                                                  const Table<double, kQuantities>& alignment,
+                                                  const Table<double, kQuantities>& crosslevel,
+                                                  const TrackProfile& alignment_track,
+                                                  const TrackProfile& crosslevel_track);
+
+/// @brief The message of `fr9dof simulate` at an unstable speed ("the car is unstable at 90
+/// ft/s (max Re(s) = 0.0123 1/s): a time history grows without bound ..."), in `system`.
+/// @param[in] speed_m_per_s V [m/s] @param[in] max_real_part the largest Re(s) [1/s]
+FR9DOF_IO_API std::string simulate_unstable_problem(double speed_m_per_s, double max_real_part,
+                                                    UnitSystem system);
 
 /// @brief What a `fr9dof simulate` run was: for its printed summary and its plot.
 struct SimulateDescription {

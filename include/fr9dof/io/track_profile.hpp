@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "fr9dof/export.hpp"
 #include "fr9dof/io/results.hpp"
 #include "fr9dof/io/track.hpp"
 #include "fr9dof/track_estimate.hpp"
@@ -86,5 +87,29 @@ std::string render_track_fit_text(const std::string& source, const TrackProfileD
 std::vector<OutputFile> render_track_psd_outputs(const std::string& source,
                                                  const TrackProfileData& profile,
                                                  const TrackPsdAnalysis& analysis);
+
+/// @brief N of `fr9dof track-psd --synthesize`: the least power of 2, at least 16 (the DFT
+/// grid), not below length / step. @param[in] length, step the profile's [any one unit]
+FR9DOF_IO_API std::size_t synthesis_samples(double length, double step);
+
+/// @brief The track of `fr9dof simulate`: samples at ds = V h from the first distance
+/// -spread, N the least power of 2 (at least 16) with N ds >= V T + 2 spread, so that every
+/// axle runs on synthesized track from t = 0 to T.
+/// @param[in] speed_m_per_s V [m/s] @param[in] duration_s T [s] @param[in] step_s h [s]
+/// @param[in] axle_spread_m the longest axle delay distance [m] @param[in] seed as ProfileSynthesis
+FR9DOF_IO_API ProfileSynthesis simulate_synthesis(double speed_m_per_s, double duration_s,
+                                                  double step_s, double axle_spread_m,
+                                                  std::uint64_t seed);
+
+/// @brief "" when the profile is at least `needed_m` [m] long, else "the profile is L ft
+/// long; the run needs ..." in `system`'s length unit (`fr9dof simulate --profile`).
+FR9DOF_IO_API std::string profile_length_problem(const TrackProfileData& profile,
+                                                 double needed_m, UnitSystem system);
+
+/// @brief The note of `fr9dof track-psd --synthesize` (without "fr9dof: " and "\n"):
+/// "track-psd: N samples at DS ft (L ft, the next power of 2 of --length / --step), seed S,
+/// written to FILE". @param[in] step the step as given [`system`'s length unit]
+FR9DOF_IO_API std::string synthesis_note(const ProfileSynthesis& synthesis, double step,
+                                         UnitSystem system, const std::string& file);
 
 }  // namespace fr9dof::io

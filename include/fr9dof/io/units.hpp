@@ -19,6 +19,7 @@
 #include <string>
 
 #include "fr9dof/analysis.hpp"
+#include "fr9dof/export.hpp"
 #include "fr9dof/matrix.hpp"
 #include "fr9dof/units.hpp"
 
@@ -70,5 +71,9 @@ Matrix9 matrix_in_units(const Matrix9& m_si, UnitSystem system);
 /// @brief The speed [m/s] in `system`, rounded to 12 significant digits (no conversion
 /// noise): 12.192 m/s -> 40 ft/s. (Also declared in io/study.hpp.)
 double speed_in_units(double speed_m_per_s, UnitSystem system);
+
+/// @brief The speed [m/s] as the console prints it: speed_in_units() in %g and its unit
+/// ("40 ft/s").
+FR9DOF_IO_API std::string speed_text(double speed_m_per_s, UnitSystem system);
 
 }  // namespace fr9dof::io

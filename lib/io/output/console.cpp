@@ -143,4 +143,22 @@ std::string modes_unstable_note(const ModesAtSpeed& s, UnitSystem units) {
         speed_in_units(s.speed, units), unit_label(Dimension::speed, units));
 }
 
+std::string run_timing_text(const RunTiming& t) {
+    return fmt::format(
+        "timing: analysis {:.1f} ms ({} speeds x {} frequencies, transfer kernel {}), "
+        "rendering {:.1f} ms, writing {} files ({:.1f} MB) {:.1f} ms",
+        t.analysis_ms, t.speeds, t.frequencies, transfer_kernel_version(), t.rendering_ms,
+        t.files, static_cast<double>(t.bytes) / 1e6, t.writing_ms);
+}
+
+std::string validate_summary(const Study& cfg) {
+    std::string extra;
+    if (cfg.source_kind == "deck") extra = fmt::format(", deck layout {}", cfg.deck_axle_layout);
+    if (cfg.sweep) extra += fmt::format(", sweep of {} cases", case_count(cfg.sweep->definition));
+    return fmt::format("ok ({} speeds, {} frequencies, formulation {}{})", cfg.speeds.size(),
+                       cfg.f_hz.size(),
+                       cfg.analysis.model.formulation == Formulation::fr9dof ? "fr9dof" : "corrected",
+                       extra);
+}
+
 }  // namespace fr9dof::io

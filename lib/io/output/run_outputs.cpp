@@ -1,6 +1,7 @@
 // Every file of a run in memory (render_run_outputs) and the plots of a results.json text
 // (render_plots_from_results): what `fr9dof run` and `fr9dof plot` write.
 #include <fmt/core.h>
+#include <fmt/format.h>
 
 #include <future>
 #include <nlohmann/json.hpp>
@@ -114,6 +115,49 @@ std::vector<OutputFile> render_plots_from_results(std::string_view text, const s
     if (!j.is_object() || !j.contains("runs"))
         throw IoError(data_error, name + ": /runs", "not a results.json of fr9dof run");
     return detail::render_plots(detail::plot_data(j, name));
+}
+
+namespace {
+const char* const kOutputNames[] = {"report", "csv",      "rms",   "plots",
+                                    "results_json", "transfer", "tables", "extended"};
+}  // namespace
+
+OutputSelection output_selection_from_names(const std::vector<std::string>& list) {
+    OutputSelection sel;
+    sel.report = sel.csv = sel.rms = sel.plots = sel.results_json = false;
+    sel.transfer = false;
+    sel.extended = false;  // a list replaces the selection: no ride files unless named
+    for (const auto& name : list) {
+        if (name == "all") {
+            sel.report = sel.csv = sel.rms = sel.plots = sel.results_json = true;
+            sel.transfer = true;
+            sel.tables = true;
+            sel.extended = true;
+        } else if (name == "none") {
+        } else if (name == "report") {
+            sel.report = true;
+        } else if (name == "csv") {
+            sel.csv = true;
+            sel.tables = true;  // asked for per-speed tables: at any number of speeds
+        } else if (name == "tables") {
+            sel.tables = true;
+        } else if (name == "rms") {
+            sel.rms = true;
+        } else if (name == "plots") {
+            sel.plots = true;
+        } else if (name == "results_json") {
+            sel.results_json = true;
+        } else if (name == "transfer") {
+            sel.transfer = true;
+        } else if (name == "extended") {
+            sel.extended = true;  // the extended responses even without a "ride" object
+        } else {
+            throw IoError(usage, "--outputs",
+                          fmt::format("unknown output '{}': the outputs are {}, all, none", name,
+                                      fmt::join(kOutputNames, ", ")));
+        }
+    }
+    return sel;
 }
 
 }  // namespace fr9dof::io

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <fmt/core.h>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -156,6 +157,75 @@ std::string critical_speed_json(const Study& study, const ModelOptions& options,
         out["loci"] = {{"speeds", speeds}, {"modes", loci}};
     }
     return out.dump(2) + "\n";
+}
+
+void check_critical_speed_request(const CriticalSpeedRequest& o, UnitSystem units) {
+    const std::string unit(unit_label(Dimension::speed, units));
+    if (!std::isfinite(o.from) || o.from <= 0)
+        throw IoError(usage, "--from", fmt::format("speed {:g} {} must be > 0", o.from, unit));
+    if (!std::isfinite(o.to) || o.to <= o.from)
+        throw IoError(usage, "--to",
+                      fmt::format("speed {:g} {} must be greater than --from {:g} {}", o.to, unit,
+                                  o.from, unit));
+    if (!std::isfinite(o.tolerance) || o.tolerance <= 0)
+        throw IoError(usage, "--tol",
+                      fmt::format("tolerance {:g} {} must be > 0", o.tolerance, unit));
+    if (o.steps < 1 || o.steps > 100000)
+        throw IoError(usage, "--steps", fmt::format("{} must be in 1 .. 100000", o.steps));
+    if (auto m = check_speed_range(to_si(o.from, Dimension::speed, units), units); !m.empty())
+        throw IoError(usage, "--from", m);
+    if (auto m = check_speed_range(to_si(o.to, Dimension::speed, units), units); !m.empty())
+        throw IoError(usage, "--to", m);
+}
+
+std::string critical_speed_text(const Study& study, const ModelOptions& options,
+                                const CriticalSpeedResult& r, const CriticalSpeedRequest& o) {
+    const UnitSystem units = study.unit_system;
+    const std::string unit(unit_label(Dimension::speed, units));
+    std::string out = fmt::format(
+        "fr9dof critical-speed: {}{}formulation {}, {:g} .. {:g} {}, tolerance {:g} {}\n",
+        study.label, study.label.empty() ? "" : ", ", to_string(options.formulation), o.from,
+        o.to, unit, o.tolerance, unit);
+    switch (r.status) {
+        case CriticalSpeedStatus::found:
+            out += fmt::format(
+                "critical speed: {:.6g} {} ({:.6g} m/s), bracket {:.6g} .. {:.6g} {}\n",
+                speed_in_units(*r.critical_speed, units), unit, *r.critical_speed,
+                speed_in_units(r.bracket_low, units), speed_in_units(r.bracket_high, units), unit);
+            out += fmt::format("unstable mode: {}, {:.4g} Hz\n", r.mode->description,
+                               r.mode->damped_frequency_hz);
+            break;
+        case CriticalSpeedStatus::none_in_range:
+            out += fmt::format("critical speed: none in the range (stable from {:g} to {:g} {})\n",
+                               o.from, o.to, unit);
+            break;
+        case CriticalSpeedStatus::unstable_at_start:
+            out += fmt::format("critical speed: below the range, already unstable at {:g} {}\n",
+                               o.from, unit);
+            out += fmt::format("least damped mode there: {}, {:.4g} Hz, damping ratio {:.4g}\n",
+                               r.mode->description, r.mode->damped_frequency_hz,
+                               r.mode->damping_ratio);
+            break;
+    }
+    out += fmt::format("{} eigenvalue problems, {} tracked modes, worst tracking MAC {:.3f}\n",
+                       r.evaluations, r.loci.size(), r.min_tracking_mac);
+    return out;
+}
+
+std::string critical_speed_progress(double speed, const CriticalSpeedRequest& o,
+                                    UnitSystem units, int evaluations) {
+    return fmt::format("critical-speed: scan at {:.6g} of {:g} .. {:g} {}, {} eigenvalue problems",
+                       speed_in_units(speed, units), o.from, o.to,
+                       unit_label(Dimension::speed, units), evaluations);
+}
+
+std::string critical_speed_note(const CriticalSpeedResult& r, const CriticalSpeedRequest& o,
+                                UnitSystem units) {
+    if (r.status != CriticalSpeedStatus::unstable_at_start) return "";
+    return fmt::format(
+        "note: the car is already unstable at --from {:g} {}; lower --from to find the critical "
+        "speed",
+        o.from, unit_label(Dimension::speed, units));
 }
 
 }  // namespace fr9dof::io

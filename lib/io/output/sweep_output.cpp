@@ -338,4 +338,21 @@ std::string sweep_description_json(const Study& study, const SweepDefinition& sw
     return describe(study, sweep, summary, shard_index, shard_count).dump(2) + "\n";
 }
 
+std::size_t shard_case_count(const SweepDefinition& sweep, std::size_t shard_index,
+                             std::size_t shard_count) {
+    const std::size_t total = case_count(sweep);
+    return total / shard_count + (shard_index < total % shard_count ? 1 : 0);
+}
+
+std::string sweep_summary_line(const Study& study, const SweepSummary& summary,
+                               std::size_t shard_index, std::size_t shard_count, double seconds,
+                               const std::string& outdir) {
+    return fmt::format(
+        "sweep: {} of {} cases (shard {}/{}), {} frequencies, {} thread{}, {:.2f} s, "
+        "{} unstable, {} failed -> {}\n",
+        summary.cases_run, summary.cases_total, shard_index + 1, shard_count, study.f_hz.size(),
+        summary.threads, summary.threads == 1 ? "" : "s", seconds, summary.unstable,
+        summary.failed, outdir);
+}
+
 }  // namespace fr9dof::io

@@ -30,6 +30,28 @@ std::string track_text(const SimulateDescription& run, bool file_name_only) {
 
 }  // namespace
 
+CombinedHistories combine_histories(const std::vector<double>& t,
+                                    double V, const Table<double, kQuantities>& qa,
+                                    const Table<double, kQuantities>& qc,
+                                    const TrackProfile& ya, const TrackProfile& yc) {
+    const std::size_t rows = t.size();
+    CombinedHistories out{Table<double, kQuantities>{Index(rows)}, std::vector<double>(rows),
+                          std::vector<double>(rows)};
+    for (std::size_t k = 0; k < rows; ++k) {
+        for (int q = 0; q < kQuantities; ++q)
+            out.quantities(Index(k), q) = qa(Index(k), q) + qc(Index(k), q);
+        out.alignment_m[k] = ya(V * t[k]);
+        out.crosslevel_rad[k] = yc(V * t[k]);
+    }
+    return out;
+}
+
+std::string simulate_unstable_problem(double V, double max_real_part, UnitSystem s) {
+    return fmt::format("the car is unstable at {:g} {} (max Re(s) = {:.4g} 1/s): a time "
+                       "history grows without bound and is no result; nothing written",
+                       speed_in_units(V, s), unit_label(Dimension::speed, s), max_real_part);
+}
+
 std::string render_simulate_summary(const SimulateDescription& run, const TimeHistoryRms& stats) {
     const UnitSystem s = run.unit_system;
     std::string text = fmt::format(

@@ -130,4 +130,43 @@ std::vector<OutputFile> render_track_psd_outputs(const std::string& source,
             {"fit.txt", render_track_fit_text(source, p, a)}};
 }
 
+std::size_t synthesis_samples(double length, double step) {
+    const double n = length / step;
+    std::size_t p = 16;
+    while (double(p) < n) p *= 2;
+    return p;
+}
+
+ProfileSynthesis simulate_synthesis(double speed_m_per_s, double duration_s, double step_s,
+                                    double axle_spread_m, std::uint64_t seed) {
+    ProfileSynthesis synthesis;
+    const double ds = speed_m_per_s * step_s;
+    synthesis.step_m = ds;
+    synthesis.samples = 16;
+    while (double(synthesis.samples) * ds < speed_m_per_s * duration_s + 2 * axle_spread_m)
+        synthesis.samples *= 2;
+    synthesis.start_m = -axle_spread_m;
+    synthesis.seed = seed;
+    return synthesis;
+}
+
+std::string profile_length_problem(const TrackProfileData& p, double needed_m, UnitSystem s) {
+    const double length = p.distance.back() - p.distance.front();
+    if (!(length < needed_m)) return "";
+    return fmt::format("the profile is {:g} {} long; the run needs {:g} {} (V T plus the axle "
+                       "spread)",
+                       from_si(length, Dimension::length, s), unit_label(Dimension::length, s),
+                       from_si(needed_m, Dimension::length, s), unit_label(Dimension::length, s));
+}
+
+std::string synthesis_note(const ProfileSynthesis& o, double step, UnitSystem s,
+                           const std::string& file) {
+    return fmt::format(
+        "track-psd: {} samples at {:g} {} ({:g} {}, the next power of 2 of --length / --step), "
+        "seed {}, written to {}",
+        o.samples, step, unit_label(Dimension::length, s),
+        from_si(double(o.samples) * o.step_m, Dimension::length, s),
+        unit_label(Dimension::length, s), o.seed, file);
+}
+
 }  // namespace fr9dof::io

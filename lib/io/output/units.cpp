@@ -116,4 +116,8 @@ double speed_in_units(double speed_m_per_s, UnitSystem system) {
     return std::stod(fmt::format("{:.12g}", v));
 }
 
+std::string speed_text(double speed_m_per_s, UnitSystem s) {
+    return fmt::format("{:g} {}", speed_in_units(speed_m_per_s, s), unit_label(Dimension::speed, s));
+}
+
 }  // namespace fr9dof::io
