@@ -40,6 +40,13 @@ struct RunOutputs {
 FR9DOF_IO_API RunOutputs render_run_outputs(const Study& study,
                                             const std::vector<SpeedResult>& results);
 
+/// @brief The selection of `fr9dof run --outputs LIST`: exactly the outputs named ("report",
+/// "csv" (with the per-speed tables), "rms", "plots", "results_json", "transfer", "tables",
+/// "extended", or "all", "none"); a list replaces the config's selection, so no ride files
+/// unless "extended" or "all" is named.
+/// @throws IoError (64, "--outputs") for an unknown name
+FR9DOF_IO_API OutputSelection output_selection_from_names(const std::vector<std::string>& names);
+
 /// @brief results.json: every speed's matrices, transfer functions, PSDs, RMS values,
 /// warnings and stability flag, in the study's units (units named in the file).
 FR9DOF_IO_API std::string results_json(const Study& study, const std::vector<SpeedResult>& results);

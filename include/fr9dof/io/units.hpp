@@ -72,4 +72,8 @@ FR9DOF_IO_API Matrix9 matrix_in_units(const Matrix9& m_si, UnitSystem system);
 /// noise): 12.192 m/s -> 40 ft/s. (Also declared in io/study.hpp.)
 FR9DOF_IO_API double speed_in_units(double speed_m_per_s, UnitSystem system);
 
+/// @brief The speed [m/s] as the console prints it: speed_in_units() in %g and its unit
+/// ("40 ft/s").
+FR9DOF_IO_API std::string speed_text(double speed_m_per_s, UnitSystem system);
+
 }  // namespace fr9dof::io
