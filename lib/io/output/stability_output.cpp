@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fr9dof/io/error.hpp"
 #include "output_detail.hpp"
 
 namespace fr9dof::io {
