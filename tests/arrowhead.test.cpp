@@ -15,10 +15,15 @@
 #include "../lib/detail/lane_lu.hpp"  // arrow_zero
 #include "fr9dof/eigen.hpp"
 #include "fr9dof/fr9dof.hpp"
+#include "support/approx.hpp"
+#include "support/kernel_models.hpp"
 
 using namespace fr9dof;
 using cd = std::complex<double>;
-using Matrix9c = Eigen::Matrix<cd, 9, 9>;
+using fr9dof::test::Matrix9c;
+using fr9dof::test::exact_rcond;
+using fr9dof::test::model_with_z;
+using fr9dof::test::z_of;
 
 namespace {
 
@@ -38,16 +43,6 @@ std::vector<TransferPoint> solve(const VehicleModel& m, const std::vector<double
 double rel_diff(const Vector9c& a, const Vector9c& b) {
     const double n = as_eigen(b).norm();
     return n > 0 ? (as_eigen(a) - as_eigen(b)).norm() / n : (as_eigen(a) - as_eigen(b)).norm();
-}
-
-/// A model whose Z(f) is exactly `z` at f (M = 0, K = Re z, C = Im z / w).
-VehicleModel model_with_z(const Matrix9c& z, double f_hz) {
-    VehicleModel m = build_model(sample_hopper_car(), 12.192, ModelOptions{});
-    const double w = TransferSolver(m).omega_of(f_hz);
-    m.mass.setZero();
-    as_eigen(m.stiffness) = z.real();
-    as_eigen(m.damping) = z.imag() / w;
-    return m;
 }
 
 Matrix9c random_arrowhead(std::mt19937_64& rng) {
@@ -108,7 +103,7 @@ TEST_CASE("arrowhead: random cars in both formulations agree with the dense kern
             if (d[k].singular) continue;
             worst = std::max({worst, rel_diff(a[k].alignment, d[k].alignment),
                               rel_diff(a[k].crosslevel, d[k].crosslevel)});
-            CHECK(a[k].rcond == Approx(d[k].rcond).epsilon(1e-6));
+            CHECK(fr9dof::test::within_rel(a[k].rcond, d[k].rcond, 1e-6, 0.0));
         }
     }
     INFO(cars << " cars, largest relative difference " << worst);

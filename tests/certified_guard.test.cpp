@@ -17,35 +17,17 @@
 #include "../lib/detail/certified_solve.hpp"
 #include "fr9dof/eigen.hpp"
 #include "fr9dof/fr9dof.hpp"
+#include "support/kernel_models.hpp"
 #include "support/models.hpp"
 
 using namespace fr9dof;
 using cd = std::complex<double>;
-using Matrix9c = Eigen::Matrix<cd, 9, 9>;
+using fr9dof::test::Matrix9c;
+using fr9dof::test::exact_rcond;
+using fr9dof::test::model_with_z;
+using fr9dof::test::z_of;
 
 namespace {
-
-VehicleModel model_with_z(const Matrix9c& z, double f_hz) {
-    VehicleModel m = build_model(sample_hopper_car(), 12.192, ModelOptions{});
-    const double w = TransferSolver(m).omega_of(f_hz);
-    m.mass.setZero();
-    as_eigen(m.stiffness) = z.real();
-    as_eigen(m.damping) = z.imag() / w;
-    return m;
-}
-
-Matrix9c z_of(const VehicleModel& m, double w) {
-    Matrix9c z;
-    z.real() = as_eigen(m.stiffness) - w * w * as_eigen(m.mass);
-    z.imag() = w * as_eigen(m.damping);
-    return z;
-}
-
-double exact_rcond(const Matrix9c& z) {
-    const Matrix9c inv = z.fullPivLu().inverse();
-    return 1.0 /
-           (z.cwiseAbs().colwise().sum().maxCoeff() * inv.cwiseAbs().colwise().sum().maxCoeff());
-}
 
 bool same_solution(const TransferPoint& a, const TransferPoint& b) {
     return a.f_hz == b.f_hz && a.omega == b.omega && a.singular == b.singular &&

@@ -15,40 +15,19 @@
 #include "../lib/detail/kernel.hpp"  // the test switches of the kernel versions
 #include "fr9dof/eigen.hpp"
 #include "fr9dof/fr9dof.hpp"
+#include "support/kernel_models.hpp"
 #include "support/models.hpp"
 
 using namespace fr9dof;
 using cd = std::complex<double>;
-using Matrix9c = Eigen::Matrix<cd, 9, 9>;
+using fr9dof::test::Matrix9c;
+using fr9dof::test::exact_rcond;
+using fr9dof::test::model_with_z;
+using fr9dof::test::z_of;
 using detail::select_transfer_kernel;
 using detail::transfer_kernel_versions;
 
 namespace {
-
-/// A model whose Z(f) is exactly `z` at the frequency f (M = 0, K = Re z, C = Im z / w),
-/// with the sample car's input matrices and delays.
-VehicleModel model_with_z(const Matrix9c& z, double f_hz) {
-    VehicleModel m = build_model(sample_hopper_car(), 12.192, ModelOptions{});
-    const double w = TransferSolver(m).omega_of(f_hz);
-    m.mass.setZero();
-    as_eigen(m.stiffness) = z.real();
-    as_eigen(m.damping) = z.imag() / w;
-    return m;
-}
-
-/// Z(f) of a model, as the kernel forms it.
-Matrix9c z_of(const VehicleModel& m, double w) {
-    Matrix9c z;
-    z.real() = as_eigen(m.stiffness) - w * w * as_eigen(m.mass);
-    z.imag() = w * as_eigen(m.damping);
-    return z;
-}
-
-double exact_rcond(const Matrix9c& z) {
-    const Matrix9c inv = z.fullPivLu().inverse();
-    return 1.0 /
-           (z.cwiseAbs().colwise().sum().maxCoeff() * inv.cwiseAbs().colwise().sum().maxCoeff());
-}
 
 double rel_err(const Vector9c& a, const Vector9c& e) {
     return (as_eigen(a) - as_eigen(e)).norm() / as_eigen(e).norm();
