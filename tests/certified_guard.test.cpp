@@ -144,15 +144,11 @@ TEST_CASE("certified guard: points near singularity fall back to the estimate",
 }
 
 namespace {
-bool same_double(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+using fr9dof::test::same_double;
 
 void require_same_case(const SpeedResult& lean, const SpeedResult& full, bool tables) {
     for (const auto& [x, y] : {std::pair{&lean.alignment, &full.alignment},
                                std::pair{&lean.crosslevel, &full.crosslevel}}) {
-        for (int q = 0; q < kSpectra; ++q) {
-            CHECK(same_double(x->rms[q], y->rms[q]));
-            CHECK(same_double(x->cutoff_share[q], y->cutoff_share[q]));
-        }
         if (tables) {
             REQUIRE(x->transfer.rows() == y->transfer.rows());
             CHECK((as_eigen(x->transfer).array() == as_eigen(y->transfer).array()).all());
@@ -163,14 +159,7 @@ void require_same_case(const SpeedResult& lean, const SpeedResult& full, bool ta
             CHECK(x->psd.rows() == 0);
         }
     }
-    REQUIRE(lean.warnings.size() == full.warnings.size());
-    for (std::size_t k = 0; k < lean.warnings.size(); ++k) {
-        CHECK(lean.warnings[k].code == full.warnings[k].code);
-        CHECK(lean.warnings[k].message == full.warnings[k].message);
-    }
-    CHECK(lean.stability.stable == full.stability.stable);
-    CHECK(same_double(lean.stability.max_real_part, full.stability.max_real_part));
-    CHECK(lean.stability.unstable_modes == full.stability.unstable_modes);
+    fr9dof::test::check_same_rms_warnings_stability(lean, full);
 }
 }  // namespace
 

@@ -259,8 +259,6 @@ TEST_CASE("lane kernel: the vectorised sine and cosine agree with libm", "[trans
 
 namespace {
 /// Everything analyse_speed computes, compared exactly (NaN == NaN).
-bool same_double(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
-
 void require_identical(const SpeedResult& a, const SpeedResult& b) {
     REQUIRE(a.speed == b.speed);
     REQUIRE(a.f_hz == b.f_hz);
@@ -270,20 +268,8 @@ void require_identical(const SpeedResult& a, const SpeedResult& b) {
         REQUIRE(x->transfer.rows() == y->transfer.rows());
         CHECK((as_eigen(x->transfer).array() == as_eigen(y->transfer).array()).all());
         CHECK((as_eigen(x->psd).array() == as_eigen(y->psd).array()).all());
-        for (int q = 0; q < kSpectra; ++q) {
-            CHECK(same_double(x->rms[q], y->rms[q]));
-            CHECK(same_double(x->cutoff_share[q], y->cutoff_share[q]));
-        }
     }
-    REQUIRE(a.warnings.size() == b.warnings.size());
-    for (std::size_t k = 0; k < a.warnings.size(); ++k) {
-        CHECK(a.warnings[k].code == b.warnings[k].code);
-        CHECK(a.warnings[k].message == b.warnings[k].message);
-    }
-    CHECK(a.stability.checked == b.stability.checked);
-    CHECK(a.stability.stable == b.stability.stable);
-    CHECK(same_double(a.stability.max_real_part, b.stability.max_real_part));
-    CHECK(a.stability.unstable_modes == b.stability.unstable_modes);
+    fr9dof::test::check_same_rms_warnings_stability(a, b);
 }
 }  // namespace
 
