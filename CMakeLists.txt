@@ -94,6 +94,11 @@ endif()
 # -Wno-psabi: its 64-byte vector types never cross a function boundary (all inlined).
 set_source_files_properties(lib/transfer.cpp PROPERTIES
     COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno;-Wno-psabi>")
+# The fused lane case's post step (lib/fused_lanes.cpp) gives the scalar code's bits only
+# if no product is fused into an addition: GCC contracts by default even with -std=c++17,
+# and its AVX2/AVX-512 versions have FMA (the scalar code, built for baseline x86-64, has none).
+set_source_files_properties(lib/fused_lanes.cpp PROPERTIES
+    COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off;-fno-math-errno;-Wno-psabi>")
 
 # ---------------------------------------------------------------------------------------------
 # I/O library (target fr9dof_io, fr9dof::io): JSON configs, FR9DOF decks, sweep definitions,

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "../lib/detail/analysis_work.hpp"    // analyse_speed_work (issue 22)
 #include "../lib/detail/certified_solve.hpp"  // the kernel plans (issue 22)
 #include "bench_common.hpp"
 #include "../lib/detail/kernel.hpp"
@@ -150,6 +151,100 @@ const int kRegisterVariants = [] {
         benchmark::RegisterBenchmark(("BM_kernel_variant/" + v + "/certified_arrowhead").c_str(),
                                      BM_kernel_variant, v, 1e-10, true);
     }
+    return 0;
+}();
+
+/// A sweep case's band loop over the 1,000-point grid, per kernel version, before and after
+/// the fused lane case (issue 22), side by side in one run: "unfused" is solve_certified
+/// into TransferPoints, ResponseEvaluator for both inputs, |q|^2 S and the trapezoid adds,
+/// as analyse_speed's loop; "fused" is solve_fused (the same bits, fused_lanes.hpp). The
+/// track PSDs are precomputed (the same for both). Certified at 1e-10, dense or arrowhead LU.
+void BM_band_loop(benchmark::State& state, const std::string& version, bool fused,
+                  bool arrowhead) {
+    if (!select_transfer_kernel(version)) {
+        state.SkipWithError("kernel version not available");
+        return;
+    }
+    const VehicleModel& m = sample_model();
+    const TransferSolver solver(m);
+    const ResponseEvaluator response(m);
+    detail::FusedPlan plan = detail::plan_fused(m, 1e-10);
+    plan.kernel.arrowhead = arrowhead;
+    const auto& f = grid();
+    const TrackSpectra track(sample_track());
+    std::vector<double> sa(f.size()), sc(f.size()), rcond(f.size());
+    std::vector<unsigned char> singular(f.size());
+    for (std::size_t k = 0; k < f.size(); ++k) {
+        sa[k] = alignment_temporal_psd(track, kSampleSpeed, f[k]);
+        sc[k] = crosslevel_temporal_psd(track, kSampleSpeed, f[k], 1.28);
+    }
+    for (auto _ : state) {
+        detail::PsdSums a, c;
+        if (fused) {
+            detail::solve_fused(solver, plan, f.data(), sa.data(), sc.data(), f.size(),
+                                rcond.data(), singular.data(), a, c);
+        } else {
+            TransferPoint block[kTransferBlock];
+            QuantityVector qa, qc;
+            for (std::size_t k = 0; k < f.size(); ++k) {
+                const std::size_t lane = k % kTransferBlock;
+                if (lane == 0)
+                    detail::solve_certified(solver, f.data() + k,
+                                            std::min<std::size_t>(kTransferBlock, f.size() - k),
+                                            plan.kernel, block);
+                const TransferPoint& tp = block[lane];
+                rcond[k] = tp.rcond;
+                if (tp.singular) continue;
+                response.evaluate(tp.omega, tp.alignment, TrackInput::alignment, qa);
+                response.evaluate(tp.omega, tp.crosslevel, TrackInput::crosslevel, qc);
+                detail::PsdSums::Row ra, rc;
+                for (int q = 0; q < kQuantities; ++q) {
+                    ra[q] = (qa(q).real() * qa(q).real() + qa(q).imag() * qa(q).imag()) * sa[k];
+                    rc[q] = (qc(q).real() * qc(q).real() + qc(q).imag() * qc(q).imag()) * sc[k];
+                }
+                ra[kTrackInputColumn] = sa[k];
+                rc[kTrackInputColumn] = sc[k];
+                a.add(f[k], ra);
+                c.add(f[k], rc);
+            }
+        }
+        benchmark::DoNotOptimize(a);
+        benchmark::DoNotOptimize(c);
+    }
+    set_block_counters(state, bench::kFlopsKernel, int(f.size()));
+    select_transfer_kernel("auto");
+}
+
+/// analyse_speed_work of a sweep case (no tables, certified guard, 1,000 frequencies,
+/// stability off) with the fused lane case on or off: the whole case, side by side.
+void BM_sweep_case(benchmark::State& state, bool fused) {
+    const VehicleParams car = sample_hopper_car();
+    const TrackSpectra track(sample_track());
+    AnalysisOptions opt;
+    opt.check_stability = false;
+    detail::SpeedWork work;
+    work.tables = false;
+    work.certify_guard = true;
+    work.fused = fused;
+    SpeedResult r;
+    for (auto _ : state) {
+        detail::analyse_speed_work(car, track, kSampleSpeed, grid(), opt, r, work);
+        benchmark::DoNotOptimize(r.alignment.rms);
+    }
+    set_block_counters(state, bench::kFlopsKernel, int(grid().size()));
+}
+
+const int kRegisterBandLoops = [] {
+    for (const std::string& v : transfer_kernel_versions())
+        for (const bool arrow : {false, true}) {
+            const std::string lu = arrow ? "/arrowhead" : "/dense";
+            benchmark::RegisterBenchmark(("BM_band_loop/" + v + "/unfused" + lu).c_str(),
+                                         BM_band_loop, v, false, arrow);
+            benchmark::RegisterBenchmark(("BM_band_loop/" + v + "/fused" + lu).c_str(),
+                                         BM_band_loop, v, true, arrow);
+        }
+    benchmark::RegisterBenchmark("BM_sweep_case/unfused", BM_sweep_case, false);
+    benchmark::RegisterBenchmark("BM_sweep_case/fused", BM_sweep_case, true);
     return 0;
 }();
 

@@ -56,15 +56,39 @@ using ColumnSums = TrapezoidAccumulator<kSpectra>;
 
 // Variance of every column outside the band [f_1, f_n], evaluated with the model itself on
 // outside_band_ranges (two decades below and one decade above the band; not an
-// extrapolation): V_out of cutoff_share.
-void outside_variance(const TransferSolver& solver, const ResponseEvaluator& response,
+// extrapolation): V_out of cutoff_share. The fused lane case (certified_solve.hpp): only the
+// singular flag is read here, never rcond, so the guard certifies at its threshold.
+void outside_variance(const TransferSolver& solver, const detail::FusedPlan& plan,
                       const TrackSpectra& track, double speed, double cross_factor, double f1,
                       double fn, ColumnSums& out_a, ColumnSums& out_c) {
     for (const FrequencyRange& range : outside_band_ranges(f1, fn)) {
         out_a.start_range();  // the second range adds to the first
         out_c.start_range();
+        const std::vector<double> grid = log_grid(range.from_hz, range.to_hz, range.points);
+        const std::size_t n = grid.size();
+        std::vector<double> sa(n), sc(n), rcond(n);
+        std::vector<unsigned char> singular(n);
+        for (std::size_t k = 0; k < n; ++k) {
+            sa[k] = alignment_temporal_psd(track, speed, grid[k]);
+            sc[k] = crosslevel_temporal_psd(track, speed, grid[k], cross_factor);
+            // Outside a table with an `error` tail the spectrum is undefined: no variance.
+            if (std::isnan(sa[k])) sa[k] = 0;
+            if (std::isnan(sc[k])) sc[k] = 0;
+        }
+        detail::solve_fused(solver, plan, grid.data(), sa.data(), sc.data(), n, rcond.data(),
+                            singular.data(), out_a, out_c);
+    }
+}
+
+// outside_variance through TransferPoints and ResponseEvaluator: the same bits
+// (SpeedWork::fused = false, for tests and benchmarks).
+void outside_variance_scalar(const TransferSolver& solver, const ResponseEvaluator& response,
+                             const TrackSpectra& track, double speed, double cross_factor,
+                             double f1, double fn, ColumnSums& out_a, ColumnSums& out_c) {
+    for (const FrequencyRange& range : outside_band_ranges(f1, fn)) {
+        out_a.start_range();
+        out_c.start_range();
         QuantityVector qa, qc;
-        // Only the singular flag is read here, never rcond: certified at its threshold.
         const std::vector<double> grid = log_grid(range.from_hz, range.to_hz, range.points);
         std::vector<TransferPoint> points(grid.size());
         detail::solve_certified(solver, grid.data(), grid.size(),
@@ -73,7 +97,6 @@ void outside_variance(const TransferSolver& solver, const ResponseEvaluator& res
         for (const TransferPoint& tp : points) {
             double sa, sc;
             if (spectra_at(response, track, speed, cross_factor, tp, qa, qc, sa, sc)) {
-                // Outside a table with an `error` tail the spectrum is undefined: no variance.
                 if (std::isnan(sa)) sa = 0;
                 if (std::isnan(sc)) sc = 0;
                 out_a.add(tp.f_hz, psd_row(qa, sa));
@@ -203,31 +226,59 @@ void analyse_speed_work(const VehicleParams& car, const TrackSpectra& track, dou
     }
 
     const TransferSolver solver(r.model);
-    const detail::KernelPlan plan = detail::plan_kernel(r.model, certify);
-    const ResponseEvaluator response(r.model);
+    const detail::FusedPlan plan = detail::plan_fused(r.model, certify);
     std::size_t singular_count = 0;
     double worst_rcond = 1.0, worst_f = 0.0;
+    ColumnSums band_a, band_c;  // the trapezoid sums over the valid points of the band
+    // A singular point: its warning (in frequency order), the point left out.
+    auto singular_point = [&](double fk, double rcond) {
+        ++singular_count;
+        r.warnings.push_back({"singular_frequency",
+                              "system matrix singular at " + fmt_g(fk) +
+                                  " Hz (reciprocal condition " + fmt_g(rcond) +
+                                  "): point left out of the psd tables and rms",
+                              fk, std::nullopt, speed});
+    };
+    const bool fused = !tables && work.fused;
+    if (fused) {
+        // The fused lane case: quantities, PSD rows and trapezoid sums in the kernel's lanes.
+        constexpr std::size_t chunk = detail::kFusedChunk;
+        double sa[chunk], sc[chunk], rc[chunk];
+        unsigned char singular[chunk];
+        for (std::size_t k0 = 0; k0 < f.size(); k0 += chunk) {
+            const std::size_t m = std::min(chunk, f.size() - k0);
+            for (std::size_t l = 0; l < m; ++l) {
+                sa[l] = alignment_temporal_psd(track, speed, f[k0 + l]);
+                sc[l] = crosslevel_temporal_psd(track, speed, f[k0 + l], cross_factor);
+            }
+            detail::solve_fused(solver, plan, f.data() + k0, sa, sc, m, rc, singular, band_a,
+                                band_c);
+            for (std::size_t l = 0; l < m; ++l) {
+                if (singular[l]) {
+                    singular_point(f[k0 + l], rc[l]);
+                } else if (rc[l] < worst_rcond) {
+                    worst_rcond = rc[l];
+                    worst_f = f[k0 + l];
+                }
+            }
+        }
+    }
+    const ResponseEvaluator response(r.model);
     TransferPoint block[kTransferBlock];
     QuantityVector qa, qc;  // out of the loop: std::complex zero-fills on construction
-    ColumnSums band_a, band_c;  // the trapezoid sums over the valid points of the band
-    for (Eigen::Index k = 0; k < n; ++k) {
+    for (Eigen::Index k = 0; !fused && k < n; ++k) {
         const double fk = f[std::size_t(k)];
         const auto lane = std::size_t(k) % kTransferBlock;
         if (lane == 0)
             solve_certified(solver, f.data() + k,
                             std::min<std::size_t>(kTransferBlock, f.size() - std::size_t(k)),
-                            plan, block);
+                            plan.kernel, block);
         const TransferPoint& tp = block[lane];
         double sa, sc;
         const bool ok = spectra_at(response, track, speed, cross_factor, tp, qa, qc, sa, sc);
         if (tables) r.rcond[std::size_t(k)] = tp.rcond;
         if (!ok) {
-            ++singular_count;
-            r.warnings.push_back({"singular_frequency",
-                                  "system matrix singular at " + fmt_g(fk) +
-                                      " Hz (reciprocal condition " + fmt_g(tp.rcond) +
-                                      "): point left out of the psd tables and rms",
-                                  fk, std::nullopt, speed});
+            singular_point(fk, tp.rcond);
             const double nan = std::numeric_limits<double>::quiet_NaN();
             if (tables)
                 for (InputResponse* ir : {&r.alignment, &r.crosslevel}) {
@@ -258,8 +309,14 @@ void analyse_speed_work(const VehicleParams& car, const TrackSpectra& track, dou
                                   " Hz (reciprocal condition " + fmt_g(worst_rcond) + ")",
                               worst_f, std::nullopt, speed});
     ColumnSums out_a, out_c;
-    outside_variance(solver, response, track, speed, cross_factor, f.front(), f.back(), out_a,
-                     out_c);
+    // Only the singular flag is read there, never rcond: certified at its threshold.
+    const detail::FusedPlan outside{detail::plan_kernel(r.model, kSingularRcond), plan.response};
+    if (work.fused)
+        outside_variance(solver, outside, track, speed, cross_factor, f.front(), f.back(), out_a,
+                         out_c);
+    else
+        outside_variance_scalar(solver, response, track, speed, cross_factor, f.front(),
+                                f.back(), out_a, out_c);
     integrate(r.alignment, speed, f, band_a, out_a, opt, r.warnings);
     integrate(r.crosslevel, speed, f, band_c, out_c, opt, r.warnings);
 

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "detail/fused_lanes.hpp"
 #include "detail/model_builder.hpp"
 #include "fr9dof/analysis.hpp"
 
@@ -176,5 +177,27 @@ QuantityVector response_quantities(const VehicleModel& m, double w, const Vector
                                    TrackInput input) {
     return ResponseEvaluator(m)(w, x, input);
 }
+
+namespace detail {
+
+ResponseLanes response_lanes(const VehicleModel& m) {  // as the ResponseEvaluator constructor
+    ResponseCoefficients<double> c;
+    response_coefficients(m.params, m.speed, m.options.gravity, m.options.corrections,
+                          [](const double& x) { return x; }, c);
+    ResponseLanes r;
+    r.g = m.options.gravity;
+    r.complex_product = m.options.corrections.complex_force_product;
+    r.wc = c.wc;
+    r.t65 = c.t65;
+    r.h2 = c.h2;
+    for (std::size_t ax = 0; ax < r.axle.size(); ++ax) {
+        const auto& a = c.axle[ax];
+        r.axle[ax] = {a.a_x, a.bx_per_w, a.a_t, a.bt_per_w, a.a_w, a.bw_per_w,
+                      a.static_alignment, a.static_crosslevel};
+    }
+    return r;
+}
+
+}  // namespace detail
 
 }  // namespace fr9dof

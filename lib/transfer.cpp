@@ -12,24 +12,13 @@
 
 #include "detail/certified_solve.hpp"
 #include "detail/eigen_view.hpp"
+#include "detail/fused_lanes.hpp"
 #include "detail/lane_lu.hpp"
 #include "fr9dof/error.hpp"
 
-// The block kernel is compiled for several instruction sets and the best one the CPU has is
-// chosen at the first solve (x86-64 with GCC or Clang): x86-64-v4 (AVX-512), x86-64-v3 (AVX2
-// with FMA) and the baseline x86-64 (SSE2). FR9DOF_MULTIVERSION=OFF (CMake) and other
-// targets build one version, for the compiler's flags. Results agree to rounding between
-// versions (FMA rounds once); on one machine they are reproducible bit for bit.
-#if defined(FR9DOF_MULTIVERSION) && defined(__GNUC__) && defined(__x86_64__)
-#define FR9DOF_HAVE_KERNEL_VERSIONS 1
-#else
-#define FR9DOF_HAVE_KERNEL_VERSIONS 0
-#endif
-#if defined(__GNUC__)
-#define FR9DOF_FLATTEN __attribute__((flatten))
-#else
-#define FR9DOF_FLATTEN
-#endif
+// The kernel versions (x86-64-v4, -v3, baseline): FR9DOF_HAVE_KERNEL_VERSIONS in
+// lib/detail/lane_lu.hpp. Results agree to rounding between versions (FMA rounds once); on
+// one machine they are reproducible bit for bit.
 
 namespace fr9dof {
 
@@ -56,21 +45,37 @@ Vector4c delay_vector(const VehicleModel& m, double omega) {
 
 namespace detail {
 
-/// Transfer functions of both inputs at w[l] [rad/s], l < count <= W, into out[l]
-/// (alignment, crosslevel, rcond, singular; f_hz and omega are the caller's). Lanes
-/// count..W-1 repeat the last frequency and are not written. certify_rcond > 0: rcond is
-/// the proven lower bound (lane_rcond_lower_bound) in the lanes where that bound is at
-/// least kCertifyMargin certify_rcond, the estimate elsewhere (certified_solve.hpp); 0:
-/// the estimate everywhere.
+/// The model's input matrices summed per axle (B0 U and B1 U: U8 repeats U4 for the two
+/// rails of an axle), worked out once per kernel call instead of once per block: the same
+/// sums, so the same right-hand sides.
+struct InputSums {
+    double b0[kN][4], b1[kN][4], c0[kN][4], c1[kN][4];
+    double sgn;
+
+    explicit InputSums(const VehicleModel& m) : sgn(delay_sign(m)) {
+        for (int i = 0; i < kN; ++i)
+            for (int a = 0; a < 4; ++a) {
+                b0[i][a] = m.alignment_constant(i, 2 * a) + m.alignment_constant(i, 2 * a + 1);
+                b1[i][a] = m.alignment_rate(i, 2 * a) + m.alignment_rate(i, 2 * a + 1);
+                c0[i][a] = m.crosslevel_constant(i, a);
+                c1[i][a] = m.crosslevel_rate(i, a);
+            }
+    }
+};
+
+/// The solutions of both inputs at the lanes' w [rad/s] into xa, xc; returns rcond per
+/// lane. certify_rcond > 0: rcond is the proven lower bound (lane_rcond_lower_bound) in the
+/// lanes where that bound is at least kCertifyMargin certify_rcond, the estimate elsewhere
+/// (certified_solve.hpp); 0: the estimate everywhere.
 template <int W, bool Arrow>
-FR9DOF_INLINE void transfer_lanes(const VehicleModel& m, const double* w, int count,
-                                  double certify_rcond, TransferPoint* out) {
+FR9DOF_INLINE typename Lanes<W>::V solve_lanes(const VehicleModel& m, const InputSums& in,
+                                               typename Lanes<W>::V wl, double certify_rcond,
+                                               typename Lanes<W>::LaneVec& xa,
+                                               typename Lanes<W>::LaneVec& xc) {
     using K = Lanes<W>;
     using V = typename K::V;
     using LaneLu = typename K::LaneLu;
     using LaneVec = typename K::LaneVec;
-    V wl = {};
-    for (int l = 0; l < W; ++l) wl[l] = w[l < count ? l : count - 1];
     const V w2 = wl * wl;
 
     auto form_z = [&](LaneLu& z) {
@@ -98,18 +103,16 @@ FR9DOF_INLINE void transfer_lanes(const VehicleModel& m, const double* w, int co
         K::template lane_factor<false>(lu);
     }
 
-    // Right-hand sides b = (B0 + j w B1) U: U8 repeats U4 for the two rails of an axle.
-    const double sgn = delay_sign(m);
+    // Right-hand sides b = (B0 + j w B1) U.
     V ur[4], ui[4];
     for (int a = 0; a < 4; ++a)
-        K::vsincos(sgn * wl * m.axle_delay_distance[a] / m.speed, ui[a], ur[a]);
-    LaneVec xa, xc, v, alt;
+        K::vsincos(in.sgn * wl * m.axle_delay_distance[a] / m.speed, ui[a], ur[a]);
+    LaneVec v, alt;
     for (int i = 0; i < kN; ++i) {
         V a0r{}, a0i{}, a1r{}, a1i{}, k0r{}, k0i{}, k1r{}, k1i{};
         for (int a = 0; a < 4; ++a) {
-            const double b0 = m.alignment_constant(i, 2 * a) + m.alignment_constant(i, 2 * a + 1);
-            const double b1 = m.alignment_rate(i, 2 * a) + m.alignment_rate(i, 2 * a + 1);
-            const double c0 = m.crosslevel_constant(i, a), c1 = m.crosslevel_rate(i, a);
+            const double b0 = in.b0[i][a], b1 = in.b1[i][a];
+            const double c0 = in.c0[i][a], c1 = in.c1[i][a];
             a0r += b0 * ur[a];
             a0i += b0 * ui[a];
             a1r += b1 * ur[a];
@@ -143,7 +146,26 @@ FR9DOF_INLINE void transfer_lanes(const VehicleModel& m, const double* w, int co
         K::template lane_solve_many<4>(lu, {&xa, &xc, &v, &alt});
         rcond = K::lane_rcond(lu, v, K::lane_norm1(alt));
     }
+    return rcond;
+}
 
+/// w[l], l < count <= W, in lanes; lanes count..W-1 repeat the last frequency.
+template <int W>
+FR9DOF_INLINE typename Lanes<W>::V lanes_of(const double* w, int count) {
+    typename Lanes<W>::V wl = {};
+    for (int l = 0; l < W; ++l) wl[l] = w[l < count ? l : count - 1];
+    return wl;
+}
+
+/// Transfer functions of both inputs at w[l] [rad/s], l < count <= W, into out[l]
+/// (alignment, crosslevel, rcond, singular; f_hz and omega are the caller's). Lanes
+/// count..W-1 repeat the last frequency and are not written.
+template <int W, bool Arrow>
+FR9DOF_INLINE void transfer_lanes(const VehicleModel& m, const InputSums& in, const double* w,
+                                  int count, double certify_rcond, TransferPoint* out) {
+    typename Lanes<W>::LaneVec xa, xc;
+    const typename Lanes<W>::V rcond =
+        solve_lanes<W, Arrow>(m, in, lanes_of<W>(w, count), certify_rcond, xa, xc);
     for (int l = 0; l < count; ++l) {
         TransferPoint& p = out[l];
         p.rcond = rcond[l];
@@ -167,21 +189,69 @@ template <int W>
 FR9DOF_INLINE void transfer_block(const VehicleModel& m, const double* w, int count,
                                   const KernelPlan& plan, TransferPoint* out) {
     static_assert(kTransferBlock % W == 0, "whole lane groups per block");
+    const InputSums in(m);
     for (int l0 = 0; l0 < count; l0 += W) {
         const int n = std::min(W, count - l0);
         if (plan.arrowhead)
-            transfer_lanes<W, true>(m, w + l0, n, plan.certify_rcond, out + l0);
+            transfer_lanes<W, true>(m, in, w + l0, n, plan.certify_rcond, out + l0);
         else
-            transfer_lanes<W, false>(m, w + l0, n, plan.certify_rcond, out + l0);
+            transfer_lanes<W, false>(m, in, w + l0, n, plan.certify_rcond, out + l0);
     }
+}
+
+/// The fused lane case (fused_lanes.hpp): per group of W lanes the solve, the singular
+/// flag (as transfer_lanes sets it), then `post` (the quantities, |q|^2 S, the trapezoid
+/// rows); the input sums once for the whole chunk. The groups start at multiples of W from
+/// the chunk's start, as transfer_block's do from a block's.
+template <int W, bool Arrow, class Post>
+FR9DOF_INLINE void fused_chunk(const VehicleModel& m, const ResponseLanes& response,
+                               double certify_rcond, const FusedChunk& c, Post post) {
+    using K = Lanes<W>;
+    using V = typename K::V;
+    using Mask = typename K::Mask;
+    const InputSums in(m);
+    for (int l0 = 0; l0 < c.count; l0 += W) {
+        const int n = std::min(W, c.count - l0);
+        typename K::LaneVec xa, xc;
+        const V rcond = solve_lanes<W, Arrow>(m, in, lanes_of<W>(c.w + l0, n), certify_rcond,
+                                              xa, xc);
+        Mask finite = Mask{} == 0;  // all lanes true
+        const V big = K::splat(std::numeric_limits<double>::max());
+        for (int i = 0; i < kN; ++i)
+            finite &= (K::vabs(xa.re[i]) <= big) & (K::vabs(xa.im[i]) <= big) &
+                      (K::vabs(xc.re[i]) <= big) & (K::vabs(xc.im[i]) <= big);
+        const Mask singular = (!(rcond >= kSingularRcond)) | ~finite;  // also catches NaN
+        for (int l = 0; l < n; ++l) {
+            c.rcond[l0 + l] = rcond[l];
+            c.singular[l0 + l] = singular[l] != 0;
+        }
+        const FusedBlock b{c.w + l0, c.f_hz + l0, c.s_alignment + l0, c.s_crosslevel + l0,
+                           c.singular + l0, n};
+        post(response, xa, xc, b, *c.alignment, *c.crosslevel);
+    }
+}
+
+template <int W, class Post>
+FR9DOF_INLINE void fused_dispatch(const VehicleModel& m, const ResponseLanes& response,
+                                  const KernelPlan& plan, const FusedChunk& c, Post post) {
+    if (plan.arrowhead)
+        fused_chunk<W, true>(m, response, plan.certify_rcond, c, post);
+    else
+        fused_chunk<W, false>(m, response, plan.certify_rcond, c, post);
 }
 
 using KernelFn = void (*)(const VehicleModel&, const double*, int, const KernelPlan&,
                           TransferPoint*);
+using FusedFn = void (*)(const VehicleModel&, const ResponseLanes&, const KernelPlan&,
+                         const FusedChunk&);
 
 FR9DOF_FLATTEN void transfer_block_portable(const VehicleModel& m, const double* w, int count,
                                             const KernelPlan& plan, TransferPoint* out) {
     transfer_block<2>(m, w, count, plan, out);  // SSE2 registers hold 2 doubles
+}
+FR9DOF_FLATTEN void fused_portable(const VehicleModel& m, const ResponseLanes& r,
+                                   const KernelPlan& plan, const FusedChunk& c) {
+    fused_dispatch<2>(m, r, plan, c, fused_post_portable);
 }
 #if FR9DOF_HAVE_KERNEL_VERSIONS
 __attribute__((target("arch=x86-64-v3"))) FR9DOF_FLATTEN void transfer_block_v3(
@@ -194,29 +264,38 @@ __attribute__((target("arch=x86-64-v4"))) FR9DOF_FLATTEN void transfer_block_v4(
     TransferPoint* out) {
     transfer_block<8>(m, w, count, plan, out);
 }
+__attribute__((target("arch=x86-64-v3"))) FR9DOF_FLATTEN void fused_v3(
+    const VehicleModel& m, const ResponseLanes& r, const KernelPlan& plan, const FusedChunk& c) {
+    fused_dispatch<4>(m, r, plan, c, fused_post_v3);
+}
+__attribute__((target("arch=x86-64-v4"))) FR9DOF_FLATTEN void fused_v4(
+    const VehicleModel& m, const ResponseLanes& r, const KernelPlan& plan, const FusedChunk& c) {
+    fused_dispatch<8>(m, r, plan, c, fused_post_v4);
+}
 #endif
 
 struct KernelVersion {
     const char* name;
     KernelFn fn;
+    FusedFn fused;
     bool (*supported)();
 };
 
 const KernelVersion kVersions[] = {
 #if FR9DOF_HAVE_KERNEL_VERSIONS
-    {"x86-64-v4", transfer_block_v4,
+    {"x86-64-v4", transfer_block_v4, fused_v4,
      [] {
          return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
                 __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl");
      }},
-    {"x86-64-v3", transfer_block_v3,
+    {"x86-64-v3", transfer_block_v3, fused_v3,
      [] {
          return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
                 __builtin_cpu_supports("bmi2");
      }},
-    {"x86-64", transfer_block_portable, [] { return true; }},
+    {"x86-64", transfer_block_portable, fused_portable, [] { return true; }},
 #else
-    {"portable", transfer_block_portable, [] { return true; }},
+    {"portable", transfer_block_portable, fused_portable, [] { return true; }},
 #endif
 };
 
@@ -312,6 +391,24 @@ void solve_certified(const TransferSolver& solver, const double* f_hz, std::size
             out[k0 + l].omega = w[l] = solver.omega_of(f_hz[k0 + l]);
         }
         kernel(solver.model(), w, n, plan, out + k0);
+    }
+}
+FusedPlan plan_fused(const VehicleModel& m, double certify_rcond) {
+    return {plan_kernel(m, certify_rcond), response_lanes(m)};
+}
+
+void solve_fused(const TransferSolver& solver, const FusedPlan& plan, const double* f_hz,
+                 const double* s_alignment, const double* s_crosslevel, std::size_t count,
+                 double* rcond, unsigned char* singular, PsdSums& alignment,
+                 PsdSums& crosslevel) {
+    const FusedFn kernel = current_version().load(std::memory_order_relaxed)->fused;
+    for (std::size_t k0 = 0; k0 < count; k0 += kFusedChunk) {
+        const int n = int(std::min<std::size_t>(kFusedChunk, count - k0));
+        double w[kFusedChunk];
+        for (int l = 0; l < n; ++l) w[l] = solver.omega_of(f_hz[k0 + l]);
+        const FusedChunk c{f_hz + k0,   w,           s_alignment + k0, s_crosslevel + k0, n,
+                           rcond + k0,  singular + k0, &alignment,      &crosslevel};
+        kernel(solver.model(), plan.response, plan.kernel, c);
     }
 }
 }  // namespace detail

@@ -20,6 +20,10 @@ struct SpeedWork {
     /// it can and estimate elsewhere (then SpeedResult::rcond, if filled, holds the bound at
     /// certified points); false: the estimate everywhere, as analyse_speed.
     bool certify_guard = false;
+    /// The fused lane case (fused_lanes.hpp) where no table is filled: the band's points
+    /// without tables and the band check's outside ranges; false: the scalar path through
+    /// TransferPoints (the same bits; kept for tests and benchmarks of the two paths).
+    bool fused = true;
 };
 
 /// @brief analyse_speed(car, track, speed, f_hz, options, out) doing `work`; with

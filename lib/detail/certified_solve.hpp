@@ -18,6 +18,7 @@
 
 #include <cstddef>
 
+#include "fused_lanes.hpp"
 #include "fr9dof/transfer.hpp"
 
 namespace fr9dof::detail {
@@ -57,5 +58,27 @@ void solve_certified(const TransferSolver& solver, const double* f_hz, std::size
 /// certify_rcond = 0: the estimate everywhere (TransferSolver::solve itself).
 void solve_certified(const TransferSolver& solver, const double* f_hz, std::size_t count,
                      double certify_rcond, TransferPoint* out);
+
+/// The fused lane case of one model (fused_lanes.hpp): the kernel plan and the response
+/// quantities' coefficients, made once.
+struct FusedPlan {
+    KernelPlan kernel;
+    ResponseLanes response;
+};
+
+/// @brief plan_kernel and the ResponseEvaluator coefficients of a model.
+FusedPlan plan_fused(const VehicleModel& model, double certify_rcond);
+
+/// @brief The fused lane case: for each f_hz[k], k < count, in increasing k, what
+///   solve_certified, then for a point that is not singular ResponseEvaluator::evaluate of
+///   both inputs, psd_row (|q|^2 S for the 15 quantities, then S) and
+///   TrapezoidAccumulator::add(f_hz[k], row) into `alignment` / `crosslevel`
+/// compute, bit for bit, with no TransferPoint in between.
+/// @param[in] s_alignment, s_crosslevel the temporal track PSDs at f_hz [unit^2/Hz]
+/// @param[out] rcond, singular per point: TransferPoint::rcond and ::singular (1/0)
+void solve_fused(const TransferSolver& solver, const FusedPlan& plan, const double* f_hz,
+                 const double* s_alignment, const double* s_crosslevel, std::size_t count,
+                 double* rcond, unsigned char* singular, PsdSums& alignment,
+                 PsdSums& crosslevel);
 
 }  // namespace fr9dof::detail

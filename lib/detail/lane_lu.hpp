@@ -25,6 +25,21 @@
 #include <cstring>
 #include <limits>
 
+// The block kernel is compiled for several instruction sets and the best one the CPU has is
+// chosen at the first solve (x86-64 with GCC or Clang): x86-64-v4 (AVX-512), x86-64-v3 (AVX2
+// with FMA) and the baseline x86-64 (SSE2). FR9DOF_MULTIVERSION=OFF (CMake) and other
+// targets build one version, for the compiler's flags (lib/transfer.cpp, lib/fused_lanes.cpp).
+#if defined(FR9DOF_MULTIVERSION) && defined(__GNUC__) && defined(__x86_64__)
+#define FR9DOF_HAVE_KERNEL_VERSIONS 1
+#else
+#define FR9DOF_HAVE_KERNEL_VERSIONS 0
+#endif
+#if defined(__GNUC__)
+#define FR9DOF_FLATTEN __attribute__((flatten))
+#else
+#define FR9DOF_FLATTEN
+#endif
+
 namespace fr9dof::detail {
 
 inline constexpr int kN = 9;
