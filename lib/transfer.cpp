@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <iterator>
+#include <new>
 #include <string>
 
 #include "detail/certified_solve.hpp"
@@ -240,6 +241,88 @@ FR9DOF_INLINE void fused_dispatch(const VehicleModel& m, const ResponseLanes& re
         fused_chunk<W, false>(m, response, plan.certify_rcond, c, post);
 }
 
+/// factor_block / solve_block (certified_solve.hpp) in groups of W lanes.
+template <int W>
+FR9DOF_INLINE void factor_lanes(const VehicleModel& m, const double* omega, int count,
+                                BlockFactors& out) {
+    using K = Lanes<W>;
+    using LaneLu = typename K::LaneLu;
+    static_assert(sizeof(LaneLu) * (kTransferBlock / W) <= BlockFactors::kBytes, "storage");
+    auto* lu = reinterpret_cast<LaneLu*>(out.storage);
+    for (int g = 0; g * W < count; ++g) {
+        const int n = std::min(W, count - g * W);
+        const typename K::V wl = lanes_of<W>(omega + g * W, n), w2 = wl * wl;
+        LaneLu& a = *new (&lu[g]) LaneLu;
+        for (int i = 0; i < kN; ++i)
+            for (int j = 0; j < kN; ++j) {
+                a.re[i][j] = m.stiffness(i, j) - w2 * m.mass(i, j);
+                a.im[i][j] = wl * m.damping(i, j);
+            }
+        K::template lane_factor<false>(a);
+        for (int l = 0; l < n; ++l) out.singular[g * W + l] = !(a.ok[l] != 0);
+    }
+}
+
+template <int W>
+FR9DOF_INLINE void solve_lanes_rhs(const BlockFactors& f, int nrhs, std::complex<double>* b) {
+    using K = Lanes<W>;
+    using LaneLu = typename K::LaneLu;
+    using LaneVec = typename K::LaneVec;
+    const auto* lu = reinterpret_cast<const LaneLu*>(f.storage);
+    for (int g = 0; g * W < f.count; ++g) {
+        const int n = std::min(W, f.count - g * W);
+        auto at = [&](int l, int r, int i) -> std::complex<double>& {
+            return b[(std::size_t(g * W + (l < n ? l : n - 1)) * nrhs + r) * kN + i];
+        };
+        for (int r0 = 0; r0 < nrhs; r0 += 2) {  // two chains at a time, as the kernel
+            const int nr = std::min(2, nrhs - r0);
+            LaneVec x[2];
+            for (int r = 0; r < nr; ++r)
+                for (int i = 0; i < kN; ++i)
+                    for (int l = 0; l < W; ++l) {
+                        x[r].re[i][l] = at(l, r0 + r, i).real();
+                        x[r].im[i][l] = at(l, r0 + r, i).imag();
+                    }
+            if (nr == 2)
+                K::template lane_solve_many<2>(lu[g], {&x[0], &x[1]});
+            else
+                K::template lane_solve_many<1>(lu[g], {&x[0]});
+            for (int r = 0; r < nr; ++r)
+                for (int i = 0; i < kN; ++i)
+                    for (int l = 0; l < n; ++l) at(l, r0 + r, i) = {x[r].re[i][l], x[r].im[i][l]};
+        }
+    }
+}
+
+using FactorFn = void (*)(const VehicleModel&, const double*, int, BlockFactors&);
+using SolveRhsFn = void (*)(const BlockFactors&, int, std::complex<double>*);
+
+FR9DOF_FLATTEN void factor_portable(const VehicleModel& m, const double* w, int n,
+                                    BlockFactors& f) {
+    factor_lanes<2>(m, w, n, f);
+}
+FR9DOF_FLATTEN void solve_rhs_portable(const BlockFactors& f, int nrhs, std::complex<double>* b) {
+    solve_lanes_rhs<2>(f, nrhs, b);
+}
+#if FR9DOF_HAVE_KERNEL_VERSIONS
+__attribute__((target("arch=x86-64-v3"))) FR9DOF_FLATTEN void factor_v3(
+    const VehicleModel& m, const double* w, int n, BlockFactors& f) {
+    factor_lanes<4>(m, w, n, f);
+}
+__attribute__((target("arch=x86-64-v3"))) FR9DOF_FLATTEN void solve_rhs_v3(
+    const BlockFactors& f, int nrhs, std::complex<double>* b) {
+    solve_lanes_rhs<4>(f, nrhs, b);
+}
+__attribute__((target("arch=x86-64-v4"))) FR9DOF_FLATTEN void factor_v4(
+    const VehicleModel& m, const double* w, int n, BlockFactors& f) {
+    factor_lanes<8>(m, w, n, f);
+}
+__attribute__((target("arch=x86-64-v4"))) FR9DOF_FLATTEN void solve_rhs_v4(
+    const BlockFactors& f, int nrhs, std::complex<double>* b) {
+    solve_lanes_rhs<8>(f, nrhs, b);
+}
+#endif
+
 using KernelFn = void (*)(const VehicleModel&, const double*, int, const KernelPlan&,
                           TransferPoint*);
 using FusedFn = void (*)(const VehicleModel&, const ResponseLanes&, const KernelPlan&,
@@ -278,24 +361,28 @@ struct KernelVersion {
     const char* name;
     KernelFn fn;
     FusedFn fused;
+    FactorFn factor;
+    SolveRhsFn solve_rhs;
     bool (*supported)();
 };
 
 const KernelVersion kVersions[] = {
 #if FR9DOF_HAVE_KERNEL_VERSIONS
-    {"x86-64-v4", transfer_block_v4, fused_v4,
+    {"x86-64-v4", transfer_block_v4, fused_v4, factor_v4, solve_rhs_v4,
      [] {
          return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
                 __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl");
      }},
-    {"x86-64-v3", transfer_block_v3, fused_v3,
+    {"x86-64-v3", transfer_block_v3, fused_v3, factor_v3, solve_rhs_v3,
      [] {
          return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
                 __builtin_cpu_supports("bmi2");
      }},
-    {"x86-64", transfer_block_portable, fused_portable, [] { return true; }},
+    {"x86-64", transfer_block_portable, fused_portable, factor_portable, solve_rhs_portable,
+     [] { return true; }},
 #else
-    {"portable", transfer_block_portable, fused_portable, [] { return true; }},
+    {"portable", transfer_block_portable, fused_portable, factor_portable, solve_rhs_portable,
+     [] { return true; }},
 #endif
 };
 
@@ -393,6 +480,23 @@ void solve_certified(const TransferSolver& solver, const double* f_hz, std::size
         kernel(solver.model(), w, n, plan, out + k0);
     }
 }
+void factor_block(const VehicleModel& m, const double* omega, int count, BlockFactors& out) {
+    FR9DOF_CHECK(count >= 1 && count <= kTransferBlock,
+                 "internal: factor_block takes 1 to 8 frequencies");
+    const KernelVersion* v = current_version().load(std::memory_order_relaxed);
+    out.count = count;
+    out.version = v;
+    v->factor(m, omega, count, out);
+}
+
+void solve_block(const BlockFactors& f, int nrhs, std::complex<double>* b) {
+    const KernelVersion* v = current_version().load(std::memory_order_relaxed);
+    FR9DOF_CHECK(nrhs >= 0, "internal: solve_block needs nrhs >= 0");
+    FR9DOF_CHECK(f.version == v && f.count >= 1,
+                 "internal: solve_block needs factors of the selected kernel version");
+    if (nrhs > 0) v->solve_rhs(f, nrhs, b);
+}
+
 FusedPlan plan_fused(const VehicleModel& m, double certify_rcond) {
     return {plan_kernel(m, certify_rcond), response_lanes(m)};
 }

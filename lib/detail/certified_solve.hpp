@@ -16,6 +16,7 @@
 // of every point the bound does not certify.
 #pragma once
 
+#include <complex>
 #include <cstddef>
 
 #include "fused_lanes.hpp"
@@ -80,5 +81,30 @@ void solve_fused(const TransferSolver& solver, const FusedPlan& plan, const doub
                  const double* s_alignment, const double* s_crosslevel, std::size_t count,
                  double* rcond, unsigned char* singular, PsdSums& alignment,
                  PsdSums& crosslevel);
+
+/// The LU factors of Z(w) at up to kTransferBlock frequencies, in the layout of the kernel
+/// version that made them (lanes of 8, 4 or 2): for solving more right-hand sides with one
+/// factorisation per frequency (the exact sensitivities' 2 P solves per frequency, issue 25).
+/// Made by factor_block; read by solve_block with the same kernel version selected.
+struct BlockFactors {
+    static constexpr std::size_t kBytes = 24576;  ///< >= the LU of 8 lanes in any version
+    alignas(64) unsigned char storage[kBytes];
+    int count = 0;         ///< frequencies factored
+    const void* version = nullptr;  ///< the kernel version that made them
+    bool singular[8] = {}; ///< a zero, infinite or NaN pivot at that frequency
+};
+
+/// @brief Factorises Z(omega[l]) = K - omega^2 M + j omega C of `model` for l < count <=
+/// kTransferBlock with the lane kernel's LU (partial pivoting by |re| + |im|, the factors
+/// TransferSolver::solve uses, dense). omega [rad/s] as TransferSolver::omega_of gives it.
+/// @throws Error when count is not in [1, kTransferBlock]
+void factor_block(const VehicleModel& model, const double* omega, int count, BlockFactors& out);
+
+/// @brief Solves Z(omega[l]) x = b in place for `nrhs` right-hand sides at each factored
+/// frequency: b[(l * nrhs + r) * 9 + i] is entry i of right-hand side r at frequency l,
+/// l < f.count. Each solve does lane_solve_many's operations (the kernel's substitutions);
+/// at a singular frequency the values are not meaningful (f.singular).
+/// @throws Error when nrhs < 0 or the factors come from another kernel version
+void solve_block(const BlockFactors& f, int nrhs, std::complex<double>* b);
 
 }  // namespace fr9dof::detail
