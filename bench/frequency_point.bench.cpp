@@ -248,6 +248,48 @@ const int kRegisterBandLoops = [] {
     return 0;
 }();
 
+/// The exact sensitivities' per-frequency work (issue 25): one LU of Z and 40 right-hand
+/// sides (2 P, P = 20 parameters), with the lane kernel's kept factors (factor_block +
+/// solve_block, 8 frequencies per call) against Eigen's scalar PartialPivLU and its solve
+/// (lib/sensitivity.cpp today); per frequency point.
+void BM_sensitivity_solves(benchmark::State& state, bool lanes) {
+    const VehicleModel& m = sample_model();
+    const TransferSolver solver(m);
+    constexpr int kRhs = 40;
+    const auto& f = grid();
+    std::vector<cd> b(std::size_t(kTransferBlock * kRhs * 9), cd(0.5, -0.25));
+    std::size_t k = 0;
+    for (auto _ : state) {
+        double w[kTransferBlock];
+        for (int l = 0; l < kTransferBlock; ++l) w[l] = solver.omega_of(f[k + std::size_t(l)]);
+        if (lanes) {
+            detail::BlockFactors lu;
+            detail::factor_block(m, w, kTransferBlock, lu);
+            detail::solve_block(lu, kRhs, b.data());
+        } else {
+            for (int l = 0; l < kTransferBlock; ++l) {
+                Matrix9c z;
+                z.real() = as_eigen(m.stiffness) - w[l] * w[l] * as_eigen(m.mass);
+                z.imag() = w[l] * as_eigen(m.damping);
+                const Eigen::PartialPivLU<Matrix9c> lu(z);
+                for (int r = 0; r < kRhs; ++r) {
+                    Eigen::Map<Eigen::Matrix<cd, 9, 1>> x(b.data() + (l * kRhs + r) * 9);
+                    x = lu.solve(x);
+                }
+            }
+        }
+        benchmark::DoNotOptimize(b.data());
+        benchmark::ClobberMemory();
+        k += kTransferBlock;
+        if (k + kTransferBlock > f.size()) k = 0;
+        std::fill(b.begin(), b.end(), cd(0.5, -0.25));
+    }
+    state.counters["points_per_s"] = benchmark::Counter(
+        double(state.iterations()) * kTransferBlock, benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_sensitivity_solves, eigen_lu, false);
+BENCHMARK_CAPTURE(BM_sensitivity_solves, lane_factors, true);
+
 /// TransferSolver::solve(f) of one frequency at a time: a whole block's work for one point.
 void BM_transfer_solve_single(benchmark::State& state) {
     const TransferSolver solver(sample_model());
