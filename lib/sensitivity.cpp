@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 
+#include "fr9dof/ride.hpp"
 #include "fr9dof/transfer.hpp"
 #include "detail/eigen_view.hpp"
 #include "detail/model_builder.hpp"
@@ -373,67 +374,102 @@ std::vector<ModelDerivative> model_derivatives(const VehicleParams& car, double 
 // -------------------------------------------------------------------------------------------
 // The forced response
 
-SpeedSensitivity speed_sensitivity(const VehicleParams& car, const TrackSpectra& track,
-                                   double speed, const std::vector<double>& f_hz,
-                                   const std::vector<SensitivityParameter>& params,
-                                   const SensitivityOptions& options) {
-    {
-        auto problems = options.problems();
-        if (!problems.empty()) throw InvalidParameter(std::move(problems));
-    }
+namespace {
+
+/// What every frequency point of a sensitivity needs: the analysis, the derivatives of the
+/// model and of the response coefficients, the sparsity of each parameter's dZ and dB.
+struct ZEntry { int r, c; double dk, dm, dc; };
+struct BEntry { int r, c; double b0, b1; };
+struct SparseDerivative { std::vector<ZEntry> z; std::vector<BEntry> ba, bc; bool delay = false; };
+
+struct Prepared {
+    SpeedResult r;
+    std::size_t P = 0;
+    Seeds seeds;
+    std::vector<ModelParts> dm;
+    std::vector<Coefficients> dc;
+    Coefficients c0;
+    std::vector<SparseDerivative> sp;
+    std::vector<double> dV;
+    bool track_terms = false;
+    TrackDuals td;
+    double sgn = 1, g = 0, cross_factor = 1;
+    bool cp = false;
+};
+
+Prepared prepare(const VehicleParams& car, const TrackSpectra& track, double speed,
+                 const std::vector<double>& f_hz, const std::vector<SensitivityParameter>& params,
+                 const AnalysisOptions& analysis) {
     check_tables(track, params);
-    const SpeedResult r = analyse_speed(car, track, speed, f_hz, options.analysis);
-    const VehicleModel& model = r.model;
-    const ModelOptions& mo = options.analysis.model;
+    Prepared o;
+    o.r = analyse_speed(car, track, speed, f_hz, analysis);
+    const ModelOptions& mo = analysis.model;
     const std::size_t P = params.size();
-    const auto PI = Eigen::Index(P);
-
-    SpeedSensitivity out;
-    out.speed = speed;
-    out.parameters = params;
-    for (const auto& p : params) out.values.push_back(p.value(car, track.constants, speed));
-    out.warnings = r.warnings;
-
-    // Derivatives of the model and of the response coefficients (dual numbers).
-    const Seeds seeds = make_seeds(car, params);
-    const Dual Vd(speed, seeds.speed);
-    const auto dual_model = detail::build_model_dual(car, Vd, mo, seeds.fields);
-    const auto dual_resp = detail::response_coefficients_dual(car, Vd, mo, seeds.fields);
-    std::vector<ModelParts> dm(P);
-    std::vector<Coefficients> dc(P);
+    o.P = P;
+    o.seeds = make_seeds(car, params);
+    const Dual Vd(speed, o.seeds.speed);
+    const auto dual_model = detail::build_model_dual(car, Vd, mo, o.seeds.fields);
+    const auto dual_resp = detail::response_coefficients_dual(car, Vd, mo, o.seeds.fields);
+    o.dm.resize(P);
+    o.dc.resize(P);
     for (std::size_t i = 0; i < P; ++i) {
-        dm[i] = derivative_parts(dual_model, Eigen::Index(i));
-        dc[i] = coefficient_derivatives(dual_resp, Eigen::Index(i));
+        o.dm[i] = derivative_parts(dual_model, Eigen::Index(i));
+        o.dc[i] = coefficient_derivatives(dual_resp, Eigen::Index(i));
     }
-    const Coefficients c0 = coefficient_values(dual_resp);
+    o.c0 = coefficient_values(dual_resp);
     // The nonzeros of each parameter's dZ and dB (a parameter enters few entries): the
-    // per-frequency products below run over them only.
-    struct ZEntry { int r, c; double dk, dm, dc; };
-    struct BEntry { int r, c; double b0, b1; };
-    struct Sparse { std::vector<ZEntry> z; std::vector<BEntry> ba, bc; bool delay = false; };
-    std::vector<Sparse> sp(P);
+    // per-frequency products run over them only.
+    o.sp.resize(P);
     for (std::size_t i = 0; i < P; ++i) {
-        const ModelParts& d = dm[i];
+        const ModelParts& d = o.dm[i];
+        auto& s = o.sp[i];
         for (int c = 0; c < 9; ++c)
             for (int r = 0; r < 9; ++r)
                 if (d.K(r, c) != 0 || d.M(r, c) != 0 || d.C(r, c) != 0)
-                    sp[i].z.push_back({r, c, d.K(r, c), d.M(r, c), d.C(r, c)});
+                    s.z.push_back({r, c, d.K(r, c), d.M(r, c), d.C(r, c)});
         for (int c = 0; c < 8; ++c)
             for (int r = 0; r < 9; ++r)
-                if (d.Ba0(r, c) != 0 || d.Ba1(r, c) != 0) sp[i].ba.push_back({r, c, d.Ba0(r, c), d.Ba1(r, c)});
+                if (d.Ba0(r, c) != 0 || d.Ba1(r, c) != 0) s.ba.push_back({r, c, d.Ba0(r, c), d.Ba1(r, c)});
         for (int c = 0; c < 4; ++c)
             for (int r = 0; r < 9; ++r)
-                if (d.Bc0(r, c) != 0 || d.Bc1(r, c) != 0) sp[i].bc.push_back({r, c, d.Bc0(r, c), d.Bc1(r, c)});
-        sp[i].delay = seeds.speed(Eigen::Index(i)) != 0 ||
-                      std::any_of(d.l.begin(), d.l.end(), [](double x) { return x != 0; });
+                if (d.Bc0(r, c) != 0 || d.Bc1(r, c) != 0) s.bc.push_back({r, c, d.Bc0(r, c), d.Bc1(r, c)});
+        s.delay = o.seeds.speed(Eigen::Index(i)) != 0 ||
+                  std::any_of(d.l.begin(), d.l.end(), [](double x) { return x != 0; });
     }
-    std::vector<double> dV(P, 0.0);
-    for (std::size_t i = 0; i < P; ++i) dV[i] = seeds.speed(Eigen::Index(i));
-    const bool track_terms = std::any_of(params.begin(), params.end(), [](const auto& p) {
+    o.dV.assign(P, 0.0);
+    for (std::size_t i = 0; i < P; ++i) o.dV[i] = o.seeds.speed(Eigen::Index(i));
+    o.track_terms = std::any_of(params.begin(), params.end(), [](const auto& p) {
         return p.kind == SensitivityKind::track || p.kind == SensitivityKind::speed;
     });
-    const TrackDuals td = track_duals(track.constants, speed, params);
+    o.td = track_duals(track.constants, speed, params);
+    o.sgn = mo.corrections.delay_lags ? -1.0 : 1.0;
+    o.g = mo.gravity;
+    o.cp = mo.corrections.complex_force_product;
+    o.cross_factor = mo.corrections.crosslevel_psd_two_pi ? 2.0 : 1.28;
+    return o;
+}
 
+/// One frequency point: the transfer functions, the track PSDs, and per parameter i the
+/// DOFs' derivatives dX (columns 2i alignment, 2i + 1 crosslevel) and the PSDs' (dSa, dSc).
+struct Point {
+    std::size_t k = 0;
+    double f = 0, w = 0;
+    Vec9c Xa, Xc;
+    Eigen::Matrix<cd, kQuantities, 1> qa, qc;
+    double Sa = 0, Sc = 0;
+    Dual dSa, dSc;
+    Eigen::Matrix<cd, 9, Eigen::Dynamic> dX;
+    Eigen::Matrix<cd, 4, 1> u4;  ///< U_a = exp(j sgn w l_a / V)
+};
+
+/// Calls visit(point) at every frequency the analysis did not find singular.
+template <class Visit>
+void for_each_point(const Prepared& pr, const TrackSpectra& track, double speed,
+                    const std::vector<double>& f_hz, Visit&& visit) {
+    const SpeedResult& r = pr.r;
+    const VehicleModel& model = r.model;
+    const std::size_t P = pr.P;
+    const auto PI = Eigen::Index(P);
     const auto M = detail::as_eigen(model.mass);
     const auto C = detail::as_eigen(model.damping);
     const auto K = detail::as_eigen(model.stiffness);
@@ -442,11 +478,135 @@ SpeedSensitivity speed_sensitivity(const VehicleParams& car, const TrackSpectra&
     const Eigen::Matrix<double, 9, 4> Bc0 = detail::as_eigen(model.crosslevel_constant);
     const Eigen::Matrix<double, 9, 4> Bc1 = detail::as_eigen(model.crosslevel_rate);
     const TransferSolver solver(model);
-    const double sgn = mo.corrections.delay_lags ? -1.0 : 1.0;
-    const double g = mo.gravity;
-    const bool cp = mo.corrections.complex_force_product;
-    const double cross_factor = mo.corrections.crosslevel_psd_two_pi ? 2.0 : 1.28;
+    const double sgn = pr.sgn;
+    const bool any_delay =
+        std::any_of(pr.sp.begin(), pr.sp.end(), [](const SparseDerivative& x) { return x.delay; });
+
+    Point pt;
+    Eigen::Matrix<cd, 9, Eigen::Dynamic> rhs(9, 2 * PI);
+    pt.dX.resize(9, 2 * PI);
+    for (std::size_t k = 0; k < f_hz.size(); ++k) {
+        const auto kk = Eigen::Index(k);
+        if (std::isnan(r.alignment.psd(kk, 0)) || std::isnan(r.crosslevel.psd(kk, 0))) continue;
+        const double f = f_hz[k];
+        const double w = solver.omega_of(f);
+        const cd jw(0.0, w);
+        pt.k = k;
+        pt.f = f;
+        pt.w = w;
+        for (int q = 0; q < kQuantities; ++q) {
+            pt.qa(q) = r.alignment.transfer(kk, q);
+            pt.qc(q) = r.crosslevel.transfer(kk, q);
+        }
+        pt.Xa = pt.qa.head<9>();
+        pt.Xc = pt.qc.head<9>();
+        pt.Sa = r.alignment.psd(kk, kTrackInputColumn);
+        pt.Sc = r.crosslevel.psd(kk, kTrackInputColumn);
+        if (pr.track_terms) {
+            pt.dSa = track.alignment ? Dual(pt.Sa, Eigen::VectorXd::Zero(PI))
+                                     : alignment_psd_t(pr.td.A, pr.td.oc, pr.td.V, f);
+            pt.dSc = track.crosslevel
+                         ? Dual(pt.Sc, Eigen::VectorXd::Zero(PI))
+                         : crosslevel_psd_t(pr.td.As, pr.td.oc, pr.td.os, pr.td.V, f, pr.cross_factor);
+        }
+        for (int a = 0; a < 4; ++a) {
+            const double ph = sgn * w * model.axle_delay_distance[std::size_t(a)] / speed;
+            pt.u4(a) = {std::cos(ph), std::sin(ph)};
+        }
+
+        if (P > 0) {
+            const Vec9c& Xa = pt.Xa;
+            const Vec9c& Xc = pt.Xc;
+            const Mat9c Z = K.cast<cd>() - (w * w) * M.cast<cd>() + jw * C.cast<cd>();
+            const Eigen::PartialPivLU<Mat9c> lu(Z);
+            const Eigen::Matrix<cd, 4, 1>& u4 = pt.u4;
+            Eigen::Matrix<cd, 8, 1> u8;
+            for (int a = 0; a < 4; ++a) u8(2 * a) = u8(2 * a + 1) = u4(a);
+            Eigen::Matrix<cd, 9, 8> Ga;
+            Eigen::Matrix<cd, 9, 4> Gc;
+            if (any_delay) {
+                Ga = Ba0.cast<cd>() + jw * Ba1.cast<cd>();
+                Gc = Bc0.cast<cd>() + jw * Bc1.cast<cd>();
+            }
+            const double w2 = w * w;
+            for (std::size_t i = 0; i < P; ++i) {
+                const SparseDerivative& x = pr.sp[i];
+                Vec9c ra = Vec9c::Zero(), rc = Vec9c::Zero();
+                // - dZ X, dZ = dK - w^2 dM + j w dC
+                for (const ZEntry& e : x.z) {
+                    const cd z(e.dk - w2 * e.dm, w * e.dc);
+                    ra(e.r) -= z * Xa(e.c);
+                    rc(e.r) -= z * Xc(e.c);
+                }
+                // + (dB0 + j w dB1) U
+                for (const BEntry& e : x.ba) ra(e.r) += cd(e.b0, w * e.b1) * u8(e.c);
+                for (const BEntry& e : x.bc) rc(e.r) += cd(e.b0, w * e.b1) * u4(e.c);
+                if (x.delay) {
+                    // + (B0 + j w B1) dU, dU_a/dp = U_a j sgn w (dl_a V - l_a dV) / V^2
+                    const ModelParts& d = pr.dm[i];
+                    Eigen::Matrix<cd, 4, 1> du4;
+                    for (int a = 0; a < 4; ++a) {
+                        const double l = model.axle_delay_distance[std::size_t(a)];
+                        const double dph =
+                            sgn * w * (d.l[std::size_t(a)] * speed - l * pr.dV[i]) / (speed * speed);
+                        du4(a) = u4(a) * cd(0.0, dph);
+                    }
+                    Eigen::Matrix<cd, 8, 1> du8;
+                    for (int a = 0; a < 4; ++a) du8(2 * a) = du8(2 * a + 1) = du4(a);
+                    ra += Ga * du8;
+                    rc += Gc * du4;
+                }
+                rhs.col(Eigen::Index(2 * i)) = ra;
+                rhs.col(Eigen::Index(2 * i + 1)) = rc;
+            }
+            pt.dX = lu.solve(rhs);
+        }
+        visit(static_cast<const Point&>(pt));
+    }
+}
+
+/// The derivatives of the 15 quantities at a point along parameter i (both inputs).
+void quantity_derivatives(const Prepared& pr, const Point& pt, std::size_t i,
+                          Eigen::Matrix<cd, kQuantities, 1>& dqa,
+                          Eigen::Matrix<cd, kQuantities, 1>& dqc) {
+    const auto ii = Eigen::Index(i);
+    dqa.setZero();
+    dqc.setZero();
+    const Vec9c dXa = pt.dX.col(2 * ii), dXc = pt.dX.col(2 * ii + 1);
+    dqa.head<9>() = dXa;
+    dqc.head<9>() = dXc;
+    coupled(pr.c0, pt.w, pr.g, pr.cp, TrackInput::alignment, dXa, false, dqa);
+    coupled(pr.dc[i], pt.w, pr.g, pr.cp, TrackInput::alignment, pt.Xa, true, dqa);
+    coupled(pr.c0, pt.w, pr.g, pr.cp, TrackInput::crosslevel, dXc, false, dqc);
+    coupled(pr.dc[i], pt.w, pr.g, pr.cp, TrackInput::crosslevel, pt.Xc, true, dqc);
+}
+
+}  // namespace
+
+SpeedSensitivity speed_sensitivity(const VehicleParams& car, const TrackSpectra& track,
+                                   double speed, const std::vector<double>& f_hz,
+                                   const std::vector<SensitivityParameter>& params,
+                                   const SensitivityOptions& options) {
+    {
+        auto problems = options.problems();
+        if (!problems.empty()) throw InvalidParameter(std::move(problems));
+    }
+    const Prepared pr = prepare(car, track, speed, f_hz, params, options.analysis);
+    const SpeedResult& r = pr.r;
+    const VehicleModel& model = r.model;
+    const std::size_t P = params.size();
+
+    SpeedSensitivity out;
+    out.speed = speed;
+    out.parameters = params;
+    for (const auto& p : params) out.values.push_back(p.value(car, track.constants, speed));
+    out.warnings = r.warnings;
+
+    const auto M = detail::as_eigen(model.mass);
+    const auto C = detail::as_eigen(model.damping);
+    const auto K = detail::as_eigen(model.stiffness);
     const double gamma = options.coherence;
+    const bool track_terms = pr.track_terms;
 
     // Trapezoid sums of the PSD derivatives: [input][parameter][column], input 2 = combined.
     using Row = std::array<double, kSpectra>;
@@ -460,83 +620,11 @@ SpeedSensitivity speed_sensitivity(const VehicleParams& car, const TrackSpectra&
     double f_prev = 0;
     bool have_prev = false;
 
-    Eigen::Matrix<cd, 9, Eigen::Dynamic> rhs(9, 2 * PI), dX(9, 2 * PI);
-    for (std::size_t k = 0; k < f_hz.size(); ++k) {
-        const auto kk = Eigen::Index(k);
-        if (std::isnan(r.alignment.psd(kk, 0)) || std::isnan(r.crosslevel.psd(kk, 0))) continue;
-        const double f = f_hz[k];
-        const double w = solver.omega_of(f);
-        const cd jw(0.0, w);
-        Vec9c Xa, Xc;
-        Eigen::Matrix<cd, kQuantities, 1> qa, qc;
-        for (int q = 0; q < kQuantities; ++q) {
-            qa(q) = r.alignment.transfer(kk, q);
-            qc(q) = r.crosslevel.transfer(kk, q);
-        }
-        Xa = qa.head<9>();
-        Xc = qc.head<9>();
-        const double Sa = r.alignment.psd(kk, kTrackInputColumn);
-        const double Sc = r.crosslevel.psd(kk, kTrackInputColumn);
-
-        Dual dSa, dSc;
-        if (track_terms) {
-            dSa = track.alignment ? Dual(Sa, Eigen::VectorXd::Zero(PI))
-                                  : alignment_psd_t(td.A, td.oc, td.V, f);
-            dSc = track.crosslevel ? Dual(Sc, Eigen::VectorXd::Zero(PI))
-                                   : crosslevel_psd_t(td.As, td.oc, td.os, td.V, f, cross_factor);
-        }
-
-        if (P > 0) {
-            const Mat9c Z = K.cast<cd>() - (w * w) * M.cast<cd>() + jw * C.cast<cd>();
-            const Eigen::PartialPivLU<Mat9c> lu(Z);
-            Eigen::Matrix<cd, 4, 1> u4;
-            for (int a = 0; a < 4; ++a) {
-                const double ph = sgn * w * model.axle_delay_distance[std::size_t(a)] / speed;
-                u4(a) = {std::cos(ph), std::sin(ph)};
-            }
-            Eigen::Matrix<cd, 8, 1> u8;
-            for (int a = 0; a < 4; ++a) u8(2 * a) = u8(2 * a + 1) = u4(a);
-            const bool any_delay = std::any_of(sp.begin(), sp.end(), [](const Sparse& x) { return x.delay; });
-            Eigen::Matrix<cd, 9, 8> Ga;
-            Eigen::Matrix<cd, 9, 4> Gc;
-            if (any_delay) {
-                Ga = Ba0.cast<cd>() + jw * Ba1.cast<cd>();
-                Gc = Bc0.cast<cd>() + jw * Bc1.cast<cd>();
-            }
-            const double w2 = w * w;
-            for (std::size_t i = 0; i < P; ++i) {
-                const Sparse& x = sp[i];
-                Vec9c ra = Vec9c::Zero(), rc = Vec9c::Zero();
-                // - dZ X, dZ = dK - w^2 dM + j w dC
-                for (const ZEntry& e : x.z) {
-                    const cd z(e.dk - w2 * e.dm, w * e.dc);
-                    ra(e.r) -= z * Xa(e.c);
-                    rc(e.r) -= z * Xc(e.c);
-                }
-                // + (dB0 + j w dB1) U
-                for (const BEntry& e : x.ba) ra(e.r) += cd(e.b0, w * e.b1) * u8(e.c);
-                for (const BEntry& e : x.bc) rc(e.r) += cd(e.b0, w * e.b1) * u4(e.c);
-                if (x.delay) {
-                    // + (B0 + j w B1) dU, dU_a/dp = U_a j sgn w (dl_a V - l_a dV) / V^2
-                    const ModelParts& d = dm[i];
-                    Eigen::Matrix<cd, 4, 1> du4;
-                    for (int a = 0; a < 4; ++a) {
-                        const double l = model.axle_delay_distance[std::size_t(a)];
-                        const double dph =
-                            sgn * w * (d.l[std::size_t(a)] * speed - l * dV[i]) / (speed * speed);
-                        du4(a) = u4(a) * cd(0.0, dph);
-                    }
-                    Eigen::Matrix<cd, 8, 1> du8;
-                    for (int a = 0; a < 4; ++a) du8(2 * a) = du8(2 * a + 1) = du4(a);
-                    ra += Ga * du8;
-                    rc += Gc * du4;
-                }
-                rhs.col(Eigen::Index(2 * i)) = ra;
-                rhs.col(Eigen::Index(2 * i + 1)) = rc;
-            }
-            dX = lu.solve(rhs);
-        }
-
+    for_each_point(pr, track, speed, f_hz, [&](const Point& pt) {
+        const double f = pt.f;
+        const auto& qa = pt.qa;
+        const auto& qc = pt.qc;
+        const double Sa = pt.Sa, Sc = pt.Sc;
         // The PSDs of this point and their derivatives.
         const double sq = std::sqrt(Sa * Sc);
         for (int q = 0; q < kQuantities; ++q) {
@@ -544,19 +632,12 @@ SpeedSensitivity speed_sensitivity(const VehicleParams& car, const TrackSpectra&
             comb_cur[q] = na * Sa + nc * Sc + 2 * gamma * (std::conj(qa(q)) * qc(q)).real() * sq;
         }
         comb_cur[kTrackInputColumn] = 0;
+        Eigen::Matrix<cd, kQuantities, 1> dqa, dqc;
         for (std::size_t i = 0; i < P; ++i) {
             const auto ii = Eigen::Index(i);
-            Eigen::Matrix<cd, kQuantities, 1> dqa = Eigen::Matrix<cd, kQuantities, 1>::Zero(),
-                                              dqc = Eigen::Matrix<cd, kQuantities, 1>::Zero();
-            const Vec9c dXa = dX.col(2 * ii), dXc = dX.col(2 * ii + 1);
-            dqa.head<9>() = dXa;
-            dqc.head<9>() = dXc;
-            coupled(c0, w, g, cp, TrackInput::alignment, dXa, false, dqa);
-            coupled(dc[i], w, g, cp, TrackInput::alignment, Xa, true, dqa);
-            coupled(c0, w, g, cp, TrackInput::crosslevel, dXc, false, dqc);
-            coupled(dc[i], w, g, cp, TrackInput::crosslevel, Xc, true, dqc);
-            const double dsa = track_terms ? der(dSa, ii) : 0.0;
-            const double dsc = track_terms ? der(dSc, ii) : 0.0;
+            quantity_derivatives(pr, pt, i, dqa, dqc);
+            const double dsa = track_terms ? der(pt.dSa, ii) : 0.0;
+            const double dsc = track_terms ? der(pt.dSc, ii) : 0.0;
             const double dsq = sq > 0 ? (dsa * Sc + Sa * dsc) / (2 * sq) : 0.0;
             for (int q = 0; q < kQuantities; ++q) {
                 const double ra = 2 * (std::conj(qa(q)) * dqa(q)).real();
@@ -586,7 +667,7 @@ SpeedSensitivity speed_sensitivity(const VehicleParams& car, const TrackSpectra&
         std::swap(comb_prev, comb_cur);
         f_prev = f;
         have_prev = true;
-    }
+    });
 
     // d rms = d var / (2 rms); elasticities.
     RmsSensitivity* outs[3] = {&out.alignment, &out.crosslevel, &out.combined};
@@ -628,12 +709,385 @@ SpeedSensitivity speed_sensitivity(const VehicleParams& car, const TrackSpectra&
         ls.eigenvalue = smin;
         ls.damping_ratio = zmin;
         for (std::size_t i = 0; i < P; ++i) {
-            const cd ds = eigenvalue_derivative(qe, M, C, dm[i]);
+            const cd ds = eigenvalue_derivative(qe, M, C, pr.dm[i]);
             const double a = std::abs(qe.s);
             const double da = (std::conj(qe.s) * ds).real() / a;
             ls.eigenvalue_derivative.push_back(ds);
             ls.derivative.push_back(-(ds.real() * a - qe.s.real() * da) / (a * a));
         }
+    }
+    return out;
+}
+
+// -------------------------------------------------------------------------------------------
+// The extended responses: every column's rms and expected maximum, Wz, a_w, L/V
+
+namespace {
+
+/// A field of the car as a dual seeded along the parameters (zero gradient when no
+/// parameter is that field).
+template <class Access>
+Dual field_dual(const VehicleParams& car, const Seeds& seeds, Access access) {
+    VehicleParams probe = car;
+    double* target = &access(probe);
+    const auto& fields = parameter_fields();
+    for (std::size_t k = 0; k < fields.size(); ++k)
+        if (&fields[k].ref(probe) == target) return Dual(*target, seeds.fields[k]);
+    return Dual(*target, Eigen::VectorXd::Zero(seeds.speed.size()));
+}
+
+/// The coefficients of one suspension element (lib/suspension.cpp, operand for operand) on
+/// duals: the DOFs' (9), and per axle the input's (alignment: the sum of the axle's two
+/// columns; crosslevel), which multiply U_a.
+struct DualElement {
+    std::array<Dual, 9> dof;
+    std::array<Dual, kAxles> alignment, crosslevel;
+    bool vertical = false;
+};
+
+std::vector<DualElement> dual_elements(const VehicleParams& car, const Seeds& s,
+                                       const ModelOptions& mo) {
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(s.speed.size());
+    auto F = [&](auto access) { return field_dual(car, s, access); };
+    const Dual H2 = F([](VehicleParams& p) -> double& { return p.cg_height; });
+    const Dual Dd = F([](VehicleParams& p) -> double& { return p.semi_sideframe_spacing; });
+    const Dual a = F([](VehicleParams& p) -> double& { return p.semi_gauge; });
+    const Dual L1 = F([](VehicleParams& p) -> double& { return p.semi_wheelbase; });
+    const Dual CLF = F([](VehicleParams& p) -> double& { return p.front_truck_distance; });
+    const Dual CLR = F([](VehicleParams& p) -> double& { return p.rear_truck_distance; });
+    std::array<Dual, kAxles> G;
+    for (std::size_t i = 0; i < kAxles; ++i)
+        G[i] = F([i](VehicleParams& p) -> double& { return p.axles[i].roll_coefficient; });
+    const bool per_axle = mo.corrections.per_axle_alignment_columns;
+    std::vector<DualElement> out;
+    for (int t = 0; t < 2; ++t) {
+        const int b = 3 * t, axle0 = 2 * t;
+        const Dual lever = t == 0 ? CLF : Dual(-CLR);
+        auto blank = [&] {
+            DualElement e;
+            for (auto& d : e.dof) d = Dual(0.0, zero);
+            for (auto& d : e.alignment) d = Dual(0.0, zero);
+            for (auto& d : e.crosslevel) d = Dual(0.0, zero);
+            return e;
+        };
+        for (int side : {+1, -1}) {  // lateral: x_T - (x_C + l th_C + H2 phi_C)
+            (void)side;
+            DualElement e = blank();
+            e.dof[std::size_t(b)] = Dual(1.0, zero);
+            e.dof[6] = Dual(-1.0, zero);
+            e.dof[7] = -lever;
+            e.dof[8] = -H2;
+            out.push_back(e);
+        }
+        const Dual G0 = G[std::size_t(axle0)], G1 = G[std::size_t(axle0 + 1)];
+        for (int side : {+1, -1}) {  // vertical: s D (phi_C - phi_SF)
+            DualElement e = blank();
+            e.vertical = true;
+            e.dof[8] = side * Dd;
+            e.dof[std::size_t(b)] = -side * Dd * (G0 + G1) / (2 * a);
+            e.dof[std::size_t(b + 1)] = -side * Dd * L1 * (G0 - G1) / (2 * a);
+            std::array<Dual, 8> col;
+            for (auto& c : col) c = Dual(0.0, zero);
+            for (int c = 4 * t; c < 4 * t + 4; ++c) {
+                const int ax = per_axle ? c / 2 : c % 4;
+                col[std::size_t(c)] = -side * Dd * G[std::size_t(ax)] / (4 * a);
+            }
+            for (std::size_t i = 0; i < kAxles; ++i) e.alignment[i] = col[2 * i] + col[2 * i + 1];
+            for (int i = axle0; i < axle0 + 2; ++i) e.crosslevel[std::size_t(i)] = -side * Dd / 2;
+            out.push_back(e);
+        }
+        {  // centerplate: th_T + th_W - th_C
+            DualElement e = blank();
+            e.dof[std::size_t(b + 1)] = Dual(1.0, zero);
+            e.dof[std::size_t(b + 2)] = Dual(1.0, zero);
+            e.dof[7] = Dual(-1.0, zero);
+            out.push_back(e);
+        }
+        {  // warp
+            DualElement e = blank();
+            e.dof[std::size_t(b + 2)] = Dual(1.0, zero);
+            out.push_back(e);
+        }
+    }
+    return out;
+}
+
+/// Trapezoid sums of the value's finite points (lib/extended_response.cpp finite_moments)
+/// applied to the derivative's ordinates dg: d m0, d m2.
+void moment_derivatives(const std::vector<double>& f, const double* g, const double* dg,
+                        double& dm0, double& dm2) {
+    dm0 = dm2 = 0;
+    bool have = false;
+    double f0 = 0, d0 = 0;
+    for (std::size_t k = 0; k < f.size(); ++k) {
+        if (std::isnan(g[k])) continue;
+        const double f1 = f[k], d1 = dg[k];
+        if (have) {
+            const double h = 0.5 * (f1 - f0);
+            dm0 += h * (d0 + d1);
+            dm2 += h * (f0 * f0 * d0 + f1 * f1 * d1);
+        }
+        have = true;
+        f0 = f1;
+        d0 = d1;
+    }
+}
+
+/// weighted_band_integral() (lib/ride.cpp) of the ordinates y (linear in them, the band
+/// clipped the same way), over the points where the value PSD g is not NaN.
+double band_integral(const std::vector<double>& f, const double* g, const double* y, double lo,
+                     double hi, double (*w2)(double)) {
+    double sum = 0, fp = 0, gp = 0;
+    bool have_prev = false;
+    for (std::size_t k = 0; k < f.size(); ++k) {
+        if (std::isnan(g[k])) continue;
+        const double fk = f[k];
+        const double yk = w2(fk) * y[k];
+        if (have_prev) {
+            const double a = std::max(fp, lo), b = std::min(fk, hi);
+            if (b > a) {
+                const auto at = [&](double x) { return gp + (yk - gp) * (x - fp) / (fk - fp); };
+                sum += 0.5 * (b - a) * (at(a) + at(b));
+            }
+        }
+        have_prev = true;
+        fp = fk;
+        gp = yk;
+    }
+    return sum;
+}
+
+double sperling_w2(double f) {
+    const double b = sperling_lateral_weighting(f);
+    return b * b;
+}
+double iso_w2(double f) {
+    const double w = iso2631_wd(f);
+    return w * w;
+}
+
+ScalarSensitivity scalar_of(double y, const std::vector<double>& dy, const std::vector<double>& p) {
+    ScalarSensitivity s;
+    s.value = y;
+    s.derivative = dy;
+    s.elasticity.resize(dy.size());
+    for (std::size_t i = 0; i < dy.size(); ++i) {
+        if (std::isnan(y)) s.derivative[i] = kNaN;
+        s.elasticity[i] = elasticity_of(p[i], y, s.derivative[i]);
+    }
+    return s;
+}
+
+}  // namespace
+
+std::vector<ParameterProblem> ExtendedSensitivityOptions::problems() const {
+    std::vector<ParameterProblem> out = analysis.problems();
+    for (auto& p : extended.problems()) out.push_back(std::move(p));
+    return out;
+}
+
+ExtendedSensitivity extended_sensitivity(const VehicleParams& car, const TrackSpectra& track,
+                                         double speed, const std::vector<double>& f_hz,
+                                         const std::vector<SensitivityParameter>& params,
+                                         const ExtendedSensitivityOptions& options) {
+    {
+        auto problems = options.problems();
+        if (!problems.empty()) throw InvalidParameter(std::move(problems));
+    }
+    const Prepared pr = prepare(car, track, speed, f_hz, params, options.analysis);
+    const ExtendedResponses x = extended_responses(pr.r, options.extended);
+    const std::size_t P = params.size(), n = f_hz.size(), nq = x.quantities.size();
+    const ExtendedOptions& eo = options.extended;
+
+    ExtendedSensitivity out;
+    out.speed = speed;
+    out.parameters = params;
+    for (const auto& p : params) out.values.push_back(p.value(car, track.constants, speed));
+    out.quantities = x.quantities;
+    out.warnings = pr.r.warnings;
+    for (const auto& w : x.warnings) out.warnings.push_back(w);
+
+    // The columns' layout (extended_responses): 15, velocities, accelerations, suspension
+    // deflections, 4 per body point.
+    std::size_t vel0 = nq, acc0 = nq, sus0 = nq, pt0 = nq;
+    for (std::size_t q = nq; q-- > 0;) {
+        const std::string& gname = x.quantities[q].group;
+        if (gname == "dof_velocity") vel0 = q;
+        if (gname == "dof_acceleration") acc0 = q;
+        if (gname == "suspension_deflection") sus0 = q;
+        if (gname == "body_point") pt0 = q;
+    }
+    const std::vector<DualElement> elements = dual_elements(car, pr.seeds, options.analysis.model);
+    FR9DOF_CHECK(pt0 - sus0 == elements.size(),
+                 "extended_sensitivity: the suspension elements do not match extended_responses");
+    const std::vector<BodyPoint> points =
+        eo.body_points.empty() ? default_body_points(car) : eo.body_points;
+    // The points' derivatives: the defaults sit at CLF, 0, -CLR ahead and -HCG above.
+    std::vector<std::vector<double>> dp_ahead(points.size(), std::vector<double>(P, 0.0)),
+        dz(points.size(), std::vector<double>(P, 0.0));
+    if (eo.body_points.empty()) {
+        const Dual CLF = field_dual(car, pr.seeds, [](VehicleParams& p) -> double& { return p.front_truck_distance; });
+        const Dual CLR = field_dual(car, pr.seeds, [](VehicleParams& p) -> double& { return p.rear_truck_distance; });
+        const Dual H2 = field_dual(car, pr.seeds, [](VehicleParams& p) -> double& { return p.cg_height; });
+        for (std::size_t i = 0; i < P; ++i) {
+            const auto ii = Eigen::Index(i);
+            dp_ahead[0][i] = der(CLF, ii);
+            dp_ahead[2][i] = -der(CLR, ii);
+            for (std::size_t p = 0; p < 3; ++p) dz[p][i] = -der(H2, ii);
+        }
+    }
+    const double g = options.analysis.model.gravity;
+    const double gamma = eo.coherence;
+    const cd j(0, 1);
+
+    // dG[((in * P + i) * nq + q) * n + k], NaN where the analysis found the point singular.
+    std::vector<double> dG(3 * P * nq * n, kNaN);
+    auto at = [&](int in, std::size_t i, std::size_t q) { return dG.data() + ((std::size_t(in) * P + i) * nq + q) * n; };
+    std::vector<cd> dT[2];
+    dT[0].resize(nq);
+    dT[1].resize(nq);
+    for_each_point(pr, track, speed, f_hz, [&](const Point& pt) {
+        const std::size_t k = pt.k;
+        if (std::isnan(x.inputs[0].psd[k])) return;  // extended_responses' singular row
+        const double w = pt.w;
+        const double Sa = pt.Sa, Sc = pt.Sc, sq = std::sqrt(Sa * Sc);
+        Eigen::Matrix<cd, kQuantities, 1> dqa, dqc;
+        for (std::size_t i = 0; i < P; ++i) {
+            const auto ii = Eigen::Index(i);
+            quantity_derivatives(pr, pt, i, dqa, dqc);
+            // dU_a = U_a j sgn w (dl_a V - l_a dV) / V^2 (the vertical deflections' input).
+            Eigen::Matrix<cd, 4, 1> du4;
+            for (int a = 0; a < 4; ++a) {
+                const double l = pr.r.model.axle_delay_distance[std::size_t(a)];
+                const double dph = pr.sgn * w * (pr.dm[i].l[std::size_t(a)] * speed - l * pr.dV[i]) /
+                                   (speed * speed);
+                du4(a) = pt.u4(a) * cd(0.0, dph);
+            }
+            for (int in = 0; in < 2; ++in) {
+                const Vec9c X = in == 0 ? pt.Xa : pt.Xc;
+                const Vec9c dX = pt.dX.col(2 * ii + in);
+                auto& d = dT[in];
+                for (int q = 0; q < kQuantities; ++q) d[std::size_t(q)] = in == 0 ? dqa(q) : dqc(q);
+                for (int q = 0; q < kDofs; ++q) {
+                    d[vel0 + std::size_t(q)] = j * w * dX(q);
+                    d[acc0 + std::size_t(q)] = -w * w * dX(q);
+                }
+                for (std::size_t e = 0; e < elements.size(); ++e) {
+                    const DualElement& el = elements[e];
+                    cd s = 0;
+                    for (int q = 0; q < kDofs; ++q)
+                        s += el.dof[std::size_t(q)].value() * dX(q) + der(el.dof[std::size_t(q)], ii) * X(q);
+                    if (el.vertical)
+                        for (int a = 0; a < kAxles; ++a) {
+                            const Dual& c = in == 0 ? el.alignment[std::size_t(a)] : el.crosslevel[std::size_t(a)];
+                            s += der(c, ii) * pt.u4(a) + c.value() * du4(a);
+                        }
+                    d[sus0 + e] = s;
+                }
+                for (std::size_t p = 0; p < points.size(); ++p) {
+                    const cd dy = dX(6) + points[p].distance_ahead * dX(7) -
+                                  points[p].height_above_cg * dX(8) + dp_ahead[p][i] * X(7) -
+                                  dz[p][i] * X(8);
+                    const std::size_t c = pt0 + 4 * p;
+                    d[c] = dy;
+                    d[c + 1] = j * w * dy;
+                    d[c + 2] = -w * w * dy;
+                    d[c + 3] = -w * w * dy + g * dX(8);
+                }
+            }
+            const double dsa = pr.track_terms ? der(pt.dSa, ii) : 0.0;
+            const double dsc = pr.track_terms ? der(pt.dSc, ii) : 0.0;
+            const double dsq = sq > 0 ? (dsa * Sc + Sa * dsc) / (2 * sq) : 0.0;
+            for (std::size_t q = 0; q < nq; ++q) {
+                const cd ha = x.inputs[0].transfer[q * n + k], hc = x.inputs[1].transfer[q * n + k];
+                const double ga = 2 * (std::conj(ha) * dT[0][q]).real() * Sa + std::norm(ha) * dsa;
+                const double gc = 2 * (std::conj(hc) * dT[1][q]).real() * Sc + std::norm(hc) * dsc;
+                const double cross = (std::conj(ha) * hc).real();
+                const double dcross = (std::conj(dT[0][q]) * hc + std::conj(ha) * dT[1][q]).real();
+                at(0, i, q)[k] = ga;
+                at(1, i, q)[k] = gc;
+                at(2, i, q)[k] = ga + gc + 2 * gamma * (dcross * sq + cross * dsq);
+            }
+        }
+    });
+
+    // The peak duration T = D / V when a distance is given.
+    std::vector<double> dTdur(P, 0.0);
+    if (eo.peak_distance > 0)
+        for (std::size_t i = 0; i < P; ++i) dTdur[i] = -eo.peak_distance / (speed * speed) * pr.dV[i];
+    constexpr double kEulerGamma = 0.5772156649015329;
+    for (int in = 0; in < kExtendedInputs; ++in) {
+        const ExtendedInputResult& xr = x.inputs[std::size_t(in)];
+        auto& cols = out.columns[std::size_t(in)];
+        cols.resize(nq);
+        for (std::size_t q = 0; q < nq; ++q) {
+            const double* gq = xr.psd.data() + q * n;
+            const double sigma = xr.rms[q];
+            const PeakStatistics& pk = xr.peaks[q];
+            std::vector<double> drms(P, 0.0), dmax(P, 0.0);
+            for (std::size_t i = 0; i < P; ++i) {
+                double dm0 = 0, dm2 = 0;
+                moment_derivatives(f_hz, gq, at(in, i, q), dm0, dm2);
+                if (!(sigma > 0)) continue;  // a minimum: 0
+                const double ds = dm0 / (2 * sigma);
+                drms[i] = ds;
+                double dk = 0;
+                if (pk.valid) {
+                    const double m0 = sigma * sigma;
+                    const double nu0 = pk.zero_upcrossing_rate_hz, m2 = nu0 * nu0 * m0;
+                    const double dnu = m2 > 0 ? 0.5 * nu0 * (dm2 / m2 - dm0 / m0) : 0.0;
+                    const double c = nu0 * x.peak_duration_s;
+                    const double dc = dnu * x.peak_duration_s + nu0 * dTdur[i];
+                    const double r = std::sqrt(2.0 * std::log(c));
+                    dk = (1 - kEulerGamma / (r * r)) * dc / (c * r);
+                }
+                dmax[i] = dk * sigma + pk.peak_factor * ds;
+            }
+            cols[q].rms = scalar_of(sigma, drms, out.values);
+            cols[q].expected_maximum = scalar_of(pk.expected_maximum, dmax, out.values);
+        }
+        // L/V = E / W_N, W_N = static_axle_load / 2 (operand for operand).
+        auto F = [&](auto access) { return field_dual(car, pr.seeds, access); };
+        const Dual MW = F([](VehicleParams& p) -> double& { return p.wheelset_mass; });
+        const Dual MSF = F([](VehicleParams& p) -> double& { return p.sideframe_mass; });
+        const Dual MC = F([](VehicleParams& p) -> double& { return p.car_body_mass; });
+        const Dual MB = F([](VehicleParams& p) -> double& { return p.bolster_mass; });
+        const Dual WN = (4 * MW + 4 * MSF + MC + 2 * MB) / 4 * g / 2;
+        for (int a = 0; a < kAxles; ++a) {
+            const ScalarSensitivity& E = cols[std::size_t(kAxleForce0 + a)].expected_maximum;
+            const double lv = x.lateral_to_vertical[std::size_t(in)][std::size_t(a)];
+            std::vector<double> d(P, 0.0);
+            for (std::size_t i = 0; i < P; ++i)
+                d[i] = (E.derivative[i] - lv * der(WN, Eigen::Index(i))) / x.static_wheel_load;
+            out.lateral_to_vertical[std::size_t(in)][std::size_t(a)] = scalar_of(lv, d, out.values);
+        }
+    }
+
+    // Ride at the body points: I = integral W^2 G over the band; Wz = (2e4 I)^0.15, a_w = sqrt(I).
+    for (std::size_t p = 0; p < x.body_points.size(); ++p) {
+        const BodyPointRide& b = x.body_points[p];
+        BodyPointSensitivity s;
+        s.point = b.point;
+        const auto c = std::size_t(b.acceleration_column);
+        for (int in = 0; in < kExtendedInputs; ++in) {
+            const double* gq = x.inputs[std::size_t(in)].psd.data() + c * n;
+            const RideIndex& wz = b.sperling_wz[std::size_t(in)];
+            const RideIndex& aw = b.iso2631_wd_rms[std::size_t(in)];
+            const double iw = band_integral(f_hz, gq, gq, kSperlingLowHz, kSperlingHighHz, sperling_w2);
+            const double ia = band_integral(f_hz, gq, gq, kIsoLowHz, kIsoHighHz, iso_w2);
+            std::vector<double> dwz(P, 0.0), daw(P, 0.0);
+            for (std::size_t i = 0; i < P; ++i) {
+                const double* dg = at(in, i, c);
+                if (wz.valid && iw > 0)
+                    dwz[i] = 0.15 * wz.value *
+                             band_integral(f_hz, gq, dg, kSperlingLowHz, kSperlingHighHz, sperling_w2) / iw;
+                if (aw.valid && ia > 0)
+                    daw[i] = band_integral(f_hz, gq, dg, kIsoLowHz, kIsoHighHz, iso_w2) / (2 * aw.value);
+            }
+            s.sperling_wz[std::size_t(in)] = scalar_of(wz.valid ? wz.value : kNaN, dwz, out.values);
+            s.iso2631_wd_rms[std::size_t(in)] = scalar_of(aw.valid ? aw.value : kNaN, daw, out.values);
+        }
+        out.body_points.push_back(std::move(s));
     }
     return out;
 }

@@ -285,3 +285,139 @@ TEST_CASE("sensitivity: critical speed derivative against central differences",
         }
     }
 }
+
+TEST_CASE("sensitivity: extended rms, expected maxima, L/V, Wz and a_w against central "
+          "differences of extended_responses",
+          "[sensitivity][extended]") {
+    // 0.1-40 Hz: Sperling's band (0.5-30 Hz) is clipped inside a segment at both ends, ISO's
+    // (0.5-80 Hz) at its low end; T = 20 km / V, so the speed moves the peak duration too.
+    const std::vector<double> f = log_grid(0.1, 40.0, 160);
+    for (const Formulation form : {Formulation::fr9dof, Formulation::corrected}) {
+        for (const double speed : {12.192, 21.336}) {  // 40 and 70 ft/s
+            const Case base{sample_hopper_car(), sample_track(), speed};
+            const auto params = nonzero_parameters(base);
+            ExtendedSensitivityOptions opt;
+            opt.analysis = analysis_of(form);
+            opt.extended.coherence = 0.3;
+            opt.extended.peak_distance = 20000;
+            const ExtendedSensitivity s =
+                extended_sensitivity(base.car, TrackSpectra(base.track), speed, f, params, opt);
+            const std::size_t nq = s.quantities.size();
+            REQUIRE(nq > std::size_t(kQuantities) + 2 * kDofs + 12);
+            REQUIRE(s.body_points.size() == 3);
+            // The rms columns of the 15 are speed_sensitivity()'s, to rounding.
+            {
+                SensitivityOptions so;
+                so.analysis = opt.analysis;
+                so.coherence = 0.3;
+                const SpeedSensitivity r =
+                    speed_sensitivity(base.car, TrackSpectra(base.track), speed, f, params, so);
+                for (std::size_t i = 0; i < params.size(); ++i)
+                    for (int q = 0; q < kQuantities; ++q) {
+                        const double a = r.combined.derivative[i][std::size_t(q)];
+                        const double b = s.columns[2][std::size_t(q)].rms.derivative[i];
+                        CHECK(std::fabs(a - b) <= 1e-9 * std::fabs(a) + 1e-300);
+                    }
+            }
+            int compared = 0, large = 0;
+            for (std::size_t i = 0; i < params.size(); ++i) {
+                const double v = s.values[i];
+                const double h = kStep * std::fabs(v);
+                // Central differences at h and h/2, extrapolated (4 D(h/2) - D(h)) / 3
+                // (Richardson): the speed moves the delay phases w l / V by up to 2e-3 rad per
+                // step at 40 Hz and 40 ft/s, whose h^2 truncation (~1e-6 of the accelerations'
+                // derivatives, dominated by the top of the grid) the plain difference keeps.
+                const auto at = [&](double x) {
+                    const Case c = moved(base, params[i], x);
+                    return extended_responses(
+                        analyse_speed(c.car, TrackSpectra(c.track), c.speed, f, opt.analysis), opt.extended);
+                };
+                const ExtendedResponses xu = at(v + h), xd = at(v - h), xu2 = at(v + h / 2), xd2 = at(v - h / 2);
+                std::size_t seen = 0;  // the order of check() calls: the same value in the 4 results
+                std::vector<double> half;
+                auto check = [&](const ScalarSensitivity& e, double yu, double yd, const std::string& what) {
+                    const double fd2 = half[seen++];
+                    if (!(e.value > 0)) return;
+                    const double fd = (4 * fd2 - (yu - yd) / (2 * h)) / 3;
+                    INFO(to_string(form) << " V " << speed << " " << params[i].path << " " << what);
+                    CHECK(agrees(e.derivative[i], fd, v, e.value));
+                    ++compared;
+                    if (std::fabs(v / e.value * fd) >= kSmall) ++large;
+                };
+                // Every compared value of two results, in one order.
+                const auto values = [&](const ExtendedResponses& x) {
+                    std::vector<double> out;
+                    for (int in = 0; in < kExtendedInputs; ++in) {
+                        const auto I = std::size_t(in);
+                        for (std::size_t q = 0; q < nq; ++q) {
+                            out.push_back(x.inputs[I].rms[q]);
+                            out.push_back(x.inputs[I].peaks[q].expected_maximum);
+                        }
+                        for (int a = 0; a < kAxles; ++a) out.push_back(x.lateral_to_vertical[I][std::size_t(a)]);
+                        for (std::size_t p = 0; p < 3; ++p) {
+                            out.push_back(x.body_points[p].sperling_wz[I].value);
+                            out.push_back(x.body_points[p].iso2631_wd_rms[I].value);
+                        }
+                    }
+                    return out;
+                };
+                const std::vector<double> u = values(xu), d = values(xd), u2 = values(xu2), d2 = values(xd2);
+                for (std::size_t k = 0; k < u2.size(); ++k) half.push_back((u2[k] - d2[k]) / h);
+                std::size_t k = 0;
+                for (int in = 0; in < kExtendedInputs; ++in) {
+                    const auto I = std::size_t(in);
+                    for (std::size_t q = 0; q < nq; ++q) {
+                        const std::string name = std::string(to_string(ExtendedInput(in))) + " " +
+                                                 s.quantities[q].name;
+                        check(s.columns[I][q].rms, u[k], d[k], name + " rms");
+                        ++k;
+                        check(s.columns[I][q].expected_maximum, u[k], d[k], name + " expected maximum");
+                        ++k;
+                    }
+                    for (int a = 0; a < kAxles; ++a, ++k)
+                        check(s.lateral_to_vertical[I][std::size_t(a)], u[k], d[k], "L/V axle " + std::to_string(a));
+                    for (std::size_t p = 0; p < 3; ++p) {
+                        check(s.body_points[p].sperling_wz[I], u[k], d[k], s.body_points[p].point.name + " Wz");
+                        ++k;
+                        check(s.body_points[p].iso2631_wd_rms[I], u[k], d[k], s.body_points[p].point.name + " a_w");
+                        ++k;
+                    }
+                }
+                REQUIRE(seen == u.size());
+            }
+            CHECK(large > compared / 4);
+        }
+    }
+}
+
+TEST_CASE("sensitivity: extended derivatives at given body points, a tabulated-free speed "
+          "derivative and bad options",
+          "[sensitivity][extended]") {
+    const std::vector<double> f = log_grid(0.2, 30.0, 120);
+    const Case base{sample_hopper_car(), sample_track(), 18.0};
+    const auto params = sensitivity_parameters(
+        {"car_body/mass", "front_suspension/lateral_stiffness", "creep/scale", "speed", "car_body/cg_height"});
+    ExtendedSensitivityOptions opt;
+    opt.analysis = analysis_of(Formulation::corrected);
+    opt.extended.body_points = {{"roof", 1.0, 2.0}};
+    const ExtendedSensitivity s = extended_sensitivity(base.car, TrackSpectra(base.track), 18.0, f, params, opt);
+    REQUIRE(s.body_points.size() == 1);
+    for (std::size_t i = 0; i < params.size(); ++i) {
+        const double v = s.values[i];
+        const double h = kStep * std::fabs(v);
+        const Case up = moved(base, params[i], v + h), dn = moved(base, params[i], v - h);
+        const auto xu = extended_responses(analyse_speed(up.car, TrackSpectra(up.track), up.speed, f, opt.analysis), opt.extended);
+        const auto xd = extended_responses(analyse_speed(dn.car, TrackSpectra(dn.track), dn.speed, f, opt.analysis), opt.extended);
+        INFO(params[i].path);
+        const double wz = s.body_points[0].sperling_wz[2].value;
+        REQUIRE(wz > 0);
+        CHECK(agrees(s.body_points[0].sperling_wz[2].derivative[i],
+                     (xu.body_points[0].sperling_wz[2].value - xd.body_points[0].sperling_wz[2].value) / (2 * h), v, wz));
+        CHECK(s.body_points[0].sperling_wz[2].elasticity[i] ==
+              Approx(v / wz * s.body_points[0].sperling_wz[2].derivative[i]).epsilon(1e-12));
+    }
+    ExtendedSensitivityOptions bad = opt;
+    bad.extended.coherence = 2;
+    CHECK_THROWS_AS(extended_sensitivity(base.car, TrackSpectra(base.track), 18.0, f, params, bad),
+                    InvalidParameter);
+}

@@ -1,7 +1,8 @@
 /// @file sensitivity.hpp
 /// @brief Exact parameter sensitivities of the forced response and of the stability:
 ///        d(RMS)/dp of the 15 FR9DOF columns for each input and combined, the least damping
-///        ratio and the critical speed (docs/model.md section 16).
+///        ratio and the critical speed; of the extended responses (every column's rms and
+///        expected maximum, Wz and a_w at the body points, L/V) (docs/model.md section 16).
 ///
 /// Usage:
 /// @code
@@ -47,6 +48,7 @@
 
 #include "fr9dof/analysis.hpp"
 #include "fr9dof/export.hpp"
+#include "fr9dof/extended_response.hpp"
 #include "fr9dof/stability.hpp"
 #include "fr9dof/track_psd.hpp"
 #include "fr9dof/track_table.hpp"
@@ -145,6 +147,76 @@ FR9DOF_API SpeedSensitivity speed_sensitivity(const VehicleParams& car, const Tr
                                               double speed, const std::vector<double>& f_hz,
                                               const std::vector<SensitivityParameter>& parameters,
                                               const SensitivityOptions& options = {});
+
+/// @brief One value and its derivatives (ride index, expected maximum, L/V, an rms).
+struct ScalarSensitivity {
+    double value = std::numeric_limits<double>::quiet_NaN();  ///< y [SI unit of y]
+    /// d y / d p_i [SI unit of y per SI unit of p_i]; 0 where y is 0 (a minimum), NaN where
+    /// y is NaN
+    std::vector<double> derivative;
+    /// (p_i / y) d y / d p_i [-]; NaN where y is 0 or NaN
+    std::vector<double> elasticity;
+};
+
+/// @brief One column of extended_responses() for one input: its rms and its expected
+/// maximum over the options' duration (Davenport), with their derivatives.
+struct ColumnSensitivity {
+    ScalarSensitivity rms;               ///< [unit of the column]
+    ScalarSensitivity expected_maximum;  ///< k sigma [unit of the column]
+};
+
+/// @brief Sperling's Wz and ISO 2631-1 a_w at one body point, per input, with derivatives.
+struct BodyPointSensitivity {
+    BodyPoint point;  ///< as extended_responses() (defaults move with CLF, CLR, HCG)
+    std::array<ScalarSensitivity, kExtendedInputs> sperling_wz;     ///< [-]
+    std::array<ScalarSensitivity, kExtendedInputs> iso2631_wd_rms;  ///< [m/s^2]
+};
+
+/// @brief Options of extended_sensitivity(): the analysis and the extended responses
+/// (body points, coherence, peak duration or distance) whose results are differentiated.
+struct FR9DOF_API ExtendedSensitivityOptions {
+    AnalysisOptions analysis;
+    ExtendedOptions extended;
+    /// @brief Every broken rule of the two.
+    std::vector<ParameterProblem> problems() const;
+};
+
+/// @brief The sensitivities of extended_responses() at one speed.
+struct ExtendedSensitivity {
+    double speed = 0;                              ///< V [m/s]
+    std::vector<SensitivityParameter> parameters;  ///< p, as given
+    std::vector<double> values;                    ///< p_i [SI] (creep_scale: 1)
+    std::vector<ExtendedQuantity> quantities;      ///< the columns, as extended_responses()
+    /// columns[input][q], input by ExtendedInput (alignment, crosslevel, combined)
+    std::array<std::vector<ColumnSensitivity>, kExtendedInputs> columns;
+    std::vector<BodyPointSensitivity> body_points;  ///< as ExtendedResponses::body_points
+    /// Expected maximum lateral force of axle a / static wheel load, per input [-]
+    std::array<std::array<ScalarSensitivity, kAxles>, kExtendedInputs> lateral_to_vertical;
+    std::vector<Warning> warnings;  ///< the analysis's and extended_responses()'
+};
+
+/// @brief Exact derivatives of extended_responses(analyse_speed(...)): the rms and expected
+/// maximum of every column (the 15 quantities, DOF velocities and accelerations, suspension
+/// deflections, body-point motions) for each input and combined, Sperling's Wz and ISO
+/// 2631-1 a_w at each body point, and L/V of each axle.
+///
+/// From the dX/dp of speed_sensitivity(): a column's transfer function T = a(p) . X (+ b(p)
+/// . U for the vertical deflections) has dT = a . dX + da . X (+ db . U + b . dU); its PSD
+/// derivative dG as in speed_sensitivity() (combined: the derivative of combined_psd()).
+/// The moments m0, m1, m2 and the ride integrals are the same trapezoid sums (the same
+/// points, the same band clipping) of dG and W(f)^2 dG, W the fixed weightings. Then
+/// d sigma = d m0 / (2 sigma); with nu0 = sqrt(m2 / m0), c = nu0 T, r = sqrt(2 ln c),
+/// k = r + 0.5772 / r: dk = (1 - 0.5772 / r^2) dc / (c r), dE = dk sigma + k d sigma (k = 1
+/// and dk = 0 where Davenport's formula does not hold); L/V = E / W_N with W_N the static
+/// wheel load; Wz = (2e4 I)^0.15: dWz = 0.15 Wz dI / I; a_w = sqrt(I): da_w = dI / (2 a_w).
+/// @param[in] car vehicle [SI] @param[in] track spectra [SI] @param[in] speed V [m/s] > 0
+/// @param[in] f_hz the grid [Hz] @param[in] parameters p (sensitivity_parameters())
+/// @param[in] options the analysis and the extended options
+/// @throws InvalidParameter as speed_sensitivity() and extended_responses()
+FR9DOF_API ExtendedSensitivity extended_sensitivity(
+    const VehicleParams& car, const TrackSpectra& track, double speed,
+    const std::vector<double>& f_hz, const std::vector<SensitivityParameter>& parameters,
+    const ExtendedSensitivityOptions& options = {});
 
 /// @brief The critical speed and its sensitivity.
 struct CriticalSpeedSensitivity {
