@@ -270,10 +270,6 @@ std::vector<ParameterProblem> OptimizeOptions::problems() const {
 
 bool gradients_available(const OptimizeProblem& p) {
     if (p.creep) return false;
-    for (const auto& t : p.objective.terms)
-        if (t.quantity != ObjectiveQuantity::rms) return false;
-    for (const auto& c : p.constraints)
-        if (c.kind == ConstraintKind::lateral_to_vertical) return false;
     for (const auto& v : p.variables)
         for (const auto& path : v.paths) {
             const auto s = find_sensitivity_parameter(path);
@@ -292,8 +288,8 @@ std::vector<ParameterProblem> algorithm_problems(const OptimizeProblem& problem,
         out.push_back({"algorithm", kNaN,
                        std::string("\"") + std::string(to_string(options.algorithm)) +
                            "\" needs exact gradients of every objective term and constraint: "
-                           "they exist for rms terms, critical-speed and damping-ratio "
-                           "constraints, vehicle and track paths, no creep form; use \"cobyla\""});
+                           "they exist for vehicle and track paths of a car without a creep "
+                           "form (its F11..F33 follow the design); use \"cobyla\""});
     return out;
 }
 
@@ -338,6 +334,16 @@ void exact_gradients(const OptimizeProblem& p, const OptimizeOptions& options,
         if (it == at.end()) it = at.emplace(v, speed_sensitivity(car, track, v, p.f_hz, params, so)).first;
         return it->second;
     };
+    ExtendedSensitivityOptions xo;
+    xo.analysis = so.analysis;
+    xo.extended = p.ride;
+    std::map<double, ExtendedSensitivity> xat;
+    auto ext_at = [&](double v) -> const ExtendedSensitivity& {
+        auto it = xat.find(v);
+        if (it == xat.end())
+            it = xat.emplace(v, extended_sensitivity(car, track, v, p.f_hz, params, xo)).first;
+        return it->second;
+    };
     e.objective = 0;
     e.objective_gradient.assign(n, 0.0);
     for (std::size_t k = 0; k < p.objective.terms.size(); ++k) {
@@ -346,6 +352,20 @@ void exact_gradients(const OptimizeProblem& p, const OptimizeOptions& options,
         double worst = -kInf;
         std::vector<double> g;
         for (double v : p.objective.speeds) {
+            if (t.quantity != ObjectiveQuantity::rms) {
+                // The largest ride index over the points (evaluate_design's choice).
+                for (const BodyPointSensitivity& b : ext_at(v).body_points) {
+                    if (!t.name.empty() && b.point.name != t.name) continue;
+                    const ScalarSensitivity& ri = t.quantity == ObjectiveQuantity::sperling_wz
+                                                      ? b.sperling_wz[std::size_t(t.input)]
+                                                      : b.iso2631_wd_rms[std::size_t(t.input)];
+                    if (ri.value > worst) {
+                        worst = ri.value;
+                        g = per_variable([&](std::size_t i) { return ri.derivative[i]; });
+                    }
+                }
+                continue;
+            }
             const SpeedSensitivity& s = sens_at(v);
             const RmsSensitivity& r = t.input == ExtendedInput::alignment    ? s.alignment
                                       : t.input == ExtendedInput::crosslevel ? s.crosslevel
@@ -379,6 +399,15 @@ void exact_gradients(const OptimizeProblem& p, const OptimizeOptions& options,
         const DesignConstraint& c = p.constraints[i];
         if (c.kind == ConstraintKind::damping_ratio) {
             e.constraints[i] = least_damping(c.speeds, e.constraint_gradients[i]);
+        } else if (c.kind == ConstraintKind::lateral_to_vertical) {
+            double worst = -kInf;
+            for (double v : c.speeds)
+                for (const ScalarSensitivity& lv : ext_at(v).lateral_to_vertical[std::size_t(c.input)])
+                    if (lv.value > worst) {
+                        worst = lv.value;
+                        e.constraint_gradients[i] = per_variable([&](std::size_t j) { return lv.derivative[j]; });
+                    }
+            e.constraints[i] = worst;
         } else if (c.kind == ConstraintKind::critical_speed) {
             const double from = c.search_from > 0 ? c.search_from : c.bound / 4;
             const double to = c.search_to > 0 ? c.search_to : c.bound * 4;

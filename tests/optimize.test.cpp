@@ -197,6 +197,50 @@ TEST_CASE("optimize: SLSQP gets the exact gradients and ends on a feasible desig
     CHECK(r.best.objective <= r.start.objective);
 }
 
+TEST_CASE("optimize: SLSQP on a Wz objective and an L/V constraint gets exact gradients",
+          "[optimize]") {
+    // The objective (largest floor Wz, both inputs combined) and the L/V constraint with the
+    // gradients of extended_sensitivity(): against central differences of evaluate_design's
+    // own values (relative step 1e-5).
+    const ojson opt = {{"variables", {kLateral}},
+                       {"objective", {{"sperling_wz", "max"}, {"input", "combined"}, {"speeds", {40, 60}}}},
+                       {"constraints", {{{"lateral_to_vertical", {{"at_most", 0.4}, {"speeds", {40}}}}}}},
+                       {"solver", {{"algorithm", "slsqp"}}}};
+    const io::Study study = study_with(opt);
+    const OptimizeProblem problem = io::optimize_problem(study);
+    REQUIRE(gradients_available(problem));
+    const OptimizeOptions o = io::optimize_options(study);
+    OptimizeOptions cobyla = o;
+    cobyla.algorithm = OptimizeAlgorithm::cobyla;
+    for (const double lb_ft : {15000.0, 40000.0}) {
+        const double x = lb_ft * 14.593902937206364;  // lb/ft -> N/m
+        const DesignEvaluation e = evaluate_design(problem, {x}, o);
+        REQUIRE(e.error.empty());
+        REQUIRE(e.objective_gradient.size() == 1);
+        // The gradient method's values are the sensitivity's, equal to the analysis's.
+        const DesignEvaluation plain = evaluate_design(problem, {x}, cobyla);
+        CHECK(within_rel(e.objective, plain.objective, 1e-12, 0.0));
+        CHECK(within_rel(e.constraints[0], plain.constraints[0], 1e-12, 0.0));
+        const double h = 1e-5 * x;
+        const DesignEvaluation up = evaluate_design(problem, {x + h}, cobyla),
+                               down = evaluate_design(problem, {x - h}, cobyla);
+        INFO("lateral stiffness " << lb_ft << " lb/ft");
+        CHECK(within_rel(e.objective_gradient[0], (up.objective - down.objective) / (2 * h), 1e-6, 0.0));
+        CHECK(within_rel(e.constraint_gradients[0][0], (up.constraints[0] - down.constraints[0]) / (2 * h),
+                         1e-6, 0.0));
+    }
+    // SLSQP itself: a feasible design no worse than the start, and no worse than COBYLA's
+    // within its x tolerance's worth of objective.
+    const OptimizeResult r = optimize(problem, o);
+    const OptimizeResult c = optimize(problem, cobyla);
+    INFO("slsqp " << r.values[0] << " after " << r.evaluations << ", cobyla " << c.values[0] << " after "
+                  << c.evaluations);
+    REQUIRE(r.best.feasible);
+    CHECK(r.best.constraints[0] <= 0.4);
+    CHECK(r.best.objective <= r.start.objective);
+    CHECK(r.best.objective <= c.best.objective * (1 + 1e-4));
+}
+
 TEST_CASE("optimize: an infeasible constraint gives an infeasible result, not an optimum",
           "[optimize]") {
     // No warp stiffness in the range gives a critical speed of 150 ft/s.
@@ -271,14 +315,24 @@ TEST_CASE("optimize: the \"optimize\" object's errors are located", "[optimize]"
         CHECK(m.find("optimize.json: /optimize/variables/0: at a bound of the variable: "
                      "front_suspension/warp_stiffness: value -100000 lb ft/rad") != std::string::npos);
     }
-    SECTION("gradient algorithms need exact gradients: none for a ride index") {
-        const std::string m = load_errors({{"variables", {kWarp}},
-                                           {"objective", {{"sperling_wz", "max"}}},
-                                           {"solver", {{"algorithm", "slsqp"}}}});
-        CHECK(m.find("/optimize/solver/algorithm: \"slsqp\" needs exact gradients") != std::string::npos);
+    SECTION("gradient algorithms need exact gradients: a ride index has them, a creep form not") {
+        // Wz, a_w and L/V have exact gradients (extended_sensitivity()): slsqp loads.
+        const ojson wz = {{"variables", {kWarp}},
+                          {"objective", {{"sperling_wz", "max"}}},
+                          {"constraints", {{{"lateral_to_vertical", {{"at_most", 0.4}, {"speeds", {40}}}}}}},
+                          {"solver", {{"algorithm", "slsqp"}}}};
+        CHECK(load_errors(wz) == "");
         CHECK(load_errors({{"variables", {kWarp}},
                            {"objective", kBodyLateral},
                            {"solver", {{"algorithm", "slsqp"}}}}) == "");
+        // A creep form re-derives F11..F33 from each design: no exact gradient, refused.
+        const io::Study study = study_with(wz);
+        OptimizeProblem problem = io::optimize_problem(study);
+        problem.creep = CreepForm{};
+        CHECK_FALSE(gradients_available(problem));
+        const auto refused = algorithm_problems(problem, io::optimize_options(study));
+        REQUIRE(refused.size() == 1);
+        CHECK(refused[0].rule.find("\"slsqp\" needs exact gradients") != std::string::npos);
     }
 }
 

@@ -27,13 +27,13 @@
 /// on; when no evaluated design was feasible the status is `infeasible` and the result is the
 /// least infeasible design, flagged as such. Derivative-free COBYLA (NLopt's LN_COBYLA) is
 /// the default; the gradient methods (LD_SLSQP, LD_MMA) take the exact gradients of
-/// sensitivity.hpp (speed_sensitivity(), critical_speed_sensitivity(): forward-mode
-/// derivatives of the builders, never finite differences), available when every term is an
-/// RMS and every constraint a critical speed or a damping ratio, every path a vehicle field
-/// or a track constant of an input without a table, and the car has no creep form
-/// (gradients_available()); otherwise algorithm_problems() refuses them. With a gradient
-/// method the critical speed is the sensitivity's Newton-refined Vc, the RMS values and least
-/// damping ratios the sensitivity's own (the analysis's, to rounding).
+/// sensitivity.hpp (speed_sensitivity(), extended_sensitivity() for Wz, a_w and L/V,
+/// critical_speed_sensitivity(): forward-mode derivatives of the builders, never finite
+/// differences), available for every kind of term and constraint when every path is a
+/// vehicle field or a track constant of an input without a table and the car has no creep
+/// form (gradients_available()); otherwise algorithm_problems() refuses them. With a gradient
+/// method the critical speed is the sensitivity's Newton-refined Vc, the RMS values, ride
+/// indices, L/V and least damping ratios the sensitivity's own (the analysis's, to rounding).
 ///
 /// A design variable is applied as a sweep's value axis (sweep.hpp, sweep_case()): several
 /// tied paths take the same value, and with a creep form its F11..F33 are derived again for
