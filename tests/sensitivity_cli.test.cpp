@@ -136,3 +136,55 @@ TEST_CASE("fr9dof sensitivity: table, tornado plots and errors", "[sensitivity][
                        dir.path() / "o.txt", dir.path() / "e.txt") == 64);
     CHECK(read_text(dir.path() / "e.txt").find("did you mean 'car_body_lateral'") != std::string::npos);
 }
+
+TEST_CASE("fr9dof sensitivity --extended: Wz, a_w and L/V against central differences of run",
+          "[sensitivity][cli][extended]") {
+    // The sample with a "ride" object (default floor points, independent inputs): the
+    // derivatives of Wz and a_w at the floor points and of L/V, in the config's units, against
+    // results.json's extended results of `fr9dof run` at KXF (1 +- 1e-5); without --extended
+    // the document has no "extended" object (the existing output unchanged).
+    fr9dof::test::TempDir dir("fr9dof_sensitivity_extended");
+    nlohmann::ordered_json base = nlohmann::ordered_json::parse(read_text(fr9dof::test::kSampleJson));
+    base.erase("$schema");
+    base["ride"] = nlohmann::ordered_json::object();
+    base["speeds"] = {70};
+    const fs::path cfg = dir.path() / "ride.json";
+    std::ofstream(cfg) << base.dump(1);
+    REQUIRE(run_cli_line("sensitivity '" + cfg.string() + "' --parameters " + kParams + " --json",
+                         dir.path() / "plain.json", dir.path() / "err.txt") == 0);
+    CHECK_FALSE(nlohmann::json::parse(read_text(dir.path() / "plain.json"))["runs"][0].contains("extended"));
+    REQUIRE(run_cli_line("sensitivity '" + cfg.string() + "' --parameters " + kParams + " --extended --json",
+                         dir.path() / "out.json", dir.path() / "err.txt") == 0);
+    const auto x = nlohmann::json::parse(read_text(dir.path() / "out.json"))["runs"][0]["extended"];
+    REQUIRE(x["body_points"].size() == 3);
+    CHECK(x["columns"]["combined"]["car_body_lateral_acceleration"]["unit"] == "ft/s^2");
+
+    const double k = 24000, h = k * 1e-5;
+    auto run_at = [&](double value) {
+        nlohmann::ordered_json j = base;
+        j["front_suspension"]["lateral_stiffness"] = value;
+        const fs::path moved = dir.path() / "moved.json";
+        std::ofstream(moved) << j.dump(1);
+        REQUIRE(run_cli_line("run '" + moved.string() + "' -o '" + (dir.path() / "run").string() + "' --force",
+                             dir.path() / "log.txt") == 0);
+        return nlohmann::json::parse(read_text(dir.path() / "run" / "results.json"))["runs"][0]["extended"];
+    };
+    const auto up = run_at(k + h), dn = run_at(k - h);
+    const char* p = "front_suspension/lateral_stiffness";
+    int compared = 0;
+    for (std::size_t b = 0; b < 3; ++b) {
+        const std::string name = up["body_points"][b]["name"].get<std::string>();
+        for (const char* in : {"alignment", "crosslevel", "combined"})
+            for (const char* key : {"sperling_wz", "iso2631_wd_rms"}) {
+                const auto& e = x["body_points"][name][key][in];
+                const double y = e["value"].get<double>(), d = e["derivative"][p].get<double>();
+                const double fd = (up["body_points"][b][in][key].get<double>() -
+                                   dn["body_points"][b][in][key].get<double>()) / (2 * h);
+                INFO(name << " " << in << " " << key << " exact " << d << " fd " << fd);
+                // results.json's numbers round-trip: the differences' rounding is ~1e-16 y / 1e-5.
+                CHECK(std::fabs(d - fd) <= 1e-6 * std::fabs(fd) + 1e-9 * y / k);
+                ++compared;
+            }
+    }
+    CHECK(compared == 18);
+}

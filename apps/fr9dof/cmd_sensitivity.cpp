@@ -28,6 +28,7 @@ struct SensitivityArgs {
     double from = kNaN, to = kNaN;  // [config units]
     std::string formulation;
     bool json = false;
+    bool extended = false;
     std::string output;
     bool force = false;
 };
@@ -38,6 +39,7 @@ void run_sensitivity(const SensitivityArgs& o) {
     const ModelOptions mo = io::model_options_with_override(config, o.formulation);
     io::SensitivityRequest request;
     request.parameters = o.parameters;
+    request.extended = o.extended;
     (void)io::sensitivity_parameters_of(
         o.parameters.empty() ? io::default_sensitivity_parameters() : o.parameters);  // before the work
     if (!o.speed_texts.empty())
@@ -110,6 +112,9 @@ void register_sensitivity_command(CLI::App& app) {
                     "highest speed of the critical-speed search, config units (default 300 m/s)")
         ->check(CLI::Validator(check_number_text, "NUMBER"));
     add_formulation_option(*cmd, o->formulation);
+    cmd->add_flag("--extended", o->extended,
+                  "also the derivatives of every extended rms and expected maximum, L/V, and "
+                  "Wz and a_w at the body points (the config's \"ride\" options)");
     cmd->add_flag("--json", o->json, "print one JSON object (docs/cli.md) instead of the table");
     cmd->add_option("-o,--output", o->output,
                     "output folder: tornado plots, sensitivity.json and sensitivity.txt");

@@ -23,6 +23,9 @@ struct SensitivityRequest {
     std::vector<double> speeds;           ///< [m/s]; empty: the study's speeds
     double critical_from = 1.0;           ///< critical-speed search range [m/s]
     double critical_to = 300.0;           ///< [m/s]
+    /// Also extended_sensitivity() at each speed (`--extended`): every extended column's rms
+    /// and expected maximum, L/V, Wz and a_w at the body points (the study's "ride" options)
+    bool extended = false;
 };
 
 /// @brief The parameters used when none are named: the 16 suspension stiffnesses and
@@ -44,6 +47,7 @@ FR9DOF_IO_API std::vector<int> tornado_quantities(const std::vector<std::string>
 struct SensitivityStudy {
     std::vector<SensitivityParameter> parameters;  ///< in the requested order
     std::vector<SpeedSensitivity> runs;            ///< one per speed
+    std::vector<ExtendedSensitivity> extended;     ///< one per speed when requested, else empty
     CriticalSpeedSensitivity critical;             ///< over the request's range
     ModelOptions model;                            ///< the formulation used
 };
@@ -61,11 +65,19 @@ FR9DOF_IO_API SensitivityStudy compute_sensitivity(const Study& study, const Mod
 /// dVc/dp}, "elasticity": {...}}, "unit_system", "units": {...}}. INPUT "alignment",
 /// "crosslevel", "combined"; QUANTITY the rms names of results.json ("track_input" for
 /// alignment and crosslevel only). A value that does not exist (an elasticity of a zero
-/// rms, dVc/d speed, no critical speed in the range) is null.
+/// rms, dVc/d speed, no critical speed in the range) is null. With the extended
+/// sensitivities each run adds "extended": {"columns": {INPUT: {COLUMN: {"unit", "rms",
+/// "derivative": {PARAMETER: d}, "elasticity", "expected_maximum", "expected_maximum_derivative",
+/// "expected_maximum_elasticity"}}}, "lateral_to_vertical": {INPUT: {"axle_N": {"value",
+/// "derivative", "elasticity"}}}, "body_points": {POINT: {"sperling_wz": {INPUT: {"value",
+/// "derivative", "elasticity"}}, "iso2631_wd_rms": {...}}}} (COLUMN the names of
+/// extended_responses(), every value in the study's units but a_w, in m/s^2 as results.json).
 FR9DOF_IO_API std::string sensitivity_json(const Study& study, const SensitivityStudy& s);
 
 /// @brief The table `fr9dof sensitivity` prints: per speed and input the elasticities
-/// (parameter x quantity), then the critical speed's derivatives (ends with "\n").
+/// (parameter x quantity), then the critical speed's derivatives (ends with "\n"); with the
+/// extended sensitivities, per speed the elasticities of Wz and a_w at each body point and of
+/// the largest L/V (combined input) after each speed's least damping ratio.
 FR9DOF_IO_API std::string sensitivity_text(const Study& study, const SensitivityStudy& s);
 
 /// @brief One tornado plot per speed and quantity: the parameters ranked by the largest

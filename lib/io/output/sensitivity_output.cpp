@@ -46,6 +46,72 @@ std::string column_name(int q) {
 
 int columns_of(int in) { return in == 2 ? kQuantities : kSpectra; }
 
+/// {"value", "derivative": {PARAMETER: d}, "elasticity": {...}}, y in the study's units
+/// (y_SI * fy), d per the parameter's study unit.
+json scalar_json(const ScalarSensitivity& v, const std::vector<SensitivityParameter>& params,
+                 double fy, UnitSystem us, const char* value_key = "value",
+                 const std::string& prefix = "") {
+    json o;
+    o[value_key] = number_or_null(v.value * fy);
+    json d = json::object(), e = json::object();
+    for (std::size_t i = 0; i < params.size(); ++i) {
+        d[params[i].path] = number_or_null(v.derivative[i] * fy * parameter_factor(params[i], us));
+        e[params[i].path] = number_or_null(v.elasticity[i]);
+    }
+    o[prefix + "derivative"] = d;
+    o[prefix + "elasticity"] = e;
+    return o;
+}
+
+/// A run's "extended" object (io/sensitivity.hpp).
+json extended_json(const ExtendedSensitivity& x, const std::vector<SensitivityParameter>& params,
+                   UnitSystem us) {
+    json out;
+    json cols;
+    for (int in = 0; in < kExtendedInputs; ++in) {
+        json c;
+        for (std::size_t q = 0; q < x.quantities.size(); ++q) {
+            const ExtendedQuantity& eq = x.quantities[q];
+            const double fy = extended_si_to(eq, us);
+            json o;
+            o["unit"] = extended_unit(eq, us);
+            const ColumnSensitivity& cs = x.columns[std::size_t(in)][q];
+            const json rms = scalar_json(cs.rms, params, fy, us, "rms");
+            const json peak = scalar_json(cs.expected_maximum, params, fy, us, "expected_maximum",
+                                          "expected_maximum_");
+            for (const auto& item : rms.items()) o[item.key()] = item.value();
+            for (const auto& item : peak.items()) o[item.key()] = item.value();
+            c[eq.name] = o;
+        }
+        cols[kInputs[in]] = c;
+    }
+    out["columns"] = cols;
+    json lv;
+    for (int in = 0; in < kExtendedInputs; ++in) {
+        json l;
+        for (int a = 0; a < kAxles; ++a)
+            l[fmt::format("axle_{}", a + 1)] =
+                scalar_json(x.lateral_to_vertical[std::size_t(in)][std::size_t(a)], params, 1.0, us);
+        lv[kInputs[in]] = l;
+    }
+    out["lateral_to_vertical"] = lv;
+    json pts;
+    const double fa = 1.0;  // a_w in m/s^2 in either system, ISO 2631-1's unit (as results.json)
+    for (const BodyPointSensitivity& b : x.body_points) {
+        json p, wz, aw;
+        for (int in = 0; in < kExtendedInputs; ++in) {
+            wz[kInputs[in]] = scalar_json(b.sperling_wz[std::size_t(in)], params, 1.0, us);
+            aw[kInputs[in]] = scalar_json(b.iso2631_wd_rms[std::size_t(in)], params, fa, us);
+        }
+        p["sperling_wz"] = wz;
+        p["iso2631_wd_rms"] = aw;
+        p["iso2631_wd_rms_unit"] = "m/s^2";
+        pts[b.point.name] = p;
+    }
+    out["body_points"] = pts;
+    return out;
+}
+
 }  // namespace
 
 std::vector<std::string> default_sensitivity_parameters() {
@@ -122,6 +188,14 @@ SensitivityStudy compute_sensitivity(const Study& study, const ModelOptions& mod
     for (double v : speeds)
         out.runs.push_back(speed_sensitivity(study.vehicle, study.track, v, study.f_hz,
                                              out.parameters, opt));
+    if (request.extended) {
+        ExtendedSensitivityOptions xo;
+        xo.analysis = opt.analysis;
+        if (study.ride) xo.extended = *study.ride;
+        for (double v : speeds)
+            out.extended.push_back(extended_sensitivity(study.vehicle, study.track, v, study.f_hz,
+                                                        out.parameters, xo));
+    }
     CriticalSpeedOptions c;
     c.model = model;
     out.critical = critical_speed_sensitivity(study.vehicle, request.critical_from,
@@ -176,6 +250,8 @@ std::string sensitivity_json(const Study& study, const SensitivityStudy& s) {
         json warnings = json::array();
         for (const Warning& w : r.warnings) warnings.push_back({{"code", w.code}, {"message", w.message}});
         run["warnings"] = warnings;
+        const std::size_t at = runs.size();
+        if (at < s.extended.size()) run["extended"] = extended_json(s.extended[at], s.parameters, us);
         runs.push_back(run);
     }
     doc["runs"] = runs;
@@ -247,6 +323,39 @@ std::string sensitivity_text(const Study& study, const SensitivityStudy& s) {
             o += fmt::format("  {:<{}} {:>12.4g} per {}\n", s.parameters[i].path, w,
                              r.least_damping.derivative[i] * parameter_factor(s.parameters[i], us),
                              parameter_unit(s.parameters[i], us));
+        const std::size_t at = std::size_t(&r - s.runs.data());
+        if (at < s.extended.size()) {
+            const ExtendedSensitivity& x = s.extended[at];
+            // The largest L/V of the combined input, its axle's elasticities.
+            std::size_t worst = 0;
+            const auto& lv = x.lateral_to_vertical[std::size_t(ExtendedInput::combined)];
+            for (std::size_t a = 1; a < lv.size(); ++a)
+                if (lv[a].value > lv[worst].value) worst = a;
+            o += fmt::format("ride and L/V (combined), elasticities [-]\n{:<{}}", "parameter", w);
+            std::vector<const ScalarSensitivity*> cols;
+            for (const BodyPointSensitivity& b : x.body_points) {
+                o += fmt::format(" {:>12}", fmt::format("Wz {}", b.point.name.substr(0, 9)));
+                cols.push_back(&b.sperling_wz[std::size_t(ExtendedInput::combined)]);
+            }
+            for (const BodyPointSensitivity& b : x.body_points) {
+                o += fmt::format(" {:>12}", fmt::format("aw {}", b.point.name.substr(0, 9)));
+                cols.push_back(&b.iso2631_wd_rms[std::size_t(ExtendedInput::combined)]);
+            }
+            o += fmt::format(" {:>12}\n", fmt::format("L/V axle {}", worst + 1));
+            cols.push_back(&lv[worst]);
+            o += fmt::format("{:<{}}", "value", w);
+            for (const ScalarSensitivity* c : cols)
+                o += std::isfinite(c->value) ? fmt::format(" {:>12.4g}", c->value) : fmt::format(" {:>12}", "n/a");
+            o += "\n";
+            for (std::size_t i = 0; i < s.parameters.size(); ++i) {
+                o += fmt::format("{:<{}}", s.parameters[i].path, w);
+                for (const ScalarSensitivity* c : cols) {
+                    const double e = c->elasticity[i];
+                    o += std::isfinite(e) ? fmt::format(" {:>12.3g}", e) : fmt::format(" {:>12}", "n/a");
+                }
+                o += "\n";
+            }
+        }
     }
     const CriticalSpeedSensitivity& c = s.critical;
     o += "\n";
