@@ -3,7 +3,7 @@
 # is set below as pybind11 recommends.
 pybind11_add_module(fr9dof_python MODULE NO_EXTRAS
     module.cpp errors.cpp units.cpp parameters.cpp study.cpp analysis.cpp stability.cpp sweep.cpp
-    optimize.cpp labels.cpp)
+    optimize.cpp sensitivity.cpp labels.cpp)
 target_link_libraries(fr9dof_python PRIVATE fr9dof::fr9dof fr9dof::io)
 set_target_properties(fr9dof_python PROPERTIES
     OUTPUT_NAME fr9dof

@@ -11,6 +11,7 @@
 //   stability.cpp  bind_stability   Mode, Modes, modes, CriticalSpeed, critical_speed, *_json
 //   sweep.cpp      bind_sweep       SweepResult, sweep (sweep.hpp, io/sweep_output.hpp)
 //   optimize.cpp   bind_optimize    optimize (optimize.hpp, io/optimize.hpp)
+//   sensitivity.cpp bind_sensitivity sensitivity (sensitivity.hpp, io/sensitivity.hpp)
 //   labels.cpp     bind_labels      to_pandas/to_xarray (Python code attached to the classes)
 // Results of the core are moved once into a heap object owned by a Python object; their
 // tables are returned as read-only NumPy views of it (no copy). The GIL is released while the
@@ -47,6 +48,7 @@ void bind_analysis(py::module_& m);
 void bind_stability(py::module_& m);
 void bind_sweep(py::module_& m);
 void bind_optimize(py::module_& m);
+void bind_sensitivity(py::module_& m);
 void bind_labels(py::module_& m);
 
 // ---------------------------------------------------------------------------------------

@@ -24,5 +24,6 @@ PYBIND11_MODULE(fr9dof, m) {
     fr9dof::python::bind_stability(m);
     fr9dof::python::bind_sweep(m);
     fr9dof::python::bind_optimize(m);
+    fr9dof::python::bind_sensitivity(m);
     fr9dof::python::bind_labels(m);
 }
