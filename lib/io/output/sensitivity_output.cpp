@@ -331,27 +331,31 @@ std::string sensitivity_text(const Study& study, const SensitivityStudy& s) {
             const auto& lv = x.lateral_to_vertical[std::size_t(ExtendedInput::combined)];
             for (std::size_t a = 1; a < lv.size(); ++a)
                 if (lv[a].value > lv[worst].value) worst = a;
-            o += fmt::format("ride and L/V (combined), elasticities [-]\n{:<{}}", "parameter", w);
+            o += fmt::format("ride and L/V (combined), elasticities [-]; a_w in m/s^2\n{:<{}}",
+                             "parameter", w);
             std::vector<const ScalarSensitivity*> cols;
+            std::size_t cw = 12;  // wide enough for every heading
+            for (const BodyPointSensitivity& b : x.body_points) cw = std::max(cw, b.point.name.size() + 3);
             for (const BodyPointSensitivity& b : x.body_points) {
-                o += fmt::format(" {:>12}", fmt::format("Wz {}", b.point.name.substr(0, 9)));
+                o += fmt::format(" {:>{}}", "Wz " + b.point.name, cw);
                 cols.push_back(&b.sperling_wz[std::size_t(ExtendedInput::combined)]);
             }
             for (const BodyPointSensitivity& b : x.body_points) {
-                o += fmt::format(" {:>12}", fmt::format("aw {}", b.point.name.substr(0, 9)));
+                o += fmt::format(" {:>{}}", "aw " + b.point.name, cw);
                 cols.push_back(&b.iso2631_wd_rms[std::size_t(ExtendedInput::combined)]);
             }
-            o += fmt::format(" {:>12}\n", fmt::format("L/V axle {}", worst + 1));
+            o += fmt::format(" {:>{}}\n", fmt::format("L/V axle {}", worst + 1), cw);
             cols.push_back(&lv[worst]);
             o += fmt::format("{:<{}}", "value", w);
             for (const ScalarSensitivity* c : cols)
-                o += std::isfinite(c->value) ? fmt::format(" {:>12.4g}", c->value) : fmt::format(" {:>12}", "n/a");
+                o += std::isfinite(c->value) ? fmt::format(" {:>{}.4g}", c->value, cw)
+                                             : fmt::format(" {:>{}}", "n/a", cw);
             o += "\n";
             for (std::size_t i = 0; i < s.parameters.size(); ++i) {
                 o += fmt::format("{:<{}}", s.parameters[i].path, w);
                 for (const ScalarSensitivity* c : cols) {
                     const double e = c->elasticity[i];
-                    o += std::isfinite(e) ? fmt::format(" {:>12.3g}", e) : fmt::format(" {:>12}", "n/a");
+                    o += std::isfinite(e) ? fmt::format(" {:>{}.3g}", e, cw) : fmt::format(" {:>{}}", "n/a", cw);
                 }
                 o += "\n";
             }
