@@ -390,8 +390,8 @@ TEST_CASE("sensitivity: extended rms, expected maxima, L/V, Wz and a_w against c
     }
 }
 
-TEST_CASE("sensitivity: extended derivatives at given body points, a tabulated-free speed "
-          "derivative and bad options",
+TEST_CASE("sensitivity: extended Wz derivative at a given body point (speed, creep scale, "
+          "HCG among the parameters) and bad options",
           "[sensitivity][extended]") {
     const std::vector<double> f = log_grid(0.2, 30.0, 120);
     const Case base{sample_hopper_car(), sample_track(), 18.0};
