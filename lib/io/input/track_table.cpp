@@ -239,6 +239,23 @@ private:
     std::vector<IoError> list_;
 };
 
+/// The data rows of a CSV table (every row after the header): calls `read_row(row)` for each
+/// row with the header's number of fields; a row with another number is reported at its line
+/// and skipped. The one row loop of the PSD-table and profile readers.
+template <class F>
+void for_each_data_row(const std::vector<Row>& rows, Errors& errors, F&& read_row) {
+    const std::size_t fields = rows.front().cells.size();
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+        const Row& row = rows[r];
+        if (row.cells.size() != fields) {
+            errors.at(row.offset,
+                      fmt::format("{} fields, the header has {}", row.cells.size(), fields));
+            continue;
+        }
+        read_row(row);
+    }
+}
+
 /// Strictly monotonic in the order written (either direction); reports the first break.
 bool check_monotonic(const std::vector<double>& x, const std::vector<std::size_t>& offsets,
                      const std::vector<std::string>& written, const std::string& what,
@@ -323,13 +340,7 @@ PsdTable parse_psd_table_csv(std::string_view text, const std::string& name, Tra
     std::vector<double> x, s;
     std::vector<std::size_t> offsets;
     std::vector<std::string> written;
-    for (std::size_t r = 1; r < rows.size(); ++r) {
-        const Row& row = rows[r];
-        if (row.cells.size() != header.cells.size()) {
-            errors.at(row.offset, fmt::format("{} fields, the header has {}", row.cells.size(),
-                                              header.cells.size()));
-            continue;
-        }
+    for_each_data_row(rows, errors, [&](const Row& row) {
         const auto xv = parse_number(row.cells[0].text);
         const auto sv = parse_number(row.cells[col].text);
         bool ok = true;
@@ -351,12 +362,12 @@ PsdTable parse_psd_table_csv(std::string_view text, const std::string& name, Tra
                                   row.cells[col].text));
             ok = false;
         }
-        if (!ok) continue;
+        if (!ok) return;
         x.push_back(*xv);
         s.push_back(*sv);
         offsets.push_back(row.cells[0].offset);
         written.emplace_back(row.cells[0].text);
-    }
+    });
     if (errors.empty() && x.size() < 2)
         errors.file(fmt::format("{} data rows: a table needs at least 2", x.size()));
     if (errors.empty())
@@ -442,13 +453,7 @@ TrackProfileData parse_profile_csv(std::string_view text, const std::string& nam
         if (c < 0) errors.at(header.offset, fmt::format("no column '{} [unit]' in the header", n));
     errors.throw_if_any();
     std::vector<std::size_t> offsets;
-    for (std::size_t r = 1; r < rows.size(); ++r) {
-        const Row& row = rows[r];
-        if (row.cells.size() != header.cells.size()) {
-            errors.at(row.offset, fmt::format("{} fields, the header has {}", row.cells.size(),
-                                              header.cells.size()));
-            continue;
-        }
+    for_each_data_row(rows, errors, [&](const Row& row) {
         double v[3];
         bool ok = true;
         const int cols[3] = {cd, ca, cc};
@@ -461,12 +466,12 @@ TrackProfileData parse_profile_csv(std::string_view text, const std::string& nam
             } else
                 v[k] = *x;
         }
-        if (!ok) continue;
+        if (!ok) return;
         p.distance.push_back(v[0] * fd);
         p.alignment.push_back(v[1] * fa);
         p.crosslevel.push_back(v[2]);
         offsets.push_back(row.cells[std::size_t(cd)].offset);
-    }
+    });
     if (errors.empty() && p.distance.size() < 2)
         errors.file(fmt::format("{} data rows: a profile needs at least 2", p.distance.size()));
     if (errors.empty()) {
