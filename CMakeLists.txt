@@ -251,3 +251,37 @@ endif()
 # ---------------------------------------------------------------------------------------------
 include(cmake/fr9dofPython.cmake)  # the Python module (python/, docs/python.md), option FR9DOF_PYTHON
 include(cmake/fr9dofInstall.cmake)
+
+# ---------------------------------------------------------------------------------------------
+# What a shared build (BUILD_SHARED_LIBS=ON) would not export, checked in this static build
+# (scripts/check-exports.py): the objects of the static libraries carry the visibility of the
+# shared ones (hidden, but for FR9DOF_API / FR9DOF_IO_API), so a symbol that the I/O library,
+# the CLI, an example, the consumer or the Python module needs and finds only hidden is a
+# missing export macro. The tests themselves use the libraries' internals and are left out.
+find_program(FR9DOF_READELF NAMES readelf)
+find_program(FR9DOF_PYTHON3_FOR_EXPORTS NAMES python3)
+get_target_property(_fr9dof_core_type fr9dof TYPE)
+get_target_property(_fr9dof_io_type fr9dof_io TYPE)
+if(BUILD_TESTING AND NOT WIN32 AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND FR9DOF_READELF
+   AND FR9DOF_PYTHON3_FOR_EXPORTS AND _fr9dof_core_type STREQUAL "STATIC_LIBRARY"
+   AND _fr9dof_io_type STREQUAL "STATIC_LIBRARY")
+    set(_fr9dof_export_users fr9dof_consumer_reference)
+    foreach(_target IN LISTS FR9DOF_EXAMPLE_SOURCES)
+        get_filename_component(_name "${_target}" NAME_WE)
+        list(APPEND _fr9dof_export_users example_${_name})
+    endforeach()
+    foreach(_target fr9dof_cli fr9dof_python)
+        if(TARGET ${_target})
+            list(APPEND _fr9dof_export_users ${_target})
+        endif()
+    endforeach()
+    set(_fr9dof_export_objects "")
+    foreach(_target IN LISTS _fr9dof_export_users)
+        list(APPEND _fr9dof_export_objects "$<TARGET_OBJECTS:${_target}>")
+    endforeach()
+    add_test(NAME exports_for_shared_build
+        COMMAND "${FR9DOF_PYTHON3_FOR_EXPORTS}" "${PROJECT_SOURCE_DIR}/scripts/check-exports.py"
+            "$<TARGET_FILE:fr9dof>" "$<TARGET_FILE:fr9dof_io>" ${_fr9dof_export_objects}
+        COMMAND_EXPAND_LISTS)
+    set_tests_properties(exports_for_shared_build PROPERTIES LABELS "consumer" TIMEOUT 120)
+endif()

@@ -49,7 +49,6 @@ int main() {
         double base[11] = {};
         for (std::size_t v = 0; v < variants.size(); ++v) {
             AnalysisOptions opt;
-            opt.model.formulation = v == 0 ? Formulation::fr9dof : Formulation::corrected;
             opt.model.corrections = variants[v].c;
             opt.check_stability = false;
             const SpeedResult r = analyse_speed(car, TrackSpectra(track), speed, grid, opt);

@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
             for (double fk : f) omega.push_back(solver.omega_of(fk));
         }
         std::printf("{\n\"formulation\": \"%s\",\n",
-                    std::string(fr9dof::to_string(options.model.formulation)).c_str());
+                    std::string(fr9dof::to_string(options.model.formulation())).c_str());
         std::printf("\"delay_sign\": %d,\n", cor.delay_lags ? -1 : 1);
         std::printf("\"crosslevel_factor_over_pi\": %.17g,\n",
                     cor.crosslevel_psd_two_pi ? 2.0 : 1.28);

@@ -57,7 +57,7 @@ inline void check_same(const io::Study& a, const io::Study& b, double rel,
     for (std::size_t i = 0; i < a.speeds.size(); ++i)
         if (std::abs(a.speeds[i] - b.speeds[i]) > 1e-9 * a.speeds[i]) fail(what, "speeds");
     if (a.f_hz.size() != b.f_hz.size()) fail(what, "grid size");
-    if (a.analysis.model.formulation != b.analysis.model.formulation) fail(what, "formulation");
+    if (a.analysis.model.formulation() != b.analysis.model.formulation()) fail(what, "formulation");
     if (a.label != b.label) fail(what, "label");
 }
 

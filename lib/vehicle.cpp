@@ -185,15 +185,26 @@ const std::vector<CorrectionField>& correction_fields() {
     return f;
 }
 
+Formulation formulation_of(const Corrections& c) noexcept {
+    int off = 0;
+    for (const auto& f : correction_fields()) off += c.*f.member ? 0 : 1;
+    return off >= 5 ? Formulation::fr9dof : Formulation::corrected;
+}
+
 ModelOptions ModelOptions::for_formulation(Formulation f) noexcept {
     ModelOptions o;
-    o.formulation = f;
     o.corrections = Corrections::for_formulation(f);
     return o;
 }
 
 std::string_view to_string(Formulation f) noexcept {
     return f == Formulation::fr9dof ? "fr9dof" : "corrected";
+}
+
+std::optional<Formulation> formulation_from_string(std::string_view name) noexcept {
+    for (const Formulation f : {Formulation::fr9dof, Formulation::corrected})
+        if (name == to_string(f)) return f;
+    return std::nullopt;
 }
 
 const std::array<std::string_view, kDofs>& dof_names() noexcept {
@@ -214,6 +225,12 @@ double matrix_entry_si_factor(int row, int col, UnitSystem system) noexcept {
     const double row_factor = dof_dimension(row) == Dimension::length ? force : force * length;
     const double col_factor = dof_dimension(col) == Dimension::length ? length : 1.0;
     return row_factor / col_factor;
+}
+
+double matrix_entry_from_si_multiplier(int row, int col, UnitSystem system) noexcept {
+    const Dimension equation =
+        dof_dimension(row) == Dimension::length ? Dimension::force : Dimension::force_length;
+    return si_factor(dof_dimension(col), system) / si_factor(equation, system);
 }
 
 VehicleParams convert(const VehicleParams& p, UnitSystem from, UnitSystem to) {
@@ -685,9 +702,6 @@ std::vector<ParameterProblem> ModelOptions::problems() const {
     std::vector<ParameterProblem> problems;
     if (!std::isfinite(gravity) || !(gravity > 0))
         problems.push_back({"gravity", gravity, "must be > 0"});
-    if (formulation != Formulation::fr9dof && formulation != Formulation::corrected)
-        problems.push_back({"formulation", double(static_cast<int>(formulation)),
-                            "is not a Formulation (fr9dof or corrected)"});
     return problems;
 }
 

@@ -44,7 +44,7 @@ py::array frozen(py::array_t<T, py::array::f_style> a) {
 py::array rms_array(const Response& r, UnitSystem us, py::handle base) {
     const auto& a = r.r().rms;
     if (us == UnitSystem::SI && base) return vector_view(a.data(), a.size(), base);
-    py::array_t<double> k = rms_multipliers(r.input, us, 1);
+    py::array_t<double> k = rms_multipliers(r.input, us);
     py::array_t<double, py::array::f_style> out(kSpectra);
     for (int c = 0; c < kSpectra; ++c) out.mutable_at(c) = a[c] * k.at(c);
     return base ? frozen(std::move(out)) : py::array(std::move(out));
@@ -53,7 +53,7 @@ py::array rms_array(const Response& r, UnitSystem us, py::handle base) {
 py::array psd_array(const Response& r, UnitSystem us, py::handle base) {
     const auto& t = r.r().psd;
     if (us == UnitSystem::SI && base) return table_view(t, base);
-    py::array_t<double> k = rms_multipliers(r.input, us, 2);
+    py::array_t<double> k = psd_multipliers(r.input, us);
     const py::ssize_t n = t.rows();
     py::array_t<double, py::array::f_style> out({n, py::ssize_t(kSpectra)});
     for (int c = 0; c < kSpectra; ++c)
@@ -67,7 +67,7 @@ py::array transfer_array(const Response& r, UnitSystem us, py::handle base) {
     const py::ssize_t n = t.rows();
     py::array_t<std::complex<double>, py::array::f_style> out({n, py::ssize_t(kQuantities)});
     for (int q = 0; q < kQuantities; ++q) {
-        const double k = si_factor(track_dimension(r.input), us) / si_factor(quantity_dimension(q), us);
+        const double k = io::transfer_from_si_multiplier(q, r.input, us);
         for (py::ssize_t i = 0; i < n; ++i) out.mutable_at(i, q) = t(i, q) * k;
     }
     return base ? frozen(std::move(out)) : py::array(std::move(out));
@@ -85,7 +85,7 @@ int column_of(const std::string& name) {
 }
 
 std::string speed_text(const Result& r) {
-    return shortest(io::speed_in_units(r.r->speed, r.us)) + " " +
+    return io::format_number(io::speed_in_units(r.r->speed, r.us)) + " " +
            std::string(unit_label(Dimension::speed, r.us));
 }
 
@@ -140,7 +140,7 @@ void bind_analysis(py::module_& m) {
         .def(
             "rms_of", [](const Response& r, const std::string& quantity) {
                 const int c = column_of(quantity);
-                return r.r().rms[c] / si_factor(column_dimension(c, r.input), r.us);
+                return r.r().rms[c] * io::rms_from_si_multiplier(c, r.input, r.us);
             },
             py::arg("quantity"), "The RMS of one quantity by name [its unit, units()].")
         .def(
@@ -157,7 +157,7 @@ void bind_analysis(py::module_& m) {
                 for (int c = 0; c < kSpectra; ++c)
                     d[py::str(c == kTrackInputColumn ? std::string("track_input")
                                                      : std::string(quantity_names()[c]))] =
-                        r.r().rms[c] / si_factor(column_dimension(c, r.input), r.us);
+                        r.r().rms[c] * io::rms_from_si_multiplier(c, r.input, r.us);
                 return d;
             },
             "{quantity: RMS} in the study's units (the names of fr9dof.quantities).")
@@ -180,14 +180,14 @@ void bind_analysis(py::module_& m) {
             "units", [](const Response& r, std::optional<py::object> units) {
                 const UnitSystem us = (units && !units->is_none()) ? unit_system_of(*units) : r.us;
                 std::vector<std::string> out;
-                for (int c = 0; c < kSpectra; ++c) out.push_back(unit_name(column_dimension(c, r.input), us));
+                for (int c = 0; c < kSpectra; ++c) out.push_back(io::spectrum_column_unit(c, r.input, us));
                 return out;
             },
             py::arg("units") = py::none(),
             "Unit labels of the 16 RMS columns (default: this response's unit system).")
         .def("__repr__", [](const Response& r) {
             return "<fr9dof.Response " + std::string(io::input_name(r.input)) + " at " +
-                   shortest(io::speed_in_units(r.owner->speed, r.us)) + " " +
+                   io::format_number(io::speed_in_units(r.owner->speed, r.us)) + " " +
                    std::string(unit_label(Dimension::speed, r.us)) + ", " +
                    std::to_string(r.owner->f_hz.size()) + " frequencies, " +
                    std::string(to_string(r.us)) + ">";
@@ -305,11 +305,11 @@ void bind_analysis(py::module_& m) {
                         "results[" + std::to_string(i) + "]: computed on a grid of " +
                         std::to_string(r.f_hz.size()) + " frequencies (" +
                         (r.f_hz.empty() ? std::string("none")
-                                        : shortest(r.f_hz.front()) + " .. " + shortest(r.f_hz.back())) +
+                                        : io::format_number(r.f_hz.front()) + " .. " + io::format_number(r.f_hz.back())) +
                         " Hz) that is not the study's (" + std::to_string(s.f_hz.size()) +
                         " frequencies" +
                         (s.f_hz.empty() ? std::string()
-                                        : ", " + shortest(s.f_hz.front()) + " .. " + shortest(s.f_hz.back())) +
+                                        : ", " + io::format_number(s.f_hz.front()) + " .. " + io::format_number(s.f_hz.back())) +
                         " Hz): results.json has the study's grid; analyse with the study's grid "
                         "or set study.f_hz");
                 copy.push_back(r);

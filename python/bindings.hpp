@@ -52,24 +52,17 @@ void bind_labels(py::module_& m);
 // ---------------------------------------------------------------------------------------
 // Units (units.cpp)
 
-/// Shortest round-trip text of a number (messages and reprs).
-std::string shortest(double v);
-
 /// "SI" or "US" exactly, as the CLI's configs write them; ValueError otherwise.
 UnitSystem parse_unit_system(const std::string& s);
 /// A `units` argument: "SI", "US" or a Study (its unit system); TypeError otherwise.
 UnitSystem unit_system_of(py::handle h);
 
-/// Unit label of a result column ("rad" for angles, results.json's convention).
-std::string unit_name(Dimension d, UnitSystem us);
-/// Dimension of a track input: length (alignment) or angle (crosslevel).
-Dimension track_dimension(TrackInput input);
-/// Dimension of column c of the 16 RMS/PSD columns for an input.
-Dimension column_dimension(int c, TrackInput input);
 /// "alignment" or "crosslevel"; ValueError otherwise.
 TrackInput parse_input(const std::string& s);
-/// (16,) factors from SI to `us` of the RMS columns, to the power `power` (2 for PSDs).
-py::array rms_multipliers(TrackInput input, UnitSystem us, int power);
+/// (16,) factors from SI to `us` of the RMS columns (io::rms_from_si_multiplier).
+py::array rms_multipliers(TrackInput input, UnitSystem us);
+/// (16,) factors from SI to `us` of the PSD columns (io::spectrum_from_si_multiplier).
+py::array psd_multipliers(TrackInput input, UnitSystem us);
 
 // ---------------------------------------------------------------------------------------
 // NumPy views and arrays

@@ -63,8 +63,8 @@ void bind_stability(py::module_& m) {
             return d;
         }, "Modal kinetic energy shares [-].")
         .def("__repr__", [](const PyMode& p) {
-            return "<fr9dof.Mode " + p.m.description + ": " + shortest(p.m.damped_frequency_hz) +
-                   " Hz, damping ratio " + shortest(p.m.damping_ratio) + ">";
+            return "<fr9dof.Mode " + p.m.description + ": " + io::format_number(p.m.damped_frequency_hz) +
+                   " Hz, damping ratio " + io::format_number(p.m.damping_ratio) + ">";
         });
     py::class_<PyModes>(m, "Modes", "The modes of the car at one speed (the study's units).")
         .def_property_readonly("unit_system", [](const PyModes& p) { return std::string(to_string(p.us)); })
@@ -87,7 +87,7 @@ void bind_stability(py::module_& m) {
             return owned_array(std::move(v), {py::ssize_t(p.m.modes.size())});
         }, "(modes,) complex eigenvalues [1/s] (Im >= 0)")
         .def("__repr__", [](const PyModes& p) {
-            return "<fr9dof.Modes at " + shortest(speed_out(p.m.speed, p.us)) + " " + speed_unit(p.us) +
+            return "<fr9dof.Modes at " + io::format_number(speed_out(p.m.speed, p.us)) + " " + speed_unit(p.us) +
                    ": " + std::to_string(p.m.modes.size()) + " modes, " +
                    (p.m.stable ? "stable" : "UNSTABLE") + ">";
         });
@@ -164,7 +164,7 @@ void bind_stability(py::module_& m) {
         .def("__repr__", [](const PyCritical& p) {
             std::string out = "<fr9dof.CriticalSpeed " + std::string(to_string(p.r.status));
             if (p.r.critical_speed)
-                out += " " + shortest(speed_out(*p.r.critical_speed, p.us)) + " " + speed_unit(p.us);
+                out += " " + io::format_number(speed_out(*p.r.critical_speed, p.us)) + " " + speed_unit(p.us);
             if (p.r.mode) out += " (" + p.r.mode->description + ")";
             return out + ">";
         });

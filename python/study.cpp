@@ -29,21 +29,9 @@ std::string source_name(const io::Study& s) {
 
 void check_study(const io::Study& s, const std::vector<double>& speeds_si,
                  const std::vector<double>& f_hz) {
-    std::vector<io::IoError> errors;
     const std::string src = source_name(s);
-    std::vector<ParameterProblem> problems = s.vehicle.problems();
-    for (auto& p : s.track.constants.problems()) problems.push_back(std::move(p));
-    for (const auto& p : problems) {
-        const io::ParameterLeaf* leaf = io::find_parameter(p.field);
-        if (leaf != nullptr) {
-            errors.emplace_back(io::data_error, src + ": " + leaf->pointer,
-                                "value " + shortest(from_si(p.value, leaf->dimension, s.unit_system)) +
-                                    " " + p.rule);
-        } else {
-            errors.emplace_back(io::data_error, src,
-                                p.field + ": value " + shortest(p.value) + " [SI] " + p.rule);
-        }
-    }
+    // The car's and the track's problems located as a config's (the input wing's one path).
+    std::vector<io::IoError> errors = io::parameter_errors(s, src);
     const std::string unit(unit_label(Dimension::speed, s.unit_system));
     if (speeds_si.empty()) errors.emplace_back(io::data_error, src + ": /speeds", "no speed to compute");
     if (speeds_si.size() > io::kMaxSpeeds)
@@ -53,7 +41,7 @@ void check_study(const io::Study& s, const std::vector<double>& speeds_si,
     for (std::size_t i = 0; i < speeds_si.size() && i <= io::kMaxSpeeds; ++i) {
         if (!(std::isfinite(speeds_si[i]) && speeds_si[i] > 0)) {
             errors.emplace_back(io::data_error, src + ": /speeds/" + std::to_string(i),
-                                "value " + shortest(from_si(speeds_si[i], Dimension::speed, s.unit_system)) +
+                                "value " + io::format_number(from_si(speeds_si[i], Dimension::speed, s.unit_system)) +
                                     " " + unit + " must be > 0");
         } else if (auto m = io::check_speed_range(speeds_si[i], s.unit_system); !m.empty()) {
             // The CLI's rule (1e9 ft/s is no speed of a freight car; the eigenvalue problem
@@ -70,7 +58,7 @@ void check_study(const io::Study& s, const std::vector<double>& speeds_si,
     } catch (const InvalidParameter& e) {
         for (const auto& p : e.problems())
             errors.emplace_back(io::data_error, src + ": /frequency_grid",
-                                p.field + ": value " + shortest(p.value) + " Hz " + p.rule);
+                                p.field + ": value " + io::format_number(p.value) + " Hz " + p.rule);
     } catch (const Error& e) {
         errors.emplace_back(io::data_error, src + ": /frequency_grid", e.what());
     }
@@ -94,12 +82,16 @@ std::vector<double> grid_of(const io::Study& s, const std::optional<py::object>&
     return array_to_vector(*grid, "grid", "Hz");
 }
 
+Formulation formulation_arg(const std::string& name) {
+    // The library's one parser, exact as a config's "formulation" (no case folding).
+    if (const auto f = formulation_from_string(name)) return *f;
+    throw py::value_error("formulation \"" + name + "\": expected \"fr9dof\" or \"corrected\"");
+}
+
 AnalysisOptions analysis_options(const io::Study& s, const std::optional<std::string>& formulation) {
     AnalysisOptions a = s.analysis;
     if (formulation) {
-        if (*formulation != "fr9dof" && *formulation != "corrected")
-            throw py::value_error("formulation \"" + *formulation +
-                                  "\": expected \"fr9dof\" or \"corrected\"");
+        formulation_arg(*formulation);  // refused here as a ValueError, in Python's words
         a.model = io::model_options_with_override(s, *formulation);
     }
     return a;
@@ -117,10 +109,7 @@ io::Study new_study(const std::optional<py::dict>& car, const std::optional<py::
     s.unit_system = parse_unit_system(unit_system);
     s.vehicle = sample_hopper_car();
     s.track = TrackSpectra(sample_track());
-    if (formulation != "fr9dof" && formulation != "corrected")
-        throw py::value_error("formulation \"" + formulation + "\": expected \"fr9dof\" or \"corrected\"");
-    s.analysis.model = ModelOptions::for_formulation(
-        formulation == "fr9dof" ? Formulation::fr9dof : Formulation::corrected);
+    s.analysis.model = ModelOptions::for_formulation(formulation_arg(formulation));
     for (const auto* d : {&car, &track}) {
         if (!*d) continue;
         for (auto item : **d) {
@@ -226,7 +215,7 @@ void bind_study(py::module_& m) {
             "sequence to change it).")
         .def_property(
             "formulation",
-            [](const io::Study& s) { return std::string(to_string(s.analysis.model.formulation)); },
+            [](const io::Study& s) { return std::string(to_string(s.analysis.model.formulation())); },
             [](io::Study& s, const std::string& f) { s.analysis = analysis_options(s, f); },
             "'fr9dof' or 'corrected'; setting it takes that formulation's corrections.")
         .def_property(

@@ -153,8 +153,8 @@ void bind_sweep(py::module_& m) {
                     a.kind == AxisKind::scale || a.paths.empty() ? nullptr : io::find_parameter(a.paths.front());
                 axis_k.push_back(leaf ? 1.0 / si_factor(leaf->dimension, us) : 1.0);
             }
-            const py::array_t<double> ka = rms_multipliers(TrackInput::alignment, us, 1);
-            const py::array_t<double> kc = rms_multipliers(TrackInput::crosslevel, us, 1);
+            const py::array_t<double> ka = rms_multipliers(TrackInput::alignment, us);
+            const py::array_t<double> kc = rms_multipliers(TrackInput::crosslevel, us);
             std::array<double, kSpectra> rms_ka{}, rms_kc{};
             for (int c = 0; c < kSpectra; ++c) {
                 rms_ka[c] = ka.at(c);

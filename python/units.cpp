@@ -1,5 +1,6 @@
 // Unit systems and the 16 result columns: labels and SI factors of the RMS, PSD and transfer
-// columns (fr9dof/units.hpp, fr9dof/response.hpp; docs/python.md "Units", "Columns").
+// columns, from the I/O library's one table (fr9dof/io/units.hpp; docs/python.md "Units",
+// "Columns"), so that an array in US units is the very numbers results.json writes.
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -10,12 +11,6 @@
 #include "bindings.hpp"
 
 namespace fr9dof::python {
-
-std::string shortest(double v) {
-    char buf[64];
-    auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-}
 
 UnitSystem parse_unit_system(const std::string& s) {
     // Exactly as a config's "unit_system" and the CLI take them: "us" is refused, not guessed.
@@ -100,18 +95,6 @@ std::vector<double> array_to_vector(py::handle h, const std::string& name,
     return std::vector<double>(a.data(), a.data() + a.size());
 }
 
-std::string unit_name(Dimension d, UnitSystem us) {
-    if (d == Dimension::dimensionless) return "rad";  // angles; results.json's convention
-    return std::string(unit_label(d, us));
-}
-
-Dimension track_dimension(TrackInput input) {
-    return input == TrackInput::alignment ? Dimension::length : Dimension::dimensionless;
-}
-Dimension column_dimension(int c, TrackInput input) {
-    return c == kTrackInputColumn ? track_dimension(input) : quantity_dimension(c);
-}
-
 namespace {
 
 std::vector<std::string> column_names() {
@@ -129,10 +112,15 @@ TrackInput parse_input(const std::string& s) {
     throw py::value_error("input \"" + s + "\": expected \"alignment\" or \"crosslevel\"");
 }
 
-py::array rms_multipliers(TrackInput input, UnitSystem us, int power) {
+py::array rms_multipliers(TrackInput input, UnitSystem us) {
     std::vector<double> k(kSpectra);
-    for (int c = 0; c < kSpectra; ++c)
-        k[c] = std::pow(1.0 / si_factor(column_dimension(c, input), us), power);
+    for (int c = 0; c < kSpectra; ++c) k[c] = io::rms_from_si_multiplier(c, input, us);
+    return owned_array(std::move(k), {kSpectra});
+}
+
+py::array psd_multipliers(TrackInput input, UnitSystem us) {
+    std::vector<double> k(kSpectra);
+    for (int c = 0; c < kSpectra; ++c) k[c] = io::spectrum_from_si_multiplier(c, input, us);
     return owned_array(std::move(k), {kSpectra});
 }
 
@@ -151,7 +139,7 @@ void bind_units(py::module_& m) {
             std::vector<std::string> out;
             const TrackInput in = parse_input(input);
             for (int c = 0; c < kSpectra; ++c)
-                out.push_back(unit_name(column_dimension(c, in), unit_system_of(units)));
+                out.push_back(io::spectrum_column_unit(c, in, unit_system_of(units)));
             return out;
         },
         py::arg("input"), py::arg("units") = "SI",
@@ -161,7 +149,7 @@ void bind_units(py::module_& m) {
     m.def(
         "from_si_factors",
         [](const std::string& input, py::object units) {
-            return rms_multipliers(parse_input(input), unit_system_of(units), 1);
+            return rms_multipliers(parse_input(input), unit_system_of(units));
         },
         py::arg("input"), py::arg("units"),
         "(16,) multipliers from SI to a unit system for the RMS columns of an input: "

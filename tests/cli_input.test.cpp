@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -108,7 +109,7 @@ TEST_CASE("the sample car: deck and configs load to the same parameters", "[cli_
         CHECK(c->grid.kind == "fr9dof");
         CHECK(c->f_hz.size() == 146);
         CHECK(c->f_hz == us.f_hz);
-        CHECK(c->analysis.model.formulation == Formulation::fr9dof);
+        CHECK(c->analysis.model.formulation() == Formulation::fr9dof);
         CHECK(c->label == "EXAMPLE PROBLEM TYPICAL OF OPEN HOPPER CARS");
         CHECK(c->warnings.empty());
     }
@@ -137,7 +138,9 @@ TEST_CASE("the sample config holds every value of the published listing", "[cli_
         std::string name = line.substr(0, c1);
         if (auto it = ocr.find(name); it != ocr.end()) name = it->second;
         const double value = std::stod(line.substr(c1 + 1, c2 - c1 - 1));
-        const io::ParameterLeaf* leaf = input::find_leaf_for_problem(name);
+        const io::ParameterLeaf* leaf = nullptr;  // by its FR9DOF symbol
+        for (const auto& l : io::parameter_leaves())
+            if (l.symbol == name) leaf = &l;
         INFO(name);
         REQUIRE(leaf != nullptr);
         CHECK(raw.at(nlohmann::json::json_pointer(leaf->pointer)).get<double>() == value);
@@ -183,7 +186,7 @@ TEST_CASE("decks: Fortran list-directed forms read like the plain deck", "[cli_i
     CHECK(forms.speeds == plain.speeds);
     CHECK(forms.f_hz == plain.f_hz);
     CHECK(forms.label == plain.label);
-    CHECK(forms.analysis.model.formulation == Formulation::fr9dof);
+    CHECK(forms.analysis.model.formulation() == Formulation::fr9dof);
     CHECK(forms.warnings.empty());
 }
 
@@ -324,7 +327,7 @@ TEST_CASE("configs: speeds, grids, corrections and outputs", "[cli_input][json]"
     CHECK(c.f_hz.size() == 50);
     CHECK(fr9dof::test::within_rel(c.f_hz.front(), 0.1, 1e-12, 0.0));
     CHECK(fr9dof::test::within_rel(c.f_hz.back(), 30, 1e-12, 0.0));
-    CHECK(c.analysis.model.formulation == Formulation::corrected);
+    CHECK(c.analysis.model.formulation() == Formulation::corrected);
     CHECK_FALSE(c.analysis.model.corrections.exact_two_pi);
     CHECK(c.analysis.model.corrections.symmetric_mass);
     CHECK_FALSE(c.outputs.plots);
@@ -345,6 +348,81 @@ TEST_CASE("configs: speeds, grids, corrections and outputs", "[cli_input][json]"
     CHECK_FALSE(again.outputs.plots);
     // A log grid cannot be written to a deck.
     CHECK_THROWS_AS(io::write_deck(c), IoError);
+}
+
+TEST_CASE("core problems: one path to located errors, leaves found by their exact path",
+          "[cli_input][problems]") {
+    // The core names a field by its parameter_fields() path; the leaf is that path, whole (no
+    // tail or prefix matching: "cg_height" alone, a symbol or a 1-based index is no path).
+    REQUIRE(input::problem_leaf("car_body/cg_height") != nullptr);
+    CHECK(input::problem_leaf("car_body/cg_height")->pointer == "/car_body/cg_height");
+    CHECK(input::problem_leaf("wheel_rail/axles/3/conicity")->symbol == "ALAM14");
+    CHECK(input::problem_leaf("track/alignment_constant")->symbol == "AX");
+    CHECK(input::problem_leaf("cg_height") == nullptr);
+    CHECK(input::problem_leaf("#HCG") == nullptr);
+    CHECK(input::problem_leaf("/car_body/cg_height") == nullptr);
+    CHECK(input::problem_leaf("wheel_rail/axles/4/conicity") == nullptr);
+
+    // io::parameter_errors (what the Python module raises) says them as a config does.
+    Study s = load_text(read_text(kExamples / "hopper.json"), "s.json");
+    s.vehicle.car_body_mass = -to_si(2.5, Dimension::mass, UnitSystem::US);
+    s.vehicle.cg_height = std::numeric_limits<double>::quiet_NaN();
+    const std::vector<IoError> e = io::parameter_errors(s, "s.json");
+    REQUIRE(e.size() == 2);
+    CHECK(e[0].located() == "s.json: /car_body/mass: value -2.5 must be > 0");
+    CHECK(e[1].located() == "s.json: /car_body/cg_height: value nan must be a finite number");
+    // The same problems in a config: the value as written, at the same pointers.
+    nlohmann::json j = nlohmann::json::parse(read_text(kExamples / "hopper.json"));
+    j["car_body"]["mass"] = -2.50;
+    try {
+        load_text(j.dump(), "s.json");
+        FAIL("a negative mass was accepted");
+    } catch (const IoErrors& all) {
+        REQUIRE(all.errors().size() == 1);
+        CHECK(all.errors()[0].located() == "s.json: /car_body/mass: value -2.5 must be > 0");
+    }
+}
+
+TEST_CASE("configs: the formulation is derived from the corrections, never a stored label",
+          "[cli_input][json][formulation]") {
+    // formulation_of(): fr9dof when 5 or more of the 9 switches are off. Only a config that
+    // mixes 5 or more switches against its "formulation" changes label: "fr9dof" with 5 of
+    // them on is the corrected formulation with 4 defects kept, and says so.
+    Corrections c = Corrections::for_formulation(Formulation::corrected);
+    CHECK(formulation_of(c) == Formulation::corrected);
+    const auto& fields = correction_fields();
+    REQUIRE(fields.size() == 9);
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+        c.*fields[k].member = false;
+        INFO(k + 1 << " switches off");
+        CHECK(formulation_of(c) == (k + 1 >= 5 ? Formulation::fr9dof : Formulation::corrected));
+    }
+    CHECK(formulation_of(Corrections::for_formulation(Formulation::fr9dof)) == Formulation::fr9dof);
+    CHECK(formulation_from_string("fr9dof") == Formulation::fr9dof);
+    CHECK(formulation_from_string("corrected") == Formulation::corrected);
+    CHECK_FALSE(formulation_from_string("FR9DOF").has_value());  // exact, as to_string writes
+    CHECK_FALSE(formulation_from_string("fr9dofx").has_value());
+
+    nlohmann::json j = nlohmann::json::parse(read_text(kExamples / "hopper.json"));
+    j["formulation"] = "fr9dof";
+    j["corrections"] = {{"symmetric_mass", true}, {"trailing_alignment_lever", true},
+                        {"per_axle_alignment_columns", true}, {"complex_force_product", true},
+                        {"no_static_force_in_transfer", true}};
+    const Study five = load_text(j.dump(), "five.json");
+    CHECK(five.analysis.model.formulation() == Formulation::corrected);
+    // Written back under its derived label, with the 4 defects it keeps: the same switches.
+    const nlohmann::json back = input::to_json_config(five);
+    CHECK(back["formulation"] == "corrected");
+    CHECK(back["corrections"] == nlohmann::json({{"warp_rate_spin_force", false},
+                                                 {"exact_two_pi", false},
+                                                 {"crosslevel_psd_two_pi", false},
+                                                 {"delay_lags", false}}));
+    const Study again = load_text(input::dump_config_json(back), "again.json");
+    for (const auto& f : fields)
+        CHECK(again.analysis.model.corrections.*f.member == five.analysis.model.corrections.*f.member);
+    // Four switches on keep the label the config gives.
+    j["corrections"].erase("no_static_force_in_transfer");
+    CHECK(load_text(j.dump(), "four.json").analysis.model.formulation() == Formulation::fr9dof);
 }
 
 TEST_CASE("configs: values in the wrong unit system give warnings", "[cli_input][json]") {

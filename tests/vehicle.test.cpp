@@ -47,6 +47,17 @@ TEST_CASE("unit conversion: exact definitions and round trips", "[vehicle][units
     CHECK(within_rel(matrix_entry_si_factor(1, 0, UnitSystem::US), us::pound_force_N, 1e-15, 0.0));
     CHECK(within_rel(matrix_entry_si_factor(1, 1, UnitSystem::US), us::pound_force_N * us::foot_m, 1e-15, 0.0));
     CHECK(unit_label(Dimension::linear_stiffness, UnitSystem::US) == "lb/ft");
+    // The inverse is owned by the core as well: within 1 ulp of 1 / factor for every entry,
+    // and 1 exactly in SI.
+    for (int i = 0; i < kDofs; ++i)
+        for (int j = 0; j < kDofs; ++j) {
+            INFO("entry (" << i << ", " << j << ")");
+            CHECK(within_rel(matrix_entry_from_si_multiplier(i, j, UnitSystem::US) *
+                                 matrix_entry_si_factor(i, j, UnitSystem::US),
+                             1.0, 2.3e-16, 0.0));
+            CHECK(matrix_entry_from_si_multiplier(i, j, UnitSystem::SI) == 1.0);
+        }
+    CHECK(within_rel(matrix_entry_from_si_multiplier(0, 0, UnitSystem::US), us::foot_m / us::pound_force_N, 1e-15, 0.0));
 }
 
 TEST_CASE("the same car in SI and US units gives the same physics", "[vehicle][units]") {
@@ -92,27 +103,28 @@ TEST_CASE("validation reports every broken rule at once", "[vehicle][validation]
     CHECK(t.problems().size() == 1);
 }
 
-TEST_CASE("the library's option and parameter checks: an unknown formulation, NaN guards, "
-          "a parameter beyond any car",
+TEST_CASE("the library's option and parameter checks: gravity, NaN guards, a parameter "
+          "beyond any car",
           "[vehicle][options]") {
-    // Issue 23: the library accepted Formulation(42), band_cutoff_warning NaN and
-    // ill_conditioned_rcond -1; cg_height 1e300 failed at run time unlocated ("did not
-    // converge at V = 12.192 m/s").
+    // Issue 23: the library accepted band_cutoff_warning NaN and ill_conditioned_rcond -1;
+    // cg_height 1e300 failed at run time unlocated ("did not converge at V = 12.192 m/s").
+    // (It accepted Formulation(42) too; the formulation is no longer stored but derived from
+    // the corrections, formulation_of(), so no such value can be given.)
     ModelOptions mo;
-    mo.formulation = static_cast<Formulation>(42);
+    mo.gravity = -9.81;
     REQUIRE(mo.problems().size() == 1);
-    CHECK(mo.problems()[0].field == "formulation");
-    CHECK(mo.problems()[0].value == 42);
+    CHECK(mo.problems()[0].field == "gravity");
+    CHECK(mo.problems()[0].value == -9.81);
     CHECK_THROWS_AS(build_model(sample_hopper_car(), 10.0, mo), InvalidParameter);
     AnalysisOptions ao;
     ao.band_cutoff_warning = std::numeric_limits<double>::quiet_NaN();
     ao.ill_conditioned_rcond = -1;
-    ao.model.formulation = static_cast<Formulation>(42);
+    ao.model.gravity = std::numeric_limits<double>::quiet_NaN();
     const auto p = ao.problems();
     REQUIRE(p.size() == 3);
     CHECK(p[0].field == "band_cutoff_warning");
     CHECK(p[1].field == "ill_conditioned_rcond");
-    CHECK(p[2].field == "model.formulation");
+    CHECK(p[2].field == "model.gravity");
     CHECK_THROWS_AS(analyse_speed(sample_hopper_car(), TrackSpectra(sample_track()), 10.0,
                                   log_grid(0.5, 5, 10), ao),
                     InvalidParameter);

@@ -109,7 +109,8 @@ void add_speeds_option(CLI::App& cmd, std::vector<std::string>& texts, const std
 void throw_located(const InvalidParameter& e, const std::string& file) {
     std::vector<CliError> errors;
     for (const auto& p : e.problems())
-        errors.emplace_back(data_error, file, fmt::format("{}: value {} {}", p.field, p.value, p.rule));
+        errors.emplace_back(data_error, file,
+                            fmt::format("{}: value {} {}", p.field, io::format_number(p.value), p.rule));
     if (errors.empty()) errors.emplace_back(data_error, file, e.what());
     throw CliErrors(std::move(errors));
 }

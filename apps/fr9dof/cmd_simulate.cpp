@@ -52,8 +52,8 @@ void run_simulate(const SimulateOptions& o) {
         throw CliError(usage, "", "--duration T > 0 and --step H > 0 with T / H <= 1e7 are needed");
     if (o.transient_given && !(o.transient >= 0 && o.transient < o.duration))
         throw CliError(usage, "--transient",
-                       fmt::format("value {:g} s must be in [0, T) with T = --duration {:g} s",
-                                   o.transient, o.duration));
+                       fmt::format("value {} s must be in [0, T) with T = --duration {} s",
+                                   io::format_number(o.transient), io::format_number(o.duration)));
     // The memory, bounded before the work: every sample's histories, the CSV and the plot.
     if (auto m = io::simulate_memory_problem(o.duration, o.step, o.every); !m.empty())
         throw CliError(usage, "--duration", m);
@@ -129,7 +129,7 @@ void run_simulate(const SimulateOptions& o) {
     run.config = o.config;
     run.label = config.label;
     run.unit_system = s;
-    run.formulation = std::string(to_string(mo.formulation));
+    run.formulation = std::string(to_string(mo.formulation()));
     run.speed_m_per_s = V;
     run.duration_s = o.duration;
     run.step_s = o.step;

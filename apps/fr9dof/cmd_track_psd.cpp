@@ -76,7 +76,7 @@ void run_estimate(const TrackPsdOptions& o) {
     // The options' rules are the command line's (64), named by their options.
     for (const auto& problem : w.problems())
         throw CliError(usage, problem.field == "overlap" ? "--overlap" : "--segment",
-                       fmt::format("value {:g} {}", problem.value, problem.rule));
+                       fmt::format("value {} {}", io::format_number(problem.value), problem.rule));
     double lo = kNaN, hi = kNaN;  // the library's default band [rad/m]
     if (!o.fit_band_texts.empty()) {
         const auto b = parse_number_list("--fit-band", o.fit_band_texts);

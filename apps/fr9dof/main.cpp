@@ -71,38 +71,6 @@ int report_cli_error(const fr9dof::cli::CliError& e) {
     return e.code();
 }
 
-/// Edit distance (insertions, deletions, substitutions, transpositions of neighbours).
-std::size_t distance(std::string_view a, std::string_view b) {
-    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i)
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1,
-                                d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-        }
-    return d[a.size()][b.size()];
-}
-
-/// " (did you mean 'run'?)" for the closest of `names` (at most a third of the letters
-/// wrong, or a prefix), or "".
-std::string did_you_mean(std::string_view word, const std::vector<std::string>& names) {
-    std::string best;
-    std::size_t best_d = std::string::npos;
-    for (const auto& n : names) {
-        std::size_t d = distance(word, n);
-        if (n.size() > word.size() && n.compare(0, word.size(), word) == 0) d = std::min<std::size_t>(d, 1);
-        if (d < best_d) {
-            best_d = d;
-            best = n;
-        }
-    }
-    if (best.empty() || best_d > std::max<std::size_t>(1, word.size() / 3)) return "";
-    return fmt::format(" (did you mean '{}'?)", best);
-}
-
 /// The long option names of a (sub)command, "--name".
 std::vector<std::string> long_options(const CLI::App& app) {
     std::vector<std::string> out;
@@ -127,7 +95,7 @@ int report_usage_error(CLI::App& app, const CLI::ParseError& e, int argc, char**
             if (s->get_name() == a) sub = s;
         if (sub == nullptr) {
             fmt::print(stderr, "fr9dof: unknown subcommand '{}'{}; subcommands: {}; see fr9dof --help\n",
-                       a, did_you_mean(a, commands), fmt::join(commands, ", "));
+                       a, fr9dof::io::did_you_mean(a, commands), fmt::join(commands, ", "));
             return fr9dof::cli::ExitCode::usage;
         }
     }
@@ -146,7 +114,7 @@ int report_usage_error(CLI::App& app, const CLI::ParseError& e, int argc, char**
         a = a.substr(0, a.find('='));
         if (std::find(known.begin(), known.end(), a) == known.end()) {
             fmt::print(stderr, "fr9dof: {}: unknown option '{}'{}; see fr9dof {} --help\n",
-                       sub->get_name(), a, did_you_mean(a, known), sub->get_name());
+                       sub->get_name(), a, fr9dof::io::did_you_mean(a, known), sub->get_name());
             return fr9dof::cli::ExitCode::usage;
         }
     }
@@ -184,7 +152,8 @@ int run_app(CLI::App& app, int argc, char** argv) {
         return report_cli_error(e);
     } catch (const fr9dof::InvalidParameter& e) {
         for (const auto& p : e.problems())
-            fmt::print(stderr, "fr9dof: {}: value {} {}\n", p.field, p.value, p.rule);
+            fmt::print(stderr, "fr9dof: {}: value {} {}\n", p.field, fr9dof::io::format_number(p.value),
+                       p.rule);
         return ExitCode::data_error;
     } catch (const fr9dof::Error& e) {
         fmt::print(stderr, "fr9dof: {}\n", e.what());

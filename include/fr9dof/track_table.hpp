@@ -111,16 +111,16 @@ struct TableGap {
 /// `f_hz` is empty. Every speed is checked as given (a speed <= 0 or NaN needs a spectrum
 /// at a spatial frequency no table defines unless a power-law tail covers it).
 /// @param[in] speeds [m/s] @param[in] f_hz the grid [Hz], increasing
-std::vector<TableGap> table_coverage_gaps(const TrackSpectra& t, const std::vector<double>& speeds,
-                                          const std::vector<double>& f_hz);
+FR9DOF_API std::vector<TableGap> table_coverage_gaps(const TrackSpectra& t,
+                                                     const std::vector<double>& speeds,
+                                                     const std::vector<double>& f_hz);
 
 /// @brief The gaps of table_coverage_gaps() as problems naming each speed ("speeds[i]", its
 /// value [m/s], the spatial frequency it needs and the table's range), at most about
 /// `max_problems` of them (the speeds of one table are cut once that many are listed).
-std::vector<ParameterProblem> table_coverage_problems(const TrackSpectra& t,
-                                                      const std::vector<double>& speeds,
-                                                      const std::vector<double>& f_hz,
-                                                      std::size_t max_problems = 200);
+FR9DOF_API std::vector<ParameterProblem> table_coverage_problems(
+    const TrackSpectra& t, const std::vector<double>& speeds, const std::vector<double>& f_hz,
+    std::size_t max_problems = 200);
 
 /// @brief A table that samples a function at `points` log-spaced Omega in [omega_min,
 /// omega_max] [rad/m] (e.g. eq. 15 to check the interpolation), with `error` tails.

@@ -19,6 +19,7 @@
 
 #include <array>
 #include <complex>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -140,14 +141,21 @@ struct CorrectionField {
 /// @brief Every switch of Corrections in tag order (the single list for configs and reports).
 FR9DOF_API const std::vector<CorrectionField>& correction_fields();
 
+/// @brief The formulation a set of corrections is: Formulation::fr9dof when 5 or more of the
+/// 9 switches are off (the listing's defects kept), Formulation::corrected otherwise. The
+/// label of every output is this, derived, never stored: no physics reads it, and a mix of
+/// switches is named by the side it is nearer to (all on or up to 4 off: "corrected").
+FR9DOF_API Formulation formulation_of(const Corrections& c) noexcept;
+
 /// @brief Model options that are not car parameters.
 struct FR9DOF_API ModelOptions {
-    Formulation formulation = Formulation::corrected;
     Corrections corrections = Corrections::for_formulation(Formulation::corrected);
     /// Gravitational acceleration [m/s^2]. FR9DOF's 32.2 ft/s^2 by default, in both
     /// formulations, so that the same car gives the same physics in any unit system.
     double gravity = 32.2 * us::foot_m;
 
+    /// @brief The formulation of the corrections: formulation_of(corrections).
+    Formulation formulation() const noexcept { return formulation_of(corrections); }
     /// @brief Options of a formulation with its default corrections.
     static ModelOptions for_formulation(Formulation f) noexcept;
     /// @brief Every broken rule: "gravity" not finite or <= 0.
@@ -187,6 +195,14 @@ FR9DOF_API VehicleModel build_model(const VehicleParams& params, double speed, c
 /// e.g. K(0,0) [lb/ft], K(1,0) [lb ft/ft = lb], K(1,1) [lb ft/rad], M(0,0) [slug].
 FR9DOF_API double matrix_entry_si_factor(int row, int col, UnitSystem system) noexcept;
 
+/// @brief Multiplier converting entry (row, col) of M, C or K from SI to `system`: the inverse
+/// of matrix_entry_si_factor(), the one place that computes it (no caller takes 1 / factor).
+/// It is the DOF's factor (a length or 1 for an angle) over the equation's (a force or a
+/// moment), from the same si_factor() values, not 1 / matrix_entry_si_factor(): the two
+/// differ in the last bit for some entries, and every matrix fr9dof has written (M.csv, C.csv,
+/// K.csv, results.json) was multiplied by this one, so outputs stay byte for byte.
+FR9DOF_API double matrix_entry_from_si_multiplier(int row, int col, UnitSystem system) noexcept;
+
 /// @brief Names of the 9 DOFs as used in files: "front_truck_lateral", ... "car_body_roll".
 FR9DOF_API const std::array<std::string_view, kDofs>& dof_names() noexcept;
 /// @brief Dimension of DOF i (0-based): length for the lateral DOFs, dimensionless (rad) otherwise.
@@ -212,6 +228,12 @@ FR9DOF_API VehicleParams convert(const VehicleParams& p, UnitSystem from, UnitSy
 /// @brief FR9DOF's sample open hopper car of the manual (chapter 4), in SI.
 FR9DOF_API VehicleParams sample_hopper_car();
 
+/// @brief The name of a formulation: "fr9dof" | "corrected" (as configs and outputs spell it).
 FR9DOF_API std::string_view to_string(Formulation f) noexcept;
+
+/// @brief The formulation of a name as to_string() writes it ("fr9dof" | "corrected", exact
+/// case), or nothing for any other string: the one parser (a deck's any-case card, the CLI's
+/// --formulation and Python go through it; the caller refuses an unknown name, located).
+FR9DOF_API std::optional<Formulation> formulation_from_string(std::string_view name) noexcept;
 
 }  // namespace fr9dof

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -26,6 +27,14 @@ enum ExitCode : int {
     cant_create = 73,  ///< EX_CANTCREAT: cannot create an output file or folder
     io_error = 74,     ///< EX_IOERR: error while writing
 };
+
+/// @brief " (did you mean 'x'?)" for the candidate closest to `word`, or "" when none is
+/// close: the one rule of every did-you-mean of fr9dof (config keys, parameter paths,
+/// subcommands and options of the CLI). Case is ignored; a candidate is close within
+/// max(2, letters / 3) edits (insertions, deletions, substitutions, transpositions of
+/// neighbours), or when it contains the word (3 letters or more).
+FR9DOF_IO_API std::string did_you_mean(std::string_view word,
+                                       const std::vector<std::string>& candidates);
 
 /// @brief One located error: "<where>: <message>", with the exit code it maps to.
 ///

@@ -18,6 +18,7 @@
 #include "fr9dof/export.hpp"
 #include "fr9dof/extended_response.hpp"
 #include "fr9dof/frequency_grid.hpp"
+#include "fr9dof/io/error.hpp"
 #include "fr9dof/optimize.hpp"
 #include "fr9dof/creep.hpp"
 #include "fr9dof/export.hpp"
@@ -188,6 +189,14 @@ FR9DOF_IO_API const std::vector<ParameterLeaf>& parameter_leaves();
 /// @brief The leaf of a JSON pointer ("/car_body/mass") or of a library path
 /// ("car_body/mass"), or nullptr.
 FR9DOF_IO_API const ParameterLeaf* find_parameter(std::string_view pointer_or_path);
+
+/// @brief Every rule the study's car and track constants break (VehicleParams::problems(),
+/// then TrackPsdParams::problems()), located as a config's: at "FILE: /json/pointer" of the
+/// parameter, "value V RULE" with V in the study's unit system (the shortest decimal that
+/// converts back to the SI value); a problem of no parameter at "FILE" as "FIELD: value V
+/// [SI] RULE". The one path of configs, decks and the Python module (empty when none).
+/// @param[in] file the name the errors start with (a file, or "<study>")
+FR9DOF_IO_API std::vector<IoError> parameter_errors(const Study& study, const std::string& file);
 
 /// @brief The model options of a study, or with `formulation` ("fr9dof" | "corrected") that
 /// formulation's defaults keeping the study's gravity (a property of the study, not of the

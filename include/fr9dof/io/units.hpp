@@ -11,7 +11,8 @@
 ///   the SI value times si_factor(i) / si_factor(q);
 /// - entry (i, j) of M, C or K is a generalised force of equation i (a force for the lateral
 ///   rows 0, 3, 6, a moment otherwise) per unit of DOF j (a length or an angle): its value
-///   is the SI value times the inverse of fr9dof::matrix_entry_si_factor(i, j).
+///   is the SI value times fr9dof::matrix_entry_from_si_multiplier(i, j), the inverse of
+///   fr9dof::matrix_entry_si_factor(i, j).
 /// Spectrum columns are numbered as SpeedResult's tables: 0..14 the quantities of
 /// fr9dof::quantity_names(), 15 (kTrackInputColumn) the track input itself.
 #pragma once
@@ -64,8 +65,8 @@ FR9DOF_IO_API double transfer_from_si_multiplier(int q, TrackInput input, UnitSy
 enum class MatrixKind { mass, damping, stiffness };
 /// @brief Unit label of entry (i, j) of M, C or K, e.g. "lb/ft", "lb ft/rad", "slug".
 FR9DOF_IO_API std::string matrix_unit(MatrixKind kind, int row, int col, UnitSystem system);
-/// @brief The matrix M, C or K [SI] in `system`: entry (i, j) times the inverse of
-/// fr9dof::matrix_entry_si_factor(i, j) (the same factor serves M, C and K).
+/// @brief The matrix M, C or K [SI] in `system`: entry (i, j) times
+/// fr9dof::matrix_entry_from_si_multiplier(i, j) (the same factor serves M, C and K).
 FR9DOF_IO_API Matrix9 matrix_in_units(const Matrix9& m_si, UnitSystem system);
 
 /// @brief The speed [m/s] in `system`, rounded to 12 significant digits (no conversion

@@ -79,7 +79,7 @@ private:
         return pointer.empty() ? name_ : name_ + ": " + pointer;
     }
     void error(const std::string& pointer, const std::string& message) {
-        errors_.emplace_back(data_error, where(pointer), message);
+        errors_.push_back(pointer_error(name_, pointer, message));
     }
     // --- typed accessors
     bool expect_object(const ojson& v, const std::string& ptr, const std::string& what) {
@@ -191,7 +191,7 @@ private:
         Formulation formulation = Formulation::corrected;
         if (root.contains("formulation")) {
             if (auto s = string(root["formulation"], "/formulation")) {
-                if (const auto f = parse_formulation(*s); f && *s == to_string(*f)) {
+                if (const auto f = formulation_from_string(*s)) {
                     formulation = *f;
                 } else {
                     error(
@@ -597,23 +597,20 @@ private:
     }
 
     void check_problems(Study& cfg, UnitSystem us) {
-        std::vector<ParameterProblem> problems = cfg.vehicle.problems();
-        for (auto& p : cfg.track.constants.problems()) problems.push_back(std::move(p));
-        for (const auto& p : problems) {
-            const ParameterLeaf* l = find_leaf_for_problem(p.field);
-            if (l != nullptr) {
-                if (bad_.count(l->pointer) != 0) continue;
-                std::string value = format_number(clean_from_si(p.value, l->dimension, us));
-                if (auto it = written_.find(l->pointer);
-                    it != written_.end() &&
-                    (p.value == l->get(cfg) || (std::isnan(p.value) && std::isnan(l->get(cfg)))))
-                    value = it->second;
-                error(l->pointer, fmt::format("value {} {}", value, p.rule));
-            } else if (bad_.empty()) {
-                error("",
-                      fmt::format("{}: value {} [SI] {}", p.field, format_number(p.value), p.rule));
-            }
-        }
+        // At the value's pointer, the value as written while it is still the one read; a
+        // leaf whose value was refused already is not said twice.
+        auto located = [&](const ParameterProblem& p,
+                           const ParameterLeaf& l) -> std::optional<IoError> {
+            if (bad_.count(l.pointer) != 0) return std::nullopt;
+            std::string value = problem_value(p, l, us);
+            if (auto it = written_.find(l.pointer);
+                it != written_.end() &&
+                (p.value == l.get(cfg) || (std::isnan(p.value) && std::isnan(l.get(cfg)))))
+                value = it->second;
+            return pointer_error(name_, l.pointer, problem_message(value, p.rule));
+        };
+        for (auto& e : located_parameter_errors(cfg, name_, bad_.empty(), located))
+            errors_.push_back(std::move(e));
     }
 
     void read_speeds(const ojson& v, Study& cfg, UnitSystem us) {

@@ -183,7 +183,7 @@ nlohmann::json to_json_config(const Study& config) {
     nlohmann::json j = nlohmann::json::object();
     j["unit_system"] = std::string(to_string(us));
     j["label"] = config.label;
-    const Formulation f = config.analysis.model.formulation;
+    const Formulation f = config.analysis.model.formulation();
     j["formulation"] = std::string(to_string(f));
     const Corrections defaults = Corrections::for_formulation(f);
     for (const auto& c : detail::correction_table())

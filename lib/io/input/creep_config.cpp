@@ -253,7 +253,7 @@ private:
         error(std::string("/creep/") + key, fmt::format("value {} {}", v_[key].dump(), r));
     }
     void error(const std::string& pointer, const std::string& message) {
-        errors_.emplace_back(data_error, file_ + ": " + pointer, message);
+        errors_.push_back(pointer_error(file_, pointer, message));
     }
 
     const ojson& v_;

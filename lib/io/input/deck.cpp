@@ -208,7 +208,7 @@ std::string write_deck(const Study& config) {
     using namespace detail;
     const std::string where = config.source.string();
     const UnitSystem us = UnitSystem::US;
-    const Formulation formulation = config.analysis.model.formulation;
+    const Formulation formulation = config.analysis.model.formulation();
     const Corrections defaults = Corrections::for_formulation(formulation);
     const Corrections& given = config.analysis.model.corrections;
     bool same_corrections = true;

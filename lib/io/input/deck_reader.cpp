@@ -720,35 +720,31 @@ private:
         }
 
         // Library rules, located at the value's token.
-        std::vector<ParameterProblem> problems;
-        if (check_rules) {
-            problems = cfg.vehicle.problems();
-            for (auto& p : cfg.track.constants.problems()) problems.push_back(std::move(p));
-        }
-        for (const auto& p : problems) {
-            const ParameterLeaf* leaf = find_leaf_for_problem(p.field);
-            auto it = leaf != nullptr ? where.find(leaf) : where.end();
+        if (!check_rules) return;
+        auto located = [&](const ParameterProblem& p,
+                           const ParameterLeaf& leaf) -> std::optional<IoError> {
+            auto it = where.find(&leaf);
             if (it == where.end()) {
-                if (complete)
-                    errors_.emplace_back(data_error, name_,
-                                         fmt::format("{}: value {} [SI] {}", p.field,
-                                                     format_number(p.value), p.rule));
-                continue;
+                if (complete) return unlocated_problem(p, name_);
+                return std::nullopt;
             }
             const Card& card = *it->second.first;
             const std::size_t i = it->second.second;
             const auto& card_values = values[static_cast<std::size_t>(card.number - 1)];
-            if (i >= card_values.size() || !card_values[i].set) continue;  // reported or never read
+            if (i >= card_values.size() || !card_values[i].set)
+                return std::nullopt;  // reported or never read
             const ItemValue& iv = card_values[i];
             std::string shown = iv.token;
             if (const auto star = shown.find('*'); star != std::string::npos)
                 shown = shown.substr(star + 1);
-            if (to_si(iv.value, leaf->dimension, UnitSystem::US) != p.value)
-                shown = format_number(clean_from_si(p.value, leaf->dimension, UnitSystem::US));
-            error_at(iv.line, iv.column,
-                     fmt::format("{}: {} value {} {}", card_title(card), card.items[i].symbol,
-                                 shown, p.rule));
-        }
+            if (to_si(iv.value, leaf.dimension, UnitSystem::US) != p.value)
+                shown = problem_value(p, leaf, UnitSystem::US);
+            return IoError(data_error, at(iv.line, iv.column),
+                           fmt::format("{}: {} {}", card_title(card), card.items[i].symbol,
+                                       problem_message(shown, p.rule)));
+        };
+        for (auto& e : located_parameter_errors(cfg, name_, complete, located))
+            errors_.push_back(std::move(e));
     }
 
     std::string cr_only_text_;  // the text with CR line ends made LF (see the constructor)

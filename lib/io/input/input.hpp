@@ -44,16 +44,53 @@ inline constexpr std::size_t kMaxJsonArrayElements = 1'000'000;  ///< elements o
 // ------------------------------------------------------------------------------------------
 // Parameters as seen by files (the leaves are public: fr9dof/io/study.hpp).
 
-/// The leaf a library ParameterProblem::field names ("front_suspension.lateral_stiffness",
-/// "wheel_rail.axles[0].conicity", a JSON path or an FR9DOF symbol), or nullptr.
-const ParameterLeaf* find_leaf_for_problem(std::string_view field);
-
 /// The dimension of a parameter_fields() or track_fields() path ("car_body/mass",
 /// "track/alignment_constant"), or nothing for an unknown path.
 std::optional<Dimension> parameter_dimension(std::string_view path);
 
 /// Sets every parameter to NaN (so that problems() reports what was never set).
 void set_all_parameters_nan(Study& c);
+
+// ------------------------------------------------------------------------------------------
+// Core problems (problems.cpp): the one path from the core's ParameterProblems to located
+// errors, for configs, decks, sweeps, "optimize" and the Python module.
+
+/// A data error (65) at a JSON value: "FILE: /json/pointer", or "FILE" for an empty pointer
+/// (the whole file). Every JSON reader of the wing locates its errors with it.
+IoError pointer_error(const std::string& file, const std::string& pointer,
+                      const std::string& message);
+
+/// The leaf whose parameter_fields() or track_fields() path is `path`, whole
+/// ("front_suspension/lateral_stiffness", "wheel_rail/axles/0/conicity",
+/// "track/alignment_constant"), or nullptr: the path a core problem names its field by.
+const ParameterLeaf* problem_leaf(std::string_view path);
+
+/// The rules a study's car and track constants break: VehicleParams::problems(), then
+/// TrackPsdParams::problems().
+std::vector<ParameterProblem> study_parameter_problems(const Study& study);
+
+/// A problem's value [SI] in `system`, as messages show it: the shortest decimal that
+/// converts back to the very SI value (clean_from_si, format_number).
+std::string problem_value(const ParameterProblem& p, const ParameterLeaf& leaf,
+                          UnitSystem system);
+
+/// "value V RULE": a problem's message where its place names the parameter.
+std::string problem_message(std::string_view value, std::string_view rule);
+
+/// A problem whose path names no leaf, at `file`: "FIELD: value V [SI] RULE".
+IoError unlocated_problem(const ParameterProblem& p, const std::string& file);
+
+/// The error of a problem at its leaf (a pointer, a deck card), or nothing to leave it out
+/// (its value was refused already).
+using LocateProblem =
+    std::function<std::optional<IoError>(const ParameterProblem&, const ParameterLeaf&)>;
+
+/// Every rule the study's car and track constants break (study_parameter_problems()), in
+/// order: a problem of a leaf where `locate` puts it, a problem of no leaf at `file`
+/// (unlocated_problem) when `say_unlocated`.
+/// (io::parameter_errors() is this with every problem at its pointer.)
+std::vector<IoError> located_parameter_errors(const Study& study, const std::string& file,
+                                              bool say_unlocated, const LocateProblem& locate);
 
 // ------------------------------------------------------------------------------------------
 // Rules shared by configs and decks. Each issue names the item it belongs to ("from", "to",
@@ -151,8 +188,7 @@ std::size_t find_invalid_utf8(std::string_view text);
 /// Optimal string alignment distance (Levenshtein with transpositions).
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
-/// " (did you mean 'x'?)" for the closest candidate, or "" when none is close.
-std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
+// did_you_mean(): public, fr9dof/io/error.hpp (the CLI's usage errors use it too).
 
 /// A token for messages: printable ASCII kept, other bytes as \xNN, cut after 40 characters.
 std::string printable(std::string_view token);
@@ -210,9 +246,9 @@ const std::vector<fr9dof::CorrectionField>& correction_table();
 extern const char* const kOutputKeys[5];
 extern bool OutputSelection::*const kOutputMembers[5];
 
-/// The one parser of a formulation's name, as configs, decks (in any case) and
-/// model_options_with_override() take it: "fr9dof" | "corrected", nothing for any other
-/// string (the caller refuses it, located). Written back with fr9dof::to_string(Formulation).
+/// A formulation's name in any case, as decks and model_options_with_override() take it:
+/// fr9dof::formulation_from_string() (the one parser) of the name in lower case; nothing for
+/// any other string (the caller refuses it, located).
 std::optional<Formulation> parse_formulation(std::string_view name);
 
 // ------------------------------------------------------------------------------------------

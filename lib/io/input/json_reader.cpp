@@ -275,7 +275,7 @@ private:
     }
 
     void error(const std::string& pointer, const std::string& message) {
-        errors_.emplace_back(data_error, pointer.empty() ? name_ : name_ + ": " + pointer, message);
+        errors_.push_back(pointer_error(name_, pointer, message));
     }
     void located_error(std::size_t offset, const std::string& message) {
         const auto p = position_of(text_, offset);

@@ -144,10 +144,10 @@ private:
     UnitSystem us() const { return config_.unit_system; }
 
     [[noreturn]] void fail(const std::string& pointer, const std::string& message) const {
-        throw IoError(data_error, fmt::format("{}: {}", name_, pointer), message);
+        throw pointer_error(name_, pointer, message);
     }
     void note(const std::string& pointer, const std::string& message) {
-        errors_.emplace_back(data_error, fmt::format("{}: {}", name_, pointer), message);
+        errors_.push_back(pointer_error(name_, pointer, message));
     }
     /// Runs one item's reading; its problem (the first) is kept and false returned.
     template <class F>
@@ -571,11 +571,11 @@ private:
                 pointer += "/" + ptr;
                 note(pointer, q.rule);
             } else {
-                const ParameterLeaf* leaf = find_leaf_for_problem(field);
+                const ParameterLeaf* leaf = problem_leaf(field);
                 std::string value = format_number(q.value);
                 std::string shown = field;
                 if (leaf != nullptr) {
-                    value = fmt::format("{} {}", format_number(clean_from_si(q.value, leaf->dimension, us())),
+                    value = fmt::format("{} {}", problem_value(q, *leaf, us()),
                                         unit_label(leaf->dimension, us()));
                     shown = leaf->pointer.substr(1);
                 }

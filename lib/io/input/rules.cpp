@@ -1,6 +1,6 @@
 // The parameter rules of the input wing, shared by JSON configs, decks and the Python module:
-// parameter leaves (every scalar parameter under its JSON pointer), the map from a library
-// problem to its leaf, speed ranges, FR9DOF grids, plausibility warnings, the limits of a
+// parameter leaves (every scalar parameter under its JSON pointer; problems.cpp finds a core
+// problem's leaf), speed ranges, FR9DOF grids, plausibility warnings, the limits of a
 // run, and the tables both the config reader and writer walk (parameter groups, corrections,
 // outputs, formulations).
 #include <fmt/core.h>
@@ -25,22 +25,8 @@
 namespace fr9dof::io {
 using namespace detail;  // this file implements both
 
-namespace detail {
-
 // ==========================================================================================
 // Parameter leaves
-
-namespace {
-
-struct LeafIndex {
-    std::unordered_map<std::string, std::size_t> by_key;  // normalized paths and symbols
-};
-
-const LeafIndex& leaf_index();
-
-}  // namespace
-
-}  // namespace detail
 
 double ParameterLeaf::get(const Study& c) const {
     return vehicle != nullptr ? vehicle->get(c.vehicle) : track->get(c.track.constants);
@@ -107,62 +93,6 @@ const std::vector<ParameterLeaf>& parameter_leaves() {
 }
 
 namespace detail {
-
-namespace {
-
-const LeafIndex& leaf_index() {
-    static const LeafIndex index = [] {
-        LeafIndex ix;
-        const auto& leaves = parameter_leaves();
-        // Exact names first (the library's path, the pointer, the symbol), then 1-based
-        // array indices, which must not shadow an exact name.
-        for (std::size_t i = 0; i < leaves.size(); ++i) {
-            const auto& l = leaves[i];
-            const std::string_view lib_path =
-                l.vehicle != nullptr ? l.vehicle->path : l.track->path;
-            const auto orig = split_path(lib_path);
-            ix.by_key.emplace(join(orig, orig.size()), i);
-            ix.by_key.emplace(join(l.segments, l.segments.size()), i);
-            ix.by_key.emplace("#" + upper(l.symbol), i);
-        }
-        for (std::size_t i = 0; i < leaves.size(); ++i) {
-            auto one_based = leaves[i].segments;
-            for (auto& s : one_based)
-                if (all_digits(s)) s = std::to_string(std::stoll(s) + 1);
-            ix.by_key.emplace(join(one_based, one_based.size()), i);
-        }
-        return ix;
-    }();
-    return index;
-}
-
-}  // namespace
-
-const ParameterLeaf* find_leaf_for_problem(std::string_view field) {
-    const auto& leaves = parameter_leaves();
-    const auto& ix = leaf_index();
-    const auto segs = split_path(field);
-    if (auto it = ix.by_key.find(join(segs, segs.size())); it != ix.by_key.end())
-        return &leaves[it->second];
-    if (auto it = ix.by_key.find("#" + upper(field)); it != ix.by_key.end())
-        return &leaves[it->second];
-    // Struct member names ("front.lateral_stiffness", "axles[0].conicity"): match the tail,
-    // each given segment a prefix of the leaf's one; accept a unique match only.
-    const ParameterLeaf* found = nullptr;
-    int matches = 0;
-    for (const auto& l : leaves) {
-        if (segs.empty() || segs.size() > l.segments.size()) continue;
-        const std::size_t offset = l.segments.size() - segs.size();
-        bool ok = true;
-        for (std::size_t k = 0; k < segs.size() && ok; ++k)
-            ok = l.segments[offset + k].rfind(segs[k], 0) == 0;
-        if (ok) {
-            found = &l;
-            ++matches;
-        }
-    }
-    return matches == 1 ? found : nullptr;
-}
 
 void set_all_parameters_nan(Study& c) {
     for (const auto& l : parameter_leaves()) l.set(c, std::numeric_limits<double>::quiet_NaN());
@@ -363,9 +293,7 @@ std::optional<Formulation> parse_formulation(std::string_view name) {
     std::string lower(name);
     std::transform(lower.begin(), lower.end(), lower.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    for (const Formulation f : {Formulation::fr9dof, Formulation::corrected})
-        if (lower == to_string(f)) return f;
-    return std::nullopt;
+    return formulation_from_string(lower);
 }
 
 

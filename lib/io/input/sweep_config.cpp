@@ -130,7 +130,7 @@ private:
         return detail::attempt(errors_, std::forward<F>(read_item));
     }
     void note(const std::string& pointer, const std::string& message) {
-        errors_.emplace_back(data_error, fmt::format("{}: {}", name_, pointer), message);
+        errors_.push_back(pointer_error(name_, pointer, message));
     }
 
     /// The number of values a list or range gives, from its form alone (nothing expanded);
@@ -197,7 +197,7 @@ private:
     }
 
     [[noreturn]] void fail(const std::string& pointer, const std::string& message) const {
-        throw IoError(data_error, fmt::format("{}: {}", name_, pointer), message);
+        throw pointer_error(name_, pointer, message);
     }
 
     static std::string escape(const std::string& key) {  // JSON pointer escaping (RFC 6901)
@@ -529,8 +529,8 @@ std::vector<IoError> sweep_errors(const Study& study, const std::string& name) {
         const std::string field = colon == std::string::npos ? p.field : p.field.substr(colon + 2);
         const std::string variant =
             colon == std::string::npos ? std::string() : in_units(p.field.substr(0, colon)) + ": ";
-        if (const ParameterLeaf* leaf = find_leaf_for_problem(field)) {
-            value = fmt::format("{} {}", format_number(clean_from_si(p.value, leaf->dimension, us)),
+        if (const ParameterLeaf* leaf = problem_leaf(field)) {
+            value = fmt::format("{} {}", problem_value(p, *leaf, us),
                                 unit_label(leaf->dimension, us));
             out.emplace_back(data_error, name + ": /sweep",
                              fmt::format("{}{}: value {} {}", variant, leaf->pointer.substr(1),

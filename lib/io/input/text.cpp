@@ -183,30 +183,6 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
     return d[n][m];
 }
 
-std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates) {
-    std::string lowered(word);
-    std::transform(lowered.begin(), lowered.end(), lowered.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    const std::string* best = nullptr;
-    std::size_t best_distance = std::numeric_limits<std::size_t>::max();
-    for (const auto& c : candidates) {
-        std::string lc = c;
-        std::transform(lc.begin(), lc.end(), lc.begin(),
-                       [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-        const std::size_t d = lc == lowered ? 0 : edit_distance(lowered, lc) + 1;
-        if (d < best_distance) {
-            best_distance = d;
-            best = &c;
-        }
-    }
-    if (best == nullptr) return "";
-    const std::size_t limit = std::max<std::size_t>(2, word.size() / 3) + 1;
-    // A word that is a prefix or an extension of a candidate ("mass" / "car_body_mass") helps too.
-    const bool related =
-        best_distance > limit && lowered.size() >= 3 && (best->find(lowered) != std::string::npos);
-    if (best_distance > limit && !related) return "";
-    return fmt::format(" (did you mean '{}'?)", *best);
-}
 
 std::string printable(std::string_view token) {
     std::string out;
@@ -227,6 +203,31 @@ std::string printable(std::string_view token) {
 }
 
 }  // namespace detail
+
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates) {
+    std::string lowered(word);
+    std::transform(lowered.begin(), lowered.end(), lowered.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const std::string* best = nullptr;
+    std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+    for (const auto& c : candidates) {
+        std::string lc = c;
+        std::transform(lc.begin(), lc.end(), lc.begin(),
+                       [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+        const std::size_t d = lc == lowered ? 0 : detail::edit_distance(lowered, lc) + 1;
+        if (d < best_distance) {
+            best_distance = d;
+            best = &c;
+        }
+    }
+    if (best == nullptr) return "";
+    const std::size_t limit = std::max<std::size_t>(2, word.size() / 3) + 1;
+    // A word that is a prefix or an extension of a candidate ("mass" / "car_body_mass") helps too.
+    const bool related =
+        best_distance > limit && lowered.size() >= 3 && (best->find(lowered) != std::string::npos);
+    if (best_distance > limit && !related) return "";
+    return fmt::format(" (did you mean '{}'?)", *best);
+}
 
 namespace detail {
 

@@ -131,7 +131,7 @@ std::string modes_table(const Study& study, const ModelOptions& options,
         "fr9dof modes: {}{}formulation {}\n"
         "shapes: lateral DOFs divided by the semi gauge a = {:.4g} {}; amplitude relative to "
         "the largest component, phase in deg\n",
-        study.label, study.label.empty() ? "" : ", ", to_string(options.formulation),
+        study.label, study.label.empty() ? "" : ", ", to_string(options.formulation()),
         from_si(length_scale, Dimension::length, units), length_unit);
     for (const ModesAtSpeed& s : speeds) {
         const double v = s.speed;
@@ -179,7 +179,7 @@ std::string validate_summary(const Study& cfg) {
     if (cfg.sweep) extra += fmt::format(", sweep of {} cases", case_count(cfg.sweep->definition));
     return fmt::format("ok ({} speeds, {} frequencies, formulation {}{})", cfg.speeds.size(),
                        cfg.f_hz.size(),
-                       cfg.analysis.model.formulation == Formulation::fr9dof ? "fr9dof" : "corrected",
+                       cfg.analysis.model.formulation() == Formulation::fr9dof ? "fr9dof" : "corrected",
                        extra);
 }
 

@@ -114,8 +114,8 @@ private:
         line(" UNIT SYSTEM:  {} ({})", to_string(s_),
              s_ == UnitSystem::US ? "slug, ft, lb, s, rad" : "kg, m, N, s, rad");
         const auto& m = c_.analysis.model;
-        line(" FORMULATION:  {}{}", to_string(m.formulation),
-             m.formulation == Formulation::fr9dof
+        line(" FORMULATION:  {}{}", to_string(m.formulation()),
+             m.formulation() == Formulation::fr9dof
                  ? " (as the original program computed it, defects included)"
                  : " (the original's defects removed; docs/model.md)");
         const auto& k = m.corrections;

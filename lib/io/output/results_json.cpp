@@ -538,7 +538,7 @@ std::string write_results_json(const Study& config, const std::vector<SpeedResul
     o.key("unit_system");
     o.value(to_string(s));
     o.key("formulation");
-    o.value(to_string(config.analysis.model.formulation));
+    o.value(to_string(config.analysis.model.formulation()));
     o.key("corrections");
     o.begin_object();
     for (const auto& cf : correction_fields()) {
@@ -670,7 +670,7 @@ std::string write_results_json(const Study& config, const std::vector<SpeedResul
         o.key("unit_system");
         o.value(to_string(s));
         o.key("formulation");
-        o.value(to_string(config.analysis.model.formulation));
+        o.value(to_string(config.analysis.model.formulation()));
         o.key("stable");
         if (r.stability.checked) {
             o.value(r.stability.stable);

@@ -76,7 +76,7 @@ std::string ride_json(const Study& study, const std::vector<ExtendedResponses>& 
     j.key("label");
     j.value(study.label);
     j.key("formulation");
-    j.value(to_string(study.analysis.model.formulation));
+    j.value(to_string(study.analysis.model.formulation()));
     j.key("coherence");
     j.number(o.coherence, "");
     j.key("units");

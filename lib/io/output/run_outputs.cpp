@@ -158,7 +158,7 @@ OutputSelection output_selection_from_names(const std::vector<std::string>& list
             known.insert(known.end(), {"all", "none"});
             throw IoError(usage, "--outputs",
                           fmt::format("unknown output '{}'{}: the outputs are {}, all, none", name,
-                                      detail::did_you_mean(name, known),
+                                      did_you_mean(name, known),
                                       fmt::join(kOutputNames, ", ")));
         }
     }

@@ -69,7 +69,7 @@ std::vector<SensitivityParameter> sensitivity_parameters_of(const std::vector<st
         if (!p) {
             errors.emplace_back(usage, option,
                                 fmt::format("'{}' is not a parameter path{}", detail::printable(s),
-                                            detail::did_you_mean(s, known)));
+                                            did_you_mean(s, known)));
             continue;
         }
         if (std::any_of(out.begin(), out.end(), [&](const auto& q) { return q.path == p->path; })) {
@@ -102,7 +102,7 @@ std::vector<int> tornado_quantities(const std::vector<std::string>& names) {
         if (it == known.end())
             throw IoError(usage, "--quantities",
                           fmt::format("'{}' is not an rms name of results.json{}",
-                                      detail::printable(n), detail::did_you_mean(n, known)));
+                                      detail::printable(n), did_you_mean(n, known)));
         out.push_back(int(it - known.begin()));
     }
     return out;

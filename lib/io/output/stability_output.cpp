@@ -85,7 +85,7 @@ std::string modes_json(const Study& study, const ModelOptions& options,
              {"command", "modes"},
              {"unit_system", std::string(to_string(units))},
              {"source", study.source.string()},
-             {"formulation", std::string(to_string(options.formulation))},
+             {"formulation", std::string(to_string(options.formulation()))},
              {"unit", std::string(unit_label(Dimension::speed, units))},
              {"length_scale",
               {{"value", from_si(length_scale, Dimension::length, units)},
@@ -118,7 +118,7 @@ std::string critical_speed_json(const Study& study, const ModelOptions& options,
          r.critical_speed ? json(speed_in_units(*r.critical_speed, units)) : json(nullptr)},
         {"critical_speed_m_per_s", r.critical_speed ? json(*r.critical_speed) : json(nullptr)},
         {"unit", std::string(unit_label(Dimension::speed, units))},
-        {"formulation", std::string(to_string(options.formulation))},
+        {"formulation", std::string(to_string(options.formulation()))},
         {"status", std::string(to_string(r.status))},
         {"range", {{"from", o.from}, {"to", o.to}}},
         {"tolerance", o.tolerance},
@@ -192,7 +192,7 @@ std::string critical_speed_text(const Study& study, const ModelOptions& options,
     const std::string unit(unit_label(Dimension::speed, units));
     std::string out = fmt::format(
         "fr9dof critical-speed: {}{}formulation {}, {:g} .. {:g} {}, tolerance {:g} {}\n",
-        study.label, study.label.empty() ? "" : ", ", to_string(options.formulation), o.from,
+        study.label, study.label.empty() ? "" : ", ", to_string(options.formulation()), o.from,
         o.to, unit, o.tolerance, unit);
     switch (r.status) {
         case CriticalSpeedStatus::found:

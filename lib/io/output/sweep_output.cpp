@@ -248,7 +248,7 @@ ojson describe(const Study& config, const SweepDefinition& def, const SweepSumma
     ojson j;
     j["format_version"] = kSweepFormatVersion;
     j["unit_system"] = std::string(to_string(us));
-    j["formulation"] = std::string(to_string(config.analysis.model.formulation));
+    j["formulation"] = std::string(to_string(config.analysis.model.formulation()));
     j["fr9dof_version"] = version_string();
     j["transfer_kernel"] = transfer_kernel_version();
     j["config"] = config.source.string();

@@ -1,5 +1,6 @@
 // The units of every output: include/fr9dof/io/units.hpp (the one table of labels and
-// factors; the factors themselves are the core's si_factor() and matrix_entry_si_factor()).
+// factors; the factors themselves are the core's si_factor() and
+// matrix_entry_from_si_multiplier()).
 #include "fr9dof/io/units.hpp"
 
 #include <fmt/core.h>
@@ -16,15 +17,6 @@ namespace fr9dof::io {
 namespace {
 
 bool is_lateral(int dof) { return dof_dimension(dof) == Dimension::length; }
-
-/// The inverse of the core's matrix_entry_si_factor(row, col): the factor of the DOF (a
-/// length or an angle) over the factor of the equation's generalised force (a force or a
-/// moment), from the same si_factor() values. (Multiplying by it, not dividing by the
-/// core's factor, is what results.json has always written: the last bit of an entry.)
-double matrix_from_si_multiplier(int row, int col, UnitSystem system) {
-    const Dimension equation = is_lateral(row) ? Dimension::force : Dimension::force_length;
-    return si_factor(dof_dimension(col), system) / si_factor(equation, system);
-}
 
 }  // namespace
 
@@ -106,7 +98,7 @@ std::string matrix_unit(MatrixKind kind, int row, int col, UnitSystem s) {
 Matrix9 matrix_in_units(const Matrix9& m_si, UnitSystem system) {
     Matrix9 m;
     for (int i = 0; i < kDofs; ++i)
-        for (int j = 0; j < kDofs; ++j) m(i, j) = m_si(i, j) * matrix_from_si_multiplier(i, j, system);
+        for (int j = 0; j < kDofs; ++j) m(i, j) = m_si(i, j) * matrix_entry_from_si_multiplier(i, j, system);
     return m;
 }
 

@@ -290,7 +290,7 @@ std::string render_critical_speed_svg(const Study& study, const ModelOptions& op
     const double v_crit = r.critical_speed ? speed_in_units(*r.critical_speed, units) : kNaN;
     const std::string title = fmt::format("{}{}modes against speed, formulation {}", study.label,
                                           study.label.empty() ? "" : ": ",
-                                          to_string(options.formulation));
+                                          to_string(options.formulation()));
     return render_plot(plot_curves(r, units), request.from, request.to, v_crit,
                        std::string(unit_label(Dimension::speed, units)), title);
 }

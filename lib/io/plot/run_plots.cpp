@@ -66,7 +66,7 @@ PlotData plot_data(const Study& config, const std::vector<SpeedResult>& results)
     PlotData d;
     d.label = config.label;
     d.unit_system = std::string(to_string(s));
-    d.formulation = std::string(to_string(config.analysis.model.formulation));
+    d.formulation = std::string(to_string(config.analysis.model.formulation()));
     d.speed_unit = std::string(unit_label(Dimension::speed, s));
     for (int q = 0; q < kQuantities; ++q) d.rms_unit[std::size_t(q)] = quantity_unit(q, s);
     int psd_column[kPsdPlots];

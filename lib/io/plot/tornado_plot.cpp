@@ -107,7 +107,7 @@ std::vector<OutputFile> render_tornado_svgs(const Study& study, const Sensitivit
             b.title = detail::quantity_title(name) + ": rms sensitivity";
             b.subtitle = fmt::format("{} at {}, {} formulation", study.label.empty() ? "car" : study.label,
                                      speed_text(r.speed, us),
-                                     to_string(s.model.formulation));
+                                     to_string(s.model.formulation()));
             b.labels = labels;
             b.series = {"alignment", "crosslevel", "combined"};
             for (const RmsSensitivity* rs : {&r.alignment, &r.crosslevel, &r.combined}) {
