@@ -142,6 +142,10 @@ elseif(FR9DOF_MODE STREQUAL "pkg_config")
     run_step("compile examples/consumer/main.cpp with pkg-config's flags"
         "${FR9DOF_CXX_COMPILER}" ${cxx_flags} -O2 "${FR9DOF_CONSUMER_SOURCE_DIR}/main.cpp"
             ${pc_list} -o "${exe}")
+    # A shared build (BUILD_SHARED_LIBS=ON): pkg-config's -L gives no run path, so the
+    # program finds the prefix's libraries as a user's would, by LD_LIBRARY_PATH.
+    get_filename_component(pc_lib_dir "${pc_dir}" DIRECTORY)
+    set(ENV{LD_LIBRARY_PATH} "${pc_lib_dir}")
     run_and_compare("${exe}" "fr9dof_consumer_pkg_config")
 else()
     message(FATAL_ERROR "consumer test: unknown FR9DOF_MODE '${FR9DOF_MODE}'")
