@@ -129,6 +129,21 @@ if(EXISTS "${PROJECT_SOURCE_DIR}/apps/fr9dof/CMakeLists.txt")
 endif()
 
 # ---------------------------------------------------------------------------------------------
+# Unity build (the `quick` preset): each target compiles its sources in batches of 8 in one
+# translation unit, so the header-only CLI11 and nlohmann_json are parsed and their inline code
+# generated once per batch instead of once per file (CLI11 costs ~3 s a file at -O2 even when
+# nothing of it is used: its validators are namespace-scope objects). The results are the same
+# code; a development build keeps one file per unit for quick incremental rebuilds.
+option(FR9DOF_UNITY_BUILD "Compile each target's sources in batches (faster cold builds)" OFF)
+if(FR9DOF_UNITY_BUILD)
+    foreach(target IN ITEMS fr9dof_io fr9dof_cli)
+        if(TARGET ${target})
+            set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+        endif()
+    endforeach()
+endif()
+
+# ---------------------------------------------------------------------------------------------
 # Examples: every examples/*.cpp is a program that embeds the library.
 file(GLOB FR9DOF_EXAMPLE_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/examples/*.cpp")
 foreach(example_source IN LISTS FR9DOF_EXAMPLE_SOURCES)

@@ -15,7 +15,6 @@ namespace fr9dof {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string g4(double v) {
     char b[48];

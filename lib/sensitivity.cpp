@@ -23,7 +23,6 @@ using cd = std::complex<double>;
 using Mat9 = Eigen::Matrix<double, 9, 9>;
 using Mat9c = Eigen::Matrix<cd, 9, 9>;
 using Vec9c = Eigen::Matrix<cd, 9, 1>;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// The derivative of a dual along direction i (0 for a constant: an empty gradient).
 inline double der(const Dual& d, Eigen::Index i) {

@@ -31,7 +31,6 @@ namespace fr9dof {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 using detail::as_eigen;
 using detail::to_fixed;

@@ -29,7 +29,6 @@
 namespace fr9dof {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// Cap on the problems sweep_problems() lists (a bad axis over a big sweep repeats itself).
 constexpr std::size_t kMaxProblems = 200;
 

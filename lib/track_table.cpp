@@ -12,7 +12,6 @@
 namespace fr9dof {
 
 namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
 std::vector<ParameterProblem> PsdTable::problems(const std::string& field) const {

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The Quick start's first command: build the CLI alone (the `quick` preset: -O2, one
-# transfer-kernel version, no tests, no Python module) and run the sample hopper car of the
+# transfer-kernel version, unity build of the I/O library and the CLI, no tests, no Python
+# module) and run the sample hopper car of the
 # FR9DOF manual; results go to out/hopper.
 # One progress line per stage on stderr. Arguments are passed on to `fr9dof run`.
 set -euo pipefail

@@ -25,8 +25,6 @@ using ojson = nlohmann::ordered_json;
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 /// The sample car at 40 ft/s on a coarse grid (10 points per decade: the tests evaluate
 /// hundreds of designs), with `optimize` as its "optimize" object.
 io::Study study_with(const ojson& optimize) {

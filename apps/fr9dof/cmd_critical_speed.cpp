@@ -25,7 +25,6 @@ namespace fr9dof::cli {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct CriticalOptions {
     std::string config;

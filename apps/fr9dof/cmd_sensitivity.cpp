@@ -18,7 +18,6 @@ namespace fr9dof::cli {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct SensitivityArgs {
     std::string config;

@@ -7,6 +7,7 @@
 ///   1 ft = 0.3048 m,  1 lbf = 4.4482216152605 N,  1 slug = 1 lbf s^2/ft.
 #pragma once
 
+#include <limits>
 #include <string_view>
 
 #include "fr9dof/export.hpp"
@@ -17,6 +18,9 @@ namespace fr9dof {
 /// (w = 6.2832 f, defect D7) is physics of that formulation, not this constant.
 /// Write 2 pi as 2 * kPi: doubling is exact, the product the same bits as a 2 pi literal.
 inline constexpr double kPi = 3.14159265358979323846;
+
+/// Not a number: the marker of a value not computed or not given (each field says when) [-].
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// @brief The unit system a config, a deck or an output uses.
 enum class UnitSystem {

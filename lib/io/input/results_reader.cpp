@@ -20,7 +20,6 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 class Reader {
 public:

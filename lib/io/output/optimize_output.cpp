@@ -14,15 +14,14 @@
 #include "fr9dof/io/format.hpp"
 #include "fr9dof/io/optimize.hpp"
 #include "fr9dof/io/units.hpp"
+#include "json_dom.hpp"
 #include "number_text.hpp"
 
 namespace fr9dof::io {
 namespace {
 
 using ojson = nlohmann::ordered_json;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-const char* const kInputs[] = {"alignment", "crosslevel", "combined"};
+using detail::number_or_null;
 
 Dimension variable_dimension(const DesignVariable& v) {
     return design_path_dimension(v.paths.front()).value_or(Dimension::dimensionless);
@@ -36,13 +35,11 @@ std::string variable_unit(const DesignVariable& v, UnitSystem us) {
     return std::string(unit_label(variable_dimension(v), us));
 }
 
-ojson number_or_null(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
-
 std::string term_label(const ObjectiveTerm& t) {
     const std::string what = t.quantity == ObjectiveQuantity::rms ? "rms " + t.name
                              : std::string(term_key(t.quantity)) + " " +
                                    (t.name.empty() ? std::string("max over points") : t.name);
-    return what + " (" + kInputs[int(t.input)] + ")";
+    return what + " (" + to_string(t.input) + ")";
 }
 
 std::string constraint_label(const Study& s, const DesignConstraint& c) {
@@ -54,7 +51,7 @@ std::string constraint_label(const Study& s, const DesignConstraint& c) {
         case ConstraintKind::damping_ratio:
             return fmt::format("least damping ratio >= {}", format_number(c.bound));
         case ConstraintKind::lateral_to_vertical:
-            return fmt::format("L/V ({}) <= {}", kInputs[int(c.input)], format_number(c.bound));
+            return fmt::format("L/V ({}) <= {}", to_string(c.input), format_number(c.bound));
     }
     return "";
 }
@@ -112,7 +109,7 @@ std::string optimize_result_json(const Study& s, const OptimizeResult& r) {
         ojson tj = ojson::object();
         tj[std::string(term_key(t.quantity))] =
             t.quantity != ObjectiveQuantity::rms && t.name.empty() ? std::string("max") : t.name;
-        tj["input"] = kInputs[int(t.input)];
+        tj["input"] = to_string(t.input);
         tj["value"] = number_or_null(term_to_units(t, r.best.terms[k], us));
         tj["unit"] = term_unit(t, us);
         tj["weight"] = o.weights[k];

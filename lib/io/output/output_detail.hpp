@@ -16,6 +16,10 @@
 
 namespace fr9dof::io::detail {
 
+/// The name of an rms or PSD column as every file writes it (quantity_names(), or
+/// "track_input" for kTrackInputColumn).
+inline std::string column_name(int column) { return std::string(quantity_name(Quantity(column))); }
+
 /// The speed as used in file names: "40", "40.5".
 std::string speed_tag(double speed_in_config_units);
 

@@ -27,7 +27,6 @@ using namespace detail;  // this file implements both
 namespace detail {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 }  // namespace detail

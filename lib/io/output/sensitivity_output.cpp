@@ -11,14 +11,15 @@
 #include "../input/input.hpp"
 #include "fr9dof/io/error.hpp"
 #include "fr9dof/io/units.hpp"
+#include "json_dom.hpp"
 #include "output_detail.hpp"
 
 namespace fr9dof::io {
 namespace {
 
 using json = nlohmann::ordered_json;
-
-json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+using detail::column_name;
+using detail::number_or_null;
 
 /// Unit label of a parameter in the study's system ("-" for the creep scale).
 std::string parameter_unit(const SensitivityParameter& p, UnitSystem s) {
@@ -32,17 +33,11 @@ double parameter_factor(const SensitivityParameter& p, UnitSystem s) {
     return si_factor(p.dimension, s);
 }
 
-const char* const kInputs[3] = {"alignment", "crosslevel", "combined"};
-
 const RmsSensitivity& of(const SpeedSensitivity& r, int in) {
     return in == 0 ? r.alignment : in == 1 ? r.crosslevel : r.combined;
 }
 
 TrackInput unit_input(int in) { return in == 1 ? TrackInput::crosslevel : TrackInput::alignment; }
-
-std::string column_name(int q) {
-    return q == kTrackInputColumn ? std::string("track_input") : std::string(quantity_names()[std::size_t(q)]);
-}
 
 int columns_of(int in) { return in == 2 ? kQuantities : kSpectra; }
 
@@ -156,9 +151,9 @@ std::string sensitivity_json(const Study& study, const SensitivityStudy& s) {
                 e_in[column_name(q)] = eq;
                 y_in[column_name(q)] = number_or_null(rs.rms[q] * fq);
             }
-            der[kInputs[in]] = d_in;
-            ela[kInputs[in]] = e_in;
-            rms[kInputs[in]] = y_in;
+            der[to_string(ExtendedInput(in))] = d_in;
+            ela[to_string(ExtendedInput(in))] = e_in;
+            rms[to_string(ExtendedInput(in))] = y_in;
         }
         run["derivative"] = der;
         run["elasticity"] = ela;
@@ -205,7 +200,7 @@ std::string sensitivity_json(const Study& study, const SensitivityStudy& s) {
         json u;
         for (int q = 0; q < kSpectra; ++q)
             u[column_name(q)] = spectrum_column_unit(q, unit_input(in), us);
-        qu[kInputs[in]] = u;
+        qu[to_string(ExtendedInput(in))] = u;
     }
     units["rms"] = qu;
     units["derivative"] = "rms unit per parameter unit; critical_speed: speed unit per parameter unit";
@@ -228,7 +223,7 @@ std::string sensitivity_text(const Study& study, const SensitivityStudy& s) {
     for (const SpeedSensitivity& r : s.runs) {
         for (int in = 0; in < 3; ++in) {
             const RmsSensitivity& rs = of(r, in);
-            o += fmt::format("\nspeed {}, {}\n", speed_text(r.speed, us), kInputs[in]);
+            o += fmt::format("\nspeed {}, {}\n", speed_text(r.speed, us), to_string(ExtendedInput(in)));
             o += fmt::format("{:<{}}", "parameter", w);
             for (int q = 0; q < kQuantities; ++q) o += fmt::format(" {:>9}", shortname[q]);
             o += "\n";

@@ -9,9 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "fr9dof/io/error.hpp"
+#include "json_dom.hpp"
 #include "output_detail.hpp"
 
 namespace fr9dof::io {
@@ -20,10 +19,10 @@ namespace {
 // Ordered: the keys are written in the order below (identification first, then the
 // results), as results.json's are, not alphabetically.
 using json = nlohmann::ordered_json;
+using detail::number_or_null;
 
 json complex_json(std::complex<double> z) { return json{{"re", z.real()}, {"im", z.imag()}}; }
 
-json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
 json series_json(const std::vector<double>& v) {
     json a = json::array();

@@ -11,8 +11,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "../input/input.hpp"  // clean_from_si, parameter_dimension
 #include "output_detail.hpp"
 #include "number_text.hpp"
@@ -21,10 +19,8 @@ namespace fr9dof::io {
 namespace {
 
 using ojson = nlohmann::ordered_json;
+using detail::column_name;
 using detail::csv_field;
-
-/// Name of the RMS column kTrackInputColumn in outputs.
-constexpr const char* kTrackInputName = "track_input";
 
 /// The unit label of an RMS column, as results.json and rms.csv write it ("rad" for angles).
 std::string rms_unit(TrackInput input, int column, UnitSystem us) {
@@ -39,11 +35,6 @@ Dimension rms_dimension(TrackInput input, int column) {
     if (column == kTrackInputColumn)
         return input == TrackInput::alignment ? Dimension::length : Dimension::dimensionless;
     return quantity_dimension(column);
-}
-
-std::string column_name(int column) {
-    return column == kTrackInputColumn ? std::string(kTrackInputName)
-                                       : std::string(quantity_names()[column]);
 }
 
 double axis_value_out(const SweepAxis& axis, double v, UnitSystem us) {

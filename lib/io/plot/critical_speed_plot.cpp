@@ -19,7 +19,6 @@ namespace {
 
 using namespace detail;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Locus i: colour kPalette[i % 10], dash kDashes[i % 4] and marker shape kMarkers[i % 5],
 // so that two loci that lie on each other (the trucks' in-phase and anti-phase kinematic

@@ -18,7 +18,6 @@ namespace fr9dof::io {
 namespace {
 
 using namespace detail;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string side_legend(const std::vector<Series>& series, double x, double y) {
     std::string o = "<g font-size=\"13\">\n";

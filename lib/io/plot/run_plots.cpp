@@ -26,7 +26,6 @@ namespace fr9dof::io::detail {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// A value as results.json would give it back: non-finite numbers are null there, NaN here.
 double finite_or_nan(double v) { return std::isfinite(v) ? v : kNaN; }

@@ -47,7 +47,6 @@ std::vector<double> covering_ticks(double lo, double hi, int target) {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// Most decades shown on a y axis: PSDs have notches many decades deep that would
 /// squeeze the interesting range into a strip.
 constexpr int kMaxYDecades = 8;
