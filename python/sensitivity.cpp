@@ -6,15 +6,12 @@
 #include "bindings.hpp"
 
 #include <cmath>
-#include <limits>
 
 #include "fr9dof/io/sensitivity.hpp"
 
 namespace fr9dof::python {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double number_or_nan(py::handle h) { return h.is_none() ? kNaN : h.cast<double>(); }
 
