@@ -121,12 +121,11 @@ const int kRegisterVersions = [] {
 /// certified guard (threshold 1e-10, analyse_speed's ill-conditioned default) with the
 /// dense LU, and the certified guard with the arrowhead LU (what a sweep runs).
 void BM_kernel_variant(benchmark::State& state, const std::string& version, double certify,
-                       bool arrowhead, int interleave) {
+                       bool arrowhead) {
     if (!select_transfer_kernel(version)) {
         state.SkipWithError("kernel version not available");
         return;
     }
-    detail::select_kernel_interleave(interleave);
     const TransferSolver solver(sample_model());
     detail::KernelPlan plan;
     plan.certify_rcond = certify;
@@ -142,24 +141,16 @@ void BM_kernel_variant(benchmark::State& state, const std::string& version, doub
     }
     set_block_counters(state, bench::kFlopsKernel, kTransferBlock);
     select_transfer_kernel("auto");
-    detail::select_kernel_interleave(-1);
 }
-// "/x2": two register groups interleaved (detail::select_kernel_interleave; on x86-64-v4
-// a block of 8 is one register, so only the fused case below interleaves there).
 const int kRegisterVariants = [] {
-    for (const std::string& v : transfer_kernel_versions())
-        for (const int x2 : {0, 1}) {
-            const std::string tail = x2 ? "/x2" : "";
-            benchmark::RegisterBenchmark(
-                ("BM_kernel_variant/" + v + "/estimate_dense" + tail).c_str(), BM_kernel_variant,
-                v, 0.0, false, x2);
-            benchmark::RegisterBenchmark(
-                ("BM_kernel_variant/" + v + "/certified_dense" + tail).c_str(),
-                BM_kernel_variant, v, 1e-10, false, x2);
-            benchmark::RegisterBenchmark(
-                ("BM_kernel_variant/" + v + "/certified_arrowhead" + tail).c_str(),
-                BM_kernel_variant, v, 1e-10, true, x2);
-        }
+    for (const std::string& v : transfer_kernel_versions()) {
+        benchmark::RegisterBenchmark(("BM_kernel_variant/" + v + "/estimate_dense").c_str(),
+                                     BM_kernel_variant, v, 0.0, false);
+        benchmark::RegisterBenchmark(("BM_kernel_variant/" + v + "/certified_dense").c_str(),
+                                     BM_kernel_variant, v, 1e-10, false);
+        benchmark::RegisterBenchmark(("BM_kernel_variant/" + v + "/certified_arrowhead").c_str(),
+                                     BM_kernel_variant, v, 1e-10, true);
+    }
     return 0;
 }();
 
@@ -169,12 +160,11 @@ const int kRegisterVariants = [] {
 /// as analyse_speed's loop; "fused" is solve_fused (the same bits, fused_lanes.hpp). The
 /// track PSDs are precomputed (the same for both). Certified at 1e-10, dense or arrowhead LU.
 void BM_band_loop(benchmark::State& state, const std::string& version, bool fused,
-                  bool arrowhead, int interleave) {
+                  bool arrowhead) {
     if (!select_transfer_kernel(version)) {
         state.SkipWithError("kernel version not available");
         return;
     }
-    detail::select_kernel_interleave(interleave);
     const VehicleModel& m = sample_model();
     const TransferSolver solver(m);
     const ResponseEvaluator response(m);
@@ -223,13 +213,11 @@ void BM_band_loop(benchmark::State& state, const std::string& version, bool fuse
     }
     set_block_counters(state, bench::kFlopsKernel, int(f.size()));
     select_transfer_kernel("auto");
-    detail::select_kernel_interleave(-1);
 }
 
 /// analyse_speed_work of a sweep case (no tables, certified guard, 1,000 frequencies,
 /// stability off) with the fused lane case on or off: the whole case, side by side.
-void BM_sweep_case(benchmark::State& state, bool fused, int interleave) {
-    detail::select_kernel_interleave(interleave);
+void BM_sweep_case(benchmark::State& state, bool fused) {
     const VehicleParams car = sample_hopper_car();
     const TrackSpectra track(sample_track());
     AnalysisOptions opt;
@@ -244,7 +232,6 @@ void BM_sweep_case(benchmark::State& state, bool fused, int interleave) {
         benchmark::DoNotOptimize(r.alignment.rms);
     }
     set_block_counters(state, bench::kFlopsKernel, int(grid().size()));
-    detail::select_kernel_interleave(-1);
 }
 
 const int kRegisterBandLoops = [] {
@@ -252,15 +239,12 @@ const int kRegisterBandLoops = [] {
         for (const bool arrow : {false, true}) {
             const std::string lu = arrow ? "/arrowhead" : "/dense";
             benchmark::RegisterBenchmark(("BM_band_loop/" + v + "/unfused" + lu).c_str(),
-                                         BM_band_loop, v, false, arrow, 0);
+                                         BM_band_loop, v, false, arrow);
             benchmark::RegisterBenchmark(("BM_band_loop/" + v + "/fused" + lu).c_str(),
-                                         BM_band_loop, v, true, arrow, 0);
-            benchmark::RegisterBenchmark(("BM_band_loop/" + v + "/fused_x2" + lu).c_str(),
-                                         BM_band_loop, v, true, arrow, 1);
+                                         BM_band_loop, v, true, arrow);
         }
-    benchmark::RegisterBenchmark("BM_sweep_case/unfused", BM_sweep_case, false, 0);
-    benchmark::RegisterBenchmark("BM_sweep_case/fused", BM_sweep_case, true, 0);
-    benchmark::RegisterBenchmark("BM_sweep_case/fused_x2", BM_sweep_case, true, 1);
+    benchmark::RegisterBenchmark("BM_sweep_case/unfused", BM_sweep_case, false);
+    benchmark::RegisterBenchmark("BM_sweep_case/fused", BM_sweep_case, true);
     return 0;
 }();
 

@@ -67,9 +67,8 @@ struct InputSums {
 /// The solutions of both inputs at the lanes' w [rad/s] into xa, xc; returns rcond per
 /// lane. certify_rcond > 0: rcond is the proven lower bound (lane_rcond_lower_bound) in the
 /// lanes where that bound is at least kCertifyMargin certify_rcond, the estimate elsewhere
-/// (certified_solve.hpp); 0: the estimate everywhere. G: the lanes of one register group
-/// (vsincos's libm fallback is per group; W = 2G interleaves two groups).
-template <int W, bool Arrow, int G = W>
+/// (certified_solve.hpp); 0: the estimate everywhere.
+template <int W, bool Arrow>
 FR9DOF_INLINE typename Lanes<W>::V solve_lanes(const VehicleModel& m, const InputSums& in,
                                                typename Lanes<W>::V wl, double certify_rcond,
                                                typename Lanes<W>::LaneVec& xa,
@@ -108,7 +107,7 @@ FR9DOF_INLINE typename Lanes<W>::V solve_lanes(const VehicleModel& m, const Inpu
     // Right-hand sides b = (B0 + j w B1) U.
     V ur[4], ui[4];
     for (int a = 0; a < 4; ++a)
-        K::template vsincos<G>(in.sgn * wl * m.axle_delay_distance[a] / m.speed, ui[a], ur[a]);
+        K::vsincos(in.sgn * wl * m.axle_delay_distance[a] / m.speed, ui[a], ur[a]);
     LaneVec v, alt;
     for (int i = 0; i < kN; ++i) {
         V a0r{}, a0i{}, a1r{}, a1i{}, k0r{}, k0i{}, k1r{}, k1i{};
@@ -162,12 +161,12 @@ FR9DOF_INLINE typename Lanes<W>::V lanes_of(const double* w, int count) {
 /// Transfer functions of both inputs at w[l] [rad/s], l < count <= W, into out[l]
 /// (alignment, crosslevel, rcond, singular; f_hz and omega are the caller's). Lanes
 /// count..W-1 repeat the last frequency and are not written.
-template <int W, bool Arrow, int G>
+template <int W, bool Arrow>
 FR9DOF_INLINE void transfer_lanes(const VehicleModel& m, const InputSums& in, const double* w,
                                   int count, double certify_rcond, TransferPoint* out) {
     typename Lanes<W>::LaneVec xa, xc;
     const typename Lanes<W>::V rcond =
-        solve_lanes<W, Arrow, G>(m, in, lanes_of<W>(w, count), certify_rcond, xa, xc);
+        solve_lanes<W, Arrow>(m, in, lanes_of<W>(w, count), certify_rcond, xa, xc);
     for (int l = 0; l < count; ++l) {
         TransferPoint& p = out[l];
         p.rcond = rcond[l];
@@ -186,9 +185,8 @@ FR9DOF_INLINE void transfer_lanes(const VehicleModel& m, const InputSums& in, co
     }
 }
 
-/// A block of kTransferBlock frequencies as kTransferBlock / W kernel calls of W lanes
-/// (G: solve_lanes).
-template <int W, int G = W>
+/// A block of kTransferBlock frequencies as kTransferBlock / W kernel calls of W lanes.
+template <int W>
 FR9DOF_INLINE void transfer_block(const VehicleModel& m, const double* w, int count,
                                   const KernelPlan& plan, TransferPoint* out) {
     static_assert(kTransferBlock % W == 0, "whole lane groups per block");
@@ -196,9 +194,9 @@ FR9DOF_INLINE void transfer_block(const VehicleModel& m, const double* w, int co
     for (int l0 = 0; l0 < count; l0 += W) {
         const int n = std::min(W, count - l0);
         if (plan.arrowhead)
-            transfer_lanes<W, true, G>(m, in, w + l0, n, plan.certify_rcond, out + l0);
+            transfer_lanes<W, true>(m, in, w + l0, n, plan.certify_rcond, out + l0);
         else
-            transfer_lanes<W, false, G>(m, in, w + l0, n, plan.certify_rcond, out + l0);
+            transfer_lanes<W, false>(m, in, w + l0, n, plan.certify_rcond, out + l0);
     }
 }
 
@@ -206,7 +204,7 @@ FR9DOF_INLINE void transfer_block(const VehicleModel& m, const double* w, int co
 /// flag (as transfer_lanes sets it), then `post` (the quantities, |q|^2 S, the trapezoid
 /// rows); the input sums once for the whole chunk. The groups start at multiples of W from
 /// the chunk's start, as transfer_block's do from a block's.
-template <int W, bool Arrow, int G, class Post>
+template <int W, bool Arrow, class Post>
 FR9DOF_INLINE void fused_chunk(const VehicleModel& m, const ResponseLanes& response,
                                double certify_rcond, const FusedChunk& c, Post post) {
     using K = Lanes<W>;
@@ -216,7 +214,7 @@ FR9DOF_INLINE void fused_chunk(const VehicleModel& m, const ResponseLanes& respo
     for (int l0 = 0; l0 < c.count; l0 += W) {
         const int n = std::min(W, c.count - l0);
         typename K::LaneVec xa, xc;
-        const V rcond = solve_lanes<W, Arrow, G>(m, in, lanes_of<W>(c.w + l0, n), certify_rcond,
+        const V rcond = solve_lanes<W, Arrow>(m, in, lanes_of<W>(c.w + l0, n), certify_rcond,
                                               xa, xc);
         Mask finite = Mask{} == 0;  // all lanes true
         const V big = K::splat(std::numeric_limits<double>::max());
@@ -234,43 +232,13 @@ FR9DOF_INLINE void fused_chunk(const VehicleModel& m, const ResponseLanes& respo
     }
 }
 
-template <int W, class Post, int G = W>
+template <int W, class Post>
 FR9DOF_INLINE void fused_dispatch(const VehicleModel& m, const ResponseLanes& response,
                                   const KernelPlan& plan, const FusedChunk& c, Post post) {
     if (plan.arrowhead)
-        fused_chunk<W, true, G>(m, response, plan.certify_rcond, c, post);
+        fused_chunk<W, true>(m, response, plan.certify_rcond, c, post);
     else
-        fused_chunk<W, false, G>(m, response, plan.certify_rcond, c, post);
-}
-
-/// The post step of 2G interleaved lanes as that of its two groups of G, one after the
-/// other (the rows stay in frequency order): `half` is the G-lane version's fused_post_*.
-template <int G, class HalfPost>
-struct SplitPost {
-    HalfPost half;
-    FR9DOF_INLINE void operator()(const ResponseLanes& r, const typename Lanes<2 * G>::LaneVec& xa,
-                                  const typename Lanes<2 * G>::LaneVec& xc, const FusedBlock& b,
-                                  PsdSums& alignment, PsdSums& crosslevel) const {
-        using H = Lanes<G>;
-        for (int g = 0; g < 2 && g * G < b.count; ++g) {
-            typename H::LaneVec ha, hc;
-            const std::size_t at = std::size_t(g) * sizeof(typename H::V);
-            for (int i = 0; i < kN; ++i) {
-                std::memcpy(&ha.re[i], reinterpret_cast<const char*>(&xa.re[i]) + at, sizeof ha.re[i]);
-                std::memcpy(&ha.im[i], reinterpret_cast<const char*>(&xa.im[i]) + at, sizeof ha.im[i]);
-                std::memcpy(&hc.re[i], reinterpret_cast<const char*>(&xc.re[i]) + at, sizeof hc.re[i]);
-                std::memcpy(&hc.im[i], reinterpret_cast<const char*>(&xc.im[i]) + at, sizeof hc.im[i]);
-            }
-            const int o = g * G;
-            const FusedBlock hb{b.w + o,         b.f_hz + o,   b.s_alignment + o,
-                                b.s_crosslevel + o, b.skip + o, std::min(G, b.count - o)};
-            half(r, ha, hc, hb, alignment, crosslevel);
-        }
-    }
-};
-template <int G, class HalfPost>
-SplitPost<G, HalfPost> split_post(HalfPost half) {
-    return {half};
+        fused_chunk<W, false>(m, response, plan.certify_rcond, c, post);
 }
 
 /// factor_block / solve_block (certified_solve.hpp) in groups of W lanes.
@@ -368,16 +336,6 @@ FR9DOF_FLATTEN void fused_portable(const VehicleModel& m, const ResponseLanes& r
                                    const KernelPlan& plan, const FusedChunk& c) {
     fused_dispatch<2>(m, r, plan, c, fused_post_portable);
 }
-// The interleaved versions (W = 2G): two register groups per operation, the same bits.
-FR9DOF_FLATTEN void transfer_block_portable_x2(const VehicleModel& m, const double* w, int count,
-                                               const KernelPlan& plan, TransferPoint* out) {
-    transfer_block<4, 2>(m, w, count, plan, out);
-}
-FR9DOF_FLATTEN void fused_portable_x2(const VehicleModel& m, const ResponseLanes& r,
-                                      const KernelPlan& plan, const FusedChunk& c) {
-    fused_dispatch<4, decltype(split_post<2>(fused_post_portable)), 2>(
-        m, r, plan, c, split_post<2>(fused_post_portable));
-}
 #if FR9DOF_HAVE_KERNEL_VERSIONS
 __attribute__((target("arch=x86-64-v3"))) FR9DOF_FLATTEN void transfer_block_v3(
     const VehicleModel& m, const double* w, int count, const KernelPlan& plan,
@@ -397,21 +355,6 @@ __attribute__((target("arch=x86-64-v4"))) FR9DOF_FLATTEN void fused_v4(
     const VehicleModel& m, const ResponseLanes& r, const KernelPlan& plan, const FusedChunk& c) {
     fused_dispatch<8>(m, r, plan, c, fused_post_v4);
 }
-__attribute__((target("arch=x86-64-v3"))) FR9DOF_FLATTEN void transfer_block_v3_x2(
-    const VehicleModel& m, const double* w, int count, const KernelPlan& plan,
-    TransferPoint* out) {
-    transfer_block<8, 4>(m, w, count, plan, out);
-}
-__attribute__((target("arch=x86-64-v3"))) FR9DOF_FLATTEN void fused_v3_x2(
-    const VehicleModel& m, const ResponseLanes& r, const KernelPlan& plan, const FusedChunk& c) {
-    fused_dispatch<8, decltype(split_post<4>(fused_post_v3)), 4>(m, r, plan, c,
-                                                                 split_post<4>(fused_post_v3));
-}
-__attribute__((target("arch=x86-64-v4"))) FR9DOF_FLATTEN void fused_v4_x2(
-    const VehicleModel& m, const ResponseLanes& r, const KernelPlan& plan, const FusedChunk& c) {
-    fused_dispatch<16, decltype(split_post<8>(fused_post_v4)), 8>(m, r, plan, c,
-                                                                  split_post<8>(fused_post_v4));
-}
 #endif
 
 struct KernelVersion {
@@ -421,32 +364,25 @@ struct KernelVersion {
     FactorFn factor;
     SolveRhsFn solve_rhs;
     bool (*supported)();
-    KernelFn fn_x2;        ///< fn on two interleaved register groups (the same bits)
-    FusedFn fused_x2;      ///< fused likewise
-    bool x2_by_default;    ///< whether "auto" interleaves (where it measured faster)
 };
 
 const KernelVersion kVersions[] = {
 #if FR9DOF_HAVE_KERNEL_VERSIONS
-    // v4: a block of kTransferBlock = 8 frequencies is one register, so only the fused
-    // case (256 points per call) interleaves.
     {"x86-64-v4", transfer_block_v4, fused_v4, factor_v4, solve_rhs_v4,
      [] {
          return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
                 __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl");
-     },
-     transfer_block_v4, fused_v4_x2, true},
+     }},
     {"x86-64-v3", transfer_block_v3, fused_v3, factor_v3, solve_rhs_v3,
      [] {
          return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
                 __builtin_cpu_supports("bmi2");
-     },
-     transfer_block_v3_x2, fused_v3_x2, true},
+     }},
     {"x86-64", transfer_block_portable, fused_portable, factor_portable, solve_rhs_portable,
-     [] { return true; }, transfer_block_portable_x2, fused_portable_x2, true},
+     [] { return true; }},
 #else
     {"portable", transfer_block_portable, fused_portable, factor_portable, solve_rhs_portable,
-     [] { return true; }, transfer_block_portable_x2, fused_portable_x2, true},
+     [] { return true; }},
 #endif
 };
 
@@ -460,19 +396,6 @@ std::atomic<const KernelVersion*>& current_version() {
     static std::atomic<const KernelVersion*> v{best_version()};
     return v;
 }
-
-/// -1: each version's x2_by_default; 0: never interleave; 1: always.
-std::atomic<int>& interleave_mode() {
-    static std::atomic<int> mode{-1};
-    return mode;
-}
-
-bool interleaved(const KernelVersion* v) {
-    const int mode = interleave_mode().load(std::memory_order_relaxed);
-    return mode < 0 ? v->x2_by_default : mode != 0;
-}
-
-void select_kernel_interleave(int mode) { interleave_mode().store(mode < 0 ? -1 : mode != 0); }
 
 std::vector<std::string> transfer_kernel_versions() {
     std::vector<std::string> out;
@@ -546,8 +469,7 @@ void solve_certified(const TransferSolver& solver, const double* f_hz, std::size
 
 void solve_certified(const TransferSolver& solver, const double* f_hz, std::size_t count,
                      const KernelPlan& plan, TransferPoint* out) {
-    const KernelVersion* v = current_version().load(std::memory_order_relaxed);
-    const KernelFn kernel = interleaved(v) ? v->fn_x2 : v->fn;
+    const KernelFn kernel = current_version().load(std::memory_order_relaxed)->fn;
     for (std::size_t k0 = 0; k0 < count; k0 += kTransferBlock) {
         const int n = int(std::min<std::size_t>(kTransferBlock, count - k0));
         double w[kTransferBlock];
@@ -583,8 +505,7 @@ void solve_fused(const TransferSolver& solver, const FusedPlan& plan, const doub
                  const double* s_alignment, const double* s_crosslevel, std::size_t count,
                  double* rcond, unsigned char* singular, PsdSums& alignment,
                  PsdSums& crosslevel) {
-    const KernelVersion* v = current_version().load(std::memory_order_relaxed);
-    const FusedFn kernel = interleaved(v) ? v->fused_x2 : v->fused;
+    const FusedFn kernel = current_version().load(std::memory_order_relaxed)->fused;
     for (std::size_t k0 = 0; k0 < count; k0 += kFusedChunk) {
         const int n = int(std::min<std::size_t>(kFusedChunk, count - k0));
         double w[kFusedChunk];

@@ -19,10 +19,4 @@ std::vector<std::string> transfer_kernel_versions();
 /// @return false (and nothing changes) when the name is unknown or the CPU cannot run it.
 bool select_transfer_kernel(const std::string& name);
 
-/// @brief Whether the kernel runs two register groups of frequencies interleaved (GCC
-/// vector types of twice the register width; the same bits, docs/performance.md): -1 each
-/// version's default (where it measured faster), 0 never, 1 always (where the version has
-/// an interleaved form). For all solvers of the process.
-void select_kernel_interleave(int mode);
-
 }  // namespace fr9dof::detail

@@ -71,14 +71,6 @@ struct VectorTypes<8> {
     typedef double V __attribute__((vector_size(64)));
     typedef std::int64_t Mask __attribute__((vector_size(64)));
 };
-/// Two AVX-512 registers (or four AVX2, eight SSE2): GCC lowers each operation to
-/// independent register operations, two blocks of frequencies interleaved (docs/performance.md,
-/// "Interleaved lane groups").
-template <>
-struct VectorTypes<16> {
-    typedef double V __attribute__((vector_size(128)));
-    typedef std::int64_t Mask __attribute__((vector_size(128)));
-};
 
 /// The kernel on W lanes (W = 8: one AVX-512 register; 4: AVX2; 2: SSE2): every type and
 /// function below is per lane, nothing crosses lanes except the any() tests that skip work
@@ -125,37 +117,18 @@ struct Lanes {
     /// three parts (q pi/2 exact for |q| < 2^23), Taylor polynomials to x^17 and x^18 on
     /// [-pi/4, pi/4] (truncation below 1e-19), the quadrant from q's low bits. Agrees with
     /// libm to a few units in the last place (tests/lane_kernel.test.cpp). Lanes beyond the
-    /// limit, or not finite, go to std::sin / std::cos, for the whole group of G lanes they
-    /// are in (G = W, or the register width when W interleaves W / G groups: each group gets
-    /// exactly the results it gets when it is solved alone).
-    template <int G = W>
+    /// limit, or not finite, go to std::sin / std::cos, for the whole vector.
     static FR9DOF_INLINE void vsincos(V x, V& s, V& c) {
-        static_assert(W % G == 0, "whole groups");
-        const Mask bad = !(vabs(x) <= kSinCosFastLimit);
-        if (any(bad)) {
-            bool group_bad[W / G];
-            V xs = x;
-            for (int g = 0; g < W / G; ++g) {
-                bool b = false;
-                for (int l = g * G; l < (g + 1) * G; ++l) b = b || bad[l] != 0;
-                group_bad[g] = b;
-                if (b)
-                    for (int l = g * G; l < (g + 1) * G; ++l) xs[l] = 0;
+        if (any(!(vabs(x) <= kSinCosFastLimit))) {
+            alignas(sizeof(V)) double sv[W], cv[W];
+            for (int l = 0; l < W; ++l) {
+                sv[l] = std::sin(x[l]);
+                cv[l] = std::cos(x[l]);
             }
-            if constexpr (G < W) vsincos_fast(xs, s, c);  // the groups that need no libm
-            for (int g = 0; g < W / G; ++g)
-                if (group_bad[g])
-                    for (int l = g * G; l < (g + 1) * G; ++l) {
-                        s[l] = std::sin(x[l]);
-                        c[l] = std::cos(x[l]);
-                    }
+            std::memcpy(&s, sv, sizeof(V));
+            std::memcpy(&c, cv, sizeof(V));
             return;
         }
-        vsincos_fast(x, s, c);
-    }
-
-    /// vsincos's polynomial part, every lane (|x| <= kSinCosFastLimit).
-    static FR9DOF_INLINE void vsincos_fast(V x, V& s, V& c) {
         constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
         constexpr double pio2_a = 0x1.921fb548p+0;  // pi/2 = a + b + c
         constexpr double pio2_b = -0x1.de973ddp-31;
