@@ -33,6 +33,9 @@ double parameter_factor(const SensitivityParameter& p, UnitSystem s) {
     return si_factor(p.dimension, s);
 }
 
+/// "alignment", "crosslevel", "combined" for in = 0, 1, 2.
+const char* input_name(int in) { return to_string(ExtendedInput(in)); }
+
 const RmsSensitivity& of(const SpeedSensitivity& r, int in) {
     return in == 0 ? r.alignment : in == 1 ? r.crosslevel : r.combined;
 }
@@ -78,7 +81,7 @@ json extended_json(const ExtendedSensitivity& x, const std::vector<SensitivityPa
             for (const auto& item : peak.items()) o[item.key()] = item.value();
             c[eq.name] = o;
         }
-        cols[kInputs[in]] = c;
+        cols[input_name(in)] = c;
     }
     out["columns"] = cols;
     json lv;
@@ -87,7 +90,7 @@ json extended_json(const ExtendedSensitivity& x, const std::vector<SensitivityPa
         for (int a = 0; a < kAxles; ++a)
             l[fmt::format("axle_{}", a + 1)] =
                 scalar_json(x.lateral_to_vertical[std::size_t(in)][std::size_t(a)], params, 1.0, us);
-        lv[kInputs[in]] = l;
+        lv[input_name(in)] = l;
     }
     out["lateral_to_vertical"] = lv;
     json pts;
@@ -95,8 +98,8 @@ json extended_json(const ExtendedSensitivity& x, const std::vector<SensitivityPa
     for (const BodyPointSensitivity& b : x.body_points) {
         json p, wz, aw;
         for (int in = 0; in < kExtendedInputs; ++in) {
-            wz[kInputs[in]] = scalar_json(b.sperling_wz[std::size_t(in)], params, 1.0, us);
-            aw[kInputs[in]] = scalar_json(b.iso2631_wd_rms[std::size_t(in)], params, fa, us);
+            wz[input_name(in)] = scalar_json(b.sperling_wz[std::size_t(in)], params, 1.0, us);
+            aw[input_name(in)] = scalar_json(b.iso2631_wd_rms[std::size_t(in)], params, fa, us);
         }
         p["sperling_wz"] = wz;
         p["iso2631_wd_rms"] = aw;
@@ -225,9 +228,9 @@ std::string sensitivity_json(const Study& study, const SensitivityStudy& s) {
                 e_in[column_name(q)] = eq;
                 y_in[column_name(q)] = number_or_null(rs.rms[q] * fq);
             }
-            der[to_string(ExtendedInput(in))] = d_in;
-            ela[to_string(ExtendedInput(in))] = e_in;
-            rms[to_string(ExtendedInput(in))] = y_in;
+            der[input_name(in)] = d_in;
+            ela[input_name(in)] = e_in;
+            rms[input_name(in)] = y_in;
         }
         run["derivative"] = der;
         run["elasticity"] = ela;
@@ -276,7 +279,7 @@ std::string sensitivity_json(const Study& study, const SensitivityStudy& s) {
         json u;
         for (int q = 0; q < kSpectra; ++q)
             u[column_name(q)] = spectrum_column_unit(q, unit_input(in), us);
-        qu[to_string(ExtendedInput(in))] = u;
+        qu[input_name(in)] = u;
     }
     units["rms"] = qu;
     units["derivative"] = "rms unit per parameter unit; critical_speed: speed unit per parameter unit";
@@ -299,7 +302,7 @@ std::string sensitivity_text(const Study& study, const SensitivityStudy& s) {
     for (const SpeedSensitivity& r : s.runs) {
         for (int in = 0; in < 3; ++in) {
             const RmsSensitivity& rs = of(r, in);
-            o += fmt::format("\nspeed {}, {}\n", speed_text(r.speed, us), to_string(ExtendedInput(in)));
+            o += fmt::format("\nspeed {}, {}\n", speed_text(r.speed, us), input_name(in));
             o += fmt::format("{:<{}}", "parameter", w);
             for (int q = 0; q < kQuantities; ++q) o += fmt::format(" {:>9}", shortname[q]);
             o += "\n";
