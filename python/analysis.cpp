@@ -270,7 +270,8 @@ void bind_analysis(py::module_& m) {
             const std::vector<double> v = speeds_si_of(s, speeds);
             const std::vector<double> f = grid_of(s, grid);
             const AnalysisOptions options = analysis_options(s, formulation);
-            check_study(s, v, f);
+            check_study(s, v, f, speeds && !speeds->is_none() ? "speeds" : nullptr,
+                        grid && !grid->is_none());
             std::vector<std::shared_ptr<SpeedResult>> out(v.size());
             for (auto& r : out) r = std::make_shared<SpeedResult>();
             // Copies (small structs): another Python thread may change the study meanwhile.

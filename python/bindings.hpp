@@ -129,9 +129,13 @@ const io::ParameterLeaf& leaf_of(const std::string& path);
 std::string source_name(const io::Study& s);
 
 /// Every problem of a study's car, track, speeds and grid, located as a config's would be
-/// ("SOURCE: /car_body/mass: value -1 slug must be > 0"); throws io::IoErrors.
+/// ("SOURCE: /car_body/mass: value -1 slug must be > 0"); throws io::IoErrors. Speeds or a
+/// grid that came from the call's own arguments are located there: speeds_argument names
+/// the argument ("speeds": "argument speeds[0]: ...", "speed": "argument speed: ...") and
+/// grid_argument says the grid is the call's `grid=` ("argument grid: ...").
 void check_study(const io::Study& s, const std::vector<double>& speeds_si,
-                 const std::vector<double>& f_hz);
+                 const std::vector<double>& f_hz, const char* speeds_argument = nullptr,
+                 bool grid_argument = false);
 
 /// A `speeds=` argument [study units] in SI; the study's speeds when None.
 std::vector<double> speeds_si_of(const io::Study& s, const std::optional<py::object>& speeds);

@@ -58,8 +58,9 @@ void bind_sensitivity(py::module_& m) {
             if (speeds) {
                 for (double v : *speeds) {
                     if (!(std::isfinite(v) && v > 0))
-                        throw py::value_error("speeds: " + io::format_number(v) + " must be > 0 [" +
-                                              std::string(unit_label(Dimension::speed, us)) + "]");
+                        throw py::value_error("argument speeds[" + std::to_string(request.speeds.size()) +
+                                              "]: value " + io::format_number(v) + " " +
+                                              std::string(unit_label(Dimension::speed, us)) + " must be > 0");
                     request.speeds.push_back(to_si(v, Dimension::speed, us));
                 }
             }

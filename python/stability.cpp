@@ -96,7 +96,7 @@ void bind_stability(py::module_& m) {
         [](const io::Study& s, py::object speed, std::optional<std::string> formulation) {
             const double v =
                 to_si(number_arg(speed, "speed", speed_unit(s.unit_system)), Dimension::speed, s.unit_system);
-            check_study(s, {v}, s.f_hz);
+            check_study(s, {v}, s.f_hz, "speed");
             const ModelOptions options = analysis_options(s, formulation).model;
             const io::Study copy = s;  // another Python thread may change `s` meanwhile
             PyModes out{{}, s.unit_system};

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bindings.hpp"
@@ -28,39 +29,55 @@ std::string source_name(const io::Study& s) {
 }
 
 void check_study(const io::Study& s, const std::vector<double>& speeds_si,
-                 const std::vector<double>& f_hz) {
+                 const std::vector<double>& f_hz, const char* speeds_argument, bool grid_argument) {
     const std::string src = source_name(s);
+    const std::string speeds_at =
+        speeds_argument != nullptr ? "argument " + std::string(speeds_argument) : src + ": /speeds";
+    const bool one_speed = speeds_argument != nullptr && std::string_view(speeds_argument) == "speed";
+    const auto speed_at = [&](std::size_t i) {
+        if (one_speed) return speeds_at;
+        return speeds_argument != nullptr ? speeds_at + "[" + std::to_string(i) + "]"
+                                          : speeds_at + "/" + std::to_string(i);
+    };
+    const std::string grid_at = grid_argument ? std::string("argument grid") : src + ": /frequency_grid";
     // The car's and the track's problems located as a config's (the input wing's one path).
     std::vector<io::IoError> errors = io::parameter_errors(s, src);
     const std::string unit(unit_label(Dimension::speed, s.unit_system));
-    if (speeds_si.empty()) errors.emplace_back(io::data_error, src + ": /speeds", "no speed to compute");
+    if (speeds_si.empty()) errors.emplace_back(io::data_error, speeds_at, "no speed to compute");
     if (speeds_si.size() > io::kMaxSpeeds)
-        errors.emplace_back(io::data_error, src + ": /speeds",
+        errors.emplace_back(io::data_error, speeds_at,
                             std::to_string(speeds_si.size()) + " speeds, more than the limit of " +
                                 std::to_string(io::kMaxSpeeds));
     for (std::size_t i = 0; i < speeds_si.size() && i <= io::kMaxSpeeds; ++i) {
         if (!(std::isfinite(speeds_si[i]) && speeds_si[i] > 0)) {
-            errors.emplace_back(io::data_error, src + ": /speeds/" + std::to_string(i),
+            errors.emplace_back(io::data_error, speed_at(i),
                                 "value " + io::format_number(from_si(speeds_si[i], Dimension::speed, s.unit_system)) +
                                     " " + unit + " must be > 0");
         } else if (auto m = io::check_speed_range(speeds_si[i], s.unit_system); !m.empty()) {
             // The CLI's rule (1e9 ft/s is no speed of a freight car; the eigenvalue problem
             // and the band at such speeds are meaningless).
-            errors.emplace_back(io::data_error, src + ": /speeds/" + std::to_string(i), m);
+            errors.emplace_back(io::data_error, speed_at(i), m);
         }
     }
     if (f_hz.size() > io::kMaxGridPoints)
-        errors.emplace_back(io::data_error, src + ": /frequency_grid",
+        errors.emplace_back(io::data_error, grid_at,
                             std::to_string(f_hz.size()) + " frequencies, more than the limit of " +
                                 std::to_string(io::kMaxGridPoints) + " of a config");
     try {
         validate_grid(f_hz);
     } catch (const InvalidParameter& e) {
-        for (const auto& p : e.problems())
-            errors.emplace_back(io::data_error, src + ": /frequency_grid",
-                                p.field + ": value " + io::format_number(p.value) + " Hz " + p.rule);
+        for (const auto& p : e.problems()) {
+            // validate_grid names a point "frequency_grid/K": the argument's grid[K].
+            const std::string prefix = "frequency_grid/";
+            if (grid_argument && p.field.compare(0, prefix.size(), prefix) == 0)
+                errors.emplace_back(io::data_error, grid_at + "[" + p.field.substr(prefix.size()) + "]",
+                                    "value " + io::format_number(p.value) + " Hz " + p.rule);
+            else
+                errors.emplace_back(io::data_error, grid_at,
+                                    p.field + ": value " + io::format_number(p.value) + " Hz " + p.rule);
+        }
     } catch (const Error& e) {
-        errors.emplace_back(io::data_error, src + ": /frequency_grid", e.what());
+        errors.emplace_back(io::data_error, grid_at, e.what());
     }
     if (errors.empty()) {
         const std::string limit = io::check_evaluation_count(speeds_si.size(), f_hz.size());

@@ -184,11 +184,21 @@ def test_errors_are_located_exceptions(examples, tmp_path):
     with pytest.raises(fr9dof.InputError) as e:
         study.get("/car_body/mas")
     assert e.value.where == "/car_body/mas"
+    # Speeds and grids given as arguments are located at the argument, not in the config.
     with pytest.raises(fr9dof.InputError) as e:
         fr9dof.analyse(fr9dof.load(str(examples / "hopper.json")), speeds=[40, -1])
-    assert e.value.where.endswith(": /speeds/1")
-    with pytest.raises(fr9dof.InputError):
+    assert e.value.where == "argument speeds[1]", e.value.where
+    assert "value -1 ft/s must be > 0" in e.value.errors[0], e.value.errors
+    with pytest.raises(fr9dof.InputError) as e:
         fr9dof.analyse(fr9dof.load(str(examples / "hopper.json")), grid=[1.0, 0.5])
+    assert e.value.where == "argument grid[1]", e.value.where
+    assert "value 0.5 Hz must be greater than the previous point" in e.value.errors[0]
+    with pytest.raises(fr9dof.InputError) as e:
+        fr9dof.modes(fr9dof.load(str(examples / "hopper.json")), -3)
+    assert e.value.where == "argument speed", e.value.where
+    with pytest.raises(ValueError) as e:
+        fr9dof.sensitivity(fr9dof.load(str(examples / "hopper.json")), speeds=[40, -1])
+    assert str(e.value) == "argument speeds[1]: value -1 ft/s must be > 0"
     with pytest.raises(fr9dof.InputError) as e:
         fr9dof.sweep(study)
     assert e.value.where.endswith(": /sweep")

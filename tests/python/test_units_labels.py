@@ -173,10 +173,11 @@ def test_implausible_speeds_refused_as_the_cli(us_study):
     # said "stable".
     with pytest.raises(fr9dof.InputError) as e:
         fr9dof.analyse(us_study, speeds=[40, 1e9])
-    assert e.value.where.endswith(": /speeds/1")
+    assert e.value.where == "argument speeds[1]", e.value.where  # the argument, not the config
     assert "outside the plausible range" in e.value.errors[0] and "ft/s" in e.value.errors[0]
     with pytest.raises(fr9dof.InputError) as e:
         fr9dof.modes(us_study, 1e9)
+    assert e.value.where == "argument speed", e.value.where
     assert "outside the plausible range" in e.value.errors[0]
     with pytest.raises(fr9dof.InputError) as e:
         fr9dof.critical_speed(us_study, 20, 1e9)
