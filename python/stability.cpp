@@ -4,6 +4,8 @@
 #include <complex>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "bindings.hpp"
@@ -182,7 +184,20 @@ void bind_stability(py::module_& m) {
                 throw py::type_error("steps: expected an int, got " + describe(steps));
             const long long n = steps.cast<long long>();
             req.steps = n < 1 ? 0 : n > 100000 ? 100001 : int(n);
-            io::check_critical_speed_request(req, us);  // the CLI's rules (InputError, code 64)
+            try {
+                io::check_critical_speed_request(req, us);  // the CLI's rules (InputError, code 64)
+            } catch (const io::IoError& e) {
+                // The rules name the CLI's options; here they are this call's arguments.
+                const auto argument = [](std::string text) {
+                    for (const auto& [option, name] :
+                         {std::pair<const char*, const char*>{"--from", "v_from"}, {"--tol", "tolerance"},
+                          {"--to", "v_to"}, {"--steps", "steps"}})  // --tol before --to
+                        for (auto at = text.find(option); at != std::string::npos; at = text.find(option))
+                            text.replace(at, std::string_view(option).size(), name);
+                    return text;
+                };
+                throw io::IoError(e.code(), "argument " + argument(e.where()), argument(e.message()));
+            }
             check_study(s, s.speeds.empty() ? std::vector<double>{1.0} : s.speeds, s.f_hz);
             CriticalSpeedOptions options;
             options.model = analysis_options(s, formulation).model;

@@ -181,10 +181,10 @@ def test_implausible_speeds_refused_as_the_cli(us_study):
     assert "outside the plausible range" in e.value.errors[0]
     with pytest.raises(fr9dof.InputError) as e:
         fr9dof.critical_speed(us_study, 20, 1e9)
-    assert e.value.code == 64 and e.value.where == "--to"
+    assert e.value.code == 64 and e.value.where == "argument v_to", e.value.where
     with pytest.raises(fr9dof.InputError) as e:
         fr9dof.critical_speed(us_study, 20, 400, steps=100001)
-    assert e.value.where == "--steps"
+    assert e.value.where == "argument steps", e.value.where
 
 
 def test_frequency_limit_as_configs(us_study):
