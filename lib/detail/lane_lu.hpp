@@ -279,7 +279,8 @@ struct Lanes {
             for (int j = 0; j < kN; ++j) {
                 a.re[i][j] = take ? b.re[i][j] : a.re[i][j];
                 a.im[i][j] = take ? b.im[i][j] : a.im[i][j];
-                a.swaps[i][j] = a.swaps[i][j] || b.swaps[i][j];
+                // Only swaps[k][i] with i > k exist (lane_factor writes no others).
+                if (j > i) a.swaps[i][j] = a.swaps[i][j] || b.swaps[i][j];
             }
             a.inv_re[i] = take ? b.inv_re[i] : a.inv_re[i];
             a.inv_im[i] = take ? b.inv_im[i] : a.inv_im[i];
