@@ -24,15 +24,24 @@ install(FILES fr9dof.pyi DESTINATION "${FR9DOF_PYTHON_INSTALL_DIR}" COMPONENT py
 # pytest, one ctest per file of tests/python (exit 5, no test collected, fails as any non-zero).
 # Under AddressSanitizer (the asan preset) the interpreter is not instrumented: the ASan
 # runtime must be loaded first (LD_PRELOAD of the compiler's libasan.so, else "ASan runtime
-# does not come first" aborts), and LeakSanitizer stays off for these tests, because the
-# interpreter keeps its objects alive at exit by design (CPython's own leak reports).
+# does not come first" aborts), and libstdc++ right after it: python3 does not link
+# libstdc++, so when ASan starts its __cxa_throw interceptor finds no real __cxa_throw and
+# the first C++ exception the module throws aborts the interpreter ("CHECK failed:
+# asan_interceptors.cpp:320 real___cxa_throw != 0"). LeakSanitizer stays off for these
+# tests, because the interpreter keeps its objects alive at exit by design (CPython's own
+# leak reports).
 set(_fr9dof_py_sanitizer_env "")
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
     execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so
         OUTPUT_VARIABLE _fr9dof_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
-    if(EXISTS "${_fr9dof_libasan}")
+    execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libstdc++.so
+        OUTPUT_VARIABLE _fr9dof_libstdcxx OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(EXISTS "${_fr9dof_libasan}" AND EXISTS "${_fr9dof_libstdcxx}")
         set(_fr9dof_py_sanitizer_env
-            ";LD_PRELOAD=${_fr9dof_libasan};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+            ";LD_PRELOAD=${_fr9dof_libasan} ${_fr9dof_libstdcxx};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+    else()
+        message(WARNING "fr9dof: libasan.so or libstdc++.so not found by ${CMAKE_CXX_COMPILER}; "
+                        "the python_* tests will abort under AddressSanitizer")
     endif()
 endif()
 if(BUILD_TESTING)

@@ -265,8 +265,9 @@ void bind_analysis(py::module_& m) {
 
     m.def(
         "analyse",
-        [](const io::Study& s, std::optional<py::object> speeds, std::optional<py::object> grid,
+        [](StudyArg study, std::optional<py::object> speeds, std::optional<py::object> grid,
            std::optional<std::string> formulation, unsigned threads) {
+            const io::Study& s = study;
             const std::vector<double> v = speeds_si_of(s, speeds);
             const std::vector<double> f = grid_of(s, grid);
             const AnalysisOptions options = analysis_options(s, formulation);
@@ -295,7 +296,8 @@ void bind_analysis(py::module_& m) {
         "is released.");
     m.def(
         "results_json",
-        [](const io::Study& s, const std::vector<Result>& results) {
+        [](StudyArg study, const std::vector<Result>& results) {
+            const io::Study& s = study;
             // results.json has one grid, the study's, in its header: results on another grid
             // would contradict it. (Units: the results hold SI; it is written in the study's.)
             std::vector<SpeedResult> copy;  // the renderer takes values (small next to the JSON)

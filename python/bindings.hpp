@@ -149,4 +149,30 @@ AnalysisOptions analysis_options(const io::Study& s, const std::optional<std::st
 /// The car's and/or the track's parameters as {JSON pointer: value} in `us`.
 py::dict params_dict(const VehicleParams* v, const TrackPsdParams* t, UnitSystem us);
 
+/// The `study` argument of the module's functions: a fr9dof.Study. Anything else is a
+/// TypeError in the module's words ("study: expected a fr9dof.Study, got str 'hopper.json':
+/// fr9dof.load('hopper.json') reads a config or a deck"), not pybind11's "incompatible
+/// function arguments" listing (type_caster<StudyArg> below; the functions taking one are not
+/// overloaded, so the error cannot hide another overload).
+struct StudyArg {
+    const io::Study* study = nullptr;
+    operator const io::Study&() const noexcept { return *study; }  // NOLINT: implicit by design
+};
+
+/// The TypeError for a `study` argument that is not a Study.
+[[noreturn]] void study_type_error(py::handle h);
+
 }  // namespace fr9dof::python
+
+namespace pybind11::detail {
+template <>
+struct type_caster<fr9dof::python::StudyArg> {
+    PYBIND11_TYPE_CASTER(fr9dof::python::StudyArg, const_name("fr9dof.Study"));
+    bool load(handle src, bool convert) {
+        make_caster<const fr9dof::io::Study&> inner;
+        if (!inner.load(src, convert)) fr9dof::python::study_type_error(src);
+        value.study = &cast_op<const fr9dof::io::Study&>(inner);
+        return true;
+    }
+};
+}  // namespace pybind11::detail

@@ -14,7 +14,8 @@ namespace fr9dof::python {
 void bind_optimize(py::module_& m) {
     m.def(
         "optimize",
-        [](const io::Study& s, std::optional<int> max_evaluations) {
+        [](StudyArg study, std::optional<int> max_evaluations) {
+            const io::Study& s = study;
             if (!s.optimize)
                 throw py::value_error(s.source.string() +
                                       ": /optimize: no \"optimize\" object in the study");

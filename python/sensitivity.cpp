@@ -45,9 +45,10 @@ py::array_t<double> table_of(const py::list& runs, const char* key, const std::v
 void bind_sensitivity(py::module_& m) {
     m.def(
         "sensitivity",
-        [](const io::Study& s, std::optional<std::vector<double>> speeds,
+        [](StudyArg study, std::optional<std::vector<double>> speeds,
            std::optional<std::vector<std::string>> parameters, std::optional<double> critical_from,
            std::optional<double> critical_to, std::optional<std::string> formulation) {
+            const io::Study& s = study;
             const UnitSystem us = s.unit_system;
             io::SensitivityRequest request;
             if (parameters) request.parameters = *parameters;

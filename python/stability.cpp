@@ -95,7 +95,8 @@ void bind_stability(py::module_& m) {
         });
     m.def(
         "modes",
-        [](const io::Study& s, py::object speed, std::optional<std::string> formulation) {
+        [](StudyArg study, py::object speed, std::optional<std::string> formulation) {
+            const io::Study& s = study;
             const double v =
                 to_si(number_arg(speed, "speed", speed_unit(s.unit_system)), Dimension::speed, s.unit_system);
             check_study(s, {v}, s.f_hz, "speed");
@@ -112,7 +113,8 @@ void bind_stability(py::module_& m) {
         "Eigenvalues and modes at a speed [study units] (fr9dof modes).");
     m.def(
         "modes_json",
-        [](const io::Study& s, const std::vector<PyModes>& at, std::optional<std::string> formulation) {
+        [](StudyArg study, const std::vector<PyModes>& at, std::optional<std::string> formulation) {
+            const io::Study& s = study;
             std::vector<io::ModesAtSpeed> v;
             for (const auto& p : at) v.push_back(p.m);
             return io::modes_json(s, analysis_options(s, formulation).model, v);
@@ -172,8 +174,9 @@ void bind_stability(py::module_& m) {
         });
     m.def(
         "critical_speed",
-        [](const io::Study& s, py::object v_from, py::object v_to, py::object tolerance,
+        [](StudyArg study, py::object v_from, py::object v_to, py::object tolerance,
            py::object steps, std::optional<std::string> formulation) {
+            const io::Study& s = study;
             const UnitSystem us = s.unit_system;
             const std::string unit = speed_unit(us);
             io::CriticalSpeedRequest req;
@@ -233,8 +236,9 @@ void bind_stability(py::module_& m) {
         "after the scan speed at hand (KeyboardInterrupt).");
     m.def(
         "critical_speed_json",
-        [](const io::Study& s, const PyCritical& r, double v_from, double v_to,
+        [](StudyArg study, const PyCritical& r, double v_from, double v_to,
            double tolerance, int steps, bool loci, std::optional<std::string> formulation) {
+            const io::Study& s = study;
             io::CriticalSpeedRequest req;
             req.from = v_from;
             req.to = v_to;

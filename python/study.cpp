@@ -24,6 +24,15 @@ const io::ParameterLeaf& leaf_of(const std::string& path) {
     return *leaf;
 }
 
+void study_type_error(py::handle h) {
+    std::string message = "study: expected a fr9dof.Study, got " + describe(h);
+    if (py::isinstance<py::str>(h) || py::hasattr(h, "__fspath__"))
+        message += ": fr9dof.load(" + std::string(py::repr(h)) + ") reads a config or a deck";
+    else
+        message += ": fr9dof.load(path) reads a config or a deck, fr9dof.loads(text) a config's text";
+    throw py::type_error(message);
+}
+
 std::string source_name(const io::Study& s) {
     return s.source.empty() ? std::string("<study>") : s.source.string();
 }

@@ -97,8 +97,9 @@ void bind_sweep(py::module_& m) {
 
     m.def(
         "sweep",
-        [](const io::Study& s, std::optional<py::tuple> shard, unsigned threads, bool csv_rows,
+        [](StudyArg study, std::optional<py::tuple> shard, unsigned threads, bool csv_rows,
            bool jsonl) {
+            const io::Study& s = study;
             SweepOptions options;
             options.threads = threads;
             options.analysis = s.analysis;

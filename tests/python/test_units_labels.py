@@ -7,6 +7,8 @@ import json
 import math
 
 import numpy as np
+import pathlib
+
 import pytest
 
 import fr9dof
@@ -149,6 +151,24 @@ def test_types_refused_with_the_argument_named(us_study):
         fr9dof.analyse(us_study, grid=[1, 2, None])
     with pytest.raises(TypeError, match=r"shard: expected \(index, count\) of ints, index is str"):
         fr9dof.sweep(us_study, ("0", 2))
+    # a study argument that is not a Study: the module's words, not pybind11's listing
+    # of signatures ("incompatible function arguments"), for every function taking one
+    path = str(pathlib.Path(us_study.source))
+    for call in (lambda x: fr9dof.analyse(x), lambda x: fr9dof.modes(x, 40),
+                 lambda x: fr9dof.critical_speed(x, 20, 400), lambda x: fr9dof.sweep(x),
+                 lambda x: fr9dof.sensitivity(x), lambda x: fr9dof.optimize(x),
+                 lambda x: fr9dof.results_json(x, [])):
+        with pytest.raises(TypeError) as e:
+            call(path)
+        assert str(e.value) == (f"study: expected a fr9dof.Study, got str {path!r}: "
+                                f"fr9dof.load({path!r}) reads a config or a deck")
+    with pytest.raises(TypeError, match=r"^study: expected a fr9dof.Study, got PosixPath: "
+                                        r"fr9dof.load\(PosixPath\('.*'\)\) reads"):
+        fr9dof.analyse(pathlib.Path(path))
+    with pytest.raises(TypeError, match=r"^study: expected a fr9dof.Study, got dict: "
+                                        r"fr9dof.load\(path\) reads a config or a deck, "
+                                        r"fr9dof.loads\(text\) a config's text$"):
+        fr9dof.analyse({"car_body": {}})
     # numbers of every kind still pass
     a = fr9dof.analyse(us_study, speeds=[np.float32(40), 50, np.int64(60)])
     assert [r.speed for r in a] == [40, 50, 60]
