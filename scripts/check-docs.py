@@ -23,6 +23,9 @@ the clone, never the system).
     scripts/check-docs.py --builds                 # everything but skip: fresh builds
     scripts/check-docs.py --list                   # the commands and their markers
     scripts/check-docs.py --build build --worktree # before committing: the working tree
+    scripts/check-docs.py --builds --only docs/reliability.md:332   # one block (its fence line
+                                                   # as --list prints it; a block that needs
+                                                   # an earlier block's build fails alone)
 """
 import argparse
 import os
@@ -137,10 +140,15 @@ def main(argv=None):
     p.add_argument("--worktree", action="store_true",
                    help="copy the working tree (uncommitted changes too) instead of cloning HEAD")
     p.add_argument("--timeout", type=int, default=900, help="seconds per block (900)")
+    p.add_argument("--only", action="append", default=[], metavar="FILE:LINE",
+                   help="run only this block (as --list names it); repeatable")
     args = p.parse_args(argv)
 
     root = pathlib.Path(__file__).resolve().parent.parent
     blocks = extract(root)
+    unknown = sorted(set(args.only) - {b.where() for b in blocks})
+    if unknown:
+        p.error(f"--only {unknown[0]}: no such block (--list names them)")
     if args.list:
         for b in blocks:
             tag = f"[{b.marker}{' ' + b.argument if b.argument else ''}]" if b.marker else ""
@@ -179,6 +187,8 @@ def main(argv=None):
         ran = skipped = 0
         for b in blocks:
             reason = None
+            if args.only and b.where() not in args.only:
+                continue
             if b.marker == "skip":
                 reason = f"marked skip: {b.argument}"
             elif b.marker == "needs" and shutil.which(b.argument, path=env["PATH"]) is None:
