@@ -32,6 +32,7 @@
 namespace fs = std::filesystem;
 using fr9dof::test::spawn_cli;
 using fr9dof::test::wait_exit;
+using fr9dof::test::wait_signals_blocked;
 using fr9dof::test::read_text;
 using fr9dof::test::shell_quote;
 using fr9dof::test::TempDir;
@@ -209,8 +210,10 @@ TEST_CASE("long commands stop on Ctrl-C within a second and leave nothing half-w
         for (const int sig : {SIGINT, SIGTERM}) {
             INFO(run.args[0] << " signal " << sig);
             const pid_t pid = spawn_cli(run.args, tmp / "log.txt", tmp.path());
-            // In the work: 0.4 s, well inside the 2^20-sample synthesis (2.7 s on an idle 2-core
-            // machine) and the 2000 s simulation, both started by then.
+            // The CLI's handling installed, then 0.4 s into the work: well inside the
+            // 2^20-sample synthesis and the 2000 s simulation (seconds on an idle 2-core
+            // machine), both started by then.
+            REQUIRE(wait_signals_blocked(pid, {SIGINT, SIGTERM}));
             std::this_thread::sleep_for(std::chrono::milliseconds(400));
             const auto t0 = std::chrono::steady_clock::now();
             ::kill(pid, sig);

@@ -10,6 +10,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -40,6 +41,36 @@ inline pid_t spawn_cli(const std::vector<std::string>& args, const std::filesyst
         ::_exit(127);
     }
     return pid;
+}
+
+/// Waits at most `limit` until the child runs the CLI (exec done: /proc/PID/exe is the CLI)
+/// and its main thread blocks every signal of `signals` (the CLI's signal thread is
+/// installed: SigBlk of /proc/PID/status), so a signal sent now reaches the CLI's handling
+/// and not the default action. A fixed sleep instead lost that race under AddressSanitizer
+/// on a loaded machine (the child killed outright, exit -1). Linux. @return false on timeout
+/// or when the child has exited
+inline bool wait_signals_blocked(pid_t pid, const std::vector<int>& signals,
+                                 std::chrono::milliseconds limit = std::chrono::seconds(30)) {
+    namespace fs = std::filesystem;
+    const std::string proc = "/proc/" + std::to_string(pid);
+    std::error_code ec;
+    const fs::path cli = fs::canonical(FR9DOF_CLI_PATH, ec);
+    const auto end = std::chrono::steady_clock::now() + limit;
+    while (std::chrono::steady_clock::now() < end) {
+        if (fs::read_symlink(proc + "/exe", ec) == cli && !ec) {
+            std::ifstream status(proc + "/status");
+            std::string line;
+            while (std::getline(status, line)) {
+                if (line.rfind("SigBlk:", 0) != 0) continue;
+                const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+                bool all = true;
+                for (const int sig : signals) all = all && ((mask >> (sig - 1)) & 1ULL) != 0;
+                if (all) return true;
+            }
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
 }
 
 /// Waits for the child at most `limit`, then kills it and returns -2 (the generous guard:
