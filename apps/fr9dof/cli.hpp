@@ -113,10 +113,6 @@ void add_speeds_option(CLI::App& cmd, std::vector<std::string>& texts,
                            "repeat it or give a comma-separated list; replaces the config's "
                            "speeds");
 
-/// The library's parameter problems of a computation on `file`'s data, located at it:
-/// "FILE: field: value V rule" (65). @throws CliErrors always
-[[noreturn]] void throw_located(const InvalidParameter& e, const std::string& file);
-
 /// One help style for every subcommand: the metavars of docs/cli.md (`--speed V ...`,
 /// `--formulation fr9dof|corrected`, no CLI11 type names), "(required)", descriptions
 /// wrapped to 80 columns. Called once all subcommands are registered.

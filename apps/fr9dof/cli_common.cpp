@@ -106,15 +106,6 @@ void add_speeds_option(CLI::App& cmd, std::vector<std::string>& texts, const std
     cmd.add_option("--speed", texts, help)->allow_extra_args(false);
 }
 
-void throw_located(const InvalidParameter& e, const std::string& file) {
-    std::vector<CliError> errors;
-    for (const auto& p : e.problems())
-        errors.emplace_back(data_error, file,
-                            fmt::format("{}: value {} {}", p.field, io::format_number(p.value), p.rule));
-    if (errors.empty()) errors.emplace_back(data_error, file, e.what());
-    throw CliErrors(std::move(errors));
-}
-
 void print_input_warnings(const io::Study& study) {
     if (quiet()) return;
     for (const auto& w : study.warnings) fmt::print(stderr, "fr9dof: warning: {}\n", w);

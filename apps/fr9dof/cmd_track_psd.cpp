@@ -56,7 +56,7 @@ void run_synthesize(const TrackPsdOptions& o) {
     try {
         p = io::synthesize_track_profile(config.track, synthesis);
     } catch (const InvalidParameter& e) {
-        throw_located(e, o.synthesize);  // the spectra are the config's
+        throw io::located_problems(e, o.synthesize);  // the spectra are the config's
     }
     write_output_file(o.output, io::render_profile_csv(p, s), {fs::path(o.synthesize)});
     if (!quiet())
@@ -93,7 +93,7 @@ void run_estimate(const TrackPsdOptions& o) {
     try {
         analysis = io::analyse_track_profile(p, w, lo, hi);
     } catch (const InvalidParameter& e) {
-        throw_located(e, o.profile);  // the record's problems are the profile's
+        throw io::located_problems(e, o.profile);  // the record's problems are the profile's
     }
 
     const std::vector<io::OutputFile> files = io::render_track_psd_outputs(o.profile, p, analysis);

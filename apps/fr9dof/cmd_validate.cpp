@@ -47,8 +47,7 @@ void validate(const std::vector<std::string>& files) {
             }
         } catch (const InvalidParameter& e) {
             for (const auto& p : e.problems())
-                fmt::print(stderr, "fr9dof: {}: {}: value {} {}\n", file, p.field,
-                           io::format_number(p.value), p.rule);
+                fmt::print(stderr, "fr9dof: {}: {}\n", file, io::problem_text(p));
             data_errors = true;
         } catch (const Error& e) {
             fmt::print(stderr, "fr9dof: {}: {}\n", file, e.what());

@@ -152,8 +152,7 @@ int run_app(CLI::App& app, int argc, char** argv) {
         return report_cli_error(e);
     } catch (const fr9dof::InvalidParameter& e) {
         for (const auto& p : e.problems())
-            fmt::print(stderr, "fr9dof: {}: value {} {}\n", p.field, fr9dof::io::format_number(p.value),
-                       p.rule);
+            fmt::print(stderr, "fr9dof: {}\n", fr9dof::io::problem_text(p));
         return ExitCode::data_error;
     } catch (const fr9dof::Error& e) {
         fmt::print(stderr, "fr9dof: {}\n", e.what());

@@ -1,4 +1,5 @@
-// Located errors of JSON values (pointer_error) and the core's problems as located errors:
+// Located errors of JSON values (pointer_error) and the core's problems as located errors
+// (io/problems.hpp: a computation's problems at the file whose data it ran on):
 // the one path from a ParameterProblem (the core's
 // validation, fr9dof/error.hpp) to an IoError at the parameter's place, for JSON configs,
 // decks, sweeps, "optimize" and the Python module (input.hpp, "Core problems").
@@ -15,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "fr9dof/io/problems.hpp"
 #include "input.hpp"
 
 namespace fr9dof::io::detail {
@@ -79,6 +81,17 @@ std::vector<IoError> parameter_errors(const Study& study, const std::string& fil
                                              detail::problem_value(p, leaf, study.unit_system),
                                              p.rule));
         });
+}
+
+std::string problem_text(const ParameterProblem& p) {
+    return p.field + ": " + detail::problem_message(format_number(p.value), p.rule);
+}
+
+IoErrors located_problems(const InvalidParameter& e, const std::string& file) {
+    std::vector<IoError> errors;
+    for (const auto& p : e.problems()) errors.emplace_back(data_error, file, problem_text(p));
+    if (errors.empty()) errors.emplace_back(data_error, file, e.what());
+    return IoErrors(std::move(errors));
 }
 
 }  // namespace fr9dof::io
