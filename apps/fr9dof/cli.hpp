@@ -5,6 +5,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -79,6 +80,22 @@ bool verbose();
 /// --sync: every output file and its folder are fsync'ed (docs/cli.md, "durability");
 /// without it nothing is, and the atomic rename alone guards against a half-written set.
 bool sync_outputs();
+
+/// The progress line of a long command on stderr, shown only on a terminal and without -q:
+/// each update overwrites the last ("\r" text "\x1b[K"), at most 5 a second unless forced;
+/// clear() erases it before the command's own messages.
+class ProgressLine {
+public:
+    /// @param[in] wanted false: never shown (e.g. a run of 3 speeds or fewer)
+    explicit ProgressLine(bool wanted = true);
+    bool shown() const { return shown_; }
+    void update(const std::string& text, bool force = false);
+    void clear();
+
+private:
+    bool shown_;
+    std::chrono::steady_clock::time_point last_;
+};
 
 /// The CPUs this process may run on (its affinity mask: taskset, cgroups' cpusets), at
 /// least 1: what --threads 0 means, and the threads `run` and `ride` compute speeds on.

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
+#include <unistd.h>
 
 #include "cli.hpp"
 
@@ -104,6 +105,23 @@ void add_formulation_option(CLI::App& cmd, std::string& formulation, const std::
 
 void add_speeds_option(CLI::App& cmd, std::vector<std::string>& texts, const std::string& help) {
     cmd.add_option("--speed", texts, help)->allow_extra_args(false);
+}
+
+ProgressLine::ProgressLine(bool wanted)
+    : shown_(wanted && !quiet() && ::isatty(STDERR_FILENO) == 1),
+      last_(std::chrono::steady_clock::now() - std::chrono::seconds(1)) {}
+
+void ProgressLine::update(const std::string& text, bool force) {
+    if (!shown_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (!force && now - last_ < std::chrono::milliseconds(200)) return;
+    last_ = now;
+    fmt::print(stderr, "\r{}\x1b[K", text);
+    std::fflush(stderr);
+}
+
+void ProgressLine::clear() {
+    if (shown_) fmt::print(stderr, "\r\x1b[K");
 }
 
 void print_input_warnings(const io::Study& study) {

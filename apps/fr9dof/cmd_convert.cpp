@@ -10,9 +10,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli.hpp"
+#include "fr9dof/io/convert.hpp"
 
 namespace fr9dof::cli {
 namespace {
@@ -49,36 +51,17 @@ void convert(const ConvertOptions& o) {
     // Before reading: never a device, a FIFO or a folder, and a folder that can be written.
     check_output_file(o.output, {fs::path(o.input)});
 
-    io::Study cfg = io::load_study(o.input);
+    const io::Study cfg = io::load_study(o.input);
     print_input_warnings(cfg);
-    const UnitSystem input_units = cfg.unit_system;
-    if (o.unit_system == "US") cfg.unit_system = UnitSystem::US;
-    if (o.unit_system == "SI") cfg.unit_system = UnitSystem::SI;
-
+    std::optional<UnitSystem> units;
+    if (o.unit_system == "US") units = UnitSystem::US;
+    if (o.unit_system == "SI") units = UnitSystem::SI;
     const std::string name = to_stdout ? std::string("<stdout>") : o.output;
-    std::string text;
-    if (format == "json") {
-        text = io::write_config(cfg);
-    } else {
-        if (cfg.track.tabulated())
-            throw CliError(data_error, o.input,
-                           "a deck cannot hold the tabulated track spectra of "
-                           "/track/alignment_table or /track/crosslevel_table: convert to a "
-                           ".json config");
-        cfg.unit_system = UnitSystem::US;
-        text = io::write_deck(cfg);
-        for (const auto& dropped : io::deck_dropped_parts(cfg))
-            fmt::print(stderr, "fr9dof: warning: {}: {}\n", name, dropped);
-    }
-
-    // Read the output back: it must hold the very same study. In the input's unit system
-    // (or from US to SI, where the factor is exact) the values are bit-identical; from SI to
-    // US a decimal may not reach every double, so the last bits may differ.
-    const bool exact = !(input_units == UnitSystem::SI && cfg.unit_system == UnitSystem::US);
-    io::check_reads_back(cfg, text, name, format == "json" ? io::InputKind::json : io::InputKind::deck,
-                         exact);
-
-    write_output_file(o.output, text, {fs::path(o.input)});  // "-": stdout
+    const io::ConvertedStudy converted = io::convert_study(
+        cfg, format == "json" ? io::InputKind::json : io::InputKind::deck, units, o.input, name);
+    for (const auto& dropped : converted.warnings)
+        fmt::print(stderr, "fr9dof: warning: {}: {}\n", name, dropped);
+    write_output_file(o.output, converted.text, {fs::path(o.input)});  // "-": stdout
 }
 
 }  // namespace

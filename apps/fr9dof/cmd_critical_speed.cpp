@@ -8,9 +8,6 @@
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
-#include <unistd.h>
-
-#include <chrono>
 #include <cstdio>
 #include <limits>
 #include <memory>
@@ -53,26 +50,14 @@ void run_critical_speed(const CriticalOptions& o) {
     print_input_warnings(config);
 
     // Progress on a terminal (as sweep): the scan speed, at most 5 updates a second.
-    const bool show_progress = !quiet() && ::isatty(STDERR_FILENO) == 1;
-    auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+    ProgressLine line;
     CriticalSpeedProgress progress;
-    if (show_progress) {
+    if (line.shown())
         progress = [&](double v, double, double, int evaluations) {
-            const auto now = std::chrono::steady_clock::now();
-            if (now - last < std::chrono::milliseconds(200)) return;
-            last = now;
-            fmt::print(stderr, "\r{}\x1b[K", io::critical_speed_progress(v, request, units, evaluations));
-            std::fflush(stderr);
+            line.update(io::critical_speed_progress(v, request, units, evaluations));
         };
-    }
-    CriticalSpeedOptions search;
-    search.model = options;
-    search.tolerance_m_per_s = to_si(request.tolerance, Dimension::speed, units);
-    search.coarse_steps = request.steps;
-    search.progress = progress;
-    const CriticalSpeedResult r = critical_speed(config.vehicle, to_si(request.from, Dimension::speed, units),
-                                                 to_si(request.to, Dimension::speed, units), search);
-    if (show_progress) fmt::print(stderr, "\r\x1b[K");
+    const CriticalSpeedResult r = io::find_critical_speed(config, options, request, units, progress);
+    line.clear();
 
     if (!o.plot.empty())
         write_output_file(o.plot, io::render_critical_speed_svg(config, options, r, request));

@@ -7,11 +7,9 @@
 // and writes the best design found so far (status "interrupted", exit 130); a second one
 // aborts without output. An infeasible result is written and exits 65.
 #include <fmt/core.h>
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -61,21 +59,15 @@ void run_optimize(const OptimizeArgs& a) {
     static std::atomic<bool> interrupted{false};
     set_interrupt_flag(&interrupted);
     options.interrupted = [] { return interrupted.load(); };
-    const bool progress = !quiet() && ::isatty(STDERR_FILENO) == 1;
-    auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
-    if (progress)
+    ProgressLine progress;
+    if (progress.shown())
         options.progress = [&](const DesignEvaluation& e, double best) {
-            const auto now = std::chrono::steady_clock::now();
-            if (now - last < std::chrono::milliseconds(200)) return;
-            last = now;
-            fmt::print(stderr, "\r{}\x1b[K",
-                       io::optimize_progress_text(study, e, best, options.max_evaluations));
-            std::fflush(stderr);
+            progress.update(io::optimize_progress_text(study, e, best, options.max_evaluations));
         };
 
     const OptimizeResult result = optimize(problem, options);
     set_interrupt_flag(nullptr);
-    if (progress) fmt::print(stderr, "\r\x1b[K");
+    progress.clear();
 
     folder.write(io::render_optimize_outputs(study, result));
     folder.commit();

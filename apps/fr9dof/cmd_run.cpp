@@ -7,12 +7,10 @@
 // unless --force), compute every speed, render every file in memory, write them into a
 // private temporary folder and swap it in as one unit (io::OutputFolder).
 #include <fmt/core.h>
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <memory>
 
 #include "cli.hpp"
@@ -65,25 +63,25 @@ void run(const RunOptions& o) {
     std::vector<SpeedResult> results;
     const TrackSpectra& spectra = config.track;  // eqs. 15-16 or the tables
     const std::size_t n = config.speeds.size();
-    const bool progress = n > 3 && !quiet() && ::isatty(STDERR_FILENO) == 1;
+    ProgressLine progress(n > 3);
     const unsigned cpus = usable_cpus();
-    if (progress) {
+    if (progress.shown()) {
         // In chunks of a few speeds per CPU, each on every CPU: the progress line moves
         // and the results are those of one call (each speed is computed alone).
         results.reserve(n);
         const std::size_t chunk = 4 * std::size_t(cpus);
         for (std::size_t i = 0; i < n; i += chunk) {
             const std::size_t end = std::min(n, i + chunk);
-            fmt::print(stderr, "\rspeed {}/{}: {}\x1b[K", end, n,
-                       io::speed_text(config.speeds[end - 1], s));
-            std::fflush(stderr);
+            progress.update(
+                fmt::format("speed {}/{}: {}", end, n, io::speed_text(config.speeds[end - 1], s)),
+                true);
             const std::vector<double> part(config.speeds.begin() + std::ptrdiff_t(i),
                                            config.speeds.begin() + std::ptrdiff_t(end));
             for (auto& r : analyse_speeds(config.vehicle, spectra, part, config.f_hz,
                                           config.analysis, cpus))
                 results.push_back(std::move(r));
         }
-        fmt::print(stderr, "\r\x1b[K");
+        progress.clear();
     } else {
         results = analyse_speeds(config.vehicle, spectra, config.speeds, config.f_hz,
                                  config.analysis, cpus);

@@ -57,15 +57,8 @@ void run_sensitivity(const SensitivityArgs& o) {
         fmt::print("{}", o.json ? io::sensitivity_json(config, result)
                                 : io::sensitivity_text(config, result));
         if (quiet()) return;
-        for (const auto& r : result.runs)
-            for (const auto& w : r.warnings)
-                // A band value is a note, as in run (console.cpp), not a fault.
-                fmt::print(stderr, "fr9dof: {}: {}: {}\n",
-                           w.code == "band_cutoff" ? "note" : "warning",
-                           io::speed_text(r.speed, s), w.message);
-        if (!result.critical.found)
-            fmt::print(stderr, "fr9dof: note: no critical speed in {}-{}: its derivatives are null\n",
-                       io::speed_text(request.critical_from, s), io::speed_text(request.critical_to, s));
+        for (const auto& m : io::sensitivity_console_messages(result, request, s))
+            fmt::print(stderr, "fr9dof: {}\n", m);
     };
     if (o.output.empty()) {
         print_input_warnings(config);
@@ -77,10 +70,7 @@ void run_sensitivity(const SensitivityArgs& o) {
         output_folder(fs::path(o.output), {fs::path(o.config), config.source}, o.force);
     print_input_warnings(config);
     const io::SensitivityStudy result = io::compute_sensitivity(config, mo, request);
-    std::vector<io::OutputFile> files = io::render_tornado_svgs(config, result, quantities);
-    files.push_back({"sensitivity.json", io::sensitivity_json(config, result)});
-    files.push_back({"sensitivity.txt", io::sensitivity_text(config, result)});
-    folder.write(files);
+    folder.write(io::render_sensitivity_outputs(config, result, quantities));
     folder.commit();
     print(result);
     if (!quiet()) fmt::print(stderr, "fr9dof: sensitivity: written to {}\n", o.output);

@@ -5,7 +5,6 @@
 // object in the config, each case's ride indices too. The I/O library
 // reads the sweep and renders every line; this file streams them into files.
 #include <fmt/core.h>
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -29,7 +28,7 @@ struct SweepArgs {
     fs::path config;
     unsigned threads = 0;
     std::string shard = "1/1";
-    fs::path outdir;
+    std::string outdir;
     bool force = false;
 };
 
@@ -66,9 +65,10 @@ void run_sweep_command(const SweepArgs& args) {
                        "no \"sweep\" object in the config (see docs/batch.md)");
     const SweepDefinition& def = config.sweep->definition;
 
-    fs::path outdir = args.outdir;
     // docs/cli.md's one rule: out/<input stem>[-<command>] under the current folder.
-    if (outdir.empty()) outdir = fs::path("out") / (config.source.stem().string() + "-sweep");
+    const fs::path outdir = args.outdir.empty()
+                                ? fs::path("out") / (config.source.stem().string() + "-sweep")
+                                : fs::path(args.outdir);
     // Checked and locked before the computation; the sweep follows run's folder rules.
     io::OutputFolder folder = output_folder(outdir, {args.config, config.source}, args.force);
     folder.refuse_replacing_inputs({"cases.jsonl", "summary.csv", "sweep.json"});
@@ -99,29 +99,23 @@ void run_sweep_command(const SweepArgs& args) {
 
     const auto t0 = std::chrono::steady_clock::now();
     // Progress on a terminal: cases done of this shard's, at most 5 updates a second.
-    const bool progress = !quiet() && ::isatty(STDERR_FILENO) == 1;
+    ProgressLine progress;
     const std::size_t to_run = io::shard_case_count(def, shard_index, shard_count);
     std::size_t done = 0;
-    auto last_progress = t0 - std::chrono::seconds(1);
     const SweepSummary summary =
         run_sweep(config.vehicle, config.track, config.f_hz, def, options,
                   [&](const SweepCaseResult& r) {
-                      if (progress) {
+                      if (progress.shown()) {
                           ++done;
-                          const auto now = std::chrono::steady_clock::now();
-                          if (now - last_progress > std::chrono::milliseconds(200) ||
-                              done == to_run) {
-                              last_progress = now;
-                              fmt::print(stderr, "\rsweep: case {}/{}\x1b[K", done, to_run);
-                              std::fflush(stderr);
-                          }
+                          progress.update(fmt::format("sweep: case {}/{}", done, to_run),
+                                          done == to_run);
                       }
                       cases << io::sweep_case_line(config, def, r);
                       summary_csv << io::sweep_csv_row(config, def, r);
                   });
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (progress) fmt::print(stderr, "\r\x1b[K");
+    progress.clear();
 
     cases.close();
     summary_csv.close();
@@ -148,15 +142,9 @@ void register_sweep_command(CLI::App& app) {
                     "more are capped at that)");
     sub->add_option("--shard", args->shard,
                     "K/N: run only the cases with index % N == K-1 (batch jobs; default 1/1)");
-    sub->add_option("-o,--output,--outdir", args->outdir,
-                    "output folder, as for run (default out/<config stem>-sweep; --outdir is the older "
-                    "name)")
-        ->check(CLI::Validator(
-            [](const std::string& text) {
-                return text.empty() ? std::string("an empty name: give a file or folder name")
-                                    : std::string();
-            },
-            ""));
+    add_output_option(*sub, "-o,--output,--outdir", args->outdir,
+                      "output folder, as for run (default out/<config stem>-sweep; --outdir is "
+                      "the older name)");
     sub->add_flag("--force", args->force,
                   "write into an existing OUTDIR even when it holds files fr9dof did not write "
                   "(they are kept; the input is never overwritten)");

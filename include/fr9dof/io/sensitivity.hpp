@@ -88,4 +88,18 @@ FR9DOF_IO_API std::vector<OutputFile> render_tornado_svgs(const Study& study,
                                                           const SensitivityStudy& s,
                                                           const std::vector<int>& quantities);
 
+/// @brief Every file of `fr9dof sensitivity -o OUTDIR`: render_tornado_svgs(), then
+/// sensitivity.json (sensitivity_json()) and sensitivity.txt (sensitivity_text()).
+FR9DOF_IO_API std::vector<OutputFile> render_sensitivity_outputs(const Study& study,
+                                                                 const SensitivityStudy& s,
+                                                                 const std::vector<int>& quantities);
+
+/// @brief What `fr9dof sensitivity` says on stderr (without "fr9dof: " and "\n"): each
+/// speed's analysis warnings ("warning: 40 ft/s: ..."; a band_cutoff, a band value rather
+/// than a fault, as "note: ...", as run says it), then "note: no critical speed in
+/// V1-V2: its derivatives are null" when the search found none.
+/// @param[in] request its critical-speed range [m/s] @param[in] system the study's unit system
+FR9DOF_IO_API std::vector<std::string> sensitivity_console_messages(
+    const SensitivityStudy& s, const SensitivityRequest& request, UnitSystem system);
+
 }  // namespace fr9dof::io

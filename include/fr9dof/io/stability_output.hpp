@@ -57,6 +57,19 @@ FR9DOF_IO_API std::string critical_speed_json(const Study& study, const ModelOpt
 FR9DOF_IO_API void check_critical_speed_request(const CriticalSpeedRequest& request,
                                                 UnitSystem system);
 
+/// @brief The search of a request on the study's car: fr9dof::critical_speed over [from,
+/// to] with the request's tolerance and coarse steps, each converted from `request`'s
+/// units to m/s (check_critical_speed_request() first, to have the CLI's rules).
+/// @param[in] options the model options (e.g. model_options_with_override())
+/// @param[in] system the unit system of the request's speeds
+/// @param[in] progress called after each scan speed as CriticalSpeedOptions::progress ({}: none)
+/// @throws InvalidParameter as critical_speed
+FR9DOF_IO_API CriticalSpeedResult find_critical_speed(const Study& study,
+                                                      const ModelOptions& options,
+                                                      const CriticalSpeedRequest& request,
+                                                      UnitSystem system,
+                                                      CriticalSpeedProgress progress = {});
+
 /// @brief The summary `fr9dof critical-speed` prints without --json (ends with "\n"): the
 /// request, the critical speed and its bracket (or why there is none), the unstable or least
 /// damped mode, the evaluations and the worst tracking MAC.

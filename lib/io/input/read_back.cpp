@@ -1,5 +1,6 @@
 // What `fr9dof convert` checks of its output before writing it: that it reads back to the
-// very same study (io/config.hpp check_reads_back), and what a deck cannot hold.
+// very same study (io/config.hpp check_reads_back), and what a deck cannot hold; and the
+// conversion itself (io/convert.hpp convert_study).
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "fr9dof/io/config.hpp"
+#include "fr9dof/io/convert.hpp"
 
 namespace fr9dof::io {
 namespace {
@@ -85,6 +87,30 @@ void check_reads_back(const Study& study, std::string_view text, const std::stri
         throw IoError(software, name, "internal error: speeds or grid do not read back");
     if (kind == InputKind::json && !same_sweep(back.sweep, study.sweep, exact))
         throw IoError(software, name, "internal error: the sweep does not read back");
+}
+
+ConvertedStudy convert_study(Study study, InputKind kind, std::optional<UnitSystem> unit_system,
+                             const std::string& input, const std::string& output) {
+    const UnitSystem input_units = study.unit_system;
+    if (unit_system) study.unit_system = *unit_system;
+    ConvertedStudy out;
+    if (kind == InputKind::json) {
+        out.text = write_config(study);
+    } else {
+        if (study.track.tabulated())
+            throw IoError(data_error, input,
+                          "a deck cannot hold the tabulated track spectra of "
+                          "/track/alignment_table or /track/crosslevel_table: convert to a "
+                          ".json config");
+        study.unit_system = UnitSystem::US;
+        out.text = write_deck(study);
+        out.warnings = deck_dropped_parts(study);
+    }
+    // In the input's unit system (or from US to SI, where the factor is exact) the values
+    // are bit-identical; from SI to US a decimal may not reach every double.
+    const bool exact = !(input_units == UnitSystem::SI && study.unit_system == UnitSystem::US);
+    check_reads_back(study, out.text, output, kind, exact);
+    return out;
 }
 
 }  // namespace fr9dof::io

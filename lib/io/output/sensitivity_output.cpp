@@ -381,4 +381,28 @@ std::string sensitivity_text(const Study& study, const SensitivityStudy& s) {
     return o;
 }
 
+std::vector<OutputFile> render_sensitivity_outputs(const Study& study, const SensitivityStudy& s,
+                                                   const std::vector<int>& quantities) {
+    std::vector<OutputFile> files = render_tornado_svgs(study, s, quantities);
+    files.push_back({"sensitivity.json", sensitivity_json(study, s)});
+    files.push_back({"sensitivity.txt", sensitivity_text(study, s)});
+    return files;
+}
+
+std::vector<std::string> sensitivity_console_messages(const SensitivityStudy& s,
+                                                      const SensitivityRequest& request,
+                                                      UnitSystem system) {
+    std::vector<std::string> out;
+    for (const auto& r : s.runs)
+        for (const auto& w : r.warnings)
+            // A band value is a note, as in run (console.cpp), not a fault.
+            out.push_back(fmt::format("{}: {}: {}", w.code == "band_cutoff" ? "note" : "warning",
+                                      speed_text(r.speed, system), w.message));
+    if (!s.critical.found)
+        out.push_back(fmt::format("note: no critical speed in {}-{}: its derivatives are null",
+                                  speed_text(request.critical_from, system),
+                                  speed_text(request.critical_to, system)));
+    return out;
+}
+
 }  // namespace fr9dof::io

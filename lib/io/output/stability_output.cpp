@@ -8,6 +8,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "fr9dof/io/error.hpp"
 #include "json_dom.hpp"
@@ -183,6 +184,18 @@ void check_critical_speed_request(const CriticalSpeedRequest& o, UnitSystem unit
         throw IoError(usage, "--from", m);
     if (auto m = check_speed_range(to_si(o.to, Dimension::speed, units), units); !m.empty())
         throw IoError(usage, "--to", m);
+}
+
+CriticalSpeedResult find_critical_speed(const Study& study, const ModelOptions& options,
+                                        const CriticalSpeedRequest& request, UnitSystem system,
+                                        CriticalSpeedProgress progress) {
+    CriticalSpeedOptions search;
+    search.model = options;
+    search.tolerance_m_per_s = to_si(request.tolerance, Dimension::speed, system);
+    search.coarse_steps = request.steps;
+    search.progress = std::move(progress);
+    return critical_speed(study.vehicle, to_si(request.from, Dimension::speed, system),
+                          to_si(request.to, Dimension::speed, system), search);
 }
 
 std::string critical_speed_text(const Study& study, const ModelOptions& options,
