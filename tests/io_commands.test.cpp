@@ -1,10 +1,11 @@
 // The commands' recipes that the I/O library holds for every embedder (io/simulate.hpp,
-// io/convert.hpp, io/problems.hpp, find_critical_speed, render_sensitivity_outputs and
+// io/convert.hpp, io/problems.hpp, io/run.hpp, find_critical_speed, render_sensitivity_outputs and
 // sensitivity_console_messages): called here in process, their files and texts against
 // what the fr9dof binary writes and prints for the same inputs (byte for byte), and their
 // numbers against values worked out another way.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,7 @@
 #include "fr9dof/io/convert.hpp"
 #include "fr9dof/io/io.hpp"
 #include "fr9dof/io/problems.hpp"
+#include "fr9dof/io/run.hpp"
 #include "fr9dof/io/simulate.hpp"
 #include "support/approx.hpp"
 #include "support/cli.hpp"
@@ -88,6 +90,33 @@ TEST_CASE("io: find_critical_speed converts the request as critical_speed is cal
     CHECK(calls > 0);  // the progress, after each scan speed
     // `fr9dof critical-speed hopper.json --from 40 --to 200 --json`'s critical_speed_m_per_s.
     CHECK(within_rel(*r.critical_speed, 26.75243387222411, 1e-12, 0.0));
+}
+
+TEST_CASE("io: analyse_study in parts with progress is one analyse_speeds call",
+          "[io][run]") {
+    const io::Study study = io::load_study(fr9dof::test::kSampleJson);
+    std::vector<double> speeds;
+    for (int k = 0; k < 11; ++k) speeds.push_back((20 + 7 * k) * kFtPerS);
+    std::vector<std::array<double, 3>> calls;
+    const auto parts = io::analyse_study(study, speeds, 2, [&](std::size_t done, std::size_t n, double v) {
+        calls.push_back({double(done), double(n), v});
+    });
+    // 4 speeds per thread on 2 threads: parts of 8, progress before each.
+    REQUIRE(calls.size() == 2);
+    CHECK(calls[0] == std::array<double, 3>{8, 11, speeds[7]});
+    CHECK(calls[1] == std::array<double, 3>{11, 11, speeds[10]});
+    const auto one = analyse_speeds(study.vehicle, study.track, speeds, study.f_hz, study.analysis);
+    REQUIRE(parts.size() == one.size());
+    for (std::size_t i = 0; i < one.size(); ++i) {
+        CHECK(parts[i].speed == one[i].speed);
+        CHECK(parts[i].alignment.rms == one[i].alignment.rms);  // bit for bit
+        CHECK(parts[i].crosslevel.rms == one[i].crosslevel.rms);
+        CHECK(parts[i].warnings.size() == one[i].warnings.size());
+    }
+    // Without progress: one call, the same numbers.
+    const auto plain = io::analyse_study(study, speeds, 1);
+    REQUIRE(plain.size() == one.size());
+    CHECK(plain.back().crosslevel.rms == one.back().crosslevel.rms);
 }
 
 #ifdef FR9DOF_CLI_PATH

@@ -41,9 +41,7 @@ void run_ride(const RideOptions& o) {
         !m.empty())
         throw CliError(usage, "--speed", m);
     if (!quiet()) print_input_warnings(study);
-    const std::vector<SpeedResult> results =
-        analyse_speeds(study.vehicle, study.track, speeds, study.f_hz,
-                       study.analysis, usable_cpus());
+    const std::vector<SpeedResult> results = io::analyse_study(study, speeds, usable_cpus());
     const std::vector<ExtendedResponses> extended = io::compute_extended(study, results);
     if (!quiet())
         for (const auto& m : io::ride_console_messages(results, extended, units))

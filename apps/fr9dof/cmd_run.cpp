@@ -9,7 +9,6 @@
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
-#include <algorithm>
 #include <chrono>
 #include <memory>
 
@@ -60,32 +59,15 @@ void run(const RunOptions& o) {
 
     // 4. The computation, with a progress line on a terminal when the run is long.
     const auto started_at = std::chrono::steady_clock::now();
-    std::vector<SpeedResult> results;
-    const TrackSpectra& spectra = config.track;  // eqs. 15-16 or the tables
-    const std::size_t n = config.speeds.size();
-    ProgressLine progress(n > 3);
-    const unsigned cpus = usable_cpus();
-    if (progress.shown()) {
-        // In chunks of a few speeds per CPU, each on every CPU: the progress line moves
-        // and the results are those of one call (each speed is computed alone).
-        results.reserve(n);
-        const std::size_t chunk = 4 * std::size_t(cpus);
-        for (std::size_t i = 0; i < n; i += chunk) {
-            const std::size_t end = std::min(n, i + chunk);
-            progress.update(
-                fmt::format("speed {}/{}: {}", end, n, io::speed_text(config.speeds[end - 1], s)),
-                true);
-            const std::vector<double> part(config.speeds.begin() + std::ptrdiff_t(i),
-                                           config.speeds.begin() + std::ptrdiff_t(end));
-            for (auto& r : analyse_speeds(config.vehicle, spectra, part, config.f_hz,
-                                          config.analysis, cpus))
-                results.push_back(std::move(r));
-        }
-        progress.clear();
-    } else {
-        results = analyse_speeds(config.vehicle, spectra, config.speeds, config.f_hz,
-                                 config.analysis, cpus);
-    }
+    ProgressLine progress(config.speeds.size() > 3);
+    io::StudyProgress report;
+    if (progress.shown())
+        report = [&](std::size_t done, std::size_t n, double v) {
+            progress.update(fmt::format("speed {}/{}: {}", done, n, io::speed_text(v, s)), true);
+        };
+    const std::vector<SpeedResult> results =
+        io::analyse_study(config, config.speeds, usable_cpus(), report);
+    progress.clear();
 
     // 5. What the user must see, then the files.
     if (!quiet())

@@ -8,6 +8,7 @@
 
 #include "fr9dof/io/config.hpp"
 #include "fr9dof/io/console.hpp"
+#include "fr9dof/io/convert.hpp"
 #include "fr9dof/io/creep.hpp"
 #include "fr9dof/io/error.hpp"
 #include "fr9dof/io/format.hpp"
@@ -17,6 +18,7 @@
 #include "fr9dof/io/problems.hpp"
 #include "fr9dof/io/results.hpp"
 #include "fr9dof/io/ride.hpp"
+#include "fr9dof/io/run.hpp"
 #include "fr9dof/io/stability_output.hpp"
 #include "fr9dof/io/study.hpp"
 #include "fr9dof/io/sensitivity.hpp"

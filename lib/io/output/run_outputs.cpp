@@ -1,11 +1,13 @@
-// Every file of a run in memory (render_run_outputs) and the plots of a results.json text
-// (render_plots_from_results): what `fr9dof run` and `fr9dof plot` write.
+// A study's speeds analysed (analyse_study), every file of a run in memory
+// (render_run_outputs) and the plots of a results.json text (render_plots_from_results):
+// what `fr9dof run` and `fr9dof plot` compute and write.
 #include <fmt/core.h>
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <future>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -13,8 +15,33 @@
 #include "../plot/plot_detail.hpp"
 #include "output_detail.hpp"
 #include "fr9dof/io/ride.hpp"
+#include "fr9dof/io/run.hpp"
 
 namespace fr9dof::io {
+
+std::vector<SpeedResult> analyse_study(const Study& study, const std::vector<double>& speeds,
+                                       unsigned threads, const StudyProgress& progress) {
+    if (!progress)
+        return analyse_speeds(study.vehicle, study.track, speeds, study.f_hz, study.analysis,
+                              threads);
+    // In parts of a few speeds per thread, each on every thread: the progress moves and the
+    // results are those of one call (each speed is computed alone).
+    std::vector<SpeedResult> results;
+    results.reserve(speeds.size());
+    const std::size_t n = speeds.size();
+    const unsigned used = threads != 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+    const std::size_t part = 4 * std::size_t(used);
+    for (std::size_t i = 0; i < n; i += part) {
+        const std::size_t end = std::min(n, i + part);
+        progress(end, n, speeds[end - 1]);
+        const std::vector<double> some(speeds.begin() + std::ptrdiff_t(i),
+                                       speeds.begin() + std::ptrdiff_t(end));
+        for (auto& r : analyse_speeds(study.vehicle, study.track, some, study.f_hz,
+                                      study.analysis, threads))
+            results.push_back(std::move(r));
+    }
+    return results;
+}
 
 RunOutputs render_run_outputs(const Study& study, const std::vector<SpeedResult>& results) {
     RunOutputs out;
