@@ -5,6 +5,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -80,6 +81,22 @@ bool verbose();
 /// without it nothing is, and the atomic rename alone guards against a half-written set.
 bool sync_outputs();
 
+/// The progress line of a long command on stderr, shown only on a terminal and without -q:
+/// each update overwrites the last ("\r" text "\x1b[K"), at most 5 a second unless forced;
+/// clear() erases it before the command's own messages.
+class ProgressLine {
+public:
+    /// @param[in] wanted false: never shown (e.g. a run of 3 speeds or fewer)
+    explicit ProgressLine(bool wanted = true);
+    bool shown() const { return shown_; }
+    void update(const std::string& text, bool force = false);
+    void clear();
+
+private:
+    bool shown_;
+    std::chrono::steady_clock::time_point last_;
+};
+
 /// The CPUs this process may run on (its affinity mask: taskset, cgroups' cpusets), at
 /// least 1: what --threads 0 means, and the threads `run` and `ride` compute speeds on.
 unsigned usable_cpus();
@@ -112,10 +129,6 @@ void add_speeds_option(CLI::App& cmd, std::vector<std::string>& texts,
                            "speed in the config's unit system (ft/s for US, m/s for SI); "
                            "repeat it or give a comma-separated list; replaces the config's "
                            "speeds");
-
-/// The library's parameter problems of a computation on `file`'s data, located at it:
-/// "FILE: field: value V rule" (65). @throws CliErrors always
-[[noreturn]] void throw_located(const InvalidParameter& e, const std::string& file);
 
 /// One help style for every subcommand: the metavars of docs/cli.md (`--speed V ...`,
 /// `--formulation fr9dof|corrected`, no CLI11 type names), "(required)", descriptions

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
+#include <unistd.h>
 
 #include "cli.hpp"
 
@@ -106,13 +107,21 @@ void add_speeds_option(CLI::App& cmd, std::vector<std::string>& texts, const std
     cmd.add_option("--speed", texts, help)->allow_extra_args(false);
 }
 
-void throw_located(const InvalidParameter& e, const std::string& file) {
-    std::vector<CliError> errors;
-    for (const auto& p : e.problems())
-        errors.emplace_back(data_error, file,
-                            fmt::format("{}: value {} {}", p.field, io::format_number(p.value), p.rule));
-    if (errors.empty()) errors.emplace_back(data_error, file, e.what());
-    throw CliErrors(std::move(errors));
+ProgressLine::ProgressLine(bool wanted)
+    : shown_(wanted && !quiet() && ::isatty(STDERR_FILENO) == 1),
+      last_(std::chrono::steady_clock::now() - std::chrono::seconds(1)) {}
+
+void ProgressLine::update(const std::string& text, bool force) {
+    if (!shown_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (!force && now - last_ < std::chrono::milliseconds(200)) return;
+    last_ = now;
+    fmt::print(stderr, "\r{}\x1b[K", text);
+    std::fflush(stderr);
+}
+
+void ProgressLine::clear() {
+    if (shown_) fmt::print(stderr, "\r\x1b[K");
 }
 
 void print_input_warnings(const io::Study& study) {
