@@ -12,6 +12,7 @@
 
 #include "fr9dof/ride.hpp"
 #include "fr9dof/transfer.hpp"
+#include "detail/certified_solve.hpp"
 #include "detail/eigen_view.hpp"
 #include "detail/model_builder.hpp"
 
@@ -159,6 +160,47 @@ void coupled(const Coefficients& c, double w, double g, bool complex_product, Tr
         }
         out(kAxleForce0 + ax) += cd(fr, fi);
     }
+}
+
+/// coupled() into split real and imaginary parts (re[q], im[q], q = 9..14), x as 9 complex
+/// values: the same operations, for the per-point loops of speed_sensitivity.
+inline void coupled_split(const Coefficients& c, double w, double g, bool complex_product,
+                          TrackInput input, const cd* x, bool with_static, double* re,
+                          double* im) {
+    const double T64 = -w * w;
+    const double body_r = x[8].real() + T64 * x[6].real() / g;
+    const double body_i = x[8].imag() + T64 * x[6].imag() / g;
+    re[kCenterplatePosition] += c.t65 * T64 * x[8].real() - c.h2 * body_r;
+    im[kCenterplatePosition] += c.t65 * T64 * x[8].imag() - c.h2 * body_i;
+    re[kCenterplateForce] += c.wc * body_r;
+    im[kCenterplateForce] += c.wc * body_i;
+    for (int ax = 0; ax < kAxles; ++ax) {
+        const int b = ax < 2 ? 0 : 3;
+        const auto& a = c.axle[std::size_t(ax)];
+        const double b_x = a.bx_per_w * w, b_t = a.bt_per_w * w, b_w = a.bw_per_w * w;
+        const double stat =
+            with_static ? (input == TrackInput::alignment ? a.stat_a : a.stat_c) : 0.0;
+        const double x1r = x[b].real(), x1i = x[b].imag(), x2r = x[b + 1].real(),
+                     x2i = x[b + 1].imag(), x3r = x[b + 2].real(), x3i = x[b + 2].imag();
+        double fr, fi;
+        if (complex_product) {
+            fr = a.a_x * x1r - b_x * x1i + a.a_t * x2r - b_t * x2i + a.a_w * x3r - b_w * x3i + stat;
+            fi = a.a_x * x1i + b_x * x1r + a.a_t * x2i + b_t * x2r + a.a_w * x3i + b_w * x3r;
+        } else {  // FR9DOF [D4]
+            fr = b_x * x1i + a.a_x * x1r + b_t * x2i + a.a_t * x2r + b_w * x3i + a.a_w * x3r + stat;
+            fi = b_x * x1r + a.a_x * x1i + b_t * x2r + a.a_t * x2i + b_w * x3r + a.a_w * x3i + stat;
+        }
+        re[kAxleForce0 + ax] += fr;
+        im[kAxleForce0 + ax] += fi;
+    }
+}
+
+/// True when any response coefficient has a derivative (else coupled(dc, ...) adds zeros).
+bool any_nonzero(const Coefficients& c) {
+    for (const auto& a : c.axle)
+        for (double v : {a.a_x, a.bx_per_w, a.a_t, a.bt_per_w, a.a_w, a.bw_per_w, a.stat_a, a.stat_c})
+            if (v != 0) return true;
+    return c.wc != 0 || c.t65 != 0 || c.h2 != 0;
 }
 
 /// Temporal track PSDs of eqs. (15)-(16) on a scalar T (lib/track_psd.cpp, operand for
@@ -449,7 +491,8 @@ Prepared prepare(const VehicleParams& car, const TrackSpectra& track, double spe
 }
 
 /// One frequency point: the transfer functions, the track PSDs, and per parameter i the
-/// DOFs' derivatives dX (columns 2i alignment, 2i + 1 crosslevel) and the PSDs' (dSa, dSc).
+/// DOFs' derivatives dX (columns 2i alignment, 2i + 1 crosslevel, 9 entries each, in the
+/// block's right-hand-side buffer) and the PSDs' (dSa, dSc).
 struct Point {
     std::size_t k = 0;
     double f = 0, w = 0;
@@ -457,11 +500,69 @@ struct Point {
     Eigen::Matrix<cd, kQuantities, 1> qa, qc;
     double Sa = 0, Sc = 0;
     Dual dSa, dSc;
-    Eigen::Matrix<cd, 9, Eigen::Dynamic> dX;
+    const cd* dX = nullptr;      ///< column r at dX + 9 r, r < 2 P
     Eigen::Matrix<cd, 4, 1> u4;  ///< U_a = exp(j sgn w l_a / V)
+
+    Eigen::Map<const Vec9c> dx(std::size_t r) const { return Eigen::Map<const Vec9c>(dX + 9 * r); }
 };
 
-/// Calls visit(point) at every frequency the analysis did not find singular.
+/// The 2 P right-hand sides dF/dp - dZ/dp X of a point into b (column 2 i alignment, 2 i + 1
+/// crosslevel, 9 entries each), from each parameter's nonzeros of dZ and dB:
+///   - dZ X with dZ = dK - w^2 dM + j w dC, + (dB0 + j w dB1) U, + (B0 + j w B1) dU.
+void build_rhs(const Prepared& pr, const Point& pt, const VehicleModel& model, double speed,
+               cd* b) {
+    const std::size_t P = pr.P;
+    const double w = pt.w, w2 = w * w, sgn = pr.sgn;
+    std::fill(b, b + 18 * P, cd(0));
+    const Eigen::Matrix<cd, 4, 1>& u4 = pt.u4;
+    cd u8[8];
+    for (int a = 0; a < 4; ++a) u8[2 * a] = u8[2 * a + 1] = u4(a);
+    const Vec9c& Xa = pt.Xa;
+    const Vec9c& Xc = pt.Xc;
+    for (std::size_t i = 0; i < P; ++i) {
+        const SparseDerivative& x = pr.sp[i];
+        cd* const ra = b + 18 * i;
+        cd* const rc = ra + 9;
+        for (const ZEntry& e : x.z) {
+            const cd z(e.dk - w2 * e.dm, w * e.dc);
+            ra[e.r] -= z * Xa(e.c);
+            rc[e.r] -= z * Xc(e.c);
+        }
+        for (const BEntry& e : x.ba) ra[e.r] += cd(e.b0, w * e.b1) * u8[e.c];
+        for (const BEntry& e : x.bc) rc[e.r] += cd(e.b0, w * e.b1) * u4(e.c);
+        if (x.delay) {
+            // dU_a/dp = U_a j sgn w (dl_a V - l_a dV) / V^2
+            const ModelParts& d = pr.dm[i];
+            cd du4[4];
+            for (int a = 0; a < 4; ++a) {
+                const double l = model.axle_delay_distance[std::size_t(a)];
+                const double dph =
+                    sgn * w * (d.l[std::size_t(a)] * speed - l * pr.dV[i]) / (speed * speed);
+                du4[a] = u4(a) * cd(0.0, dph);
+            }
+            cd ta[9] = {}, tc[9] = {};
+            for (int c = 0; c < 8; ++c)
+                for (int r = 0; r < 9; ++r)
+                    ta[r] += cd(model.alignment_constant(r, c), w * model.alignment_rate(r, c)) *
+                             du4[c / 2];
+            for (int c = 0; c < 4; ++c)
+                for (int r = 0; r < 9; ++r)
+                    tc[r] += cd(model.crosslevel_constant(r, c), w * model.crosslevel_rate(r, c)) *
+                             du4[c];
+            for (int r = 0; r < 9; ++r) {
+                ra[r] += ta[r];
+                rc[r] += tc[r];
+            }
+        }
+    }
+}
+
+/// Calls visit(point) at every frequency the analysis did not find singular, in frequency
+/// order. The points are taken kTransferBlock at a time: one lane-kernel LU of Z at each
+/// (detail::factor_block, the factors TransferSolver::solve uses) solves the 2 P right-hand
+/// sides dF/dp - dZ/dp X of all of them (detail::solve_block); a point whose lane pivots
+/// are not usable (never one the analysis kept, whose solve used the same factors) falls back
+/// to Eigen's LU.
 template <class Visit>
 void for_each_point(const Prepared& pr, const TrackSpectra& track, double speed,
                     const std::vector<double>& f_hz, Visit&& visit) {
@@ -469,27 +570,50 @@ void for_each_point(const Prepared& pr, const TrackSpectra& track, double speed,
     const VehicleModel& model = r.model;
     const std::size_t P = pr.P;
     const auto PI = Eigen::Index(P);
-    const auto M = detail::as_eigen(model.mass);
-    const auto C = detail::as_eigen(model.damping);
-    const auto K = detail::as_eigen(model.stiffness);
-    const Eigen::Matrix<double, 9, 8> Ba0 = detail::as_eigen(model.alignment_constant);
-    const Eigen::Matrix<double, 9, 8> Ba1 = detail::as_eigen(model.alignment_rate);
-    const Eigen::Matrix<double, 9, 4> Bc0 = detail::as_eigen(model.crosslevel_constant);
-    const Eigen::Matrix<double, 9, 4> Bc1 = detail::as_eigen(model.crosslevel_rate);
+    const std::size_t nrhs = 2 * P;
     const TransferSolver solver(model);
     const double sgn = pr.sgn;
-    const bool any_delay =
-        std::any_of(pr.sp.begin(), pr.sp.end(), [](const SparseDerivative& x) { return x.delay; });
 
-    Point pt;
-    Eigen::Matrix<cd, 9, Eigen::Dynamic> rhs(9, 2 * PI);
-    pt.dX.resize(9, 2 * PI);
+    constexpr int B = kTransferBlock;
+    std::array<Point, B> pts;
+    std::vector<cd> rhs(std::size_t(B) * nrhs * 9);
+    detail::BlockFactors lu;
+    int n = 0;
+
+    // Solves and visits the n points gathered.
+    auto flush = [&] {
+        if (n == 0) return;
+        if (P > 0) {
+            double omega[B];
+            for (int l = 0; l < n; ++l) omega[l] = pts[std::size_t(l)].w;
+            detail::factor_block(model, omega, n, lu);
+            detail::solve_block(lu, int(nrhs), rhs.data());
+            for (int l = 0; l < n; ++l) {
+                if (!lu.singular[l]) continue;
+                Point& pt = pts[std::size_t(l)];
+                const cd jw(0.0, pt.w);
+                const Mat9c Z = detail::as_eigen(model.stiffness).cast<cd>() -
+                                (pt.w * pt.w) * detail::as_eigen(model.mass).cast<cd>() +
+                                jw * detail::as_eigen(model.damping).cast<cd>();
+                const Eigen::PartialPivLU<Mat9c> elu(Z);
+                cd* const b = rhs.data() + std::size_t(l) * nrhs * 9;
+                build_rhs(pr, pt, model, speed, b);
+                for (std::size_t c = 0; c < nrhs; ++c) {
+                    Eigen::Map<Vec9c> x(b + 9 * c);
+                    x = elu.solve(Vec9c(x));
+                }
+            }
+        }
+        for (int l = 0; l < n; ++l) visit(static_cast<const Point&>(pts[std::size_t(l)]));
+        n = 0;
+    };
+
     for (std::size_t k = 0; k < f_hz.size(); ++k) {
         const auto kk = Eigen::Index(k);
         if (std::isnan(r.alignment.psd(kk, 0)) || std::isnan(r.crosslevel.psd(kk, 0))) continue;
+        Point& pt = pts[std::size_t(n)];
         const double f = f_hz[k];
         const double w = solver.omega_of(f);
-        const cd jw(0.0, w);
         pt.k = k;
         pt.f = f;
         pt.w = w;
@@ -512,66 +636,21 @@ void for_each_point(const Prepared& pr, const TrackSpectra& track, double speed,
             const double ph = sgn * w * model.axle_delay_distance[std::size_t(a)] / speed;
             pt.u4(a) = {std::cos(ph), std::sin(ph)};
         }
-
-        if (P > 0) {
-            const Vec9c& Xa = pt.Xa;
-            const Vec9c& Xc = pt.Xc;
-            const Mat9c Z = K.cast<cd>() - (w * w) * M.cast<cd>() + jw * C.cast<cd>();
-            const Eigen::PartialPivLU<Mat9c> lu(Z);
-            const Eigen::Matrix<cd, 4, 1>& u4 = pt.u4;
-            Eigen::Matrix<cd, 8, 1> u8;
-            for (int a = 0; a < 4; ++a) u8(2 * a) = u8(2 * a + 1) = u4(a);
-            Eigen::Matrix<cd, 9, 8> Ga;
-            Eigen::Matrix<cd, 9, 4> Gc;
-            if (any_delay) {
-                Ga = Ba0.cast<cd>() + jw * Ba1.cast<cd>();
-                Gc = Bc0.cast<cd>() + jw * Bc1.cast<cd>();
-            }
-            const double w2 = w * w;
-            for (std::size_t i = 0; i < P; ++i) {
-                const SparseDerivative& x = pr.sp[i];
-                Vec9c ra = Vec9c::Zero(), rc = Vec9c::Zero();
-                // - dZ X, dZ = dK - w^2 dM + j w dC
-                for (const ZEntry& e : x.z) {
-                    const cd z(e.dk - w2 * e.dm, w * e.dc);
-                    ra(e.r) -= z * Xa(e.c);
-                    rc(e.r) -= z * Xc(e.c);
-                }
-                // + (dB0 + j w dB1) U
-                for (const BEntry& e : x.ba) ra(e.r) += cd(e.b0, w * e.b1) * u8(e.c);
-                for (const BEntry& e : x.bc) rc(e.r) += cd(e.b0, w * e.b1) * u4(e.c);
-                if (x.delay) {
-                    // + (B0 + j w B1) dU, dU_a/dp = U_a j sgn w (dl_a V - l_a dV) / V^2
-                    const ModelParts& d = pr.dm[i];
-                    Eigen::Matrix<cd, 4, 1> du4;
-                    for (int a = 0; a < 4; ++a) {
-                        const double l = model.axle_delay_distance[std::size_t(a)];
-                        const double dph =
-                            sgn * w * (d.l[std::size_t(a)] * speed - l * pr.dV[i]) / (speed * speed);
-                        du4(a) = u4(a) * cd(0.0, dph);
-                    }
-                    Eigen::Matrix<cd, 8, 1> du8;
-                    for (int a = 0; a < 4; ++a) du8(2 * a) = du8(2 * a + 1) = du4(a);
-                    ra += Ga * du8;
-                    rc += Gc * du4;
-                }
-                rhs.col(Eigen::Index(2 * i)) = ra;
-                rhs.col(Eigen::Index(2 * i + 1)) = rc;
-            }
-            pt.dX = lu.solve(rhs);
-        }
-        visit(static_cast<const Point&>(pt));
+        cd* const b = rhs.data() + std::size_t(n) * nrhs * 9;
+        pt.dX = b;
+        if (P > 0) build_rhs(pr, pt, model, speed, b);
+        if (++n == B) flush();
     }
+    flush();
 }
 
 /// The derivatives of the 15 quantities at a point along parameter i (both inputs).
 void quantity_derivatives(const Prepared& pr, const Point& pt, std::size_t i,
                           Eigen::Matrix<cd, kQuantities, 1>& dqa,
                           Eigen::Matrix<cd, kQuantities, 1>& dqc) {
-    const auto ii = Eigen::Index(i);
     dqa.setZero();
     dqc.setZero();
-    const Vec9c dXa = pt.dX.col(2 * ii), dXc = pt.dX.col(2 * ii + 1);
+    const Vec9c dXa = pt.dx(2 * i), dXc = pt.dx(2 * i + 1);
     dqa.head<9>() = dXa;
     dqc.head<9>() = dXc;
     coupled(pr.c0, pt.w, pr.g, pr.cp, TrackInput::alignment, dXa, false, dqa);
@@ -619,40 +698,69 @@ SpeedSensitivity speed_sensitivity(const VehicleParams& car, const TrackSpectra&
     double f_prev = 0;
     bool have_prev = false;
 
+    // Which parameters move the response coefficients (the others' coupled(dc, X) is zero).
+    std::vector<char> has_dc(P);
+    for (std::size_t i = 0; i < P; ++i) has_dc[i] = any_nonzero(pr.dc[i]);
+
     for_each_point(pr, track, speed, f_hz, [&](const Point& pt) {
         const double f = pt.f;
-        const auto& qa = pt.qa;
-        const auto& qc = pt.qc;
         const double Sa = pt.Sa, Sc = pt.Sc;
-        // The PSDs of this point and their derivatives.
+        // The PSDs of this point; the quantities split into real and imaginary parts, the
+        // track-input column (15) zero in every array so that the loops over q run over 16.
         const double sq = std::sqrt(Sa * Sc);
+        alignas(64) double ar[kSpectra] = {}, ai[kSpectra] = {}, cr[kSpectra] = {},
+                           ci[kSpectra] = {}, na[kSpectra] = {}, nc[kSpectra] = {},
+                           cross[kSpectra] = {};
         for (int q = 0; q < kQuantities; ++q) {
-            const double na = std::norm(qa(q)), nc = std::norm(qc(q));
-            comb_cur[q] = na * Sa + nc * Sc + 2 * gamma * (std::conj(qa(q)) * qc(q)).real() * sq;
+            ar[q] = pt.qa(q).real();
+            ai[q] = pt.qa(q).imag();
+            cr[q] = pt.qc(q).real();
+            ci[q] = pt.qc(q).imag();
+            na[q] = ar[q] * ar[q] + ai[q] * ai[q];
+            nc[q] = cr[q] * cr[q] + ci[q] * ci[q];
+            cross[q] = ar[q] * cr[q] + ai[q] * ci[q];  // Re(conj(qa) qc)
+            comb_cur[q] = na[q] * Sa + nc[q] * Sc + 2 * gamma * cross[q] * sq;
         }
         comb_cur[kTrackInputColumn] = 0;
-        Eigen::Matrix<cd, kQuantities, 1> dqa, dqc;
         for (std::size_t i = 0; i < P; ++i) {
             const auto ii = Eigen::Index(i);
-            quantity_derivatives(pr, pt, i, dqa, dqc);
+            // dq = dofs(dX) + coupled(c, dX) + coupled(dc, X) + static(dc), both inputs.
+            alignas(64) double dar[kSpectra] = {}, dai[kSpectra] = {}, dcr[kSpectra] = {},
+                               dci[kSpectra] = {};
+            const cd* const dXa = pt.dX + 18 * i;
+            const cd* const dXc = dXa + 9;
+            for (int q = 0; q < kDofs; ++q) {
+                dar[q] = dXa[q].real();
+                dai[q] = dXa[q].imag();
+                dcr[q] = dXc[q].real();
+                dci[q] = dXc[q].imag();
+            }
+            coupled_split(pr.c0, pt.w, pr.g, pr.cp, TrackInput::alignment, dXa, false, dar, dai);
+            coupled_split(pr.c0, pt.w, pr.g, pr.cp, TrackInput::crosslevel, dXc, false, dcr, dci);
+            if (has_dc[i]) {
+                coupled_split(pr.dc[i], pt.w, pr.g, pr.cp, TrackInput::alignment, pt.Xa.data(),
+                              true, dar, dai);
+                coupled_split(pr.dc[i], pt.w, pr.g, pr.cp, TrackInput::crosslevel, pt.Xc.data(),
+                              true, dcr, dci);
+            }
             const double dsa = track_terms ? der(pt.dSa, ii) : 0.0;
             const double dsc = track_terms ? der(pt.dSc, ii) : 0.0;
             const double dsq = sq > 0 ? (dsa * Sc + Sa * dsc) / (2 * sq) : 0.0;
-            for (int q = 0; q < kQuantities; ++q) {
-                const double ra = 2 * (std::conj(qa(q)) * dqa(q)).real();
-                const double rc = 2 * (std::conj(qc(q)) * dqc(q)).real();
-                const double na = std::norm(qa(q)), nc = std::norm(qc(q));
-                cur[0][i][q] = ra * Sa + na * dsa;
-                cur[1][i][q] = rc * Sc + nc * dsc;
-                const double cross = (std::conj(qa(q)) * qc(q)).real();
-                const double dcross =
-                    (std::conj(dqa(q)) * qc(q) + std::conj(qa(q)) * dqc(q)).real();
-                cur[2][i][q] = cur[0][i][q] + cur[1][i][q] +
-                               2 * gamma * (dcross * sq + cross * dsq);
+            double* const c0 = cur[0][i].data();
+            double* const c1 = cur[1][i].data();
+            double* const c2 = cur[2][i].data();
+            for (int q = 0; q < kSpectra; ++q) {
+                const double ra = 2 * (ar[q] * dar[q] + ai[q] * dai[q]);  // 2 Re(conj(qa) dqa)
+                const double rc = 2 * (cr[q] * dcr[q] + ci[q] * dci[q]);
+                c0[q] = ra * Sa + na[q] * dsa;
+                c1[q] = rc * Sc + nc[q] * dsc;
+                // Re(conj(dqa) qc + conj(qa) dqc)
+                const double dcross = (dar[q] * cr[q] + dai[q] * ci[q]) + (ar[q] * dcr[q] + ai[q] * dci[q]);
+                c2[q] = c0[q] + c1[q] + 2 * gamma * (dcross * sq + cross[q] * dsq);
             }
-            cur[0][i][kTrackInputColumn] = dsa;
-            cur[1][i][kTrackInputColumn] = dsc;
-            cur[2][i][kTrackInputColumn] = 0;
+            c0[kTrackInputColumn] = dsa;
+            c1[kTrackInputColumn] = dsc;
+            c2[kTrackInputColumn] = 0;
         }
         if (have_prev) {
             const double half_df = (f - f_prev) / 2;
@@ -964,7 +1072,7 @@ ExtendedSensitivity extended_sensitivity(const VehicleParams& car, const TrackSp
             }
             for (int in = 0; in < 2; ++in) {
                 const Vec9c X = in == 0 ? pt.Xa : pt.Xc;
-                const Vec9c dX = pt.dX.col(2 * ii + in);
+                const Vec9c dX = pt.dx(2 * i + std::size_t(in));
                 auto& d = dT[in];
                 for (int q = 0; q < kQuantities; ++q) d[std::size_t(q)] = in == 0 ? dqa(q) : dqc(q);
                 for (int q = 0; q < kDofs; ++q) {
