@@ -253,7 +253,11 @@ struct QuadraticEigen {
     Vec9c v, w;
 };
 
-QuadraticEigen quadratic_eigen(const Mat9& M, const Mat9& C, const Mat9& K, cd s) {
+/// exact_last: the null vectors at the final s, from one more SVD (critical_speed_sensitivity,
+/// whose Newton iteration on V calls this at every step); else, after a converged step, the
+/// last iteration's (speed_sensitivity's least damped mode).
+QuadraticEigen quadratic_eigen(const Mat9& M, const Mat9& C, const Mat9& K, cd s,
+                               bool exact_last = true) {
     QuadraticEigen e;
     for (int it = 0; it < 3; ++it) {
         const Mat9c Q = (s * s) * M.cast<cd>() + s * C.cast<cd>() + K.cast<cd>();
@@ -265,7 +269,14 @@ QuadraticEigen quadratic_eigen(const Mat9& M, const Mat9& C, const Mat9& K, cd s
         if (den == cd(0)) break;
         const cd step = num / den;
         s -= step;
-        if (std::abs(step) <= 1e-15 * std::abs(s)) break;
+        if (std::abs(step) <= 1e-15 * std::abs(s)) {
+            if (exact_last) break;
+            // Converged: the last step moved s by at most 1e-15 |s|, so the null vectors
+            // just computed are those at s to that order (one 9x9 SVD fewer; ds/dp is a
+            // ratio of forms in v and w, so it moves by that order too).
+            e.s = s;
+            return e;
+        }
     }
     e.s = s;
     const Mat9c Q = (s * s) * M.cast<cd>() + s * C.cast<cd>() + K.cast<cd>();
@@ -431,6 +442,7 @@ struct Prepared {
     std::vector<Coefficients> dc;
     Coefficients c0;
     std::vector<SparseDerivative> sp;
+    std::vector<BEntry> ba_model, bc_model;  ///< the nonzeros of the model's B0, B1
     std::vector<double> dV;
     bool track_terms = false;
     TrackDuals td;
@@ -477,6 +489,15 @@ Prepared prepare(const VehicleParams& car, const TrackSpectra& track, double spe
         s.delay = o.seeds.speed(Eigen::Index(i)) != 0 ||
                   std::any_of(d.l.begin(), d.l.end(), [](double x) { return x != 0; });
     }
+    const VehicleModel& vm = o.r.model;
+    for (int c = 0; c < 8; ++c)
+        for (int r = 0; r < 9; ++r)
+            if (vm.alignment_constant(r, c) != 0 || vm.alignment_rate(r, c) != 0)
+                o.ba_model.push_back({r, c, vm.alignment_constant(r, c), vm.alignment_rate(r, c)});
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 9; ++r)
+            if (vm.crosslevel_constant(r, c) != 0 || vm.crosslevel_rate(r, c) != 0)
+                o.bc_model.push_back({r, c, vm.crosslevel_constant(r, c), vm.crosslevel_rate(r, c)});
     o.dV.assign(P, 0.0);
     for (std::size_t i = 0; i < P; ++i) o.dV[i] = o.seeds.speed(Eigen::Index(i));
     o.track_terms = std::any_of(params.begin(), params.end(), [](const auto& p) {
@@ -490,6 +511,15 @@ Prepared prepare(const VehicleParams& car, const TrackSpectra& track, double spe
     return o;
 }
 
+/// The block's right-hand sides in the lanes' layout (detail::solve_block_split): the real
+/// part of entry j of right-hand side r (of nr) at lane l is at split_at(r, j, nr) + l, its
+/// imaginary part nr kLanes further on: for one entry and lane, the right-hand sides are
+/// kLanes apart (the per-parameter loops read them in order).
+constexpr std::size_t kLanes = kTransferBlock;
+constexpr std::size_t split_at(std::size_t r, int j, std::size_t nr) {
+    return (std::size_t(j) * 2 * nr + r) * kLanes;
+}
+
 /// One frequency point: the transfer functions, the track PSDs, and per parameter i the
 /// DOFs' derivatives dX (columns 2i alignment, 2i + 1 crosslevel, 9 entries each, in the
 /// block's right-hand-side buffer) and the PSDs' (dSa, dSc).
@@ -500,61 +530,131 @@ struct Point {
     Eigen::Matrix<cd, kQuantities, 1> qa, qc;
     double Sa = 0, Sc = 0;
     Dual dSa, dSc;
-    const cd* dX = nullptr;      ///< column r at dX + 9 r, r < 2 P
+    const double* dX = nullptr;  ///< this point's lane of the block's buffer (split_at)
+    std::size_t nrhs = 0;        ///< 2 P
     Eigen::Matrix<cd, 4, 1> u4;  ///< U_a = exp(j sgn w l_a / V)
 
-    Eigen::Map<const Vec9c> dx(std::size_t r) const { return Eigen::Map<const Vec9c>(dX + 9 * r); }
+    /// Entry j of right-hand side (solution) r, r < 2 P.
+    cd dx(std::size_t r, int j) const {
+        const double* e = dX + split_at(r, j, nrhs);
+        return {e[0], e[nrhs * kLanes]};
+    }
+    Vec9c dx(std::size_t r) const {
+        Vec9c v;
+        for (int j = 0; j < 9; ++j) v(j) = dx(r, j);
+        return v;
+    }
 };
 
-/// The 2 P right-hand sides dF/dp - dZ/dp X of a point into b (column 2 i alignment, 2 i + 1
-/// crosslevel, 9 entries each), from each parameter's nonzeros of dZ and dB:
+/// The 2 P right-hand sides dF/dp - dZ/dp X of the block's points pts[l], l < n, into b (the
+/// lanes' layout, split_at; column 2 i alignment, 2 i + 1 crosslevel, b zero on entry; lanes
+/// l >= n stay zero), from each parameter's nonzeros of dZ and dB:
 ///   - dZ X with dZ = dK - w^2 dM + j w dC, + (dB0 + j w dB1) U, + (B0 + j w B1) dU.
-void build_rhs(const Prepared& pr, const Point& pt, const VehicleModel& model, double speed,
-               cd* b) {
+/// The loops over the lanes are innermost: the same operations for every point, on
+/// contiguous lanes. Complex products written out (the values are finite).
+void build_rhs(const Prepared& pr, const Point* pts, int n, const VehicleModel& model,
+               double speed, double* b) {
+    constexpr int L = int(kLanes);
     const std::size_t P = pr.P;
-    const double w = pt.w, w2 = w * w, sgn = pr.sgn;
-    std::fill(b, b + 18 * P, cd(0));
-    const Eigen::Matrix<cd, 4, 1>& u4 = pt.u4;
-    cd u8[8];
-    for (int a = 0; a < 4; ++a) u8[2 * a] = u8[2 * a + 1] = u4(a);
-    const Vec9c& Xa = pt.Xa;
-    const Vec9c& Xc = pt.Xc;
-    for (std::size_t i = 0; i < P; ++i) {
-        const SparseDerivative& x = pr.sp[i];
-        cd* const ra = b + 18 * i;
-        cd* const rc = ra + 9;
-        for (const ZEntry& e : x.z) {
-            const cd z(e.dk - w2 * e.dm, w * e.dc);
-            ra[e.r] -= z * Xa(e.c);
-            rc[e.r] -= z * Xc(e.c);
+    const std::size_t nr = 2 * P, im = nr * kLanes;
+    const double sgn = pr.sgn;
+    alignas(64) double w[L] = {}, w2[L] = {};
+    alignas(64) double xar[9][L] = {}, xai[9][L] = {}, xcr[9][L] = {}, xci[9][L] = {};
+    alignas(64) double u4r[4][L] = {}, u4i[4][L] = {};
+    for (int l = 0; l < n; ++l) {
+        const Point& pt = pts[l];
+        w[l] = pt.w;
+        w2[l] = pt.w * pt.w;
+        for (int j = 0; j < 9; ++j) {
+            xar[j][l] = pt.Xa(j).real();
+            xai[j][l] = pt.Xa(j).imag();
+            xcr[j][l] = pt.Xc(j).real();
+            xci[j][l] = pt.Xc(j).imag();
         }
-        for (const BEntry& e : x.ba) ra[e.r] += cd(e.b0, w * e.b1) * u8[e.c];
-        for (const BEntry& e : x.bc) rc[e.r] += cd(e.b0, w * e.b1) * u4(e.c);
-        if (x.delay) {
-            // dU_a/dp = U_a j sgn w (dl_a V - l_a dV) / V^2
-            const ModelParts& d = pr.dm[i];
-            cd du4[4];
-            for (int a = 0; a < 4; ++a) {
-                const double l = model.axle_delay_distance[std::size_t(a)];
-                const double dph =
-                    sgn * w * (d.l[std::size_t(a)] * speed - l * pr.dV[i]) / (speed * speed);
-                du4[a] = u4(a) * cd(0.0, dph);
-            }
-            cd ta[9] = {}, tc[9] = {};
-            for (int c = 0; c < 8; ++c)
-                for (int r = 0; r < 9; ++r)
-                    ta[r] += cd(model.alignment_constant(r, c), w * model.alignment_rate(r, c)) *
-                             du4[c / 2];
-            for (int c = 0; c < 4; ++c)
-                for (int r = 0; r < 9; ++r)
-                    tc[r] += cd(model.crosslevel_constant(r, c), w * model.crosslevel_rate(r, c)) *
-                             du4[c];
-            for (int r = 0; r < 9; ++r) {
-                ra[r] += ta[r];
-                rc[r] += tc[r];
-            }
+        for (int a = 0; a < 4; ++a) {
+            u4r[a][l] = pt.u4(a).real();
+            u4i[a][l] = pt.u4(a).imag();
         }
     }
+    for (std::size_t i = 0; i < P; ++i) {
+        const SparseDerivative& x = pr.sp[i];
+        const std::size_t ia = 2 * i, ic = 2 * i + 1;
+        for (const ZEntry& e : x.z) {
+            double* const are = b + split_at(ia, e.r, nr);
+            double* const aim = are + im;
+            double* const cre = b + split_at(ic, e.r, nr);
+            double* const cim = cre + im;
+            const double* const pr_ = xar[e.c];
+            const double* const pi_ = xai[e.c];
+            const double* const qr_ = xcr[e.c];
+            const double* const qi_ = xci[e.c];
+            for (int l = 0; l < L; ++l) {
+                const double zr = e.dk - w2[l] * e.dm, zi = w[l] * e.dc;
+                are[l] -= zr * pr_[l] - zi * pi_[l];
+                aim[l] -= zr * pi_[l] + zi * pr_[l];
+                cre[l] -= zr * qr_[l] - zi * qi_[l];
+                cim[l] -= zr * qi_[l] + zi * qr_[l];
+            }
+        }
+        for (const BEntry& e : x.ba) {  // U_a for the columns 2a, 2a + 1
+            double* const re = b + split_at(ia, e.r, nr);
+            double* const bim = re + im;
+            const double* const ur = u4r[e.c / 2];
+            const double* const ui = u4i[e.c / 2];
+            for (int l = 0; l < L; ++l) {
+                const double br = e.b0, bi = w[l] * e.b1;
+                re[l] += br * ur[l] - bi * ui[l];
+                bim[l] += br * ui[l] + bi * ur[l];
+            }
+        }
+        for (const BEntry& e : x.bc) {
+            double* const re = b + split_at(ic, e.r, nr);
+            double* const bim = re + im;
+            const double* const ur = u4r[e.c];
+            const double* const ui = u4i[e.c];
+            for (int l = 0; l < L; ++l) {
+                const double br = e.b0, bi = w[l] * e.b1;
+                re[l] += br * ur[l] - bi * ui[l];
+                bim[l] += br * ui[l] + bi * ur[l];
+            }
+        }
+        if (x.delay) {
+            // dU_a/dp = U_a j sgn w (dl_a V - l_a dV) / V^2, times the model's B0 + j w B1
+            // (its nonzeros)
+            const ModelParts& d = pr.dm[i];
+            alignas(64) double dur[4][L], dui[4][L];
+            for (int a = 0; a < 4; ++a) {
+                const double la = model.axle_delay_distance[std::size_t(a)];
+                for (int l = 0; l < L; ++l) {
+                    const double dph =
+                        sgn * w[l] * (d.l[std::size_t(a)] * speed - la * pr.dV[i]) / (speed * speed);
+                    dur[a][l] = u4r[a][l] * 0.0 - u4i[a][l] * dph;  // U_a (0 + j dph)
+                    dui[a][l] = u4r[a][l] * dph + u4i[a][l] * 0.0;
+                }
+            }
+            alignas(64) double tar[9][L] = {}, tai[9][L] = {}, tcr[9][L] = {}, tci[9][L] = {};
+            for (const BEntry& e : pr.ba_model)
+                for (int l = 0; l < L; ++l) {
+                    const double br = e.b0, bi = w[l] * e.b1;
+                    tar[e.r][l] += br * dur[e.c / 2][l] - bi * dui[e.c / 2][l];
+                    tai[e.r][l] += br * dui[e.c / 2][l] + bi * dur[e.c / 2][l];
+                }
+            for (const BEntry& e : pr.bc_model)
+                for (int l = 0; l < L; ++l) {
+                    const double br = e.b0, bi = w[l] * e.b1;
+                    tcr[e.r][l] += br * dur[e.c][l] - bi * dui[e.c][l];
+                    tci[e.r][l] += br * dui[e.c][l] + bi * dur[e.c][l];
+                }
+            for (int r = 0; r < 9; ++r)
+                for (int l = 0; l < L; ++l) {
+                    b[split_at(ia, r, nr) + std::size_t(l)] += tar[r][l];
+                    b[split_at(ia, r, nr) + im + std::size_t(l)] += tai[r][l];
+                    b[split_at(ic, r, nr) + std::size_t(l)] += tcr[r][l];
+                    b[split_at(ic, r, nr) + im + std::size_t(l)] += tci[r][l];
+                }
+        }
+    }
+    // Lanes l >= n: w, X and U are zero there, so every entry stays 0.
 }
 
 /// Calls visit(point) at every frequency the analysis did not find singular, in frequency
@@ -576,7 +676,7 @@ void for_each_point(const Prepared& pr, const TrackSpectra& track, double speed,
 
     constexpr int B = kTransferBlock;
     std::array<Point, B> pts;
-    std::vector<cd> rhs(std::size_t(B) * nrhs * 9);
+    std::vector<double> rhs(nrhs * 9 * 2 * kLanes, 0.0), spare;
     detail::BlockFactors lu;
     int n = 0;
 
@@ -587,24 +687,38 @@ void for_each_point(const Prepared& pr, const TrackSpectra& track, double speed,
             double omega[B];
             for (int l = 0; l < n; ++l) omega[l] = pts[std::size_t(l)].w;
             detail::factor_block(model, omega, n, lu);
-            detail::solve_block(lu, int(nrhs), rhs.data());
+            build_rhs(pr, pts.data(), n, model, speed, rhs.data());
+            detail::solve_block_split(lu, int(nrhs), rhs.data());
             for (int l = 0; l < n; ++l) {
                 if (!lu.singular[l]) continue;
-                Point& pt = pts[std::size_t(l)];
+                const Point& pt = pts[std::size_t(l)];
+                spare.resize(rhs.size());
                 const cd jw(0.0, pt.w);
                 const Mat9c Z = detail::as_eigen(model.stiffness).cast<cd>() -
                                 (pt.w * pt.w) * detail::as_eigen(model.mass).cast<cd>() +
                                 jw * detail::as_eigen(model.damping).cast<cd>();
                 const Eigen::PartialPivLU<Mat9c> elu(Z);
-                cd* const b = rhs.data() + std::size_t(l) * nrhs * 9;
-                build_rhs(pr, pt, model, speed, b);
+                // The right-hand sides were overwritten by the solve: built again.
+                std::fill(spare.begin(), spare.end(), 0.0);
+                build_rhs(pr, pts.data(), n, model, speed, spare.data());
+                double* const b = rhs.data() + l;
+                for (std::size_t c = 0; c < nrhs; ++c)
+                    for (int j = 0; j < 9; ++j) {
+                        const std::size_t e = split_at(c, j, nrhs);
+                        b[e] = spare[e + std::size_t(l)];
+                        b[e + nrhs * kLanes] = spare[e + nrhs * kLanes + std::size_t(l)];
+                    }
                 for (std::size_t c = 0; c < nrhs; ++c) {
-                    Eigen::Map<Vec9c> x(b + 9 * c);
-                    x = elu.solve(Vec9c(x));
+                    const Vec9c x = elu.solve(pt.dx(c));
+                    for (int j = 0; j < 9; ++j) {
+                        b[split_at(c, j, nrhs)] = x(j).real();
+                        b[split_at(c, j, nrhs) + nrhs * kLanes] = x(j).imag();
+                    }
                 }
             }
         }
         for (int l = 0; l < n; ++l) visit(static_cast<const Point&>(pts[std::size_t(l)]));
+        std::fill(rhs.begin(), rhs.end(), 0.0);  // the next block's sums start at zero
         n = 0;
     };
 
@@ -636,9 +750,8 @@ void for_each_point(const Prepared& pr, const TrackSpectra& track, double speed,
             const double ph = sgn * w * model.axle_delay_distance[std::size_t(a)] / speed;
             pt.u4(a) = {std::cos(ph), std::sin(ph)};
         }
-        cd* const b = rhs.data() + std::size_t(n) * nrhs * 9;
-        pt.dX = b;
-        if (P > 0) build_rhs(pr, pt, model, speed, b);
+        pt.dX = rhs.data() + n;
+        pt.nrhs = nrhs;
         if (++n == B) flush();
     }
     flush();
@@ -657,6 +770,83 @@ void quantity_derivatives(const Prepared& pr, const Point& pt, std::size_t i,
     coupled(pr.dc[i], pt.w, pr.g, pr.cp, TrackInput::alignment, pt.Xa, true, dqa);
     coupled(pr.c0, pt.w, pr.g, pr.cp, TrackInput::crosslevel, dXc, false, dqc);
     coupled(pr.dc[i], pt.w, pr.g, pr.cp, TrackInput::crosslevel, pt.Xc, true, dqc);
+}
+
+}  // namespace
+
+namespace {
+
+/// coupled(c, dX, with_static = false) for P parameters at once: entry j of parameter i's dX
+/// at x?[j P + i], the quantities 9..14 into o?[(q - 9) P + i] (overwritten). The same
+/// operations per parameter as coupled_split() on zeros; the loops over the parameters
+/// innermost.
+void coupled_all(const Coefficients& c0, double w, double g, bool complex_product,
+                 std::size_t P, const double* __restrict xr, const double* __restrict xi,
+                 double* __restrict orr, double* __restrict oi) {
+    const double T64 = -w * w;
+    double* const pr_ = orr + (kCenterplatePosition - kDofs) * P;
+    double* const pi_ = oi + (kCenterplatePosition - kDofs) * P;
+    double* const fr_ = orr + (kCenterplateForce - kDofs) * P;
+    double* const fi_ = oi + (kCenterplateForce - kDofs) * P;
+    const double* const x6r = xr + 6 * P;
+    const double* const x6i = xi + 6 * P;
+    const double* const x8r = xr + 8 * P;
+    const double* const x8i = xi + 8 * P;
+    for (std::size_t i = 0; i < P; ++i) {
+        const double body_r = x8r[i] + T64 * x6r[i] / g;
+        const double body_i = x8i[i] + T64 * x6i[i] / g;
+        pr_[i] = 0.0 + (c0.t65 * T64 * x8r[i] - c0.h2 * body_r);
+        pi_[i] = 0.0 + (c0.t65 * T64 * x8i[i] - c0.h2 * body_i);
+        fr_[i] = 0.0 + c0.wc * body_r;
+        fi_[i] = 0.0 + c0.wc * body_i;
+    }
+    for (int ax = 0; ax < kAxles; ++ax) {
+        const int bb = ax < 2 ? 0 : 3;
+        const auto& a = c0.axle[std::size_t(ax)];
+        const double b_x = a.bx_per_w * w, b_t = a.bt_per_w * w, b_w = a.bw_per_w * w;
+        const double stat = 0.0;
+        const double* const x1r = xr + bb * P;
+        const double* const x1i = xi + bb * P;
+        const double* const x2r = x1r + P;
+        const double* const x2i = x1i + P;
+        const double* const x3r = x2r + P;
+        const double* const x3i = x2i + P;
+        double* const outr = orr + (kAxleForce0 - kDofs + ax) * P;
+        double* const outi = oi + (kAxleForce0 - kDofs + ax) * P;
+        if (complex_product) {
+            for (std::size_t i = 0; i < P; ++i) {
+                outr[i] = 0.0 + (a.a_x * x1r[i] - b_x * x1i[i] + a.a_t * x2r[i] - b_t * x2i[i] +
+                                 a.a_w * x3r[i] - b_w * x3i[i] + stat);
+                outi[i] = 0.0 + (a.a_x * x1i[i] + b_x * x1r[i] + a.a_t * x2i[i] + b_t * x2r[i] +
+                                 a.a_w * x3i[i] + b_w * x3r[i]);
+            }
+        } else {  // FR9DOF [D4]
+            for (std::size_t i = 0; i < P; ++i) {
+                outr[i] = 0.0 + (b_x * x1i[i] + a.a_x * x1r[i] + b_t * x2i[i] + a.a_t * x2r[i] +
+                                 b_w * x3i[i] + a.a_w * x3r[i] + stat);
+                outi[i] = 0.0 + (b_x * x1r[i] + a.a_x * x1i[i] + b_t * x2r[i] + a.a_t * x2i[i] +
+                                 b_w * x3r[i] + a.a_w * x3i[i] + stat);
+            }
+        }
+    }
+}
+
+/// One quantity's PSD derivatives for P parameters: alignment c0 = 2 Re(conj(qa) dqa) Sa +
+/// |qa|^2 dSa, crosslevel c1 likewise; c2 = c0 + c1 when `no_cross` (the combined input
+/// with coherence 0; else the caller adds the cross term).
+void psd_rows(std::size_t P, double ar, double ai, double cr, double ci, double na, double nc,
+              double Sa, double Sc, const double* __restrict dar, const double* __restrict dai,
+              const double* __restrict dcr, const double* __restrict dci,
+              const double* __restrict dsa, const double* __restrict dsc, bool no_cross,
+              double* __restrict c0, double* __restrict c1, double* __restrict c2) {
+    for (std::size_t i = 0; i < P; ++i) {
+        const double ra = 2 * (ar * dar[i] + ai * dai[i]);  // 2 Re(conj(qa) dqa)
+        const double rc = 2 * (cr * dcr[i] + ci * dci[i]);
+        c0[i] = ra * Sa + na * dsa[i];
+        c1[i] = rc * Sc + nc * dsc[i];
+    }
+    if (no_cross)
+        for (std::size_t i = 0; i < P; ++i) c2[i] = c0[i] + c1[i];
 }
 
 }  // namespace
@@ -686,31 +876,40 @@ SpeedSensitivity speed_sensitivity(const VehicleParams& car, const TrackSpectra&
     const double gamma = options.coherence;
     const bool track_terms = pr.track_terms;
 
-    // Trapezoid sums of the PSD derivatives: [input][parameter][column], input 2 = combined.
+    // Trapezoid sums of the PSD derivatives, [input][column][parameter] (input 2 = combined):
+    // at each point every loop below runs over the parameters innermost, so each statement
+    // is the same operations on contiguous values (vectorised), the per-element arithmetic
+    // that of the quantities' formulas (coupled()).
     using Row = std::array<double, kSpectra>;
-    std::vector<Row> sum[3], prev[3], cur[3];
-    for (int k = 0; k < 3; ++k) {
-        sum[k].assign(P, Row{});
-        prev[k].assign(P, Row{});
-        cur[k].assign(P, Row{});
-    }
+    const std::size_t NC = std::size_t(kSpectra) * P;  // one input's values
+    std::vector<double> sum(3 * NC, 0.0), prev(3 * NC, 0.0), cur(3 * NC, 0.0);
+    auto at = [&](int in, int q) { return std::size_t(in) * NC + std::size_t(q) * P; };
     Row comb_sum{}, comb_prev{}, comb_cur{};
     double f_prev = 0;
     bool have_prev = false;
 
     // Which parameters move the response coefficients (the others' coupled(dc, X) is zero).
-    std::vector<char> has_dc(P);
-    for (std::size_t i = 0; i < P; ++i) has_dc[i] = any_nonzero(pr.dc[i]);
+    std::vector<std::size_t> with_dc;
+    for (std::size_t i = 0; i < P; ++i)
+        if (any_nonzero(pr.dc[i])) with_dc.push_back(i);
+    // dq per input: [quantity][parameter], real and imaginary parts; dS per parameter.
+    std::vector<double> dq(4 * std::size_t(kQuantities) * P), dS(2 * P, 0.0);
+    double* const dar = dq.data();
+    double* const dai = dar + kQuantities * P;
+    double* const dcr = dai + kQuantities * P;
+    double* const dci = dcr + kQuantities * P;
+    double* const dsa = dS.data();
+    double* const dsc = dsa + P;
+    const Coefficients& c0 = pr.c0;
+    const double g = pr.g;
 
     for_each_point(pr, track, speed, f_hz, [&](const Point& pt) {
         const double f = pt.f;
         const double Sa = pt.Sa, Sc = pt.Sc;
-        // The PSDs of this point; the quantities split into real and imaginary parts, the
-        // track-input column (15) zero in every array so that the loops over q run over 16.
+        // The PSDs of this point; the quantities split into real and imaginary parts.
         const double sq = std::sqrt(Sa * Sc);
-        alignas(64) double ar[kSpectra] = {}, ai[kSpectra] = {}, cr[kSpectra] = {},
-                           ci[kSpectra] = {}, na[kSpectra] = {}, nc[kSpectra] = {},
-                           cross[kSpectra] = {};
+        double ar[kQuantities], ai[kQuantities], cr[kQuantities], ci[kQuantities],
+            na[kQuantities], nc[kQuantities], cross[kQuantities];
         for (int q = 0; q < kQuantities; ++q) {
             ar[q] = pt.qa(q).real();
             ai[q] = pt.qa(q).imag();
@@ -722,55 +921,67 @@ SpeedSensitivity speed_sensitivity(const VehicleParams& car, const TrackSpectra&
             comb_cur[q] = na[q] * Sa + nc[q] * Sc + 2 * gamma * cross[q] * sq;
         }
         comb_cur[kTrackInputColumn] = 0;
+        // dq = dofs(dX) + coupled(c, dX) + coupled(dc, X) + static(dc), both inputs.
+        const std::size_t nr = 2 * P, im = nr * kLanes;
+        for (int j = 0; j < kDofs; ++j)
+            for (std::size_t i = 0; i < P; ++i) {
+                const double* const ea = pt.dX + split_at(2 * i, j, nr);
+                const double* const ec = ea + kLanes;  // right-hand side 2 i + 1
+                dar[std::size_t(j) * P + i] = ea[0];
+                dai[std::size_t(j) * P + i] = ea[im];
+                dcr[std::size_t(j) * P + i] = ec[0];
+                dci[std::size_t(j) * P + i] = ec[im];
+            }
+        coupled_all(c0, pt.w, g, pr.cp, P, dar, dai, dar + kDofs * P, dai + kDofs * P);
+        coupled_all(c0, pt.w, g, pr.cp, P, dcr, dci, dcr + kDofs * P, dci + kDofs * P);
+        for (const std::size_t i : with_dc) {
+            double tr[kSpectra] = {}, ti[kSpectra] = {};
+            coupled_split(pr.dc[i], pt.w, g, pr.cp, TrackInput::alignment, pt.Xa.data(), true, tr, ti);
+            for (int q = kDofs; q < kQuantities; ++q) {
+                dar[std::size_t(q) * P + i] += tr[q];
+                dai[std::size_t(q) * P + i] += ti[q];
+            }
+            std::fill(tr, tr + kSpectra, 0.0);
+            std::fill(ti, ti + kSpectra, 0.0);
+            coupled_split(pr.dc[i], pt.w, g, pr.cp, TrackInput::crosslevel, pt.Xc.data(), true, tr, ti);
+            for (int q = kDofs; q < kQuantities; ++q) {
+                dcr[std::size_t(q) * P + i] += tr[q];
+                dci[std::size_t(q) * P + i] += ti[q];
+            }
+        }
+        if (track_terms)
+            for (std::size_t i = 0; i < P; ++i) {
+                dsa[i] = der(pt.dSa, Eigen::Index(i));
+                dsc[i] = der(pt.dSc, Eigen::Index(i));
+            }
+        for (int q = 0; q < kQuantities; ++q) {
+            const std::size_t o = std::size_t(q) * P;
+            double* const c0 = cur.data() + at(0, q);
+            double* const c1 = cur.data() + at(1, q);
+            double* const c2 = cur.data() + at(2, q);
+            psd_rows(P, ar[q], ai[q], cr[q], ci[q], na[q], nc[q], Sa, Sc, dar + o, dai + o, dcr + o,
+                     dci + o, dsa, dsc, gamma == 0, c0, c1, c2);
+            if (gamma != 0) {
+                for (std::size_t i = 0; i < P; ++i) {
+                    const double dsq = sq > 0 ? (dsa[i] * Sc + Sa * dsc[i]) / (2 * sq) : 0.0;
+                    // Re(conj(dqa) qc + conj(qa) dqc)
+                    const double dcross = (dar[o + i] * cr[q] + dai[o + i] * ci[q]) +
+                                          (ar[q] * dcr[o + i] + ai[q] * dci[o + i]);
+                    c2[i] = c0[i] + c1[i] + 2 * gamma * (dcross * sq + cross[q] * dsq);
+                }
+            }
+        }
         for (std::size_t i = 0; i < P; ++i) {
-            const auto ii = Eigen::Index(i);
-            // dq = dofs(dX) + coupled(c, dX) + coupled(dc, X) + static(dc), both inputs.
-            alignas(64) double dar[kSpectra] = {}, dai[kSpectra] = {}, dcr[kSpectra] = {},
-                               dci[kSpectra] = {};
-            const cd* const dXa = pt.dX + 18 * i;
-            const cd* const dXc = dXa + 9;
-            for (int q = 0; q < kDofs; ++q) {
-                dar[q] = dXa[q].real();
-                dai[q] = dXa[q].imag();
-                dcr[q] = dXc[q].real();
-                dci[q] = dXc[q].imag();
-            }
-            coupled_split(pr.c0, pt.w, pr.g, pr.cp, TrackInput::alignment, dXa, false, dar, dai);
-            coupled_split(pr.c0, pt.w, pr.g, pr.cp, TrackInput::crosslevel, dXc, false, dcr, dci);
-            if (has_dc[i]) {
-                coupled_split(pr.dc[i], pt.w, pr.g, pr.cp, TrackInput::alignment, pt.Xa.data(),
-                              true, dar, dai);
-                coupled_split(pr.dc[i], pt.w, pr.g, pr.cp, TrackInput::crosslevel, pt.Xc.data(),
-                              true, dcr, dci);
-            }
-            const double dsa = track_terms ? der(pt.dSa, ii) : 0.0;
-            const double dsc = track_terms ? der(pt.dSc, ii) : 0.0;
-            const double dsq = sq > 0 ? (dsa * Sc + Sa * dsc) / (2 * sq) : 0.0;
-            double* const c0 = cur[0][i].data();
-            double* const c1 = cur[1][i].data();
-            double* const c2 = cur[2][i].data();
-            for (int q = 0; q < kSpectra; ++q) {
-                const double ra = 2 * (ar[q] * dar[q] + ai[q] * dai[q]);  // 2 Re(conj(qa) dqa)
-                const double rc = 2 * (cr[q] * dcr[q] + ci[q] * dci[q]);
-                c0[q] = ra * Sa + na[q] * dsa;
-                c1[q] = rc * Sc + nc[q] * dsc;
-                // Re(conj(dqa) qc + conj(qa) dqc)
-                const double dcross = (dar[q] * cr[q] + dai[q] * ci[q]) + (ar[q] * dcr[q] + ai[q] * dci[q]);
-                c2[q] = c0[q] + c1[q] + 2 * gamma * (dcross * sq + cross[q] * dsq);
-            }
-            c0[kTrackInputColumn] = dsa;
-            c1[kTrackInputColumn] = dsc;
-            c2[kTrackInputColumn] = 0;
+            cur[at(0, kTrackInputColumn) + i] = dsa[i];
+            cur[at(1, kTrackInputColumn) + i] = dsc[i];
+            cur[at(2, kTrackInputColumn) + i] = 0;
         }
         if (have_prev) {
             const double half_df = (f - f_prev) / 2;
-            for (int in = 0; in < 3; ++in)
-                for (std::size_t i = 0; i < P; ++i)
-                    for (int q = 0; q < kSpectra; ++q)
-                        sum[in][i][q] += half_df * (prev[in][i][q] + cur[in][i][q]);
+            for (std::size_t e = 0; e < 3 * NC; ++e) sum[e] += half_df * (prev[e] + cur[e]);
             for (int q = 0; q < kSpectra; ++q) comb_sum[q] += half_df * (comb_prev[q] + comb_cur[q]);
         }
-        for (int in = 0; in < 3; ++in) std::swap(prev[in], cur[in]);
+        std::swap(prev, cur);
         std::swap(comb_prev, comb_cur);
         f_prev = f;
         have_prev = true;
@@ -791,7 +1002,7 @@ SpeedSensitivity speed_sensitivity(const VehicleParams& car, const TrackSpectra&
                 const double y = s.rms[q];
                 double d = 0;
                 if (std::isnan(y)) d = kNaN;
-                else if (y > 0) d = sum[in][i][q] / (2 * y);
+                else if (y > 0) d = sum[at(in, q) + i] / (2 * y);
                 s.derivative[i][q] = d;
                 s.elasticity[i][q] = elasticity_of(out.values[i], y, d);
             }
@@ -811,7 +1022,7 @@ SpeedSensitivity speed_sensitivity(const VehicleParams& car, const TrackSpectra&
                 smin = s;
             }
         }
-        const QuadraticEigen qe = quadratic_eigen(M, C, K, smin);
+        const QuadraticEigen qe = quadratic_eigen(M, C, K, smin, false);
         DampingSensitivity& ls = out.least_damping;
         ls.eigenvalue = smin;
         ls.damping_ratio = zmin;

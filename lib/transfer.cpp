@@ -294,8 +294,52 @@ FR9DOF_INLINE void solve_lanes_rhs(const BlockFactors& f, int nrhs, std::complex
     }
 }
 
+/// solve_block_split: the right-hand sides already in lanes (split re/im, kTransferBlock
+/// lanes per entry), so each one is W-double loads and stores; the same substitutions.
+template <int W>
+FR9DOF_INLINE void solve_lanes_split(const BlockFactors& f, int nrhs, double* b) {
+    using K = Lanes<W>;
+    using LaneLu = typename K::LaneLu;
+    using LaneVec = typename K::LaneVec;
+    using V = typename K::V;
+    constexpr int L = kTransferBlock;
+    const auto* lu = reinterpret_cast<const LaneLu*>(f.storage);
+    auto load = [&](LaneVec& x, int r, int g) {
+        for (int i = 0; i < kN; ++i) {
+            const double* at = b + (std::size_t(i) * 2 * std::size_t(nrhs) + std::size_t(r)) * L + g * W;
+            std::memcpy(&x.re[i], at, sizeof(V));
+            std::memcpy(&x.im[i], at + std::size_t(nrhs) * L, sizeof(V));
+        }
+    };
+    auto store = [&](const LaneVec& x, int r, int g) {
+        for (int i = 0; i < kN; ++i) {
+            double* at = b + (std::size_t(i) * 2 * std::size_t(nrhs) + std::size_t(r)) * L + g * W;
+            std::memcpy(at, &x.re[i], sizeof(V));
+            std::memcpy(at + std::size_t(nrhs) * L, &x.im[i], sizeof(V));
+        }
+    };
+    for (int g = 0; g * W < f.count; ++g) {
+        int r0 = 0;
+        // Four independent substitution chains at a time (a single one is latency-bound);
+        // each right-hand side gets the same operations whatever its group.
+        for (; r0 + 4 <= nrhs; r0 += 4) {
+            LaneVec x[4];
+            for (int r = 0; r < 4; ++r) load(x[r], r0 + r, g);
+            K::template lane_solve_many<4>(lu[g], {&x[0], &x[1], &x[2], &x[3]});
+            for (int r = 0; r < 4; ++r) store(x[r], r0 + r, g);
+        }
+        for (; r0 < nrhs; ++r0) {
+            LaneVec x;
+            load(x, r0, g);
+            K::template lane_solve_many<1>(lu[g], {&x});
+            store(x, r0, g);
+        }
+    }
+}
+
 using FactorFn = void (*)(const VehicleModel&, const double*, int, BlockFactors&);
 using SolveRhsFn = void (*)(const BlockFactors&, int, std::complex<double>*);
+using SolveSplitFn = void (*)(const BlockFactors&, int, double*);
 
 FR9DOF_FLATTEN void factor_portable(const VehicleModel& m, const double* w, int n,
                                     BlockFactors& f) {
@@ -303,6 +347,9 @@ FR9DOF_FLATTEN void factor_portable(const VehicleModel& m, const double* w, int 
 }
 FR9DOF_FLATTEN void solve_rhs_portable(const BlockFactors& f, int nrhs, std::complex<double>* b) {
     solve_lanes_rhs<2>(f, nrhs, b);
+}
+FR9DOF_FLATTEN void solve_split_portable(const BlockFactors& f, int nrhs, double* b) {
+    solve_lanes_split<2>(f, nrhs, b);
 }
 #if FR9DOF_HAVE_KERNEL_VERSIONS
 __attribute__((target("arch=x86-64-v3"))) FR9DOF_FLATTEN void factor_v3(
@@ -320,6 +367,14 @@ __attribute__((target("arch=x86-64-v4"))) FR9DOF_FLATTEN void factor_v4(
 __attribute__((target("arch=x86-64-v4"))) FR9DOF_FLATTEN void solve_rhs_v4(
     const BlockFactors& f, int nrhs, std::complex<double>* b) {
     solve_lanes_rhs<8>(f, nrhs, b);
+}
+__attribute__((target("arch=x86-64-v3"))) FR9DOF_FLATTEN void solve_split_v3(
+    const BlockFactors& f, int nrhs, double* b) {
+    solve_lanes_split<4>(f, nrhs, b);
+}
+__attribute__((target("arch=x86-64-v4"))) FR9DOF_FLATTEN void solve_split_v4(
+    const BlockFactors& f, int nrhs, double* b) {
+    solve_lanes_split<8>(f, nrhs, b);
 }
 #endif
 
@@ -363,25 +418,28 @@ struct KernelVersion {
     FusedFn fused;
     FactorFn factor;
     SolveRhsFn solve_rhs;
+    SolveSplitFn solve_split;
     bool (*supported)();
 };
 
 const KernelVersion kVersions[] = {
 #if FR9DOF_HAVE_KERNEL_VERSIONS
-    {"x86-64-v4", transfer_block_v4, fused_v4, factor_v4, solve_rhs_v4,
+    {"x86-64-v4", transfer_block_v4, fused_v4, factor_v4, solve_rhs_v4, solve_split_v4,
      [] {
          return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
                 __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl");
      }},
-    {"x86-64-v3", transfer_block_v3, fused_v3, factor_v3, solve_rhs_v3,
+    {"x86-64-v3", transfer_block_v3, fused_v3, factor_v3, solve_rhs_v3, solve_split_v3,
      [] {
          return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
                 __builtin_cpu_supports("bmi2");
      }},
     {"x86-64", transfer_block_portable, fused_portable, factor_portable, solve_rhs_portable,
+     solve_split_portable,
      [] { return true; }},
 #else
     {"portable", transfer_block_portable, fused_portable, factor_portable, solve_rhs_portable,
+     solve_split_portable,
      [] { return true; }},
 #endif
 };
@@ -495,6 +553,14 @@ void solve_block(const BlockFactors& f, int nrhs, std::complex<double>* b) {
     FR9DOF_CHECK(f.version == v && f.count >= 1,
                  "internal: solve_block needs factors of the selected kernel version");
     if (nrhs > 0) v->solve_rhs(f, nrhs, b);
+}
+
+void solve_block_split(const BlockFactors& f, int nrhs, double* b) {
+    const KernelVersion* v = current_version().load(std::memory_order_relaxed);
+    FR9DOF_CHECK(nrhs >= 0, "internal: solve_block_split needs nrhs >= 0");
+    FR9DOF_CHECK(f.version == v && f.count >= 1,
+                 "internal: solve_block_split needs factors of the selected kernel version");
+    if (nrhs > 0) v->solve_split(f, nrhs, b);
 }
 
 FusedPlan plan_fused(const VehicleModel& m, double certify_rcond) {

@@ -107,4 +107,12 @@ void factor_block(const VehicleModel& model, const double* omega, int count, Blo
 /// @throws Error when nrhs < 0 or the factors come from another kernel version
 void solve_block(const BlockFactors& f, int nrhs, std::complex<double>* b);
 
+/// @brief solve_block with the right-hand sides in the lanes' layout: the real part of entry i
+/// of right-hand side r at frequency l is b[(i * 2 * nrhs + r) * kTransferBlock + l], its
+/// imaginary part nrhs * kTransferBlock further on; every lane l < kTransferBlock is solved (lanes
+/// at or beyond f.count with the last frequency's factors: give them finite values, e.g.
+/// zeros). The substitutions are solve_block's, so are the solutions.
+/// @throws Error when nrhs < 0 or the factors come from another kernel version
+void solve_block_split(const BlockFactors& f, int nrhs, double* b);
+
 }  // namespace fr9dof::detail
