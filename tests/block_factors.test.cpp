@@ -3,7 +3,9 @@
 // sensitivities need, issue 25). Checked against Eigen's PartialPivLU solve of the same Z
 // (1e-12 relative) on the sample car in both formulations, against TransferSolver::solve's
 // own solution for the input vectors (1e-12), for 1..40 right-hand sides and 1..8
-// frequencies, on every kernel version; a singular frequency is flagged; misuse is refused.
+// frequencies, on every kernel version; solve_block_split (the right-hand sides in the lanes'
+// layout, the exact sensitivities' path) gives solve_block's solutions bit for bit; a
+// singular frequency is flagged; misuse is refused.
 #include <Eigen/LU>
 #include <catch2/catch.hpp>
 #include <complex>
@@ -81,6 +83,58 @@ TEST_CASE("block factors: many right-hand sides agree with Eigen's LU and the ke
     }
     REQUIRE(detail::select_transfer_kernel("auto"));
     CHECK(versions >= 1);
+}
+
+TEST_CASE("block factors: the lanes' layout gives solve_block's solutions bit for bit",
+          "[transfer][factors]") {
+    std::mt19937_64 rng(2503);
+    std::normal_distribution<double> g(0.0, 1.0);
+    constexpr std::size_t L = kTransferBlock;
+    for (const std::string& version : detail::transfer_kernel_versions()) {
+        INFO("kernel " << version);
+        REQUIRE(detail::select_transfer_kernel(version));
+        for (Formulation form : {Formulation::fr9dof, Formulation::corrected}) {
+            const VehicleModel m = build_model(sample_hopper_car(), 20.0,
+                                               ModelOptions::for_formulation(form));
+            const TransferSolver solver(m);
+            const std::vector<double> f = log_grid(0.05, 30.0, 17);
+            for (int count : {1, 3, 5, 8}) {
+                for (int nrhs : {1, 3, 4, 7, 40}) {
+                    INFO(count << " frequencies, " << nrhs << " right-hand sides");
+                    std::vector<double> w(static_cast<std::size_t>(count));
+                    for (int l = 0; l < count; ++l) w[std::size_t(l)] = solver.omega_of(f[std::size_t(l) * 2]);
+                    detail::BlockFactors lu;
+                    detail::factor_block(m, w.data(), count, lu);
+                    const auto R = std::size_t(nrhs);
+                    std::vector<cd> b(std::size_t(count) * R * 9);
+                    for (cd& x : b) x = {g(rng), g(rng)};
+                    // The same values in the lanes' layout; lanes >= count zero.
+                    std::vector<double> s(9 * 2 * R * L, 0.0);
+                    for (std::size_t l = 0; l < std::size_t(count); ++l)
+                        for (std::size_t r = 0; r < R; ++r)
+                            for (std::size_t i = 0; i < 9; ++i) {
+                                s[(i * 2 * R + r) * L + l] = b[(l * R + r) * 9 + i].real();
+                                s[(i * 2 * R + r) * L + R * L + l] = b[(l * R + r) * 9 + i].imag();
+                            }
+                    detail::solve_block(lu, nrhs, b.data());
+                    detail::solve_block_split(lu, nrhs, s.data());
+                    for (std::size_t l = 0; l < std::size_t(count); ++l)
+                        for (std::size_t r = 0; r < R; ++r)
+                            for (std::size_t i = 0; i < 9; ++i) {
+                                CHECK(s[(i * 2 * R + r) * L + l] == b[(l * R + r) * 9 + i].real());
+                                CHECK(s[(i * 2 * R + r) * L + R * L + l] ==
+                                      b[(l * R + r) * 9 + i].imag());
+                            }
+                    for (std::size_t l = std::size_t(count); l < L; ++l)  // zero stays zero
+                        for (std::size_t i = 0; i < 9; ++i) CHECK(s[(i * 2 * R) * L + l] == 0.0);
+                }
+            }
+        }
+    }
+    REQUIRE(detail::select_transfer_kernel("auto"));
+    detail::BlockFactors unset;
+    std::vector<double> s(9 * 2 * L, 0.0);
+    CHECK_THROWS_AS(detail::solve_block_split(unset, 1, s.data()), Error);
 }
 
 TEST_CASE("block factors: a singular frequency is flagged, misuse refused", "[transfer][factors]") {
