@@ -750,7 +750,7 @@ void for_each_point(const Prepared& pr, const TrackSpectra& track, double speed,
             const double ph = sgn * w * model.axle_delay_distance[std::size_t(a)] / speed;
             pt.u4(a) = {std::cos(ph), std::sin(ph)};
         }
-        pt.dX = rhs.data() + n;
+        pt.dX = P > 0 ? rhs.data() + n : nullptr;  // no buffer without parameters
         pt.nrhs = nrhs;
         if (++n == B) flush();
     }
