@@ -12,6 +12,7 @@
 
 #include "fr9dof/ride.hpp"
 #include "fr9dof/transfer.hpp"
+#include "detail/certified_solve.hpp"
 #include "detail/eigen_view.hpp"
 #include "detail/model_builder.hpp"
 
@@ -161,6 +162,47 @@ void coupled(const Coefficients& c, double w, double g, bool complex_product, Tr
     }
 }
 
+/// coupled() into split real and imaginary parts (re[q], im[q], q = 9..14), x as 9 complex
+/// values: the same operations, for the per-point loops of speed_sensitivity.
+inline void coupled_split(const Coefficients& c, double w, double g, bool complex_product,
+                          TrackInput input, const cd* x, bool with_static, double* re,
+                          double* im) {
+    const double T64 = -w * w;
+    const double body_r = x[8].real() + T64 * x[6].real() / g;
+    const double body_i = x[8].imag() + T64 * x[6].imag() / g;
+    re[kCenterplatePosition] += c.t65 * T64 * x[8].real() - c.h2 * body_r;
+    im[kCenterplatePosition] += c.t65 * T64 * x[8].imag() - c.h2 * body_i;
+    re[kCenterplateForce] += c.wc * body_r;
+    im[kCenterplateForce] += c.wc * body_i;
+    for (int ax = 0; ax < kAxles; ++ax) {
+        const int b = ax < 2 ? 0 : 3;
+        const auto& a = c.axle[std::size_t(ax)];
+        const double b_x = a.bx_per_w * w, b_t = a.bt_per_w * w, b_w = a.bw_per_w * w;
+        const double stat =
+            with_static ? (input == TrackInput::alignment ? a.stat_a : a.stat_c) : 0.0;
+        const double x1r = x[b].real(), x1i = x[b].imag(), x2r = x[b + 1].real(),
+                     x2i = x[b + 1].imag(), x3r = x[b + 2].real(), x3i = x[b + 2].imag();
+        double fr, fi;
+        if (complex_product) {
+            fr = a.a_x * x1r - b_x * x1i + a.a_t * x2r - b_t * x2i + a.a_w * x3r - b_w * x3i + stat;
+            fi = a.a_x * x1i + b_x * x1r + a.a_t * x2i + b_t * x2r + a.a_w * x3i + b_w * x3r;
+        } else {  // FR9DOF [D4]
+            fr = b_x * x1i + a.a_x * x1r + b_t * x2i + a.a_t * x2r + b_w * x3i + a.a_w * x3r + stat;
+            fi = b_x * x1r + a.a_x * x1i + b_t * x2r + a.a_t * x2i + b_w * x3r + a.a_w * x3i + stat;
+        }
+        re[kAxleForce0 + ax] += fr;
+        im[kAxleForce0 + ax] += fi;
+    }
+}
+
+/// True when any response coefficient has a derivative (else coupled(dc, ...) adds zeros).
+bool any_nonzero(const Coefficients& c) {
+    for (const auto& a : c.axle)
+        for (double v : {a.a_x, a.bx_per_w, a.a_t, a.bt_per_w, a.a_w, a.bw_per_w, a.stat_a, a.stat_c})
+            if (v != 0) return true;
+    return c.wc != 0 || c.t65 != 0 || c.h2 != 0;
+}
+
 /// Temporal track PSDs of eqs. (15)-(16) on a scalar T (lib/track_psd.cpp, operand for
 /// operand), for their derivatives with respect to the constants and the speed.
 template <class T>
@@ -211,7 +253,11 @@ struct QuadraticEigen {
     Vec9c v, w;
 };
 
-QuadraticEigen quadratic_eigen(const Mat9& M, const Mat9& C, const Mat9& K, cd s) {
+/// exact_last: the null vectors at the final s, from one more SVD (critical_speed_sensitivity,
+/// whose Newton iteration on V calls this at every step); else, after a converged step, the
+/// last iteration's (speed_sensitivity's least damped mode).
+QuadraticEigen quadratic_eigen(const Mat9& M, const Mat9& C, const Mat9& K, cd s,
+                               bool exact_last = true) {
     QuadraticEigen e;
     for (int it = 0; it < 3; ++it) {
         const Mat9c Q = (s * s) * M.cast<cd>() + s * C.cast<cd>() + K.cast<cd>();
@@ -223,7 +269,14 @@ QuadraticEigen quadratic_eigen(const Mat9& M, const Mat9& C, const Mat9& K, cd s
         if (den == cd(0)) break;
         const cd step = num / den;
         s -= step;
-        if (std::abs(step) <= 1e-15 * std::abs(s)) break;
+        if (std::abs(step) <= 1e-15 * std::abs(s)) {
+            if (exact_last) break;
+            // Converged: the last step moved s by at most 1e-15 |s|, so the null vectors
+            // just computed are those at s to that order (one 9x9 SVD fewer; ds/dp is a
+            // ratio of forms in v and w, so it moves by that order too).
+            e.s = s;
+            return e;
+        }
     }
     e.s = s;
     const Mat9c Q = (s * s) * M.cast<cd>() + s * C.cast<cd>() + K.cast<cd>();
@@ -389,6 +442,7 @@ struct Prepared {
     std::vector<Coefficients> dc;
     Coefficients c0;
     std::vector<SparseDerivative> sp;
+    std::vector<BEntry> ba_model, bc_model;  ///< the nonzeros of the model's B0, B1
     std::vector<double> dV;
     bool track_terms = false;
     TrackDuals td;
@@ -435,6 +489,15 @@ Prepared prepare(const VehicleParams& car, const TrackSpectra& track, double spe
         s.delay = o.seeds.speed(Eigen::Index(i)) != 0 ||
                   std::any_of(d.l.begin(), d.l.end(), [](double x) { return x != 0; });
     }
+    const VehicleModel& vm = o.r.model;
+    for (int c = 0; c < 8; ++c)
+        for (int r = 0; r < 9; ++r)
+            if (vm.alignment_constant(r, c) != 0 || vm.alignment_rate(r, c) != 0)
+                o.ba_model.push_back({r, c, vm.alignment_constant(r, c), vm.alignment_rate(r, c)});
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 9; ++r)
+            if (vm.crosslevel_constant(r, c) != 0 || vm.crosslevel_rate(r, c) != 0)
+                o.bc_model.push_back({r, c, vm.crosslevel_constant(r, c), vm.crosslevel_rate(r, c)});
     o.dV.assign(P, 0.0);
     for (std::size_t i = 0; i < P; ++i) o.dV[i] = o.seeds.speed(Eigen::Index(i));
     o.track_terms = std::any_of(params.begin(), params.end(), [](const auto& p) {
@@ -448,8 +511,18 @@ Prepared prepare(const VehicleParams& car, const TrackSpectra& track, double spe
     return o;
 }
 
+/// The block's right-hand sides in the lanes' layout (detail::solve_block_split): the real
+/// part of entry j of right-hand side r (of nr) at lane l is at split_at(r, j, nr) + l, its
+/// imaginary part nr kLanes further on: for one entry and lane, the right-hand sides are
+/// kLanes apart (the per-parameter loops read them in order).
+constexpr std::size_t kLanes = kTransferBlock;
+constexpr std::size_t split_at(std::size_t r, int j, std::size_t nr) {
+    return (std::size_t(j) * 2 * nr + r) * kLanes;
+}
+
 /// One frequency point: the transfer functions, the track PSDs, and per parameter i the
-/// DOFs' derivatives dX (columns 2i alignment, 2i + 1 crosslevel) and the PSDs' (dSa, dSc).
+/// DOFs' derivatives dX (columns 2i alignment, 2i + 1 crosslevel, 9 entries each, in the
+/// block's right-hand-side buffer) and the PSDs' (dSa, dSc).
 struct Point {
     std::size_t k = 0;
     double f = 0, w = 0;
@@ -457,11 +530,139 @@ struct Point {
     Eigen::Matrix<cd, kQuantities, 1> qa, qc;
     double Sa = 0, Sc = 0;
     Dual dSa, dSc;
-    Eigen::Matrix<cd, 9, Eigen::Dynamic> dX;
+    const double* dX = nullptr;  ///< this point's lane of the block's buffer (split_at)
+    std::size_t nrhs = 0;        ///< 2 P
     Eigen::Matrix<cd, 4, 1> u4;  ///< U_a = exp(j sgn w l_a / V)
+
+    /// Entry j of right-hand side (solution) r, r < 2 P.
+    cd dx(std::size_t r, int j) const {
+        const double* e = dX + split_at(r, j, nrhs);
+        return {e[0], e[nrhs * kLanes]};
+    }
+    Vec9c dx(std::size_t r) const {
+        Vec9c v;
+        for (int j = 0; j < 9; ++j) v(j) = dx(r, j);
+        return v;
+    }
 };
 
-/// Calls visit(point) at every frequency the analysis did not find singular.
+/// The 2 P right-hand sides dF/dp - dZ/dp X of the block's points pts[l], l < n, into b (the
+/// lanes' layout, split_at; column 2 i alignment, 2 i + 1 crosslevel, b zero on entry; lanes
+/// l >= n stay zero), from each parameter's nonzeros of dZ and dB:
+///   - dZ X with dZ = dK - w^2 dM + j w dC, + (dB0 + j w dB1) U, + (B0 + j w B1) dU.
+/// The loops over the lanes are innermost: the same operations for every point, on
+/// contiguous lanes. Complex products written out (the values are finite).
+void build_rhs(const Prepared& pr, const Point* pts, int n, const VehicleModel& model,
+               double speed, double* b) {
+    constexpr int L = int(kLanes);
+    const std::size_t P = pr.P;
+    const std::size_t nr = 2 * P, im = nr * kLanes;
+    const double sgn = pr.sgn;
+    alignas(64) double w[L] = {}, w2[L] = {};
+    alignas(64) double xar[9][L] = {}, xai[9][L] = {}, xcr[9][L] = {}, xci[9][L] = {};
+    alignas(64) double u4r[4][L] = {}, u4i[4][L] = {};
+    for (int l = 0; l < n; ++l) {
+        const Point& pt = pts[l];
+        w[l] = pt.w;
+        w2[l] = pt.w * pt.w;
+        for (int j = 0; j < 9; ++j) {
+            xar[j][l] = pt.Xa(j).real();
+            xai[j][l] = pt.Xa(j).imag();
+            xcr[j][l] = pt.Xc(j).real();
+            xci[j][l] = pt.Xc(j).imag();
+        }
+        for (int a = 0; a < 4; ++a) {
+            u4r[a][l] = pt.u4(a).real();
+            u4i[a][l] = pt.u4(a).imag();
+        }
+    }
+    for (std::size_t i = 0; i < P; ++i) {
+        const SparseDerivative& x = pr.sp[i];
+        const std::size_t ia = 2 * i, ic = 2 * i + 1;
+        for (const ZEntry& e : x.z) {
+            double* const are = b + split_at(ia, e.r, nr);
+            double* const aim = are + im;
+            double* const cre = b + split_at(ic, e.r, nr);
+            double* const cim = cre + im;
+            const double* const pr_ = xar[e.c];
+            const double* const pi_ = xai[e.c];
+            const double* const qr_ = xcr[e.c];
+            const double* const qi_ = xci[e.c];
+            for (int l = 0; l < L; ++l) {
+                const double zr = e.dk - w2[l] * e.dm, zi = w[l] * e.dc;
+                are[l] -= zr * pr_[l] - zi * pi_[l];
+                aim[l] -= zr * pi_[l] + zi * pr_[l];
+                cre[l] -= zr * qr_[l] - zi * qi_[l];
+                cim[l] -= zr * qi_[l] + zi * qr_[l];
+            }
+        }
+        for (const BEntry& e : x.ba) {  // U_a for the columns 2a, 2a + 1
+            double* const re = b + split_at(ia, e.r, nr);
+            double* const bim = re + im;
+            const double* const ur = u4r[e.c / 2];
+            const double* const ui = u4i[e.c / 2];
+            for (int l = 0; l < L; ++l) {
+                const double br = e.b0, bi = w[l] * e.b1;
+                re[l] += br * ur[l] - bi * ui[l];
+                bim[l] += br * ui[l] + bi * ur[l];
+            }
+        }
+        for (const BEntry& e : x.bc) {
+            double* const re = b + split_at(ic, e.r, nr);
+            double* const bim = re + im;
+            const double* const ur = u4r[e.c];
+            const double* const ui = u4i[e.c];
+            for (int l = 0; l < L; ++l) {
+                const double br = e.b0, bi = w[l] * e.b1;
+                re[l] += br * ur[l] - bi * ui[l];
+                bim[l] += br * ui[l] + bi * ur[l];
+            }
+        }
+        if (x.delay) {
+            // dU_a/dp = U_a j sgn w (dl_a V - l_a dV) / V^2, times the model's B0 + j w B1
+            // (its nonzeros)
+            const ModelParts& d = pr.dm[i];
+            alignas(64) double dur[4][L], dui[4][L];
+            for (int a = 0; a < 4; ++a) {
+                const double la = model.axle_delay_distance[std::size_t(a)];
+                for (int l = 0; l < L; ++l) {
+                    const double dph =
+                        sgn * w[l] * (d.l[std::size_t(a)] * speed - la * pr.dV[i]) / (speed * speed);
+                    dur[a][l] = u4r[a][l] * 0.0 - u4i[a][l] * dph;  // U_a (0 + j dph)
+                    dui[a][l] = u4r[a][l] * dph + u4i[a][l] * 0.0;
+                }
+            }
+            alignas(64) double tar[9][L] = {}, tai[9][L] = {}, tcr[9][L] = {}, tci[9][L] = {};
+            for (const BEntry& e : pr.ba_model)
+                for (int l = 0; l < L; ++l) {
+                    const double br = e.b0, bi = w[l] * e.b1;
+                    tar[e.r][l] += br * dur[e.c / 2][l] - bi * dui[e.c / 2][l];
+                    tai[e.r][l] += br * dui[e.c / 2][l] + bi * dur[e.c / 2][l];
+                }
+            for (const BEntry& e : pr.bc_model)
+                for (int l = 0; l < L; ++l) {
+                    const double br = e.b0, bi = w[l] * e.b1;
+                    tcr[e.r][l] += br * dur[e.c][l] - bi * dui[e.c][l];
+                    tci[e.r][l] += br * dui[e.c][l] + bi * dur[e.c][l];
+                }
+            for (int r = 0; r < 9; ++r)
+                for (int l = 0; l < L; ++l) {
+                    b[split_at(ia, r, nr) + std::size_t(l)] += tar[r][l];
+                    b[split_at(ia, r, nr) + im + std::size_t(l)] += tai[r][l];
+                    b[split_at(ic, r, nr) + std::size_t(l)] += tcr[r][l];
+                    b[split_at(ic, r, nr) + im + std::size_t(l)] += tci[r][l];
+                }
+        }
+    }
+    // Lanes l >= n: w, X and U are zero there, so every entry stays 0.
+}
+
+/// Calls visit(point) at every frequency the analysis did not find singular, in frequency
+/// order. The points are taken kTransferBlock at a time: one lane-kernel LU of Z at each
+/// (detail::factor_block, the factors TransferSolver::solve uses) solves the 2 P right-hand
+/// sides dF/dp - dZ/dp X of all of them (detail::solve_block); a point whose lane pivots
+/// are not usable (never one the analysis kept, whose solve used the same factors) falls back
+/// to Eigen's LU.
 template <class Visit>
 void for_each_point(const Prepared& pr, const TrackSpectra& track, double speed,
                     const std::vector<double>& f_hz, Visit&& visit) {
@@ -469,27 +670,64 @@ void for_each_point(const Prepared& pr, const TrackSpectra& track, double speed,
     const VehicleModel& model = r.model;
     const std::size_t P = pr.P;
     const auto PI = Eigen::Index(P);
-    const auto M = detail::as_eigen(model.mass);
-    const auto C = detail::as_eigen(model.damping);
-    const auto K = detail::as_eigen(model.stiffness);
-    const Eigen::Matrix<double, 9, 8> Ba0 = detail::as_eigen(model.alignment_constant);
-    const Eigen::Matrix<double, 9, 8> Ba1 = detail::as_eigen(model.alignment_rate);
-    const Eigen::Matrix<double, 9, 4> Bc0 = detail::as_eigen(model.crosslevel_constant);
-    const Eigen::Matrix<double, 9, 4> Bc1 = detail::as_eigen(model.crosslevel_rate);
+    const std::size_t nrhs = 2 * P;
     const TransferSolver solver(model);
     const double sgn = pr.sgn;
-    const bool any_delay =
-        std::any_of(pr.sp.begin(), pr.sp.end(), [](const SparseDerivative& x) { return x.delay; });
 
-    Point pt;
-    Eigen::Matrix<cd, 9, Eigen::Dynamic> rhs(9, 2 * PI);
-    pt.dX.resize(9, 2 * PI);
+    constexpr int B = kTransferBlock;
+    std::array<Point, B> pts;
+    std::vector<double> rhs(nrhs * 9 * 2 * kLanes, 0.0), spare;
+    detail::BlockFactors lu;
+    int n = 0;
+
+    // Solves and visits the n points gathered.
+    auto flush = [&] {
+        if (n == 0) return;
+        if (P > 0) {
+            double omega[B];
+            for (int l = 0; l < n; ++l) omega[l] = pts[std::size_t(l)].w;
+            detail::factor_block(model, omega, n, lu);
+            build_rhs(pr, pts.data(), n, model, speed, rhs.data());
+            detail::solve_block_split(lu, int(nrhs), rhs.data());
+            for (int l = 0; l < n; ++l) {
+                if (!lu.singular[l]) continue;
+                const Point& pt = pts[std::size_t(l)];
+                spare.resize(rhs.size());
+                const cd jw(0.0, pt.w);
+                const Mat9c Z = detail::as_eigen(model.stiffness).cast<cd>() -
+                                (pt.w * pt.w) * detail::as_eigen(model.mass).cast<cd>() +
+                                jw * detail::as_eigen(model.damping).cast<cd>();
+                const Eigen::PartialPivLU<Mat9c> elu(Z);
+                // The right-hand sides were overwritten by the solve: built again.
+                std::fill(spare.begin(), spare.end(), 0.0);
+                build_rhs(pr, pts.data(), n, model, speed, spare.data());
+                double* const b = rhs.data() + l;
+                for (std::size_t c = 0; c < nrhs; ++c)
+                    for (int j = 0; j < 9; ++j) {
+                        const std::size_t e = split_at(c, j, nrhs);
+                        b[e] = spare[e + std::size_t(l)];
+                        b[e + nrhs * kLanes] = spare[e + nrhs * kLanes + std::size_t(l)];
+                    }
+                for (std::size_t c = 0; c < nrhs; ++c) {
+                    const Vec9c x = elu.solve(pt.dx(c));
+                    for (int j = 0; j < 9; ++j) {
+                        b[split_at(c, j, nrhs)] = x(j).real();
+                        b[split_at(c, j, nrhs) + nrhs * kLanes] = x(j).imag();
+                    }
+                }
+            }
+        }
+        for (int l = 0; l < n; ++l) visit(static_cast<const Point&>(pts[std::size_t(l)]));
+        std::fill(rhs.begin(), rhs.end(), 0.0);  // the next block's sums start at zero
+        n = 0;
+    };
+
     for (std::size_t k = 0; k < f_hz.size(); ++k) {
         const auto kk = Eigen::Index(k);
         if (std::isnan(r.alignment.psd(kk, 0)) || std::isnan(r.crosslevel.psd(kk, 0))) continue;
+        Point& pt = pts[std::size_t(n)];
         const double f = f_hz[k];
         const double w = solver.omega_of(f);
-        const cd jw(0.0, w);
         pt.k = k;
         pt.f = f;
         pt.w = w;
@@ -512,72 +750,103 @@ void for_each_point(const Prepared& pr, const TrackSpectra& track, double speed,
             const double ph = sgn * w * model.axle_delay_distance[std::size_t(a)] / speed;
             pt.u4(a) = {std::cos(ph), std::sin(ph)};
         }
-
-        if (P > 0) {
-            const Vec9c& Xa = pt.Xa;
-            const Vec9c& Xc = pt.Xc;
-            const Mat9c Z = K.cast<cd>() - (w * w) * M.cast<cd>() + jw * C.cast<cd>();
-            const Eigen::PartialPivLU<Mat9c> lu(Z);
-            const Eigen::Matrix<cd, 4, 1>& u4 = pt.u4;
-            Eigen::Matrix<cd, 8, 1> u8;
-            for (int a = 0; a < 4; ++a) u8(2 * a) = u8(2 * a + 1) = u4(a);
-            Eigen::Matrix<cd, 9, 8> Ga;
-            Eigen::Matrix<cd, 9, 4> Gc;
-            if (any_delay) {
-                Ga = Ba0.cast<cd>() + jw * Ba1.cast<cd>();
-                Gc = Bc0.cast<cd>() + jw * Bc1.cast<cd>();
-            }
-            const double w2 = w * w;
-            for (std::size_t i = 0; i < P; ++i) {
-                const SparseDerivative& x = pr.sp[i];
-                Vec9c ra = Vec9c::Zero(), rc = Vec9c::Zero();
-                // - dZ X, dZ = dK - w^2 dM + j w dC
-                for (const ZEntry& e : x.z) {
-                    const cd z(e.dk - w2 * e.dm, w * e.dc);
-                    ra(e.r) -= z * Xa(e.c);
-                    rc(e.r) -= z * Xc(e.c);
-                }
-                // + (dB0 + j w dB1) U
-                for (const BEntry& e : x.ba) ra(e.r) += cd(e.b0, w * e.b1) * u8(e.c);
-                for (const BEntry& e : x.bc) rc(e.r) += cd(e.b0, w * e.b1) * u4(e.c);
-                if (x.delay) {
-                    // + (B0 + j w B1) dU, dU_a/dp = U_a j sgn w (dl_a V - l_a dV) / V^2
-                    const ModelParts& d = pr.dm[i];
-                    Eigen::Matrix<cd, 4, 1> du4;
-                    for (int a = 0; a < 4; ++a) {
-                        const double l = model.axle_delay_distance[std::size_t(a)];
-                        const double dph =
-                            sgn * w * (d.l[std::size_t(a)] * speed - l * pr.dV[i]) / (speed * speed);
-                        du4(a) = u4(a) * cd(0.0, dph);
-                    }
-                    Eigen::Matrix<cd, 8, 1> du8;
-                    for (int a = 0; a < 4; ++a) du8(2 * a) = du8(2 * a + 1) = du4(a);
-                    ra += Ga * du8;
-                    rc += Gc * du4;
-                }
-                rhs.col(Eigen::Index(2 * i)) = ra;
-                rhs.col(Eigen::Index(2 * i + 1)) = rc;
-            }
-            pt.dX = lu.solve(rhs);
-        }
-        visit(static_cast<const Point&>(pt));
+        pt.dX = P > 0 ? rhs.data() + n : nullptr;  // no buffer without parameters
+        pt.nrhs = nrhs;
+        if (++n == B) flush();
     }
+    flush();
 }
 
 /// The derivatives of the 15 quantities at a point along parameter i (both inputs).
 void quantity_derivatives(const Prepared& pr, const Point& pt, std::size_t i,
                           Eigen::Matrix<cd, kQuantities, 1>& dqa,
                           Eigen::Matrix<cd, kQuantities, 1>& dqc) {
-    const auto ii = Eigen::Index(i);
     dqa.setZero();
     dqc.setZero();
-    const Vec9c dXa = pt.dX.col(2 * ii), dXc = pt.dX.col(2 * ii + 1);
+    const Vec9c dXa = pt.dx(2 * i), dXc = pt.dx(2 * i + 1);
     dqa.head<9>() = dXa;
     dqc.head<9>() = dXc;
     coupled(pr.c0, pt.w, pr.g, pr.cp, TrackInput::alignment, dXa, false, dqa);
     coupled(pr.dc[i], pt.w, pr.g, pr.cp, TrackInput::alignment, pt.Xa, true, dqa);
     coupled(pr.c0, pt.w, pr.g, pr.cp, TrackInput::crosslevel, dXc, false, dqc);
     coupled(pr.dc[i], pt.w, pr.g, pr.cp, TrackInput::crosslevel, pt.Xc, true, dqc);
+}
+
+}  // namespace
+
+namespace {
+
+/// coupled(c, dX, with_static = false) for P parameters at once: entry j of parameter i's dX
+/// at x?[j P + i], the quantities 9..14 into o?[(q - 9) P + i] (overwritten). The same
+/// operations per parameter as coupled_split() on zeros; the loops over the parameters
+/// innermost.
+void coupled_all(const Coefficients& c0, double w, double g, bool complex_product,
+                 std::size_t P, const double* __restrict xr, const double* __restrict xi,
+                 double* __restrict orr, double* __restrict oi) {
+    const double T64 = -w * w;
+    double* const pr_ = orr + (kCenterplatePosition - kDofs) * P;
+    double* const pi_ = oi + (kCenterplatePosition - kDofs) * P;
+    double* const fr_ = orr + (kCenterplateForce - kDofs) * P;
+    double* const fi_ = oi + (kCenterplateForce - kDofs) * P;
+    const double* const x6r = xr + 6 * P;
+    const double* const x6i = xi + 6 * P;
+    const double* const x8r = xr + 8 * P;
+    const double* const x8i = xi + 8 * P;
+    for (std::size_t i = 0; i < P; ++i) {
+        const double body_r = x8r[i] + T64 * x6r[i] / g;
+        const double body_i = x8i[i] + T64 * x6i[i] / g;
+        pr_[i] = 0.0 + (c0.t65 * T64 * x8r[i] - c0.h2 * body_r);
+        pi_[i] = 0.0 + (c0.t65 * T64 * x8i[i] - c0.h2 * body_i);
+        fr_[i] = 0.0 + c0.wc * body_r;
+        fi_[i] = 0.0 + c0.wc * body_i;
+    }
+    for (int ax = 0; ax < kAxles; ++ax) {
+        const int bb = ax < 2 ? 0 : 3;
+        const auto& a = c0.axle[std::size_t(ax)];
+        const double b_x = a.bx_per_w * w, b_t = a.bt_per_w * w, b_w = a.bw_per_w * w;
+        const double stat = 0.0;
+        const double* const x1r = xr + bb * P;
+        const double* const x1i = xi + bb * P;
+        const double* const x2r = x1r + P;
+        const double* const x2i = x1i + P;
+        const double* const x3r = x2r + P;
+        const double* const x3i = x2i + P;
+        double* const outr = orr + (kAxleForce0 - kDofs + ax) * P;
+        double* const outi = oi + (kAxleForce0 - kDofs + ax) * P;
+        if (complex_product) {
+            for (std::size_t i = 0; i < P; ++i) {
+                outr[i] = 0.0 + (a.a_x * x1r[i] - b_x * x1i[i] + a.a_t * x2r[i] - b_t * x2i[i] +
+                                 a.a_w * x3r[i] - b_w * x3i[i] + stat);
+                outi[i] = 0.0 + (a.a_x * x1i[i] + b_x * x1r[i] + a.a_t * x2i[i] + b_t * x2r[i] +
+                                 a.a_w * x3i[i] + b_w * x3r[i]);
+            }
+        } else {  // FR9DOF [D4]
+            for (std::size_t i = 0; i < P; ++i) {
+                outr[i] = 0.0 + (b_x * x1i[i] + a.a_x * x1r[i] + b_t * x2i[i] + a.a_t * x2r[i] +
+                                 b_w * x3i[i] + a.a_w * x3r[i] + stat);
+                outi[i] = 0.0 + (b_x * x1r[i] + a.a_x * x1i[i] + b_t * x2r[i] + a.a_t * x2i[i] +
+                                 b_w * x3r[i] + a.a_w * x3i[i] + stat);
+            }
+        }
+    }
+}
+
+/// One quantity's PSD derivatives for P parameters: alignment c0 = 2 Re(conj(qa) dqa) Sa +
+/// |qa|^2 dSa, crosslevel c1 likewise; c2 = c0 + c1 when `no_cross` (the combined input
+/// with coherence 0; else the caller adds the cross term).
+void psd_rows(std::size_t P, double ar, double ai, double cr, double ci, double na, double nc,
+              double Sa, double Sc, const double* __restrict dar, const double* __restrict dai,
+              const double* __restrict dcr, const double* __restrict dci,
+              const double* __restrict dsa, const double* __restrict dsc, bool no_cross,
+              double* __restrict c0, double* __restrict c1, double* __restrict c2) {
+    for (std::size_t i = 0; i < P; ++i) {
+        const double ra = 2 * (ar * dar[i] + ai * dai[i]);  // 2 Re(conj(qa) dqa)
+        const double rc = 2 * (cr * dcr[i] + ci * dci[i]);
+        c0[i] = ra * Sa + na * dsa[i];
+        c1[i] = rc * Sc + nc * dsc[i];
+    }
+    if (no_cross)
+        for (std::size_t i = 0; i < P; ++i) c2[i] = c0[i] + c1[i];
 }
 
 }  // namespace
@@ -607,62 +876,112 @@ SpeedSensitivity speed_sensitivity(const VehicleParams& car, const TrackSpectra&
     const double gamma = options.coherence;
     const bool track_terms = pr.track_terms;
 
-    // Trapezoid sums of the PSD derivatives: [input][parameter][column], input 2 = combined.
+    // Trapezoid sums of the PSD derivatives, [input][column][parameter] (input 2 = combined):
+    // at each point every loop below runs over the parameters innermost, so each statement
+    // is the same operations on contiguous values (vectorised), the per-element arithmetic
+    // that of the quantities' formulas (coupled()).
     using Row = std::array<double, kSpectra>;
-    std::vector<Row> sum[3], prev[3], cur[3];
-    for (int k = 0; k < 3; ++k) {
-        sum[k].assign(P, Row{});
-        prev[k].assign(P, Row{});
-        cur[k].assign(P, Row{});
-    }
+    const std::size_t NC = std::size_t(kSpectra) * P;  // one input's values
+    std::vector<double> sum(3 * NC, 0.0), prev(3 * NC, 0.0), cur(3 * NC, 0.0);
+    auto at = [&](int in, int q) { return std::size_t(in) * NC + std::size_t(q) * P; };
     Row comb_sum{}, comb_prev{}, comb_cur{};
     double f_prev = 0;
     bool have_prev = false;
 
+    // Which parameters move the response coefficients (the others' coupled(dc, X) is zero).
+    std::vector<std::size_t> with_dc;
+    for (std::size_t i = 0; i < P; ++i)
+        if (any_nonzero(pr.dc[i])) with_dc.push_back(i);
+    // dq per input: [quantity][parameter], real and imaginary parts; dS per parameter.
+    std::vector<double> dq(4 * std::size_t(kQuantities) * P), dS(2 * P, 0.0);
+    double* const dar = dq.data();
+    double* const dai = dar + kQuantities * P;
+    double* const dcr = dai + kQuantities * P;
+    double* const dci = dcr + kQuantities * P;
+    double* const dsa = dS.data();
+    double* const dsc = dsa + P;
+    const Coefficients& c0 = pr.c0;
+    const double g = pr.g;
+
     for_each_point(pr, track, speed, f_hz, [&](const Point& pt) {
         const double f = pt.f;
-        const auto& qa = pt.qa;
-        const auto& qc = pt.qc;
         const double Sa = pt.Sa, Sc = pt.Sc;
-        // The PSDs of this point and their derivatives.
+        // The PSDs of this point; the quantities split into real and imaginary parts.
         const double sq = std::sqrt(Sa * Sc);
+        double ar[kQuantities], ai[kQuantities], cr[kQuantities], ci[kQuantities],
+            na[kQuantities], nc[kQuantities], cross[kQuantities];
         for (int q = 0; q < kQuantities; ++q) {
-            const double na = std::norm(qa(q)), nc = std::norm(qc(q));
-            comb_cur[q] = na * Sa + nc * Sc + 2 * gamma * (std::conj(qa(q)) * qc(q)).real() * sq;
+            ar[q] = pt.qa(q).real();
+            ai[q] = pt.qa(q).imag();
+            cr[q] = pt.qc(q).real();
+            ci[q] = pt.qc(q).imag();
+            na[q] = ar[q] * ar[q] + ai[q] * ai[q];
+            nc[q] = cr[q] * cr[q] + ci[q] * ci[q];
+            cross[q] = ar[q] * cr[q] + ai[q] * ci[q];  // Re(conj(qa) qc)
+            comb_cur[q] = na[q] * Sa + nc[q] * Sc + 2 * gamma * cross[q] * sq;
         }
         comb_cur[kTrackInputColumn] = 0;
-        Eigen::Matrix<cd, kQuantities, 1> dqa, dqc;
-        for (std::size_t i = 0; i < P; ++i) {
-            const auto ii = Eigen::Index(i);
-            quantity_derivatives(pr, pt, i, dqa, dqc);
-            const double dsa = track_terms ? der(pt.dSa, ii) : 0.0;
-            const double dsc = track_terms ? der(pt.dSc, ii) : 0.0;
-            const double dsq = sq > 0 ? (dsa * Sc + Sa * dsc) / (2 * sq) : 0.0;
-            for (int q = 0; q < kQuantities; ++q) {
-                const double ra = 2 * (std::conj(qa(q)) * dqa(q)).real();
-                const double rc = 2 * (std::conj(qc(q)) * dqc(q)).real();
-                const double na = std::norm(qa(q)), nc = std::norm(qc(q));
-                cur[0][i][q] = ra * Sa + na * dsa;
-                cur[1][i][q] = rc * Sc + nc * dsc;
-                const double cross = (std::conj(qa(q)) * qc(q)).real();
-                const double dcross =
-                    (std::conj(dqa(q)) * qc(q) + std::conj(qa(q)) * dqc(q)).real();
-                cur[2][i][q] = cur[0][i][q] + cur[1][i][q] +
-                               2 * gamma * (dcross * sq + cross * dsq);
+        // dq = dofs(dX) + coupled(c, dX) + coupled(dc, X) + static(dc), both inputs.
+        const std::size_t nr = 2 * P, im = nr * kLanes;
+        for (int j = 0; j < kDofs; ++j)
+            for (std::size_t i = 0; i < P; ++i) {
+                const double* const ea = pt.dX + split_at(2 * i, j, nr);
+                const double* const ec = ea + kLanes;  // right-hand side 2 i + 1
+                dar[std::size_t(j) * P + i] = ea[0];
+                dai[std::size_t(j) * P + i] = ea[im];
+                dcr[std::size_t(j) * P + i] = ec[0];
+                dci[std::size_t(j) * P + i] = ec[im];
             }
-            cur[0][i][kTrackInputColumn] = dsa;
-            cur[1][i][kTrackInputColumn] = dsc;
-            cur[2][i][kTrackInputColumn] = 0;
+        coupled_all(c0, pt.w, g, pr.cp, P, dar, dai, dar + kDofs * P, dai + kDofs * P);
+        coupled_all(c0, pt.w, g, pr.cp, P, dcr, dci, dcr + kDofs * P, dci + kDofs * P);
+        for (const std::size_t i : with_dc) {
+            double tr[kSpectra] = {}, ti[kSpectra] = {};
+            coupled_split(pr.dc[i], pt.w, g, pr.cp, TrackInput::alignment, pt.Xa.data(), true, tr, ti);
+            for (int q = kDofs; q < kQuantities; ++q) {
+                dar[std::size_t(q) * P + i] += tr[q];
+                dai[std::size_t(q) * P + i] += ti[q];
+            }
+            std::fill(tr, tr + kSpectra, 0.0);
+            std::fill(ti, ti + kSpectra, 0.0);
+            coupled_split(pr.dc[i], pt.w, g, pr.cp, TrackInput::crosslevel, pt.Xc.data(), true, tr, ti);
+            for (int q = kDofs; q < kQuantities; ++q) {
+                dcr[std::size_t(q) * P + i] += tr[q];
+                dci[std::size_t(q) * P + i] += ti[q];
+            }
+        }
+        if (track_terms)
+            for (std::size_t i = 0; i < P; ++i) {
+                dsa[i] = der(pt.dSa, Eigen::Index(i));
+                dsc[i] = der(pt.dSc, Eigen::Index(i));
+            }
+        for (int q = 0; q < kQuantities; ++q) {
+            const std::size_t o = std::size_t(q) * P;
+            double* const c0 = cur.data() + at(0, q);
+            double* const c1 = cur.data() + at(1, q);
+            double* const c2 = cur.data() + at(2, q);
+            psd_rows(P, ar[q], ai[q], cr[q], ci[q], na[q], nc[q], Sa, Sc, dar + o, dai + o, dcr + o,
+                     dci + o, dsa, dsc, gamma == 0, c0, c1, c2);
+            if (gamma != 0) {
+                for (std::size_t i = 0; i < P; ++i) {
+                    const double dsq = sq > 0 ? (dsa[i] * Sc + Sa * dsc[i]) / (2 * sq) : 0.0;
+                    // Re(conj(dqa) qc + conj(qa) dqc)
+                    const double dcross = (dar[o + i] * cr[q] + dai[o + i] * ci[q]) +
+                                          (ar[q] * dcr[o + i] + ai[q] * dci[o + i]);
+                    c2[i] = c0[i] + c1[i] + 2 * gamma * (dcross * sq + cross[q] * dsq);
+                }
+            }
+        }
+        for (std::size_t i = 0; i < P; ++i) {
+            cur[at(0, kTrackInputColumn) + i] = dsa[i];
+            cur[at(1, kTrackInputColumn) + i] = dsc[i];
+            cur[at(2, kTrackInputColumn) + i] = 0;
         }
         if (have_prev) {
             const double half_df = (f - f_prev) / 2;
-            for (int in = 0; in < 3; ++in)
-                for (std::size_t i = 0; i < P; ++i)
-                    for (int q = 0; q < kSpectra; ++q)
-                        sum[in][i][q] += half_df * (prev[in][i][q] + cur[in][i][q]);
+            for (std::size_t e = 0; e < 3 * NC; ++e) sum[e] += half_df * (prev[e] + cur[e]);
             for (int q = 0; q < kSpectra; ++q) comb_sum[q] += half_df * (comb_prev[q] + comb_cur[q]);
         }
-        for (int in = 0; in < 3; ++in) std::swap(prev[in], cur[in]);
+        std::swap(prev, cur);
         std::swap(comb_prev, comb_cur);
         f_prev = f;
         have_prev = true;
@@ -683,7 +1002,7 @@ SpeedSensitivity speed_sensitivity(const VehicleParams& car, const TrackSpectra&
                 const double y = s.rms[q];
                 double d = 0;
                 if (std::isnan(y)) d = kNaN;
-                else if (y > 0) d = sum[in][i][q] / (2 * y);
+                else if (y > 0) d = sum[at(in, q) + i] / (2 * y);
                 s.derivative[i][q] = d;
                 s.elasticity[i][q] = elasticity_of(out.values[i], y, d);
             }
@@ -703,7 +1022,7 @@ SpeedSensitivity speed_sensitivity(const VehicleParams& car, const TrackSpectra&
                 smin = s;
             }
         }
-        const QuadraticEigen qe = quadratic_eigen(M, C, K, smin);
+        const QuadraticEigen qe = quadratic_eigen(M, C, K, smin, false);
         DampingSensitivity& ls = out.least_damping;
         ls.eigenvalue = smin;
         ls.damping_ratio = zmin;
@@ -964,7 +1283,7 @@ ExtendedSensitivity extended_sensitivity(const VehicleParams& car, const TrackSp
             }
             for (int in = 0; in < 2; ++in) {
                 const Vec9c X = in == 0 ? pt.Xa : pt.Xc;
-                const Vec9c dX = pt.dX.col(2 * ii + in);
+                const Vec9c dX = pt.dx(2 * i + std::size_t(in));
                 auto& d = dT[in];
                 for (int q = 0; q < kQuantities; ++q) d[std::size_t(q)] = in == 0 ? dqa(q) : dqc(q);
                 for (int q = 0; q < kDofs; ++q) {
