@@ -160,6 +160,9 @@ endforeach()
 
 # ---------------------------------------------------------------------------------------------
 # Tests
+# FR9DOF_UNINSTRUMENTED_ENV: the sanitizer runtime preloaded for the tests whose programs are
+# not instrumented (python/ and docs_commands below); empty without AddressSanitizer.
+include(cmake/fr9dofSanitizerEnv.cmake)
 if(BUILD_TESTING)
     add_subdirectory(tests)
 
@@ -250,6 +253,10 @@ if(BUILD_TESTING)
                 --build "${PROJECT_BINARY_DIR}")
         set_tests_properties(docs_commands PROPERTIES
             LABELS "docs" TIMEOUT 1800 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+        if(FR9DOF_UNINSTRUMENTED_ENV)  # python3, bash and git run the commands
+            string(SUBSTRING "${FR9DOF_UNINSTRUMENTED_ENV}" 1 -1 _fr9dof_docs_env)
+            set_tests_properties(docs_commands PROPERTIES ENVIRONMENT "${_fr9dof_docs_env}")
+        endif()
     endif()
 endif()
 

@@ -22,28 +22,8 @@ configure_file(fr9dof.pyi "${PROJECT_BINARY_DIR}/python/fr9dof.pyi" COPYONLY)
 install(FILES fr9dof.pyi DESTINATION "${FR9DOF_PYTHON_INSTALL_DIR}" COMPONENT python)
 
 # pytest, one ctest per file of tests/python (exit 5, no test collected, fails as any non-zero).
-# Under AddressSanitizer (the asan preset) the interpreter is not instrumented: the ASan
-# runtime must be loaded first (LD_PRELOAD of the compiler's libasan.so, else "ASan runtime
-# does not come first" aborts), and libstdc++ right after it: python3 does not link
-# libstdc++, so when ASan starts its __cxa_throw interceptor finds no real __cxa_throw and
-# the first C++ exception the module throws aborts the interpreter ("CHECK failed:
-# asan_interceptors.cpp:320 real___cxa_throw != 0"). LeakSanitizer stays off for these
-# tests, because the interpreter keeps its objects alive at exit by design (CPython's own
-# leak reports).
-set(_fr9dof_py_sanitizer_env "")
-if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
-    execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so
-        OUTPUT_VARIABLE _fr9dof_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
-    execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libstdc++.so
-        OUTPUT_VARIABLE _fr9dof_libstdcxx OUTPUT_STRIP_TRAILING_WHITESPACE)
-    if(EXISTS "${_fr9dof_libasan}" AND EXISTS "${_fr9dof_libstdcxx}")
-        set(_fr9dof_py_sanitizer_env
-            ";LD_PRELOAD=${_fr9dof_libasan} ${_fr9dof_libstdcxx};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
-    else()
-        message(WARNING "fr9dof: libasan.so or libstdc++.so not found by ${CMAKE_CXX_COMPILER}; "
-                        "the python_* tests will abort under AddressSanitizer")
-    endif()
-endif()
+# Under AddressSanitizer the tests get the runtime preloaded (FR9DOF_UNINSTRUMENTED_ENV,
+# cmake/fr9dofSanitizerEnv.cmake).
 if(BUILD_TESTING)
     file(GLOB _fr9dof_py_tests CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/tests/python/test_*.py")
     foreach(_test_file IN LISTS _fr9dof_py_tests)
@@ -55,7 +35,7 @@ if(BUILD_TESTING)
         set_tests_properties(python_${_name} PROPERTIES
             LABELS "python"
             TIMEOUT 600
-            ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MPLBACKEND=Agg;FR9DOF_SOURCE_DIR=${PROJECT_SOURCE_DIR};FR9DOF_CLI=$<TARGET_FILE:fr9dof_cli>;PYTHONDONTWRITEBYTECODE=1${_fr9dof_py_sanitizer_env}")
+            ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MPLBACKEND=Agg;FR9DOF_SOURCE_DIR=${PROJECT_SOURCE_DIR};FR9DOF_CLI=$<TARGET_FILE:fr9dof_cli>;PYTHONDONTWRITEBYTECODE=1${FR9DOF_UNINSTRUMENTED_ENV}")
     endforeach()
     # python_pip builds the libraries and the module once more (Release, in a scratch copy):
     # minutes on two cores.
