@@ -305,7 +305,11 @@ PsdTable parse_psd_table_csv(std::string_view text, const std::string& name, Tra
         errors.throw_if_any();
     }
     const Row& header = rows.front();
-    const auto [xname, xunit] = split_header(header.cells[0].text);
+    // Not a structured binding: the row loop's lambda uses xname, and C++17 lambdas cannot
+    // capture structured bindings (GCC accepts it, clang refuses: the fuzz build).
+    const auto first_header = split_header(header.cells[0].text);
+    const std::string& xname = first_header.first;
+    const std::string& xunit = first_header.second;
     const auto abscissa = parse_abscissa(xname, xunit);
     if (!abscissa)
         errors.at(header.cells[0].offset,
