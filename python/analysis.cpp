@@ -34,6 +34,11 @@ struct Response {
 /// parallel primitive (lib/detail/parallel.hpp); callers release the GIL.
 using fr9dof::detail::parallel_for;
 
+FR9DOF_PY_ARG(QuantityTag, "quantity",
+              "a quantity name (str) of fr9dof.quantities, e.g. 'front_truck_lateral'");
+FR9DOF_PY_ARG(ResultsTag, "results", "a list of fr9dof.SpeedResult (fr9dof.analyse)");
+using QuantityArg = Arg<std::string, QuantityTag>;
+
 /// A new read-only array.
 template <class T>
 py::array frozen(py::array_t<T, py::array::f_style> a) {
@@ -138,15 +143,15 @@ void bind_analysis(py::module_& m) {
             },
             "(16,) float64: share of each column's variance outside the band [-].")
         .def(
-            "rms_of", [](const Response& r, const std::string& quantity) {
-                const int c = column_of(quantity);
+            "rms_of", [](const Response& r, const QuantityArg& quantity) {
+                const int c = column_of(*quantity);
                 return r.r().rms[c] * io::rms_from_si_multiplier(c, r.input, r.us);
             },
             py::arg("quantity"), "The RMS of one quantity by name [its unit, units()].")
         .def(
-            "psd_of", [](py::object self, const std::string& quantity) {
+            "psd_of", [](py::object self, const QuantityArg& quantity) {
                 const auto& r = self.cast<const Response&>();
-                const int c = column_of(quantity);
+                const int c = column_of(*quantity);
                 py::array all = psd_array(r, r.us, self);
                 return py::object(all[py::make_tuple(py::slice(py::none(), py::none(), py::none()), c)]);
             },
@@ -266,7 +271,7 @@ void bind_analysis(py::module_& m) {
     m.def(
         "analyse",
         [](StudyArg study, std::optional<py::object> speeds, std::optional<py::object> grid,
-           std::optional<std::string> formulation, unsigned threads) {
+           const FormulationArg& formulation, const ThreadsArg& threads) {
             const io::Study& s = study;
             const std::vector<double> v = speeds_si_of(s, speeds);
             const std::vector<double> f = grid_of(s, grid);
@@ -280,7 +285,7 @@ void bind_analysis(py::module_& m) {
             const TrackSpectra track = s.track;  // eqs. 15-16 or the tables
             {
                 py::gil_scoped_release release;
-                parallel_for(v.size(), threads, [&](std::size_t i) {
+                parallel_for(v.size(), *threads, [&](std::size_t i) {
                     analyse_speed(car, track, v[i], f, options, *out[i]);  // in place, no copy
                 });
             }
@@ -296,7 +301,8 @@ void bind_analysis(py::module_& m) {
         "is released.");
     m.def(
         "results_json",
-        [](StudyArg study, const std::vector<Result>& results) {
+        [](StudyArg study, const Arg<std::vector<Result>, ResultsTag>& results_arg) {
+            const std::vector<Result>& results = *results_arg;
             const io::Study& s = study;
             // results.json has one grid, the study's, in its header: results on another grid
             // would contradict it. (Units: the results hold SI; it is written in the study's.)

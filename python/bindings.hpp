@@ -30,6 +30,7 @@
 #include <fr9dof/io/track.hpp>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -103,7 +104,7 @@ py::array fixed_view(const FixedMatrix<T, R, C>& m, py::handle base) {
                          base);
 }
 
-/// What a value is, for a TypeError: "str '40'", "list", "NoneType".
+/// What a value is, for a TypeError: "str '40'", "int 3", "float 2.5", "list", "NoneType".
 std::string describe(py::handle h);
 
 /// A number argument (int, float or a NumPy number; not bool, not str), else a TypeError
@@ -162,6 +163,73 @@ struct StudyArg {
 /// The TypeError for a `study` argument that is not a Study.
 [[noreturn]] void study_type_error(py::handle h);
 
+// ---------------------------------------------------------------------------------------
+// Typed arguments that name themselves (type_caster<Arg> below)
+
+/// The module's TypeError for an argument of the wrong type: "NAME: expected EXPECTED, got
+/// DESCRIPTION" (describe()), as the CLI names an option and the rule it breaks.
+[[noreturn]] void argument_type_error(const char* name, const char* expected, py::handle got);
+
+/// True where pybind11 would cast `h` to T but the CLI's strictness refuses it: a bool (or
+/// numpy.bool_) for a number, a float for an int, anything but True/False (or numpy.bool_)
+/// for a bool, bytes for a str.
+template <class T>
+bool refused_for(py::handle h) {
+    if constexpr (std::is_arithmetic_v<T>) {
+        const bool is_bool = py::isinstance<py::bool_>(h) ||
+                             py::isinstance(h, py::module_::import("numpy").attr("bool_"));
+        if constexpr (std::is_same_v<T, bool>) return !is_bool;
+        // An int takes what has __index__ (int, NumPy integers), not a float truncated.
+        else if constexpr (std::is_integral_v<T>)
+            return is_bool || PyIndex_Check(h.ptr()) == 0;
+        else
+            return is_bool;
+    } else if constexpr (std::is_same_v<T, std::string>) {
+        return !py::isinstance<py::str>(h);  // bytes too: pybind11 would decode them
+    } else {
+        return false;
+    }
+}
+
+/// An argument of type T that, when a call passes something else, raises the module's
+/// TypeError naming it (Tag::name) and what it takes (Tag::expected) instead of pybind11's
+/// "incompatible function arguments" listing. Its signature is T's (the docstrings and the
+/// stubs read `formulation: Optional[str]`). Every function and method of the module takes
+/// its arguments as Arg, StudyArg or py::object checked by hand (number_arg,
+/// array_to_vector, unit_system_of); tests/python/test_argument_types.py tries each one.
+/// None of them is overloaded, so the error cannot hide another overload.
+template <class T, class Tag>
+struct Arg {
+    T value;
+    const T& operator*() const noexcept { return value; }
+    const T* operator->() const noexcept { return &value; }
+};
+
+/// The same for an object of a bound class, taken by reference (no copy).
+template <class T, class Tag>
+struct RefArg {
+    const T* object = nullptr;
+    const T& operator*() const noexcept { return *object; }
+};
+
+/// Declares the tag of an argument: its name and what it takes, as the error writes them.
+#define FR9DOF_PY_ARG(Tag, NAME, EXPECTED)                \
+    struct Tag {                                          \
+        static constexpr const char* name = NAME;         \
+        static constexpr const char* expected = EXPECTED; \
+    }
+
+FR9DOF_PY_ARG(FormulationTag, "formulation", "\"fr9dof\" or \"corrected\" (str)");
+FR9DOF_PY_ARG(ThreadsTag, "threads", "an int >= 0 (0: every CPU)");
+
+/// `formulation=` of the analyses: None (the study's) or "fr9dof"/"corrected".
+using FormulationArg = std::optional<Arg<std::string, FormulationTag>>;
+/// `threads=`: an int >= 0.
+using ThreadsArg = Arg<unsigned, ThreadsTag>;
+
+/// The study's analysis options, with a `formulation=` override.
+AnalysisOptions analysis_options(const io::Study& s, const FormulationArg& formulation);
+
 }  // namespace fr9dof::python
 
 namespace pybind11::detail {
@@ -170,8 +238,35 @@ struct type_caster<fr9dof::python::StudyArg> {
     PYBIND11_TYPE_CASTER(fr9dof::python::StudyArg, const_name("fr9dof.Study"));
     bool load(handle src, bool convert) {
         make_caster<const fr9dof::io::Study&> inner;
-        if (!inner.load(src, convert)) fr9dof::python::study_type_error(src);
+        // None loads as a null pointer (pybind11's generic caster, convert mode): refused here.
+        if (src.is_none() || !inner.load(src, convert)) fr9dof::python::study_type_error(src);
         value.study = &cast_op<const fr9dof::io::Study&>(inner);
+        return true;
+    }
+};
+
+template <class T, class Tag>
+struct type_caster<fr9dof::python::Arg<T, Tag>> {
+    using Value = fr9dof::python::Arg<T, Tag>;
+    PYBIND11_TYPE_CASTER(Value, make_caster<T>::name);
+    bool load(handle src, bool convert) {
+        make_caster<T> inner;
+        if (fr9dof::python::refused_for<T>(src) || !inner.load(src, convert))
+            fr9dof::python::argument_type_error(Tag::name, Tag::expected, src);
+        value.value = cast_op<T&&>(std::move(inner));
+        return true;
+    }
+};
+
+template <class T, class Tag>
+struct type_caster<fr9dof::python::RefArg<T, Tag>> {
+    using Value = fr9dof::python::RefArg<T, Tag>;
+    PYBIND11_TYPE_CASTER(Value, make_caster<const T&>::name);
+    bool load(handle src, bool convert) {
+        make_caster<const T&> inner;
+        if (src.is_none() || !inner.load(src, convert))
+            fr9dof::python::argument_type_error(Tag::name, Tag::expected, src);
+        value.object = &cast_op<const T&>(inner);
         return true;
     }
 };

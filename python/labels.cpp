@@ -57,6 +57,30 @@ def _response_to_xarray(self):
     return da
 
 
+def _speed_results(results):
+    """`results` as a non-empty list of SpeedResult, or the module's TypeError/ValueError
+    naming the argument (as the C++ functions name theirs)."""
+    if isinstance(results, (str, bytes, dict)) or not hasattr(results, "__iter__"):
+        raise TypeError("results: expected a list of fr9dof.SpeedResult (fr9dof.analyse), "
+                        f"got {_describe(results)}")
+    results = list(results)
+    for i, r in enumerate(results):
+        if not isinstance(r, SpeedResult):
+            raise TypeError(f"results[{i}]: expected a fr9dof.SpeedResult, got {_describe(r)}")
+    if not results:
+        raise ValueError("results: expected at least one SpeedResult")
+    return results
+
+
+def _describe(x):
+    """As the C++ side's describe(): "str 'x'", "int 3", "list"."""
+    t = type(x).__name__
+    if isinstance(x, (str, bool, int, float)):
+        r = repr(x)
+        return f"{t} {r if len(r) <= 40 else r[:37] + '...'}"
+    return t
+
+
 def _result_to_pandas(self):
     """The RMS values as a pandas DataFrame: index input (alignment, crosslevel), one column
     per quantity [unit, attrs['units'][input][quantity]]; attrs: speed, unit_system."""
@@ -73,9 +97,7 @@ def to_pandas(results):
     (speed, input), one column per quantity (fr9dof.quantities), in the results' unit
     system; attrs: unit_system, speed_unit, units {input: {quantity: unit}}."""
     pd = _require("pandas")
-    results = list(results)
-    if not results:
-        raise ValueError("results: expected at least one SpeedResult")
+    results = _speed_results(results)
     us = results[0].unit_system
     rows, index = [], []
     for r in results:
@@ -97,9 +119,7 @@ def to_xarray(results):
     cutoff_share(speed, input, quantity) [-], stable(speed) (NaN when not checked),
     max_real_part(speed) [1/s]; coordinate unit(input, quantity) and attrs unit_system."""
     xr = _require("xarray")
-    results = list(results)
-    if not results:
-        raise ValueError("results: expected at least one SpeedResult")
+    results = _speed_results(results)
     f = _np.array(results[0].f_hz)
     us = results[0].unit_system
     for i, r in enumerate(results):
@@ -202,6 +222,7 @@ void bind_labels(py::module_& m) {
     ns["__name__"] = "fr9dof";
     ns["quantities"] = m.attr("quantities");
     ns["rms_units"] = m.attr("rms_units");
+    ns["SpeedResult"] = m.attr("SpeedResult");
     py::exec(kLabelsPy, ns, ns);
     const auto attach = [&](const char* cls, const char* name, const char* fn) {
         py::object f = ns[fn];

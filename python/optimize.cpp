@@ -11,10 +11,17 @@
 
 namespace fr9dof::python {
 
+namespace {
+FR9DOF_PY_ARG(MaxEvaluationsTag, "max_evaluations",
+              "an int or None (the config's optimize.max_evaluations)");
+}  // namespace
+
 void bind_optimize(py::module_& m) {
     m.def(
         "optimize",
-        [](StudyArg study, std::optional<int> max_evaluations) {
+        [](StudyArg study, const std::optional<Arg<int, MaxEvaluationsTag>>& max_evaluations_arg) {
+            const std::optional<int> max_evaluations =
+                max_evaluations_arg ? std::optional<int>(**max_evaluations_arg) : std::nullopt;
             const io::Study& s = study;
             if (!s.optimize)
                 throw py::value_error(s.source.string() +

@@ -18,6 +18,10 @@ py::dict params_dict(const VehicleParams* v, const TrackPsdParams* t, UnitSystem
     return out;
 }
 
+namespace {
+FR9DOF_PY_ARG(PointsPerDecadeTag, "points_per_decade", "an int (points per decade of frequency)");
+}  // namespace
+
 void bind_parameters(py::module_& m) {
     m.def(
         "sample_car",
@@ -54,7 +58,10 @@ void bind_parameters(py::module_& m) {
         "Every scalar parameter: pointer, FR9DOF symbol, description, units (SI and US), kind.");
     m.def(
         "fr9dof_grid",
-        [](double fstart, int ppd, double fstop) { return fr9dof_grid(fstart, ppd, fstop); },
+        [](py::object fstart, const Arg<int, PointsPerDecadeTag>& ppd, py::object fstop) {
+            return fr9dof_grid(number_arg(fstart, "fstart_hz", "Hz"), *ppd,
+                               number_arg(fstop, "fstop_hz", "Hz"));
+        },
         py::arg("fstart_hz") = 0.1, py::arg("points_per_decade") = 40, py::arg("fstop_hz") = 20.0,
         "FR9DOF's frequency grid [Hz] (list).");
 }

@@ -40,18 +40,33 @@ py::array_t<double> table_of(const py::list& runs, const char* key, const std::v
     return a;
 }
 
+FR9DOF_PY_ARG(ParametersTag, "parameters",
+              "a list of the config's parameter paths (str), e.g. ['/car_body/mass'], or None");
+
 }  // namespace
 
 void bind_sensitivity(py::module_& m) {
     m.def(
         "sensitivity",
-        [](StudyArg study, std::optional<std::vector<double>> speeds,
-           std::optional<std::vector<std::string>> parameters, std::optional<double> critical_from,
-           std::optional<double> critical_to, std::optional<std::string> formulation) {
+        [](StudyArg study, const std::optional<py::object>& speeds_arg,
+           const std::optional<Arg<std::vector<std::string>, ParametersTag>>& parameters,
+           const std::optional<py::object>& critical_from_arg,
+           const std::optional<py::object>& critical_to_arg, const FormulationArg& formulation) {
             const io::Study& s = study;
             const UnitSystem us = s.unit_system;
+            const std::string speed_unit(unit_label(Dimension::speed, us));
+            // Numbers as analyse and critical_speed take them (no str, no bool).
+            std::optional<std::vector<double>> speeds;
+            if (speeds_arg && !speeds_arg->is_none())
+                speeds = array_to_vector(*speeds_arg, "speeds", speed_unit);
+            const auto speed_of = [&](const std::optional<py::object>& a, const char* name) {
+                return a && !a->is_none() ? std::optional<double>(number_arg(*a, name, speed_unit))
+                                          : std::nullopt;
+            };
+            const std::optional<double> critical_from = speed_of(critical_from_arg, "critical_from");
+            const std::optional<double> critical_to = speed_of(critical_to_arg, "critical_to");
             io::SensitivityRequest request;
-            if (parameters) request.parameters = *parameters;
+            if (parameters) request.parameters = **parameters;
             (void)io::sensitivity_parameters_of(request.parameters.empty()
                                                     ? io::default_sensitivity_parameters()
                                                     : request.parameters,

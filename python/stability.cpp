@@ -34,6 +34,11 @@ struct PyCritical {
 double speed_out(double v, UnitSystem us) { return io::speed_in_units(v, us); }
 std::string speed_unit(UnitSystem us) { return std::string(unit_label(Dimension::speed, us)); }
 
+FR9DOF_PY_ARG(ModesListTag, "modes", "a list of fr9dof.Modes (fr9dof.modes)");
+FR9DOF_PY_ARG(CriticalResultTag, "result", "a fr9dof.CriticalSpeed (fr9dof.critical_speed)");
+FR9DOF_PY_ARG(StepsTag, "steps", "an int (the coarse scan's speeds)");
+FR9DOF_PY_ARG(LociTag, "loci", "True or False");
+
 }  // namespace
 
 void bind_stability(py::module_& m) {
@@ -95,7 +100,7 @@ void bind_stability(py::module_& m) {
         });
     m.def(
         "modes",
-        [](StudyArg study, py::object speed, std::optional<std::string> formulation) {
+        [](StudyArg study, py::object speed, const FormulationArg& formulation) {
             const io::Study& s = study;
             const double v =
                 to_si(number_arg(speed, "speed", speed_unit(s.unit_system)), Dimension::speed, s.unit_system);
@@ -113,10 +118,11 @@ void bind_stability(py::module_& m) {
         "Eigenvalues and modes at a speed [study units] (fr9dof modes).");
     m.def(
         "modes_json",
-        [](StudyArg study, const std::vector<PyModes>& at, std::optional<std::string> formulation) {
+        [](StudyArg study, const Arg<std::vector<PyModes>, ModesListTag>& at,
+           const FormulationArg& formulation) {
             const io::Study& s = study;
             std::vector<io::ModesAtSpeed> v;
-            for (const auto& p : at) v.push_back(p.m);
+            for (const auto& p : *at) v.push_back(p.m);
             return io::modes_json(s, analysis_options(s, formulation).model, v);
         },
         py::arg("study"), py::arg("modes"), py::kw_only(), py::arg("formulation") = py::none(),
@@ -175,7 +181,7 @@ void bind_stability(py::module_& m) {
     m.def(
         "critical_speed",
         [](StudyArg study, py::object v_from, py::object v_to, py::object tolerance,
-           py::object steps, std::optional<std::string> formulation) {
+           py::object steps, const FormulationArg& formulation) {
             const io::Study& s = study;
             const UnitSystem us = s.unit_system;
             const std::string unit = speed_unit(us);
@@ -236,16 +242,18 @@ void bind_stability(py::module_& m) {
         "after the scan speed at hand (KeyboardInterrupt).");
     m.def(
         "critical_speed_json",
-        [](StudyArg study, const PyCritical& r, double v_from, double v_to,
-           double tolerance, int steps, bool loci, std::optional<std::string> formulation) {
+        [](StudyArg study, const RefArg<PyCritical, CriticalResultTag>& r, py::object v_from,
+           py::object v_to, py::object tolerance, const Arg<int, StepsTag>& steps,
+           const Arg<bool, LociTag>& loci, const FormulationArg& formulation) {
             const io::Study& s = study;
+            const std::string unit = speed_unit(s.unit_system);
             io::CriticalSpeedRequest req;
-            req.from = v_from;
-            req.to = v_to;
-            req.tolerance = tolerance;
-            req.steps = steps;
-            req.loci = loci;
-            return io::critical_speed_json(s, analysis_options(s, formulation).model, r.r, req);
+            req.from = number_arg(v_from, "v_from", unit);
+            req.to = number_arg(v_to, "v_to", unit);
+            req.tolerance = number_arg(tolerance, "tolerance", unit);
+            req.steps = *steps;
+            req.loci = *loci;
+            return io::critical_speed_json(s, analysis_options(s, formulation).model, (*r).r, req);
         },
         py::arg("study"), py::arg("result"), py::arg("v_from"), py::arg("v_to"),
         py::arg("tolerance") = 0.01, py::arg("steps") = 100, py::arg("loci") = false, py::kw_only(),

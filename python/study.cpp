@@ -33,6 +33,10 @@ void study_type_error(py::handle h) {
     throw py::type_error(message);
 }
 
+void argument_type_error(const char* name, const char* expected, py::handle got) {
+    throw py::type_error(std::string(name) + ": expected " + expected + ", got " + describe(got));
+}
+
 std::string source_name(const io::Study& s) {
     return s.source.empty() ? std::string("<study>") : s.source.string();
 }
@@ -123,19 +127,68 @@ AnalysisOptions analysis_options(const io::Study& s, const std::optional<std::st
     return a;
 }
 
+AnalysisOptions analysis_options(const io::Study& s, const FormulationArg& formulation) {
+    return analysis_options(s, formulation ? std::optional<std::string>(**formulation) : std::nullopt);
+}
+
 namespace {
 
-io::Study new_study(const std::optional<py::dict>& car, const std::optional<py::dict>& track,
-                    const std::string& unit_system, const std::optional<py::object>& speeds,
-                    const std::optional<py::object>& grid, const std::string& formulation,
-                    const std::string& label) {
+FR9DOF_PY_ARG(CarTag, "car", "a dict {JSON pointer: value} or None");
+FR9DOF_PY_ARG(TrackTag, "track", "a dict {JSON pointer: value} or None");
+FR9DOF_PY_ARG(UnitSystemTag, "unit_system", "\"SI\" or \"US\" (str)");
+FR9DOF_PY_ARG(LabelTag, "label", "a str");
+FR9DOF_PY_ARG(PathTag, "path", "a JSON pointer (str) such as '/car_body/mass' (fr9dof.parameters())");
+FR9DOF_PY_ARG(CheckStabilityTag, "check_stability", "True or False");
+FR9DOF_PY_ARG(MemoTag, "memo", "a dict");
+FR9DOF_PY_ARG(TextTag, "text", "a str (a config's or a deck's text)");
+FR9DOF_PY_ARG(NameTag, "name", "a str (the file name for messages)");
+FR9DOF_PY_ARG(KindTag, "kind", "\"json\" or \"deck\" (str)");
+using DictArg = std::optional<py::dict>;
+
+}  // namespace
+
+/// `path` of fr9dof.load: a str or an os.PathLike (pathlib.Path) naming a file.
+struct FilePathArg {
+    std::string path;
+};
+
+}  // namespace fr9dof::python
+
+namespace pybind11::detail {
+template <>
+struct type_caster<fr9dof::python::FilePathArg> {
+    PYBIND11_TYPE_CASTER(fr9dof::python::FilePathArg, const_name("Union[str, os.PathLike]"));
+    bool load(handle src, bool /*convert*/) {
+        object text = reinterpret_borrow<object>(src);
+        if (!isinstance<str>(src) && hasattr(src, "__fspath__"))
+            text = module_::import("os").attr("fspath")(src);
+        if (!isinstance<str>(text))
+            fr9dof::python::argument_type_error(
+                "path", "a str or an os.PathLike (pathlib.Path) naming a config or a deck", src);
+        value.path = text.cast<std::string>();
+        return true;
+    }
+};
+}  // namespace pybind11::detail
+
+namespace fr9dof::python {
+namespace {
+
+io::Study new_study(const std::optional<Arg<py::dict, CarTag>>& car_arg,
+                    const std::optional<Arg<py::dict, TrackTag>>& track_arg,
+                    const Arg<std::string, UnitSystemTag>& unit_system,
+                    const std::optional<py::object>& speeds, const std::optional<py::object>& grid,
+                    const Arg<std::string, FormulationTag>& formulation,
+                    const Arg<std::string, LabelTag>& label) {
+    const DictArg car = car_arg ? DictArg(**car_arg) : std::nullopt;
+    const DictArg track = track_arg ? DictArg(**track_arg) : std::nullopt;
     io::Study s;
     s.source_kind = "python";
-    s.label = label;
-    s.unit_system = parse_unit_system(unit_system);
+    s.label = *label;
+    s.unit_system = parse_unit_system(*unit_system);
     s.vehicle = sample_hopper_car();
     s.track = TrackSpectra(sample_track());
-    s.analysis.model = ModelOptions::for_formulation(formulation_arg(formulation));
+    s.analysis.model = ModelOptions::for_formulation(formulation_arg(*formulation));
     for (const auto* d : {&car, &track}) {
         if (!*d) continue;
         for (auto item : **d) {
@@ -182,25 +235,31 @@ void bind_study(py::module_& m) {
              "grid [Hz] (default FR9DOF's 0.1-20 Hz, 40 per decade). Raises InputError.")
         .def_property_readonly("source", [](const io::Study& s) { return s.source.string(); })
         .def_property_readonly("source_kind", [](const io::Study& s) { return s.source_kind; })
-        .def_readwrite("label", &io::Study::label)
+        .def_property(
+            "label", [](const io::Study& s) { return s.label; },
+            [](io::Study& s, const Arg<std::string, LabelTag>& label) { s.label = *label; },
+            "The study's label (the config's \"label\"; the report's title).")
         .def_property(
             "unit_system", [](const io::Study& s) { return std::string(to_string(s.unit_system)); },
-            [](io::Study& s, const std::string& u) { s.unit_system = parse_unit_system(u); },
+            [](io::Study& s, const Arg<std::string, UnitSystemTag>& u) { s.unit_system = parse_unit_system(*u); },
             "'US' or 'SI': the units of get/set/speeds and of the CLI outputs. Setting it "
             "converts nothing stored (values are SI), only how they are read and written.")
         .def(
-            "unit", [](const io::Study& s, const std::string& path) {
+            "unit", [](const io::Study& s, const Arg<std::string, PathTag>& path_arg) {
+                const std::string& path = *path_arg;
                 return std::string(unit_label(leaf_of(path).dimension, s.unit_system));
             },
             py::arg("path"), "Unit label of a parameter in the study's unit system ('-' dimensionless).")
         .def(
-            "get", [](const io::Study& s, const std::string& path) {
+            "get", [](const io::Study& s, const Arg<std::string, PathTag>& path_arg) {
+                const std::string& path = *path_arg;
                 const auto& leaf = leaf_of(path);
                 return from_si(leaf.get(s), leaf.dimension, s.unit_system);
             },
             py::arg("path"), "The value of a parameter (JSON pointer, e.g. '/car_body/mass') in study units.")
         .def(
-            "set", [](io::Study& s, const std::string& path, py::object value) {
+            "set", [](io::Study& s, const Arg<std::string, PathTag>& path_arg, py::object value) {
+                const std::string& path = *path_arg;
                 const auto& leaf = leaf_of(path);
                 const double v = number_arg(value, "value of " + path,
                                             std::string(unit_label(leaf.dimension, s.unit_system)));
@@ -242,11 +301,13 @@ void bind_study(py::module_& m) {
         .def_property(
             "formulation",
             [](const io::Study& s) { return std::string(to_string(s.analysis.model.formulation())); },
-            [](io::Study& s, const std::string& f) { s.analysis = analysis_options(s, f); },
+            [](io::Study& s, const Arg<std::string, FormulationTag>& f) {
+                s.analysis = analysis_options(s, std::optional<std::string>(*f));
+            },
             "'fr9dof' or 'corrected'; setting it takes that formulation's corrections.")
         .def_property(
             "check_stability", [](const io::Study& s) { return s.analysis.check_stability; },
-            [](io::Study& s, bool b) { s.analysis.check_stability = b; },
+            [](io::Study& s, const Arg<bool, CheckStabilityTag>& b) { s.analysis.check_stability = *b; },
             "Run the eigenvalue guard at each speed (SpeedResult.stable is None when off).")
         .def_property_readonly("has_sweep", [](const io::Study& s) { return s.sweep.has_value(); })
         .def_property_readonly(
@@ -265,7 +326,8 @@ void bind_study(py::module_& m) {
         .def("to_config", &io::write_config, "The study as a JSON config (text) in its unit system.")
         .def("copy", [](const io::Study& s) { return io::Study(s); })
         .def("__copy__", [](const io::Study& s) { return io::Study(s); })
-        .def("__deepcopy__", [](const io::Study& s, py::dict) { return io::Study(s); }, py::arg("memo"))
+        .def("__deepcopy__", [](const io::Study& s, const Arg<py::dict, MemoTag>&) { return io::Study(s); },
+             py::arg("memo"))
         .def("__repr__",
              [](const io::Study& s) {
                  return "<fr9dof.Study " + source_name(s) + " (" + std::string(to_string(s.unit_system)) +
@@ -292,16 +354,20 @@ void bind_study(py::module_& m) {
 
     m.def(
         "load",
-        [](const std::string& path) {
+        [](const FilePathArg& path) {
             py::gil_scoped_release release;
-            return io::load_study(path);
+            return io::load_study(path.path);
         },
         py::arg("path"),
         "Reads a JSON config (.json) or an FR9DOF deck (any other name) through the I/O "
         "library. Raises NoInputError (missing file) or InputError (every problem, located).");
     m.def(
         "loads",
-        [](const std::string& text, const std::string& name, const std::string& kind) {
+        [](const Arg<std::string, TextTag>& text_arg, const Arg<std::string, NameTag>& name_arg,
+           const Arg<std::string, KindTag>& kind_arg) {
+            const std::string& text = *text_arg;
+            const std::string& name = *name_arg;
+            const std::string& kind = *kind_arg;
             if (kind != "json" && kind != "deck")
                 throw py::value_error("kind \"" + kind + "\": expected \"json\" or \"deck\"");
             // A text is a config or a deck whole: a NUL and what follows it are not (a

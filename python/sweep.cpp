@@ -33,6 +33,10 @@ struct SweepResult {
     std::vector<std::vector<std::pair<std::string, std::string>>> warnings;
 };
 
+FR9DOF_PY_ARG(CsvRowsTag, "csv_rows", "True or False");
+FR9DOF_PY_ARG(JsonlTag, "jsonl", "True or False");
+FR9DOF_PY_ARG(AttributeTag, "name", "an attribute name (str)");
+
 }  // namespace
 
 void bind_sweep(py::module_& m) {
@@ -56,7 +60,8 @@ void bind_sweep(py::module_& m) {
                                "per case: '' or why it failed")
         .def_property_readonly("warnings", [](const SweepResult& r) { return r.warnings; },
                                "per case: list of (code, message)")
-        .def("__getattr__", [](const SweepResult& r, const std::string& name) -> py::object {
+        .def("__getattr__", [](const SweepResult& r, const Arg<std::string, AttributeTag>& name_arg) -> py::object {
+            const std::string& name = *name_arg;
             if (r.arrays.contains(name)) return r.arrays[py::str(name)];
             throw py::attribute_error("SweepResult has no attribute " + name);
         }, py::arg("name"))
@@ -97,11 +102,19 @@ void bind_sweep(py::module_& m) {
 
     m.def(
         "sweep",
-        [](StudyArg study, std::optional<py::tuple> shard, unsigned threads, bool csv_rows,
-           bool jsonl) {
+        [](StudyArg study, const std::optional<py::object>& shard_arg, const ThreadsArg& threads,
+           const Arg<bool, CsvRowsTag>& csv_rows_arg, const Arg<bool, JsonlTag>& jsonl_arg) {
             const io::Study& s = study;
+            const bool csv_rows = *csv_rows_arg;
+            const bool jsonl = *jsonl_arg;
+            std::optional<py::tuple> shard;
+            if (shard_arg && !shard_arg->is_none()) {
+                if (!py::isinstance<py::tuple>(*shard_arg) && !py::isinstance<py::list>(*shard_arg))
+                    argument_type_error("shard", "a tuple (index, count) of ints or None", *shard_arg);
+                shard = py::tuple(*shard_arg);
+            }
             SweepOptions options;
-            options.threads = threads;
+            options.threads = *threads;
             options.analysis = s.analysis;
             options.ride = s.ride;  // the config's "ride" object: ride values per case
             if (shard) {

@@ -32,7 +32,8 @@ UnitSystem unit_system_of(py::handle h) {
 
 std::string describe(py::handle h) {
     std::string type = py::str(py::type::handle_of(h).attr("__name__"));
-    if (py::isinstance<py::str>(h) || py::isinstance<py::bool_>(h)) {
+    if (py::isinstance<py::str>(h) || py::isinstance<py::bool_>(h) || py::isinstance<py::int_>(h) ||
+        py::isinstance<py::float_>(h)) {
         std::string r = py::repr(h);
         if (r.size() > 40) r = r.substr(0, 37) + "...";
         return type + " " + r;
@@ -104,6 +105,8 @@ std::vector<std::string> column_names() {
     return out;
 }
 
+FR9DOF_PY_ARG(InputTag, "input", "\"alignment\" or \"crosslevel\" (str)");
+
 }  // namespace
 
 TrackInput parse_input(const std::string& s) {
@@ -135,9 +138,9 @@ void bind_units(py::module_& m) {
     // ----------------------------------------------------------------------------- units
     m.def(
         "rms_units",
-        [](const std::string& input, py::object units) {
+        [](const Arg<std::string, InputTag>& input, py::object units) {
             std::vector<std::string> out;
-            const TrackInput in = parse_input(input);
+            const TrackInput in = parse_input(*input);
             for (int c = 0; c < kSpectra; ++c)
                 out.push_back(io::spectrum_column_unit(c, in, unit_system_of(units)));
             return out;
@@ -148,8 +151,8 @@ void bind_units(py::module_& m) {
         "transfer functions in unit per unit of the track input (the last label).");
     m.def(
         "from_si_factors",
-        [](const std::string& input, py::object units) {
-            return rms_multipliers(parse_input(input), unit_system_of(units));
+        [](const Arg<std::string, InputTag>& input, py::object units) {
+            return rms_multipliers(parse_input(*input), unit_system_of(units));
         },
         py::arg("input"), py::arg("units"),
         "(16,) multipliers from SI to a unit system for the RMS columns of an input: "
