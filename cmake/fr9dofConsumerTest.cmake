@@ -52,6 +52,11 @@ function(run_and_compare exe what)
     endif()
 endfunction()
 
+# The prefix is this test's own: a DESTDIR of the caller's environment (scripts/check-docs.py
+# sets one for the documented `cmake --install`) would move the install under it and leave the
+# prefix empty.
+unset(ENV{DESTDIR})
+
 if(FR9DOF_MODE STREQUAL "build")
     file(REMOVE_RECURSE "${FR9DOF_WORK_DIR}")
     file(MAKE_DIRECTORY "${FR9DOF_WORK_DIR}")
@@ -73,6 +78,17 @@ if(FR9DOF_MODE STREQUAL "build")
             "-DCMAKE_PREFIX_PATH=${prefix}"
             -DFR9DOF_CONSUMER_FLAG_VARIANTS=ON
             -DCMAKE_FIND_PACKAGE_NO_PACKAGE_REGISTRY=ON)
+    # The package found must be the one installed above, not another on the machine (a build
+    # tree whose bin/ is on PATH, as README's PATH line puts build-quick/bin, is a prefix to
+    # find_package too).
+    file(STRINGS "${consumer_build}/CMakeCache.txt" found_dir REGEX "^fr9dof_DIR:")
+    string(REGEX REPLACE "^fr9dof_DIR:[A-Z]+=" "" found_dir "${found_dir}")
+    file(REAL_PATH "${prefix}" real_prefix)
+    file(REAL_PATH "${found_dir}" real_found)
+    string(FIND "${real_found}/" "${real_prefix}/" at)
+    if(NOT at EQUAL 0)
+        message(FATAL_ERROR "consumer test: find_package(fr9dof) found ${found_dir}, not the package installed in ${prefix}")
+    endif()
     run_step("build examples/consumer"
         "${CMAKE_COMMAND}" --build "${consumer_build}" --config "${config}")
 

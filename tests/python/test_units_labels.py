@@ -154,13 +154,14 @@ def test_types_refused_with_the_argument_named(us_study):
     # a study argument that is not a Study: the module's words, not pybind11's listing
     # of signatures ("incompatible function arguments"), for every function taking one
     path = str(pathlib.Path(us_study.source))
+    shown = repr(path) if len(repr(path)) <= 40 else repr(path)[:37] + "..."  # describe()'s cut
     for call in (lambda x: fr9dof.analyse(x), lambda x: fr9dof.modes(x, 40),
                  lambda x: fr9dof.critical_speed(x, 20, 400), lambda x: fr9dof.sweep(x),
                  lambda x: fr9dof.sensitivity(x), lambda x: fr9dof.optimize(x),
                  lambda x: fr9dof.results_json(x, [])):
         with pytest.raises(TypeError) as e:
             call(path)
-        assert str(e.value) == (f"study: expected a fr9dof.Study, got str {path!r}: "
+        assert str(e.value) == (f"study: expected a fr9dof.Study, got str {shown}: "
                                 f"fr9dof.load({path!r}) reads a config or a deck")
     with pytest.raises(TypeError, match=r"^study: expected a fr9dof.Study, got PosixPath: "
                                         r"fr9dof.load\(PosixPath\('.*'\)\) reads"):
