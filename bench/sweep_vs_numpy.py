@@ -2,6 +2,7 @@
 """Whole-process `fr9dof sweep` of 10^6 points against the vectorised NumPy pipeline (issue 22).
 
     /usr/bin/python3 bench/sweep_vs_numpy.py [FR9DOF_BINARY ...] [--pairs N] [--dump DUMP_MODEL]
+    (DUMP_MODEL: default the example_dump_model of the first binary's build that has one)
         [--speeds N] [--freqs N] [--formulation fr9dof|corrected] [--threads T]
 
 The sweep: the sample car (examples/hopper.json), N speeds (default 1000) from 5 to 45 m/s,
@@ -64,8 +65,16 @@ def parse(argv):
     if not opt["binaries"]:
         opt["binaries"] = [os.path.join(root, "build-perf", "bin", "fr9dof")]
     if opt["dump"] is None:
-        opt["dump"] = os.path.join(os.path.dirname(os.path.dirname(opt["binaries"][0])),
-                                   "example_dump_model")
+        # The model's matrices from the first build that has example_dump_model (a build of an
+        # earlier version given first may have built only the CLI).
+        beside = [os.path.join(os.path.dirname(os.path.dirname(b)), "example_dump_model")
+                  for b in opt["binaries"]]
+        found = [d for d in beside if os.access(d, os.X_OK)]
+        if not found:
+            sys.exit("sweep_vs_numpy: no example_dump_model in the build of any binary given ("
+                     + ", ".join(beside) + "): build it (cmake --build DIR --target "
+                     "example_dump_model) or name one with --dump")
+        opt["dump"] = found[0]
     return opt
 
 
