@@ -1,14 +1,20 @@
 // The conventions of docs/cli.md the commands share, through the binary: the band note of
 // a run (once, explained), critical-speed's speed text in an SI study, run's ride warnings
-// (as `ride` prints them), and the help of the subcommands (one metavar, one option set).
+// (as `ride` prints them), the help of the subcommands (one metavar, one option set), and the
+// default output folders.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <string>
+#include <vector>
 
+#include "support/child.hpp"
 #include "support/cli.hpp"
 #include "support/sample_config.hpp"
 #include "support/temp_dir.hpp"
@@ -120,4 +126,43 @@ TEST_CASE("simulate states its band and the frequency domain's rms over it",
     const double rc = json["runs"][0]["crosslevel"]["rms"]["front_truck_lateral"].get<double>();
     CHECK(std::abs(fd - std::hypot(ra, rc)) <= 0.5e-4 * std::hypot(ra, rc));  // 5 digits printed
     CHECK(sim.out.find("they differ by the record's sampling error") != std::string::npos);
+}
+
+TEST_CASE("without -o the commands write under out/, as docs/cli.md states",
+          "[cli][conventions]") {
+    // docs/cli.md "Default output folders": out/<input stem> for run, out/<stem>-<command>
+    // for the others; nothing in the current folder itself.
+    TempDir tmp("fr9dof_default_folders");
+    for (const char* name : {"hopper.json", "hopper-sweep.json", "hopper-optimize.json"}) {
+        std::ifstream in(kExamples + name, std::ios::binary);
+        std::ofstream out(tmp / name, std::ios::binary);
+        out << in.rdbuf();
+    }
+    struct Case {
+        std::vector<std::string> args;
+        const char* folder;
+        const char* file;
+    };
+    const std::vector<Case> cases = {
+        {{"run", "hopper.json"}, "out/hopper", "results.json"},
+        {{"sweep", "hopper-sweep.json"}, "out/hopper-sweep-sweep", "summary.csv"},
+        {{"optimize", "hopper-optimize.json", "--max-evaluations", "2"},
+         "out/hopper-optimize-optimize", "optimized.json"},
+    };
+    TempDir logs("fr9dof_default_folders_logs");
+    for (const auto& c : cases) {
+        INFO(c.args.front());
+        const auto log = logs / (c.args.front() + ".txt");
+        const int code = wait_exit(spawn_cli(c.args, log, tmp.path()), std::chrono::seconds(300));
+        INFO(read_text(log));
+        REQUIRE(code == 0);
+        CHECK(std::filesystem::exists(tmp / c.folder / c.file));
+    }
+    // The current folder holds the three inputs and out/, nothing else.
+    std::vector<std::string> entries;
+    for (const auto& e : std::filesystem::directory_iterator(tmp.path()))
+        entries.push_back(e.path().filename().string());
+    std::sort(entries.begin(), entries.end());
+    CHECK(entries == std::vector<std::string>{"hopper-optimize.json", "hopper-sweep.json",
+                                              "hopper.json", "out"});
 }

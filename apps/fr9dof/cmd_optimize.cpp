@@ -49,7 +49,7 @@ void run_optimize(const OptimizeArgs& a) {
     }
 
     const fs::path outdir = a.outdir.empty()
-                                ? fs::path(fs::path(a.config).stem().string() + "-optimize")
+                                ? fs::path("out") / (fs::path(a.config).stem().string() + "-optimize")
                                 : fs::path(a.outdir);
     // Checked and locked before the computation.
     io::OutputFolder folder = output_folder(outdir, {fs::path(a.config), study.source}, a.force);
@@ -97,7 +97,7 @@ void register_optimize_command(CLI::App& app) {
         "Optimize the suspension (the config's \"optimize\" object: design variables, objective,\n"
         "constraints; NLopt): writes optimized.json, history.csv, convergence.svg, summary.txt");
     add_config_argument(*cmd, a->config);
-    cmd->add_option("-o,--output", a->outdir, "output folder (default CONFIGNAME-optimize)");
+    cmd->add_option("-o,--output", a->outdir, "output folder (default out/<config stem>-optimize)");
     cmd->add_flag("--json", a->json,
                   "print the result as one JSON object (variables, objective, constraints with "
                   "value and active, status, iterations)");
