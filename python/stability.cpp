@@ -208,17 +208,14 @@ void bind_stability(py::module_& m) {
                 throw io::IoError(e.code(), "argument " + argument(e.where()), argument(e.message()));
             }
             check_study(s, s.speeds.empty() ? std::vector<double>{1.0} : s.speeds, s.f_hz);
-            CriticalSpeedOptions options;
-            options.model = analysis_options(s, formulation).model;
-            options.tolerance_m_per_s = to_si(req.tolerance, Dimension::speed, us);
-            options.coarse_steps = req.steps;
-            const VehicleParams car = s.vehicle;
+            const ModelOptions model = analysis_options(s, formulation).model;
+            const io::Study copy = s;  // another Python thread may change `s` meanwhile
             PyCritical out{{}, us, req};
             // Ctrl-C: the signal's handler runs after each scan speed (the GIL taken for
             // it); what it raises stops the search and is re-raised with the GIL back.
             struct Interrupted {};
             std::optional<py::error_already_set> pending;
-            options.progress = [&pending](double, double, double, int) {
+            const auto progress = [&pending](double, double, double, int) {
                 py::gil_scoped_acquire gil;
                 if (PyErr_CheckSignals() != 0) {
                     pending.emplace();
@@ -227,8 +224,8 @@ void bind_stability(py::module_& m) {
             };
             try {
                 py::gil_scoped_release release;
-                out.r = critical_speed(car, to_si(req.from, Dimension::speed, us),
-                                       to_si(req.to, Dimension::speed, us), options);
+                // The CLI's search (io/stability_output.hpp), the same request
+                out.r = io::find_critical_speed(copy, model, req, us, progress);
             } catch (const Interrupted&) {
                 if (pending) throw std::move(*pending);
                 throw;
