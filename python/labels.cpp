@@ -72,15 +72,6 @@ def _speed_results(results):
     return results
 
 
-def _describe(x):
-    """As the C++ side's describe(): "str 'x'", "int 3", "list"."""
-    t = type(x).__name__
-    if isinstance(x, (str, bool, int, float)):
-        r = repr(x)
-        return f"{t} {r if len(r) <= 40 else r[:37] + '...'}"
-    return t
-
-
 def _result_to_pandas(self):
     """The RMS values as a pandas DataFrame: index input (alignment, crosslevel), one column
     per quantity [unit, attrs['units'][input][quantity]]; attrs: speed, unit_system."""
@@ -223,6 +214,8 @@ void bind_labels(py::module_& m) {
     ns["quantities"] = m.attr("quantities");
     ns["rms_units"] = m.attr("rms_units");
     ns["SpeedResult"] = m.attr("SpeedResult");
+    // The TypeErrors' one description of a value, as the C++ functions write it.
+    ns["_describe"] = py::cpp_function([](py::handle h) { return describe(h); });
     py::exec(kLabelsPy, ns, ns);
     const auto attach = [&](const char* cls, const char* name, const char* fn) {
         py::object f = ns[fn];
